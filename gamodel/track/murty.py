@@ -1,0 +1,271 @@
+"""Murty's k-best assignment on top of ``scipy.optimize.linear_sum_assignment``.
+
+``k_best(cost, k)`` returns the ``k`` cheapest assignments of a rectangular cost matrix
+(forbidden entries ``inf``) in increasing cost.  An assignment gives every row a distinct
+column when ``N <= C`` (every column a distinct row when ``N > C``, the other rows -1), as
+``linear_sum_assignment`` does.
+
+Speed-ups over a plain Murty (all exact, checked against brute force in the tests):
+
+1. The bipartite graph of finite entries is split into connected components; the k best of
+   the whole problem are the k smallest sums of one solution per component (a heap merge).
+   In tracking almost every marker gates one or two detections, so components are tiny.
+2. A component small enough is solved by direct enumeration (products of row options).
+3. Larger components run Murty's partitioning with *lazy* children: each child is pushed with
+   a cheap relaxation lower bound (row minima, ignoring column conflicts) and only solved by
+   ``linear_sum_assignment`` when it reaches the top of the queue.
+
+``k_best_sparse`` is the form the association uses: rows (markers) may either take one of
+their candidate columns (detections) or "miss" at a per-row cost; it never builds the
+``N x (Q + N)`` matrix with the miss block.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+__all__ = ["k_best", "k_best_sparse", "murty_plain", "brute_force"]
+
+ENUM_LIMIT = 96  # enumerate a component when the product of its row option counts <= this
+
+
+def _lsa(cost: np.ndarray):
+    """Optimal full-row assignment of ``cost`` (n, c), n <= c: (cols (n,), total) or None."""
+    try:
+        rows, cols = linear_sum_assignment(cost)
+    except ValueError:  # infeasible
+        return None
+    total = float(cost[rows, cols].sum())
+    if not np.isfinite(total):
+        return None
+    return cols, total
+
+
+def murty_plain(cost: np.ndarray, k: int) -> list[tuple[np.ndarray, float]]:
+    """Textbook Murty (no splitting, eager children); the reference the fast path is timed against.
+
+    ``cost`` (N, C) with N <= C; returns up to ``k`` (cols (N,), cost) in increasing cost.
+    """
+    cost = np.asarray(cost, dtype=float)
+    first = _lsa(cost)
+    if first is None:
+        return []
+    heap, out, tick = [(first[1], 0, first[0], 0, ())], [], itertools.count(1)
+    while heap and len(out) < k:
+        total, _, sol, fixed, excl = heapq.heappop(heap)
+        out.append((sol.copy(), total))
+        for j in range(fixed, cost.shape[0]):
+            child = _solve_child(cost, sol, j, excl + ((j, int(sol[j])),))
+            if child is not None:
+                heapq.heappush(heap, (child[1], next(tick), child[0], j,
+                                      tuple(e for e in excl + ((j, int(sol[j])),) if e[0] >= j)))
+    return out
+
+
+def _solve_child(cost, sol, j, excl):
+    """Solve the Murty subproblem: rows < j fixed to ``sol``, entries in ``excl`` forbidden."""
+    n, c = cost.shape
+    used = sol[:j]
+    free_cols = np.setdiff1d(np.arange(c), used, assume_unique=True)
+    sub = cost[j:][:, free_cols]
+    if excl:
+        sub = sub.copy()
+        col_pos = np.full(c, -1)
+        col_pos[free_cols] = np.arange(free_cols.size)
+        for r, cc in excl:
+            if r >= j and col_pos[cc] >= 0:
+                sub[r - j, col_pos[cc]] = np.inf
+    res = _lsa(sub)
+    if res is None:
+        return None
+    new = sol.copy()
+    new[j:] = free_cols[res[0]]
+    return new, float(cost[np.arange(j), used].sum()) + res[1]
+
+
+def _child_bounds(cost, sol, fixed):
+    """Relaxation lower bounds (n - fixed,) for Murty's children j = fixed..n-1 of ``sol``."""
+    n = cost.shape[0]
+    chosen = cost[np.arange(n), sol]
+    others = cost.copy()
+    others[np.arange(n), sol] = np.inf
+    alt = others.min(axis=1)  # best other column of each row
+    rowmin = np.minimum(alt, chosen)
+    prefix = np.concatenate(([0.0], np.cumsum(chosen)))[:n]
+    suffix = np.concatenate((np.cumsum(rowmin[::-1])[::-1][1:], [0.0]))
+    return (prefix + alt + suffix)[fixed:]
+
+
+def _murty_lazy(cost: np.ndarray, k: int) -> list[tuple[np.ndarray, float]]:
+    """Murty with lazily solved children; ``cost`` (n, c), n <= c. Exact k best."""
+    first = _lsa(cost)
+    if first is None:
+        return []
+    tick = itertools.count()
+    # entries: (key, tick, solved, sol, fixed, excl); unsolved entries carry the parent's sol
+    heap = [(first[1], next(tick), True, first[0], 0, ())]
+    out = []
+    while heap and len(out) < k:
+        key, _, solved, sol, fixed, excl = heapq.heappop(heap)
+        if not solved:
+            child = _solve_child(cost, sol, fixed, excl)
+            if child is not None:
+                heapq.heappush(heap, (child[1], next(tick), True, child[0], fixed, excl))
+            continue
+        out.append((sol, key))
+        bounds = _child_bounds(cost, sol, fixed)
+        for j in range(fixed, cost.shape[0]):
+            if np.isfinite(bounds[j - fixed]):
+                ex = tuple(e for e in excl if e[0] >= j) + ((j, int(sol[j])),)
+                heapq.heappush(heap, (max(bounds[j - fixed], key), next(tick), False, sol, j, ex))
+    return out
+
+
+def _enumerate(options: list[list[tuple[int, float]]], k: int):
+    """k best by enumeration. ``options[r]`` lists (column or -1 = private miss, cost) of row r."""
+    sols = []
+    for combo in itertools.product(*options):
+        cols = [c for c, _ in combo if c >= 0]
+        if len(cols) == len(set(cols)):
+            sols.append((sum(x for _, x in combo), tuple(c for c, _ in combo)))
+    sols.sort()
+    return [(np.array(c, dtype=int), float(t)) for t, c in sols[:k]]
+
+
+def _merge(parts: list[list[tuple[float, object]]], k: int) -> list[tuple[float, tuple]]:
+    """k smallest sums choosing one entry from each sorted list ``parts[i]`` of (cost, item)."""
+    if any(not p for p in parts):
+        return []
+    start = (0,) * len(parts)
+    heap = [(sum(p[0][0] for p in parts), start)]
+    seen, out = {start}, []
+    while heap and len(out) < k:
+        total, idx = heapq.heappop(heap)
+        out.append((total, idx))
+        for i, p in enumerate(parts):
+            if idx[i] + 1 < len(p):
+                nxt = idx[:i] + (idx[i] + 1,) + idx[i + 1:]
+                if nxt not in seen:
+                    seen.add(nxt)
+                    heapq.heappush(heap, (total - p[idx[i]][0] + p[idx[i] + 1][0], nxt))
+    return out
+
+
+def _components(n_rows: int, edges) -> list[list[int]]:
+    """Connected components of rows linked through shared columns; ``edges`` iterable of (r, c)."""
+    parent = list(range(n_rows))
+
+    def find(a):
+        while parent[a] != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+
+    owner: dict[int, int] = {}
+    for r, c in edges:
+        if c in owner:
+            ra, rb = find(r), find(owner[c])
+            if ra != rb:
+                parent[ra] = rb
+        else:
+            owner[c] = r
+    groups: dict[int, list[int]] = {}
+    for r in range(n_rows):
+        groups.setdefault(find(r), []).append(r)
+    return list(groups.values())
+
+
+def _component_kbest(options, rows, k):
+    """k best of one component: list of (cost, cols tuple aligned with ``rows``)."""
+    if len(rows) == 1:
+        opts = sorted((x, c) for c, x in options[rows[0]])
+        return [(x, (c,)) for x, c in opts[:k]]
+    sub = [options[r] for r in rows]
+    if np.prod([len(o) for o in sub], dtype=float) <= ENUM_LIMIT:
+        return [(t, tuple(s)) for s, t in _enumerate(sub, k)]
+    cols = sorted({c for o in sub for c, _ in o if c >= 0})
+    pos = {c: i for i, c in enumerate(cols)}
+    n = len(rows)
+    mat = np.full((n, len(cols) + n), np.inf)
+    for i, o in enumerate(sub):
+        for c, x in o:
+            mat[i, pos[c] if c >= 0 else len(cols) + i] = x
+    back = np.array(cols + [-1] * n)
+    return [(t, tuple(back[s])) for s, t in _murty_lazy(mat, k)]
+
+
+def _kbest_options(options: list[list[tuple[int, float]]], k: int):
+    """k best over rows with option lists (column, cost); column -1 is the row's private miss."""
+    n = len(options)
+    comps = _components(n, ((r, c) for r in range(n) for c, _ in options[r] if c >= 0))
+    parts = [_component_kbest(options, rows, k) for rows in comps]
+    out = []
+    for total, idx in _merge(parts, k):
+        cols = np.empty(n, dtype=int)
+        for rows, part, i in zip(comps, parts, idx):
+            cols[rows] = part[i][1]
+        out.append((cols, float(total)))
+    return out
+
+
+def k_best_sparse(n_rows: int, rows: np.ndarray, cols: np.ndarray, costs: np.ndarray,
+                  miss_costs: np.ndarray, k: int) -> list[tuple[np.ndarray, float]]:
+    """k best partial assignments from a sparse candidate list.
+
+    Row r may take one candidate column c (pair cost ``costs``) or miss (``miss_costs[r]``,
+    inf = must be assigned); each column is used at most once.
+    ``rows, cols, costs`` (P,), ``miss_costs`` (n_rows,). Returns up to ``k`` (assign (n_rows,)
+    int with -1 = miss, total cost) in increasing cost.
+    """
+    options = [[] for _ in range(n_rows)]
+    for r, c, x in zip(rows.tolist(), cols.tolist(), costs.tolist()):
+        if x < np.inf:
+            options[r].append((c, x))
+    for r, x in enumerate(np.asarray(miss_costs, dtype=float).tolist()):
+        if x < np.inf:
+            options[r].append((-1, x))
+    return _kbest_options(options, k)
+
+
+def k_best(cost: np.ndarray, k: int) -> list[tuple[np.ndarray, float]]:
+    """The ``k`` cheapest assignments of ``cost`` (N, C) (``inf`` = forbidden), increasing cost.
+
+    Returns a list of (assignment (N,) int column per row, -1 = unassigned row when N > C,
+    total cost float). Fewer than ``k`` when fewer feasible assignments exist; [] if none.
+    """
+    cost = np.asarray(cost, dtype=float)
+    if cost.ndim != 2:
+        raise ValueError(f"cost must be 2-D (got shape {cost.shape})")
+    if k <= 0 or cost.size == 0:
+        return [] if k <= 0 else [(np.full(cost.shape[0], -1), 0.0)]
+    if cost.shape[0] > cost.shape[1]:
+        return [(_invert(a, cost.shape[0]), t) for a, t in k_best(cost.T, k)]
+    options = [[(int(c), float(cost[r, c])) for c in np.flatnonzero(np.isfinite(cost[r]))]
+               for r in range(cost.shape[0])]
+    return _kbest_options(options, k)
+
+
+def _invert(assign: np.ndarray, n: int) -> np.ndarray:
+    """Column-per-row array (C,) of a transposed problem -> row-major (n,) with -1 gaps."""
+    out = np.full(n, -1)
+    out[assign] = np.arange(assign.size)
+    return out
+
+
+def brute_force(cost: np.ndarray, k: int) -> list[tuple[np.ndarray, float]]:
+    """Reference k best by enumerating every injective row -> column map (tiny problems only)."""
+    cost = np.asarray(cost, dtype=float)
+    n, c = cost.shape
+    if n > c:
+        return [(_invert(a, n), t) for a, t in brute_force(cost.T, k)]
+    sols = []
+    for perm in itertools.permutations(range(c), n):
+        total = float(cost[np.arange(n), perm].sum())
+        if np.isfinite(total):
+            sols.append((total, perm))
+    sols.sort()
+    return [(np.array(p, dtype=int), t) for t, p in sols[:k]]

@@ -1,0 +1,110 @@
+"""Murty's k-best assignment against brute-force enumeration."""
+
+import itertools
+
+import numpy as np
+import pytest
+
+from gamodel.track import murty
+from gamodel.track.murty import brute_force, k_best, k_best_sparse, murty_plain
+
+
+def _random_cost(rng, n, c, p_inf):
+    cost = rng.uniform(0, 10, size=(n, c))
+    cost[rng.random((n, c)) < p_inf] = np.inf
+    return cost
+
+
+def _check_same(got, ref, cost):
+    assert len(got) == len(ref)
+    np.testing.assert_allclose([t for _, t in got], [t for _, t in ref], atol=1e-9)
+    seen = set()
+    for a, t in got:
+        rows = np.flatnonzero(a >= 0)
+        assert len(set(a[rows].tolist())) == rows.size  # columns used once
+        assert np.isclose(cost[rows, a[rows]].sum(), t)
+        seen.add(tuple(a.tolist()))
+    assert len(seen) == len(got)  # no duplicates
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_k_best_matches_brute_force(seed):
+    rng = np.random.default_rng(seed)
+    n, c = rng.integers(1, 5), rng.integers(1, 7)
+    cost = _random_cost(rng, n, c, p_inf=rng.choice([0.0, 0.3, 0.6]))
+    k = int(rng.integers(1, 30))
+    _check_same(k_best(cost, k), brute_force(cost, k), cost)
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_dense_murty_paths_match_brute_force(seed, monkeypatch):
+    monkeypatch.setattr(murty, "ENUM_LIMIT", 0)  # force the lazy Murty path
+    rng = np.random.default_rng(100 + seed)
+    cost = _random_cost(rng, 5, 7, p_inf=0.2 * (seed % 3))
+    ref = brute_force(cost, 40)
+    _check_same(k_best(cost, 40), ref, cost)
+    _check_same(murty_plain(cost, 40), ref, cost)
+
+
+def test_integer_ties_have_no_duplicates(monkeypatch):
+    monkeypatch.setattr(murty, "ENUM_LIMIT", 0)
+    rng = np.random.default_rng(7)
+    cost = rng.integers(0, 3, size=(4, 6)).astype(float)
+    _check_same(k_best(cost, 200), brute_force(cost, 200), cost)
+
+
+def test_infeasible_and_trivial():
+    assert k_best(np.full((2, 3), np.inf), 5) == []
+    cost = np.array([[1.0, np.inf], [2.0, np.inf]])  # both rows need column 0
+    assert k_best(cost, 3) == []
+    (a, t), = k_best(np.array([[3.0]]), 4)
+    assert a.tolist() == [0] and t == 3.0
+
+
+def test_more_rows_than_columns():
+    rng = np.random.default_rng(3)
+    cost = _random_cost(rng, 5, 3, 0.2)
+    got, ref = k_best(cost, 20), brute_force(cost, 20)
+    _check_same(got, ref, cost)
+    assert all((a >= 0).sum() == 3 for a, _ in got)
+
+
+def _sparse_brute(n, rows, cols, costs, miss, k):
+    opts = [[(-1, miss[r])] if np.isfinite(miss[r]) else [] for r in range(n)]
+    for r, c, x in zip(rows, cols, costs):
+        opts[r].append((c, x))
+    sols = []
+    for combo in itertools.product(*opts):
+        used = [c for c, _ in combo if c >= 0]
+        if len(used) == len(set(used)):
+            sols.append((sum(x for _, x in combo), [c for c, _ in combo]))
+    sols.sort()
+    return sols[:k]
+
+
+@pytest.mark.parametrize("seed", range(30))
+def test_sparse_partial_assignment_matches_brute_force(seed):
+    rng = np.random.default_rng(1000 + seed)
+    n, q = int(rng.integers(1, 7)), int(rng.integers(0, 6))
+    pairs = [(r, c) for r in range(n) for c in range(q) if rng.random() < 0.35]
+    rows = np.array([p[0] for p in pairs], dtype=int)
+    cols = np.array([p[1] for p in pairs], dtype=int)
+    costs = rng.normal(0, 3, size=len(pairs))
+    miss = rng.uniform(0, 4, size=n)
+    k = int(rng.integers(1, 12))
+    got = k_best_sparse(n, rows, cols, costs, miss, k)
+    ref = _sparse_brute(n, rows, cols, costs, miss, k)
+    np.testing.assert_allclose([t for _, t in got], [t for t, _ in ref], atol=1e-9)
+    assert len({tuple(a.tolist()) for a, _ in got}) == len(got)
+    for a, t in got:
+        total = sum(miss[r] if a[r] < 0 else costs[(rows == r) & (cols == a[r])][0]
+                    for r in range(n))
+        assert np.isclose(total, t)
+
+
+def test_sparse_forced_rows_and_shared_detection():
+    # two markers competing for one detection; marker 1 cannot miss
+    got = k_best_sparse(2, np.array([0, 1]), np.array([0, 0]), np.array([-5.0, -1.0]),
+                        np.array([0.0, np.inf]), 5)
+    assert [a.tolist() for a, _ in got] == [[-1, 0]]
+    assert got[0][1] == -1.0

@@ -68,35 +68,47 @@ def murty_plain(cost: np.ndarray, k: int) -> list[tuple[np.ndarray, float]]:
 
 def _solve_child(cost, sol, j, excl):
     """Solve the Murty subproblem: rows < j fixed to ``sol``, entries in ``excl`` forbidden."""
-    n, c = cost.shape
-    used = sol[:j]
-    free_cols = np.setdiff1d(np.arange(c), used, assume_unique=True)
-    sub = cost[j:][:, free_cols]
-    if excl:
-        sub = sub.copy()
-        col_pos = np.full(c, -1)
-        col_pos[free_cols] = np.arange(free_cols.size)
-        for r, cc in excl:
-            if r >= j and col_pos[cc] >= 0:
-                sub[r - j, col_pos[cc]] = np.inf
-    res = _lsa(sub)
-    if res is None:
+    keep = np.ones(cost.shape[1], dtype=bool)
+    keep[sol[:j]] = False
+    sub = cost[j:].copy()
+    for r, cc in excl:
+        if r >= j:
+            sub[r - j, cc] = np.inf
+    sub = sub[:, keep]
+    try:
+        rows, cols = linear_sum_assignment(sub)
+    except ValueError:
+        return None
+    rest = float(sub[rows, cols].sum())
+    if rest == np.inf:
         return None
     new = sol.copy()
-    new[j:] = free_cols[res[0]]
-    return new, float(cost[np.arange(j), used].sum()) + res[1]
+    new[j:] = np.flatnonzero(keep)[cols]
+    return new, float(cost[np.arange(j), sol[:j]].sum()) + rest
 
 
-def _child_bounds(cost, sol, fixed):
-    """Relaxation lower bounds (n - fixed,) for Murty's children j = fixed..n-1 of ``sol``."""
-    n = cost.shape[0]
-    chosen = cost[np.arange(n), sol]
-    others = cost.copy()
-    others[np.arange(n), sol] = np.inf
-    alt = others.min(axis=1)  # best other column of each row
-    rowmin = np.minimum(alt, chosen)
-    prefix = np.concatenate(([0.0], np.cumsum(chosen)))[:n]
-    suffix = np.concatenate((np.cumsum(rowmin[::-1])[::-1][1:], [0.0]))
+def _row_minima(cost):
+    """Per-row best and second-best costs and the best column: (m1 (n,), a1 (n,), m2 (n,))."""
+    if cost.shape[1] < 2:
+        return cost[:, 0], np.zeros(cost.shape[0], dtype=int), np.full(cost.shape[0], np.inf)
+    part = np.argpartition(cost, 1, axis=1)[:, :2]
+    vals = np.take_along_axis(cost, part, axis=1)
+    swap = vals[:, 1] < vals[:, 0]
+    a1 = np.where(swap, part[:, 1], part[:, 0])
+    return vals.min(axis=1), a1, vals.max(axis=1)
+
+
+def _child_bounds(cost, sol, fixed, minima):
+    """Relaxation lower bounds (n - fixed,) for Murty's children j = fixed..n-1 of ``sol``.
+
+    Child j keeps rows < j, moves row j off ``sol[j]`` and frees rows > j; ignoring column
+    conflicts and older exclusions gives ``sum_{r<j} c[r, sol_r] + min_{c != sol_j} c[j, c]
+    + sum_{r>j} min_c c[r, c]``.
+    """
+    m1, a1, m2, suffix = minima
+    chosen = cost[np.arange(cost.shape[0]), sol]
+    prefix = np.cumsum(chosen) - chosen
+    alt = np.where(a1 == sol, m2, m1)
     return (prefix + alt + suffix)[fixed:]
 
 
@@ -105,6 +117,8 @@ def _murty_lazy(cost: np.ndarray, k: int) -> list[tuple[np.ndarray, float]]:
     first = _lsa(cost)
     if first is None:
         return []
+    m1, a1, m2 = _row_minima(cost)
+    minima = (m1, a1, m2, np.cumsum(m1[::-1])[::-1] - m1)
     tick = itertools.count()
     # entries: (key, tick, solved, sol, fixed, excl); unsolved entries carry the parent's sol
     heap = [(first[1], next(tick), True, first[0], 0, ())]
@@ -117,11 +131,12 @@ def _murty_lazy(cost: np.ndarray, k: int) -> list[tuple[np.ndarray, float]]:
                 heapq.heappush(heap, (child[1], next(tick), True, child[0], fixed, excl))
             continue
         out.append((sol, key))
-        bounds = _child_bounds(cost, sol, fixed)
-        for j in range(fixed, cost.shape[0]):
-            if np.isfinite(bounds[j - fixed]):
+        if len(out) == k:
+            break
+        for j, bound in enumerate(_child_bounds(cost, sol, fixed, minima).tolist(), fixed):
+            if bound < np.inf:
                 ex = tuple(e for e in excl if e[0] >= j) + ((j, int(sol[j])),)
-                heapq.heappush(heap, (max(bounds[j - fixed], key), next(tick), False, sol, j, ex))
+                heapq.heappush(heap, (max(bound, key), next(tick), False, sol, j, ex))
     return out
 
 
@@ -231,6 +246,16 @@ def k_best_sparse(n_rows: int, rows: np.ndarray, cols: np.ndarray, costs: np.nda
     return _kbest_options(options, k)
 
 
+def _dense_kbest(mat: np.ndarray, k: int) -> list[tuple[float, tuple]]:
+    """k best of one connected dense block ``mat`` (n, c), n <= c: [(cost, cols tuple)]."""
+    finite = np.isfinite(mat)
+    if np.prod(finite.sum(axis=1), dtype=float) <= ENUM_LIMIT:
+        opts = [[(int(c), float(mat[r, c])) for c in np.flatnonzero(finite[r])]
+                for r in range(mat.shape[0])]
+        return [(t, tuple(s.tolist())) for s, t in _enumerate(opts, k)]
+    return [(t, tuple(s.tolist())) for s, t in _murty_lazy(mat, k)]
+
+
 def k_best(cost: np.ndarray, k: int) -> list[tuple[np.ndarray, float]]:
     """The ``k`` cheapest assignments of ``cost`` (N, C) (``inf`` = forbidden), increasing cost.
 
@@ -244,9 +269,23 @@ def k_best(cost: np.ndarray, k: int) -> list[tuple[np.ndarray, float]]:
         return [] if k <= 0 else [(np.full(cost.shape[0], -1), 0.0)]
     if cost.shape[0] > cost.shape[1]:
         return [(_invert(a, cost.shape[0]), t) for a, t in k_best(cost.T, k)]
-    options = [[(int(c), float(cost[r, c])) for c in np.flatnonzero(np.isfinite(cost[r]))]
-               for r in range(cost.shape[0])]
-    return _kbest_options(options, k)
+    finite = np.isfinite(cost)
+    if finite.all(axis=0).any():  # one column reaches every row: a single component
+        comps = [list(range(cost.shape[0]))]
+    else:
+        comps = _components(cost.shape[0], zip(*np.nonzero(finite)))
+    parts, colsets = [], []
+    for rows in comps:
+        cols = np.flatnonzero(finite[rows].any(axis=0))
+        colsets.append(cols)
+        parts.append(_dense_kbest(cost[np.ix_(rows, cols)], k) if cols.size >= len(rows) else [])
+    out = []
+    for total, idx in _merge(parts, k):
+        assign = np.empty(cost.shape[0], dtype=int)
+        for rows, cols, part, i in zip(comps, colsets, parts, idx):
+            assign[rows] = cols[list(part[i][1])]
+        out.append((assign, float(total)))
+    return out
 
 
 def _invert(assign: np.ndarray, n: int) -> np.ndarray:

@@ -1,0 +1,235 @@
+"""Particle filter vectorised over particles, multi-modal over joint association hypotheses.
+
+Particles X (P, n_x) follow the process model ``x_{k+1} = F x_k + G w_k`` (gamodel.track.dynamics);
+weights are kept as logs, ``logw`` (P,). The measurement likelihood is the paper's proposed
+extension: a mixture over the n best joint association hypotheses h (each a set of measurement
+rows r_h with detections z_h and probability pi_h):
+
+    p(z | x) = sum_h pi_h A^(m_h / 2) N(z_h; y_h(x), sigma^2 I)
+
+(``A^(m_h/2)`` = one over the false-alarm density for each detection a hypothesis explains, so
+hypotheses explaining different numbers of detections compare fairly.)
+
+Two proposals:
+- ``"prior"`` (bootstrap): sample w ~ N(0, W), weight by p(z | x).
+- ``"linearised"`` (default): the locally linearised optimal proposal. With one Jacobian
+  H (m, n_q) at the predicted mean and ``H_w = H G_q`` (m, n_w), for each particle i and hypothesis h
+
+      Sigma_w = (W^-1 + H_w^T H_w / sigma^2)^-1,   mu_ih = Sigma_w H_w^T e_ih / sigma^2,
+      e_ih = z_h - y_h(F x_i),   w_i ~ N(mu_ih, Sigma_w),
+      weight_i *= sum_h pi_h A^(m_h/2) N(e_ih; 0, H_w W H_w^T + sigma^2 I)   (Woodbury form)
+
+  which pulls every particle towards the measurements, so 500 particles suffice for ~30 states.
+Joint limits (LIMITS) are enforced after every move by clipping the angle and zeroing its velocity.
+Systematic resampling when the effective sample size drops below ``resample_threshold * P``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.special import logsumexp
+
+from gamodel.track.dynamics import ProcessModel
+
+PROPOSALS = ("linearised", "prior")
+LOG_2PI = np.log(2.0 * np.pi)
+
+
+@dataclass
+class Hypothesis:
+    """One joint association hypothesis for the filter: rows (m,) int into the predicted
+    measurement vector, z (m,) pixels, prob (mixture weight), log_area (sum over the
+    detections it explains of log(image area), i.e. minus the log false-alarm density)."""
+
+    rows: np.ndarray
+    z: np.ndarray
+    prob: float
+    log_area: float = 0.0
+
+
+def systematic_resample(weights: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """Indices (P,) drawn by systematic resampling from normalised weights (P,)."""
+    n = weights.size
+    positions = (rng.random() + np.arange(n)) / n
+    cum = np.cumsum(weights)
+    cum[-1] = 1.0
+    return np.searchsorted(cum, positions, side="right")
+
+
+class ParticleFilter:
+    """Particle filter over the process model ``process`` with ``n_particles`` particles.
+
+    limits: (n_q, 2) radians (+-inf where free) or None; rng: numpy Generator;
+    keep_samples: store (X, weights) of every frame in ``samples`` (histograms, Fig. 5b).
+    """
+
+    def __init__(self, process: ProcessModel, n_particles: int = 500, limits=None,
+                 rng: np.random.Generator | None = None, proposal: str = "linearised",
+                 resample_threshold: float = 0.5, keep_samples: bool = False):
+        if proposal not in PROPOSALS:
+            raise ValueError(f"proposal must be one of {', '.join(PROPOSALS)} (got {proposal!r})")
+        self.pm, self.n, self.proposal = process, int(n_particles), proposal
+        self.rng = rng if rng is not None else np.random.default_rng(0)
+        self.limits = None if limits is None else np.asarray(limits, dtype=float)
+        self.resample_threshold, self.keep_samples = resample_threshold, keep_samples
+        self.samples: list[tuple[np.ndarray, np.ndarray]] = []
+        self.X = np.zeros((self.n, process.n_x))
+        self.logw = np.full(self.n, -np.log(self.n))
+        self.log_likelihood, self.resampled, self.ess_update = 0.0, False, float(self.n)
+
+    # ---- state ---------------------------------------------------------------------------
+    def initialise(self, x: np.ndarray, P: np.ndarray) -> None:
+        """Draw particles from N(x (n_x,), P (n_x, n_x)), equal weights."""
+        L = np.linalg.cholesky(0.5 * (P + P.T) + 1e-12 * np.eye(len(x)))
+        self.X = x + self.rng.standard_normal((self.n, len(x))) @ L.T
+        self.logw = np.full(self.n, -np.log(self.n))
+        self._enforce_limits()
+
+    @property
+    def weights(self) -> np.ndarray:
+        """Normalised weights (P,)."""
+        return np.exp(self.logw - logsumexp(self.logw))
+
+    @property
+    def ess(self) -> float:
+        """Effective sample size 1 / sum w_i^2."""
+        w = self.weights
+        return float(1.0 / np.dot(w, w))
+
+    @property
+    def x(self) -> np.ndarray:
+        """Weighted mean estimate (n_x,)."""
+        return self.weights @ self.X
+
+    @property
+    def P(self) -> np.ndarray:
+        """Weighted covariance (n_x, n_x)."""
+        d = self.X - self.x
+        return (d * self.weights[:, None]).T @ d
+
+    @property
+    def x_map(self) -> np.ndarray:
+        """Maximum a posteriori particle (the highest-weight one), (n_x,)."""
+        return self.X[int(np.argmax(self.logw))].copy()
+
+    # ---- filtering -----------------------------------------------------------------------
+    def predict(self) -> None:
+        """Deterministic part ``X F^T``; the bootstrap proposal adds the process noise here."""
+        self.X = self.X @ self.pm.F.T
+        if self.proposal == "prior":
+            w = self.rng.standard_normal((self.n, self.pm.sigma_w.size)) * self.pm.sigma_w
+            self.X += w @ self.pm.G.T
+            self._enforce_limits()
+
+    def measurement_moments(self, Y: np.ndarray, H: np.ndarray | None, r_var: float):
+        """Predicted measurement mean (m,) and per-pair 2x2 covariances (m/2, 2, 2) from the
+        particles' predictions Y (P, m), including R = r_var I and (linearised) H G W G^T H^T."""
+        w = self.weights
+        mean = w @ Y
+        D = (Y - mean).reshape(self.n, -1, 2)
+        S = np.einsum("p,pka,pkb->kab", w, D, D)
+        S += r_var * np.eye(2)
+        if self.proposal == "linearised" and H is not None:
+            Hw = (H @ self.pm.G[: self.pm.n_q]).reshape(-1, 2, self.pm.sigma_w.size)
+            S += np.einsum("kaw,w,kbw->kab", Hw, self.pm.sigma_w**2, Hw)
+        return mean, S
+
+    def update(self, Y: np.ndarray, hyps: list[Hypothesis], r_var: float,
+               H: np.ndarray | None = None) -> None:
+        """Weight (and, linearised, move) the particles given their predicted measurements
+        Y (P, m_all), hypotheses ``hyps`` (rows index Y's columns), R = r_var I (pixels^2) and the
+        Jacobian H (m_all, n_q) at the predicted mean (required for the linearised proposal)."""
+        hyps = [h for h in hyps if h.prob > 0]
+        if not hyps:
+            self._finish(np.zeros(self.n))
+            return
+        if self.proposal == "prior":
+            self._finish(self._mixture(np.stack([self._loglik_prior(Y, h, r_var)
+                                                 for h in hyps]), hyps))
+            return
+        self._linearised(Y, hyps, r_var, H)
+
+    def _loglik_prior(self, Y, h: Hypothesis, r_var: float) -> np.ndarray:
+        E = h.z - Y[:, h.rows]
+        m = h.rows.size
+        return -0.5 * (np.einsum("pm,pm->p", E, E) / r_var + m * (LOG_2PI + np.log(r_var)))
+
+    def _mixture(self, L: np.ndarray, hyps: list[Hypothesis]) -> np.ndarray:
+        """log sum_h pi_h A^(m_h/2) L_h, from per-hypothesis log-likelihoods L (nH, P)."""
+        self._alpha = L + np.array([np.log(h.prob) + h.log_area for h in hyps])[:, None]
+        return logsumexp(self._alpha, axis=0)
+
+    def _linearised(self, Y, hyps, r_var, H) -> None:
+        Gq, W = self.pm.G[: self.pm.n_q], self.pm.sigma_w**2
+        Hw_all = H @ Gq
+        L, means, chols = [], [], []
+        for h in hyps:
+            ll, mu, C = _woodbury_terms(h.z - Y[:, h.rows], Hw_all[h.rows], W, r_var)
+            L.append(ll), means.append(mu), chols.append(C)
+        loglik = self._mixture(np.stack(L), hyps)
+        choice = self._choose(self._alpha)
+        eps = self.rng.standard_normal((self.n, W.size))
+        w = np.empty((self.n, W.size))
+        for j, (mu, C) in enumerate(zip(means, chols)):
+            sel = choice == j
+            w[sel] = mu[sel] + eps[sel] @ C.T
+        self.X = self.X + w @ self.pm.G.T
+        self._enforce_limits()
+        self._finish(loglik)
+
+    def _choose(self, alpha: np.ndarray) -> np.ndarray:
+        """Per particle, a hypothesis index drawn with probabilities softmax(alpha[:, i])."""
+        if alpha.shape[0] == 1:
+            return np.zeros(self.n, dtype=int)
+        p = np.exp(alpha - logsumexp(alpha, axis=0))
+        u = self.rng.random(self.n)
+        return np.minimum((np.cumsum(p, axis=0) < u).sum(axis=0), alpha.shape[0] - 1)
+
+    def _finish(self, loglik: np.ndarray) -> None:
+        """Apply log-likelihoods (P,), record the evidence, resample if the ESS is low."""
+        logw = self.logw + loglik
+        total = logsumexp(logw)
+        if not np.isfinite(total):  # every particle impossible: keep the prior weights
+            logw, total = self.logw.copy(), 0.0
+        self.log_likelihood = float(total)
+        self.logw = logw - total
+        self.ess_update = self.ess  # before any resampling
+        self.resampled = self.ess_update < self.resample_threshold * self.n
+        if self.keep_samples:
+            self.samples.append((self.X.copy(), self.weights))
+        if self.resampled:
+            idx = systematic_resample(self.weights, self.rng)
+            self.X = self.X[idx]
+            self.logw = np.full(self.n, -np.log(self.n))
+
+    def _enforce_limits(self) -> None:
+        """Clip angles to LIMITS and zero the velocity of every clipped coordinate."""
+        if self.limits is None:
+            return
+        q = self.X[:, : self.pm.n_q]
+        lo, hi = self.limits[:, 0], self.limits[:, 1]
+        out = (q < lo) | (q > hi)
+        if not out.any():
+            return
+        np.clip(q, lo, hi, out=q)
+        has = self.pm.vel_index >= 0
+        V = self.X[:, self.pm.vel_index[has]]
+        V[out[:, has]] = 0.0
+        self.X[:, self.pm.vel_index[has]] = V
+
+
+def _woodbury_terms(E: np.ndarray, Hw: np.ndarray, W: np.ndarray, r_var: float):
+    """For residuals E (P, m), H_w (m, n_w), W (n_w,) and R = r_var I: per-particle
+    log N(e; 0, H_w W H_w^T + R) (P,), proposal means of w (P, n_w), and chol(Sigma_w)."""
+    m = E.shape[1]
+    A = np.diag(1.0 / W) + Hw.T @ Hw / r_var  # Sigma_w^-1
+    La = np.linalg.cholesky(A)
+    B = E @ Hw / r_var  # (P, n_w)
+    V = np.linalg.solve(La, B.T)  # La^-1 b
+    maha = np.einsum("pm,pm->p", E, E) / r_var - np.einsum("wp,wp->p", V, V)
+    logdet = m * np.log(r_var) + 2 * np.log(np.diag(La)).sum() + np.log(W).sum()
+    mu = np.linalg.solve(La.T, V).T  # Sigma_w b
+    C = np.linalg.inv(La).T  # Sigma_w = C C^T
+    return -0.5 * (maha + logdet + m * LOG_2PI), mu, C

@@ -1,0 +1,161 @@
+"""Multi-view linear (DLT) triangulation and epipolar geometry on packed camera rows.
+
+Cameras are packed rows (21,) as in :mod:`gamodel.projection`
+(``fx, fy, cx, cy, k1, k2, p1, p2, k3, R (9), t (3)``, ``X_c = R X + t``). Pixels are first
+undistorted to ideal normalised coordinates ``x = X_c / Z_c``, ``y = Y_c / Z_c``, so the
+normalised projection matrix of a camera is simply ``[R | t]`` (3, 4). Each view contributes
+the two DLT rows ``x P_3 - P_1`` and ``y P_3 - P_2``; the point is the right singular vector of
+the stacked (2K, 4) system with the smallest singular value (batched ``numpy.linalg.svd``).
+A view is dropped from a set by giving it weight 0 (its rows vanish), which lets one batched
+call triangulate sets that use different cameras.
+
+Optional ``iterations`` re-weight each view's rows by ``1 / (P_3 X)`` (the current depth), which
+turns the algebraic error into the reprojection error in normalised units (iteratively
+re-weighted DLT); 0 gives the plain DLT of ``cv2.triangulatePoints``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gamodel.projection import project, split, undistort
+
+__all__ = ["camera_centres", "normalised_projections", "triangulate_normalised",
+           "triangulate", "triangulate_batch", "reprojection_residuals",
+           "essential_matrix", "fundamental_matrix", "epipolar_distance"]
+
+
+def camera_centres(cams: np.ndarray) -> np.ndarray:
+    """Camera centres (M, 3) in metres (``C = -R^T t``) of packed rows (M, 21)."""
+    cams = np.atleast_2d(np.asarray(cams, dtype=float))
+    R = cams[:, 9:18].reshape(-1, 3, 3)
+    return -np.einsum("mji,mj->mi", R, cams[:, 18:21])
+
+
+def normalised_projections(cams: np.ndarray) -> np.ndarray:
+    """Normalised projection matrices ``[R | t]`` (M, 3, 4) of packed rows (M, 21)."""
+    cams = np.atleast_2d(np.asarray(cams, dtype=float))
+    return np.concatenate([cams[:, 9:18].reshape(-1, 3, 3), cams[:, 18:21, None]], axis=2)
+
+
+def _dlt_rows(xy: np.ndarray, P: np.ndarray) -> np.ndarray:
+    """DLT rows (..., K, 2, 4) from normalised points xy (..., K, 2) and P (..., K, 3, 4)."""
+    return xy[..., :, None] * P[..., 2:3, :] - P[..., 0:2, :]
+
+
+def triangulate_normalised(xy: np.ndarray, P: np.ndarray, weights: np.ndarray | None = None,
+                           iterations: int = 0) -> np.ndarray:
+    """Triangulate point sets from ideal normalised coordinates.
+
+    xy (..., K, 2); P (K, 3, 4) or (..., K, 3, 4) normalised projection matrices; weights
+    (..., K) per-view weights (0 = view unused), default all 1. Returns X (..., 3) metres; a set
+    with fewer than two usable views gives an arbitrary (but finite or NaN) point.
+    """
+    xy = np.asarray(xy, dtype=float)
+    P = np.broadcast_to(np.asarray(P, dtype=float), xy.shape[:-1] + (3, 4))
+    w = np.ones(xy.shape[:-1]) if weights is None else np.asarray(weights, dtype=float)
+    rows = _dlt_rows(xy, P)
+    X = _solve_rows(rows, w)
+    for _ in range(iterations):
+        z = np.einsum("...kj,...j->...k", P[..., 2, :], np.concatenate([X, np.ones_like(X[..., :1])], -1))
+        safe = np.where(np.abs(z) > 1e-12, z, 1.0)
+        X = _solve_rows(rows, w / np.abs(safe))
+    return X
+
+
+def _solve_rows(rows: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """Null vector of the weighted rows (..., K, 2, 4) -> inhomogeneous points (..., 3)."""
+    A = (rows * w[..., None, None]).reshape(rows.shape[:-3] + (-1, 4))
+    scale = np.linalg.norm(A, axis=-1, keepdims=True).max(axis=-2, keepdims=True)
+    A = A / np.where(scale > 0, scale, 1.0)
+    _, _, vt = np.linalg.svd(A, full_matrices=False)
+    h = vt[..., -1, :]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return h[..., :3] / h[..., 3:4]
+
+
+def reprojection_residuals(X: np.ndarray, uv: np.ndarray, cams: np.ndarray) -> np.ndarray:
+    """Pixel distances (T, K) between X (T, 3) reprojected into cams (K, 21) and uv (T, K, 2)."""
+    X, uv = np.asarray(X, dtype=float), np.asarray(uv, dtype=float)
+    out = np.empty(uv.shape[:2])
+    for k, cam in enumerate(np.atleast_2d(cams)):
+        out[:, k] = np.linalg.norm(project(X, cam) - uv[:, k], axis=-1)
+    return out
+
+
+def triangulate_batch(uv: np.ndarray, cams: np.ndarray, mask: np.ndarray | None = None,
+                      iterations: int = 0):
+    """Triangulate T candidate sets observed in the same K cameras.
+
+    uv (T, K, 2) pixels; cams (K, 21) packed; mask (T, K) bool (views used by each set,
+    default all). Returns X (T, 3) metres (NaN where a set has fewer than 2 views) and
+    residuals_px (T, K) reprojection distances (NaN for unused views).
+    """
+    uv = np.asarray(uv, dtype=float)
+    cams = np.atleast_2d(np.asarray(cams, dtype=float))
+    mask = np.ones(uv.shape[:2], dtype=bool) if mask is None else np.asarray(mask, dtype=bool)
+    xy = np.stack([undistort(uv[:, k], cams[k]) for k in range(cams.shape[0])], axis=1)
+    xy = np.where(mask[..., None], xy, 0.0)
+    X = triangulate_normalised(xy, normalised_projections(cams), mask.astype(float), iterations)
+    X[mask.sum(axis=1) < 2] = np.nan
+    res = reprojection_residuals(X, uv, cams)
+    return X, np.where(mask, res, np.nan)
+
+
+def triangulate(uv: np.ndarray, cams_packed: np.ndarray, iterations: int = 0):
+    """Triangulate one point seen in K >= 2 cameras.
+
+    uv (K, 2) pixels, cams_packed (K, 21). Returns X (3,) metres and residuals_px (K,).
+    """
+    uv = np.asarray(uv, dtype=float)
+    if uv.ndim != 2 or uv.shape[0] < 2:
+        raise ValueError(f"triangulate needs uv of shape (K >= 2, 2) (got {uv.shape})")
+    X, res = triangulate_batch(uv[None], cams_packed, iterations=iterations)
+    return X[0], res[0]
+
+
+def _skew(v: np.ndarray) -> np.ndarray:
+    return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+
+
+def essential_matrix(cam1: np.ndarray, cam2: np.ndarray) -> np.ndarray:
+    """E (3, 3) with ``x2^T E x1 = 0`` for homogeneous ideal normalised points of one 3D point."""
+    _, _, R1, t1 = split(cam1)
+    _, _, R2, t2 = split(cam2)
+    R = R2 @ R1.T
+    return _skew(t2 - R @ t1) @ R
+
+
+def _intrinsics(cam: np.ndarray) -> np.ndarray:
+    (fx, fy, cx, cy), _, _, _ = split(cam)
+    return np.array([[fx, 0.0, cx], [0.0, fy, cy], [0.0, 0.0, 1.0]])
+
+
+def fundamental_matrix(cam1: np.ndarray, cam2: np.ndarray) -> np.ndarray:
+    """F (3, 3) with ``u2^T F u1 = 0`` for homogeneous *undistorted* pixels (scaled so |F| = 1)."""
+    F = np.linalg.inv(_intrinsics(cam2)).T @ essential_matrix(cam1, cam2) @ np.linalg.inv(_intrinsics(cam1))
+    return F / np.linalg.norm(F)
+
+
+def epipolar_distance(uv1: np.ndarray, uv2: np.ndarray, cam1: np.ndarray, cam2: np.ndarray) -> np.ndarray:
+    """Symmetric epipolar distance (N1, N2) in pixels between detections of two cameras.
+
+    uv1 (N1, 2) pixels in cam1, uv2 (N2, 2) pixels in cam2 (distorted, as detected). Each pair's
+    value is the mean of the distance of point 2 to the epipolar line of point 1 and vice versa,
+    measured on undistorted pixels (ideal pinhole with the same fx, fy, cx, cy). 0 for a true
+    correspondence without noise.
+    """
+    K1, K2 = _intrinsics(cam1), _intrinsics(cam2)
+    h1 = _homog(undistort(np.atleast_2d(uv1), cam1)) @ K1.T  # ideal pixels (N1, 3)
+    h2 = _homog(undistort(np.atleast_2d(uv2), cam2)) @ K2.T
+    F = fundamental_matrix(cam1, cam2)
+    l2 = h1 @ F.T                                  # lines in image 2 (N1, 3)
+    l1 = h2 @ F                                    # lines in image 1 (N2, 3)
+    num = np.abs(l2 @ h2.T)                        # (N1, N2) = |u2^T F u1|
+    d2 = num / np.linalg.norm(l2[:, :2], axis=1)[:, None]
+    d1 = num / np.linalg.norm(l1[:, :2], axis=1)[None, :]
+    return 0.5 * (d1 + d2)
+
+
+def _homog(xy: np.ndarray) -> np.ndarray:
+    return np.concatenate([xy, np.ones((xy.shape[0], 1))], axis=1)

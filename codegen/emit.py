@@ -1,0 +1,162 @@
+"""Emit generated/<model>.py and <model>.c from a Model (jinja2 templates in codegen/templates).
+
+Output is deterministic (same model, byte-identical text): kernels are printed from one cse per
+function with sorted terms, and every name taken from the YAML goes through the escaping helpers of
+:mod:`codegen.printers`.
+"""
+
+from __future__ import annotations
+
+import keyword
+import hashlib
+import math
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import jinja2
+
+from codegen import derive, printers
+from gamodel import chain
+from gamodel.spec import Model
+
+GENERATOR_VERSION = "0.1.0"
+CHUNK_NODES = 1500  # expression-DAG nodes per emitted function (keeps gcc -O2 fast on big models)
+KINDS = ("markers", "markers_jacobian", "params_jacobian", "joints")
+_ENV = jinja2.Environment(loader=jinja2.FileSystemLoader(str(Path(__file__).parent / "templates")),
+                          keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True,
+                          undefined=jinja2.StrictUndefined, autoescape=False)
+
+
+@dataclass
+class Plan:
+    """Kernels per kind (several when the model is split) and the Derivation they came from."""
+
+    deriv: derive.Derivation
+    kernels: dict  # kind -> list[derive.Kernel]
+    groups: list  # marker index ranges, one per chunk
+
+
+def safe_stem(name: str) -> str:
+    """File/module stem for a model name: the name if it is a plain identifier, else a hashed stand-in."""
+    if re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]{0,63}", name) and not keyword.iskeyword(name):
+        return name
+    return "model_" + hashlib.sha256(name.encode("utf-8", "surrogatepass")).hexdigest()[:12]
+
+
+def make_plan(model: Model) -> Plan:
+    """Derive, split markers into chunks by expression size, and run one cse per emitted function."""
+    d = derive.derive(model)
+    groups = _groups(d)
+    kernels = {kind: [derive.kernel(f"{kind}_{g}", _items(d, kind, lo, hi))
+                      for g, (lo, hi) in enumerate(groups)] for kind in KINDS[:3]}
+    kernels["joints"] = [derive.kernel("joints_0", list(enumerate(d.joints)))]
+    return Plan(d, kernels, groups)
+
+
+def _items(d: derive.Derivation, kind: str, lo: int, hi: int) -> list:
+    """[(flat output index, expr)] of markers lo..hi-1 for one kind (layouts as in gamodel.model.Backend)."""
+    n, m, npar = d.n_state, len(d.markers) // 3, d.n_param
+    pos = [(i, d.markers[i]) for i in range(3 * lo, 3 * hi)]
+    if kind == "markers":
+        return pos
+    if kind == "markers_jacobian":
+        return pos + [(3 * m + i, d.dq[i]) for i in range(3 * lo * n, 3 * hi * n)]
+    return [(i, d.dp[i]) for i in range(3 * lo * npar, 3 * hi * npar)]
+
+
+def _groups(d: derive.Derivation) -> list:
+    n, m = d.n_state, len(d.markers) // 3
+    sizes = [derive.dag_size(d.markers[3 * k:3 * k + 3] + d.dq[3 * k * n:3 * (k + 1) * n]) for k in range(m)]
+    groups, lo, acc = [], 0, 0
+    for k, size in enumerate(sizes):
+        if k > lo and acc + size > CHUNK_NODES:
+            groups.append((lo, k))
+            lo, acc = k, 0
+        acc += size
+    groups.append((lo, m))
+    return groups if m else [(0, 0)]
+
+
+# ---------------------------------------------------------------------------- rendering
+
+def render_kernel(k: derive.Kernel, lang: str) -> dict:
+    """Printed lines of one kernel: trig, temporaries, outputs; plus its operation count."""
+    pr = printers.Printer(lang)
+    temps = [(name, pr(e)) for name, e in k.temps]
+    outs = [(i, pr(e)) for i, e in k.outs]
+    trig_ops = 2 * len(k.trig)
+    return {"name": k.name, "trig": k.trig, "temps": temps, "outs": outs, "zeros": k.zeros,
+            "ops": pr.ops + trig_ops}
+
+
+def context(model: Model, plan: Plan, lang: str, regen: str) -> dict:
+    """Template variables (all user text already escaped for ``lang``)."""
+    esc = printers.py_string if lang == "py" else printers.c_string
+    kernels = {kind: [render_kernel(k, lang) for k in ks] for kind, ks in plan.kernels.items()}
+    ops = {kind: sum(k["ops"] for k in ks) for kind, ks in kernels.items()}
+    rows = chain.segment_rows(model)
+    return {
+        "name": esc(model.name), "name_comment": printers.comment(model.name),
+        "source_comment": printers.comment(Path(model.source).name),
+        "sha": printers.comment(model.source_sha256), "sha_literal": esc(model.source_sha256),
+        "version": GENERATOR_VERSION, "regen": printers.comment(regen),
+        "kernels": kernels, "ops": ops, "kinds": KINDS,
+        "n_state": plan.deriv.n_state, "n_param": plan.deriv.n_param,
+        "n_marker": len(model.markers), "n_segment": len(model.segments),
+        "state_names": [esc(s) for s in model.state_names],
+        "param_names": [esc(s) for s in model.param_names],
+        "marker_names": [esc(s) for s in model.marker_names],
+        "default_params": [_num(s.value) for s in model.params],
+        "marker_segment": [model.segment_index(mk.segment) for mk in model.markers],
+        "segments": [{"name": esc(s.name), "parent": esc(s.parent), "proximal": r[0], "distal": r[1],
+                      "radius": _num(s.radius)} for s, r in zip(model.segments, rows)],
+        "limits": _limits(model), "noise": _noise(model),
+        "measurement_noise": _num(model.measurement_noise),
+    }
+
+
+def _num(x) -> str:
+    x = float(x)
+    if math.isinf(x):
+        return "_INF" if x > 0 else "-_INF"
+    return repr(x)
+
+
+def _limits(model: Model) -> list:
+    rows = [("-_INF", "_INF")] * 3
+    for seg in model.segments:
+        lim = list(seg.joint.limits) + [(-math.inf, math.inf)] * seg.joint.dof
+        rows += [(_num(lo), _num(hi)) for lo, hi in lim[:seg.joint.dof]]
+    return rows
+
+
+def _noise(model: Model) -> list:
+    out = [_num(model.origin.noise)] * 3
+    for seg in model.segments:
+        vals = list(seg.joint.noise) + [1.0] * seg.joint.dof
+        out += [_num(v) for v in vals[:seg.joint.dof]]
+    return out
+
+
+def emit(model: Model, backends=("python", "c"), regen: str | None = None, plan: Plan | None = None) -> dict:
+    """{file name: text} for the requested backends (``<stem>.py`` always, ``<stem>.c`` with "c")."""
+    plan = plan or make_plan(model)
+    stem = safe_stem(model.name)
+    regen = regen or f"gamodel generate {Path(model.source).name}"
+    files = {f"{stem}.py": _ENV.get_template("module.py.j2").render(context(model, plan, "py", regen))}
+    if "c" in backends:
+        ctx = context(model, plan, "c", regen)
+        ctx["columns"] = _marker_columns(plan.deriv)
+        files[f"{stem}.c"] = _ENV.get_template("module.c.j2").render(ctx)
+    return files
+
+
+def _marker_columns(d: derive.Derivation) -> list:
+    """Per marker, the state indices its position depends on (non-zero Jacobian columns)."""
+    n = d.n_state
+    out = []
+    for k in range(len(d.markers) // 3):
+        cols = [j for j in range(n) if any(d.dq[(3 * k + a) * n + j] != 0 for a in range(3))]
+        out.append(cols)
+    return out

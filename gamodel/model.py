@@ -1,0 +1,227 @@
+"""Load generated measurement models, and the model-independent runtime they share.
+
+``load(name_or_path)`` returns a generated module (docs/architecture.md, "Generated module API").
+Generated modules hold the constants and straight-line kernels; the array handling, the
+measurement function (projection through gamodel.projection) and the cffi C backend live here.
+Nothing here imports sympy, symengine, jinja2 or codegen: a YAML path is generated into the cache
+by running ``gamodel generate`` in a subprocess.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib
+import importlib.util
+import math
+import os
+import subprocess
+import sys
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from gamodel import projection
+from gamodel.errors import InputError, ModelError
+
+STANDARD_MODELS = ("leg", "two_legs", "two_arms", "full_body")
+
+
+def cache_dir() -> Path:
+    """``$GAMODEL_CACHE`` or ``~/.cache/gamodel`` (created on demand)."""
+    root = Path(os.environ.get("GAMODEL_CACHE") or Path.home() / ".cache" / "gamodel")
+    root.mkdir(parents=True, exist_ok=True)
+    return root
+
+
+def load(name_or_path):
+    """Standard model name, path to a generated ``.py``, or a model ``.yaml`` -> generated module."""
+    text = str(name_or_path)
+    if text in STANDARD_MODELS and not Path(text).exists():
+        return importlib.import_module(f"generated.{text}")
+    path = Path(text)
+    if not path.is_file():
+        raise ModelError(f"must be a standard model ({', '.join(STANDARD_MODELS)}), a generated .py "
+                         f"or a model .yaml (got {text!r})", file=text)
+    if path.suffix in (".yaml", ".yml"):
+        path = _generate_cached(path)
+    return _import_file(path)
+
+
+def _import_file(path: Path):
+    key = hashlib.sha256(str(path.resolve()).encode()).hexdigest()[:16]
+    name = f"_gamodel_generated_{key}"
+    if name in sys.modules:
+        return sys.modules[name]
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+def _generate_cached(yaml_path: Path) -> Path:
+    """Generate a YAML model into ``cache_dir()/models/<sha256>/`` once; return the .py path."""
+    digest = hashlib.sha256(yaml_path.read_bytes()).hexdigest()
+    out = cache_dir() / "models" / digest
+    found = sorted(out.glob("*.py")) if out.is_dir() else []
+    if not found:
+        cmd = [sys.executable, "-m", "gamodel.cli", "generate", str(yaml_path), "--out", str(out)]
+        res = subprocess.run(cmd, capture_output=True, text=True, check=False)
+        if res.returncode:
+            raise ModelError(" ".join((res.stderr or res.stdout).split()) or "generation failed",
+                             file=str(yaml_path))
+        found = sorted(out.glob("*.py"))
+    return found[0]
+
+
+# ---------------------------------------------------------------------------- shared helpers
+
+def packed_cameras(cameras) -> np.ndarray:
+    """List of Camera or a packed (M, 21) array -> contiguous float64 (M, 21)."""
+    if isinstance(cameras, np.ndarray):
+        cams = np.ascontiguousarray(cameras, dtype=np.float64)
+    else:
+        from gamodel.camera import pack_cameras
+        cams = np.ascontiguousarray(pack_cameras(list(cameras)), dtype=np.float64)
+    if cams.ndim != 2 or cams.shape[1] != projection.N_PACKED:
+        raise InputError(f"must have shape (M, {projection.N_PACKED}) (got {cams.shape})", key="cameras")
+    return cams
+
+
+_ALL_PAIRS: dict = {}
+
+
+def pair_array(n_cam: int, n_marker: int, pairs) -> np.ndarray:
+    """(K, 2) int32 (camera, marker) pairs; None = every camera x every marker, camera-major."""
+    if pairs is None:
+        key = (n_cam, n_marker)
+        if key not in _ALL_PAIRS:
+            grid = np.indices((n_cam, n_marker)).reshape(2, -1).T
+            _ALL_PAIRS[key] = np.ascontiguousarray(grid, dtype=np.int32)
+        return _ALL_PAIRS[key]
+    arr = np.asarray(pairs)
+    if arr.size == 0:
+        return np.zeros((0, 2), dtype=np.int32)
+    if arr.ndim != 2 or arr.shape[1] != 2 or not np.issubdtype(arr.dtype, np.integer):
+        raise InputError(f"must be an integer array of shape (K, 2) (got {arr.dtype} {arr.shape})", key="pairs")
+    bad = (arr[:, 0] < 0) | (arr[:, 0] >= n_cam) | (arr[:, 1] < 0) | (arr[:, 1] >= n_marker)
+    if bad.any():
+        row = int(np.argmax(bad))
+        raise InputError(f"row {row} must index a camera < {n_cam} and a marker < {n_marker} "
+                         f"(got {arr[row].tolist()})", key="pairs")
+    return np.ascontiguousarray(arr, dtype=np.int32)
+
+
+def _state(q, n: int) -> np.ndarray:
+    q = np.ascontiguousarray(q, dtype=np.float64)
+    if q.shape != (n,):
+        raise InputError(f"must have shape ({n},) (got {q.shape})", key="q")
+    return q
+
+
+def _states(Q, n: int) -> np.ndarray:
+    Q = np.ascontiguousarray(Q, dtype=np.float64)
+    if Q.ndim != 2 or Q.shape[1] != n:
+        raise InputError(f"must have shape (P, {n}) (got {Q.shape})", key="Q")
+    return Q
+
+
+class Backend:
+    """Array handling common to both backends; subclasses provide ``_run`` / ``_run_batch``.
+
+    ``info`` is the generated module's namespace (N_STATE, N_MARKER, N_PARAM, N_SEGMENT, DEFAULT_PARAMS).
+    """
+
+    name = "python"
+
+    def __init__(self, info: dict):
+        self.n, self.m = info["N_STATE"], info["N_MARKER"]
+        self.np_, self.s = info["N_PARAM"], info["N_SEGMENT"]
+        self.default_p = np.ascontiguousarray(info["DEFAULT_PARAMS"], dtype=np.float64)
+
+    def _params(self, p) -> np.ndarray:
+        if p is None:
+            return self.default_p
+        p = np.ascontiguousarray(p, dtype=np.float64)
+        if p.shape != (self.np_,):
+            raise InputError(f"must have shape ({self.np_},) (got {p.shape})", key="p")
+        return p
+
+    def markers(self, q, p=None) -> np.ndarray:
+        return self._run("markers", _state(q, self.n), self._params(p), 3 * self.m).reshape(self.m, 3)
+
+    def markers_jacobian(self, q, p=None) -> np.ndarray:
+        out = self._run("markers_jacobian", _state(q, self.n), self._params(p), 3 * self.m * (1 + self.n))
+        return out[3 * self.m:].reshape(self.m, 3, self.n)
+
+    def params_jacobian(self, q, p=None) -> np.ndarray:
+        out = self._run("params_jacobian", _state(q, self.n), self._params(p), 3 * self.m * self.np_)
+        return out.reshape(self.m, 3, self.np_)
+
+    def joints(self, q, p=None) -> np.ndarray:
+        return self._run("joints", _state(q, self.n), self._params(p), 3 * (self.s + 1)).reshape(-1, 3)
+
+    def markers_batch(self, Q, p=None) -> np.ndarray:
+        Q = _states(Q, self.n)
+        return self._run_batch("markers", Q, self._params(p), 3 * self.m).reshape(len(Q), self.m, 3)
+
+    def markers_jacobian_batch(self, Q, p=None) -> np.ndarray:
+        Q = _states(Q, self.n)
+        out = self._run_batch("markers_jacobian", Q, self._params(p), 3 * self.m * (1 + self.n))
+        return out[:, 3 * self.m:].reshape(len(Q), self.m, 3, self.n)
+
+    def joints_batch(self, Q, p=None) -> np.ndarray:
+        Q = _states(Q, self.n)
+        return self._run_batch("joints", Q, self._params(p), 3 * (self.s + 1)).reshape(len(Q), -1, 3)
+
+    def markers_and_jacobian(self, q, p=None):
+        """(N_MARKER, 3) positions and (N_MARKER, 3, N_STATE) Jacobian from one kernel run."""
+        out = self._run("markers_jacobian", _state(q, self.n), self._params(p), 3 * self.m * (1 + self.n))
+        return out[:3 * self.m].reshape(self.m, 3), out[3 * self.m:].reshape(self.m, 3, self.n)
+
+    def measure(self, q, cameras, pairs=None, p=None):
+        """y (2K,) pixels (u, v interleaved per pair) and H = dy/dq (2K, N_STATE)."""
+        cams = packed_cameras(cameras)
+        pairs = pair_array(len(cams), self.m, pairs)
+        X, J = self.markers_and_jacobian(q, p)
+        y, H = np.empty((len(pairs), 2)), np.empty((len(pairs), 2, self.n))
+        for c in np.unique(pairs[:, 0]):
+            sel = pairs[:, 0] == c
+            idx = pairs[sel, 1]
+            y[sel], D = projection.project_jacobian(X[idx], cams[c])
+            H[sel] = D @ J[idx]
+        return y.reshape(-1), H.reshape(-1, self.n)
+
+    def measure_batch(self, Q, cameras, pairs=None, p=None) -> np.ndarray:
+        """(P, 2K) pixels for states Q (P, N_STATE) (no Jacobian)."""
+        cams = packed_cameras(cameras)
+        pairs = pair_array(len(cams), self.m, pairs)
+        X = self.markers_batch(Q, p)
+        Y = np.empty((len(X), len(pairs), 2))
+        for c in np.unique(pairs[:, 0]):
+            sel = pairs[:, 0] == c
+            Y[:, sel] = projection.project(X[:, pairs[sel, 1]], cams[c])
+        return Y.reshape(len(X), -1)
+
+
+class PythonBackend(Backend):
+    """Runs the generated Python kernels: lists of floats for one state, numpy columns for a batch."""
+
+    def __init__(self, info: dict):
+        super().__init__(info)
+        self.kernels = info["_KERNELS"]
+
+    def _run(self, kind, q, p, size) -> np.ndarray:
+        out = [0.0] * size
+        qs, ps = q.tolist(), p.tolist()
+        for k in self.kernels[kind]:
+            k(qs, ps, out, math.cos, math.sin)
+        return np.array(out)
+
+    def _run_batch(self, kind, Q, p, size) -> np.ndarray:
+        out = np.zeros((size, len(Q)))
+        cols, ps = list(Q.T), p.tolist()
+        for k in self.kernels[kind]:
+            k(cols, ps, out, np.cos, np.sin)
+        return out.T

@@ -117,29 +117,39 @@ class Camera:
         return project_jacobian(np.atleast_2d(np.asarray(X, dtype=float)), self.packed())
 
     @cached_property
-    def _max_tan(self) -> float:
-        """Largest |x/z| or |y/z| of the undistorted image border, with a 25 % margin."""
-        from gamodel.projection import undistort
+    def _max_radius(self) -> float:
+        """Largest normalised radius sqrt(x^2 + y^2) that can be visible: 1.25 x the undistorted
+        image border, capped where the radial distortion stops being monotonic (its fold)."""
+        from gamodel.projection import project, undistort
 
+        r = np.linspace(0.0, 20.0, 4001)
+        k1, k2, _, _, k3 = self.dist
+        rd = r * (1.0 + r**2 * (k1 + r**2 * (k2 + r**2 * k3)))
+        falling = np.flatnonzero(np.diff(rd) <= 0)
+        fold = r[falling[0]] if falling.size else np.inf
         w, h = self.size
-        s = np.linspace(-0.5, 1.0, 9)
-        border = np.concatenate([np.c_[s * w, np.full(9, -0.5)], np.c_[s * w, np.full(9, h - 0.5)],
-                                 np.c_[np.full(9, -0.5), s * h], np.c_[np.full(9, w - 0.5), s * h]])
-        xy = undistort(np.clip(border, -0.5, [w - 0.5, h - 0.5]), self.packed())
-        return 1.25 * float(np.max(np.abs(xy)))
+        s = np.linspace(0.0, 1.0, 9)
+        border = np.concatenate([np.c_[s * (w - 1), np.zeros(9)], np.c_[s * (w - 1), np.full(9, h - 1)],
+                                 np.c_[np.zeros(9), s * (h - 1)], np.c_[np.full(9, w - 1), s * (h - 1)]])
+        xy = undistort(border, self.packed())
+        world = (np.c_[xy, np.ones(len(xy))] - self.tvec) @ self.R  # X = R^T (X_c - t)
+        back = project(world, self.packed())
+        if not np.isfinite(xy).all() or np.abs(back - border).max() > 0.5:
+            return float(fold)
+        return float(min(fold, 1.25 * np.hypot(xy[:, 0], xy[:, 1]).max()))
 
     def visible(self, X, margin: float = 0.0) -> np.ndarray:
         """Boolean mask (N,): in front of the camera and inside the image (``margin`` pixels in).
 
-        Points far outside the field of view are rejected before distortion is applied, so a
-        strongly distorted lens cannot fold them back into the image.
+        Points far outside the field of view (normalised radius beyond ``_max_radius``) are
+        rejected before distortion is applied, so a lens model cannot fold them back in.
         """
         Xc = self.to_camera(X)
         z = Xc[:, 2]
         front = z > 1e-9
         with np.errstate(divide="ignore", invalid="ignore"):
-            tan = np.abs(Xc[:, :2] / np.where(front, z, 1.0)[:, None]).max(axis=1)
-        ok = front & (tan <= self._max_tan)
+            radius = np.hypot(Xc[:, 0], Xc[:, 1]) / np.where(front, z, 1.0)
+        ok = front & (radius <= self._max_radius)
         uv = np.full((len(Xc), 2), np.nan)
         if ok.any():
             uv[ok] = self.project(np.atleast_2d(np.asarray(X, dtype=float))[ok])

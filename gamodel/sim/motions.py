@@ -1,0 +1,261 @@
+"""The paper's three motions as joint-angle trajectories in a model's own state.
+
+Every motion is a function ``(module, fps=60, duration=..., seed=0) -> Q (T, N_STATE)`` (angles in
+radians, origin in metres, T = round(duration * fps) frames, t = k / fps) taking a generated model
+module (``gamodel.model.load("two_legs")``), so the trajectories are exactly representable and
+trackable. States are looked up by name in ``module.STATE_NAMES``; any state a motion does not
+drive stays 0. The seed varies subject-level amplitudes and timing by a few percent.
+
+- ``walking`` (two_legs): sagittal hip/knee/ankle curves shaped like the normal-gait averages of
+  Winter (*Biomechanics and Motor Control of Human Movement*), pelvic list and rotation, a
+  1.1 s cycle at 1.3 m/s. The subject walks back and forth along X over a 3-stride walkway
+  (the models have no whole-body heading, so it cannot turn round): the gait phase is tied to the
+  distance walked, so the return pass is the time-reversed gait (which backward walking closely
+  resembles, Thorstensson 1986) and the stance foot keeps the same slip at any speed; the
+  reversals happen in double support. The height of the origin is set so the lowest foot point
+  (heel ~ ankle - 0.10 m, sole ~ toe - 0.02 m) touches the floor z = 0 (a smooth minimum, so the
+  feet are never below the floor and at most a few mm above it), which yields the vertical bob.
+- ``tap_dance`` (two_legs): 3-4 Hz shuffles, toe and heel taps, alternating legs, the left leg
+  crossing in front of the right, origin nearly still.
+- ``golf`` (two_arms): address, backswing (0.7 s), downswing (0.25 s, hands and wrists at high
+  speed), follow-through and finish within 1.5 s, then a return to address; repeated.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.interpolate import CubicSpline
+
+DEG = np.pi / 180.0
+HEEL_DROP, TOE_DROP = 0.10, 0.02   # floor below the ankle / toe markers of a flat foot, m
+
+# Normal gait (deg) vs fraction of the cycle from heel strike, after Winter's averages.
+GAIT_HIP_FLEXION = [(0.0, 25), (0.12, 21), (0.3, 4), (0.5, -13), (0.62, -3), (0.75, 17),
+                    (0.87, 27)]
+GAIT_KNEE_FLEXION = [(0.0, 4), (0.15, 17), (0.4, 4), (0.55, 20), (0.62, 40), (0.73, 63),
+                     (0.87, 30), (0.97, 3)]
+GAIT_ANKLE_DORSI = [(0.0, -2), (0.07, -7), (0.3, 6), (0.48, 11), (0.62, -17), (0.7, -8),
+                    (0.8, 2), (0.92, 1)]
+
+
+def periodic_curve(keys, scale: float = 1.0):
+    """Periodic C2 cubic spline through ``keys`` [(phase in [0, 1), value)], period 1.
+    Returns f(phase array) -> values * scale."""
+    ph = np.array([k[0] for k in keys] + [1.0 + keys[0][0]])
+    val = np.array([k[1] for k in keys] + [keys[0][1]], float) * scale
+    spline = CubicSpline(ph, val, bc_type="periodic")
+    return lambda x: spline(np.mod(np.asarray(x, float) - ph[0], 1.0) + ph[0])
+
+
+def _frames(fps: float, duration: float) -> np.ndarray:
+    from gamodel.errors import InputError
+    if not fps > 0 or not duration > 0:
+        raise InputError(f"fps and duration must be > 0 (got fps={fps}, duration={duration})")
+    return np.arange(int(round(duration * fps))) / float(fps)
+
+
+class _State:
+    """Q (T, N_STATE) with name-based assignment."""
+
+    def __init__(self, module, T: int):
+        self.index = {n: i for i, n in enumerate(module.STATE_NAMES)}
+        self.Q = np.zeros((T, len(module.STATE_NAMES)))
+
+    def __setitem__(self, name, value):
+        self.Q[:, self.index[name]] = value
+
+    def __getitem__(self, name):
+        return self.Q[:, self.index[name]]
+
+
+def _softmin(h: np.ndarray, tau: float = 0.003) -> np.ndarray:
+    """Smooth lower bound of min over the last axis (within tau * log(n))."""
+    m = h.min(axis=-1, keepdims=True)
+    return m[..., 0] - tau * np.log(np.exp(-(h - m) / tau).sum(axis=-1))
+
+
+def floor_clearance(module, Q) -> np.ndarray:
+    """Height above the floor z = 0 of each foot's contact points, (T, 2 feet * 2 points) m:
+    heel ~ ankle marker - HEEL_DROP and sole ~ toe marker - TOE_DROP."""
+    X = module.markers_batch(np.atleast_2d(Q))
+    names = list(module.MARKER_NAMES)
+    cols = [X[:, names.index(f"{s}_ankle"), 2] - HEEL_DROP for s in "lr"]
+    cols += [X[:, names.index(f"{s}_toe"), 2] - TOE_DROP for s in "lr"]
+    return np.stack(cols, axis=1)
+
+
+def _stand_on_floor(module, st: _State) -> None:
+    """Shift a_z so the lowest foot contact point touches the floor (smoothly)."""
+    st["a_z"] = st["a_z"] - _softmin(floor_clearance(module, st.Q))
+
+
+def _back_and_forth(t, length: float, speed: float):
+    """Walkway position s(t) in [0, length] m, starting at rest at 0: cruise at ``speed`` m/s
+    with smooth (tanh-shaped) reversals. Returns s (T,)."""
+    k = 3.0
+    sq = lambda x: np.tanh(k * np.sin(2 * np.pi * x)) / np.tanh(k)
+    grid = np.linspace(0.0, 0.5, 4001)
+    mean_half = np.trapezoid(sq(grid), grid) / 0.5          # mean |velocity| / speed over a pass
+    period = 2.0 * length / (speed * mean_half)
+    fine = np.linspace(0.0, t[-1] + 1.0 / 600 if len(t) else 0.0, max(2, 10 * len(t) + 2))
+    v = speed * sq(fine / period)
+    s = np.concatenate([[0.0], np.cumsum(0.5 * (v[1:] + v[:-1]) * np.diff(fine))])
+    return np.interp(t, fine, s)
+
+
+def _walk_legs(st: _State, phase_l, amp, rng) -> None:
+    hip = periodic_curve(GAIT_HIP_FLEXION, DEG * amp[0])
+    knee = periodic_curve(GAIT_KNEE_FLEXION, DEG * amp[1])
+    ankle = periodic_curve(GAIT_ANKLE_DORSI, DEG * amp[2])
+    for side, ph in (("l", phase_l), ("r", phase_l + 0.5)):
+        sign = 1.0 if side == "l" else -1.0
+        st[f"{side}_thigh_y"] = -hip(ph)
+        st[f"{side}_thigh_x"] = sign * DEG * (-3.0 * np.cos(2 * np.pi * (ph - 0.15)) + 1.0)
+        st[f"{side}_thigh_z"] = sign * DEG * (3.0 * np.sin(2 * np.pi * ph) + rng.normal(0, 1))
+        st[f"{side}_shank_angle"] = knee(ph)
+        st[f"{side}_foot_angle"] = -ankle(ph)
+
+
+def walking(module, fps: float = 60.0, duration: float = 20.0, seed: int = 0) -> np.ndarray:
+    """Walking back and forth along X (see the module docstring). Returns Q (T, N_STATE)."""
+    t, rng = _frames(fps, duration), np.random.default_rng(seed)
+    amp = 1.0 + 0.04 * rng.standard_normal(3)
+    cycle = 1.1 * (1.0 + 0.03 * rng.standard_normal())
+    stride = 1.3 * cycle
+    s = _back_and_forth(t, 3.0 * stride, 1.3)
+    phase_l = 0.05 + s / stride                      # reversals at left loading response
+    st = _State(module, len(t))
+    st["a_x"] = s - 1.5 * stride
+    st["a_y"] = 0.02 * np.sin(2 * np.pi * (phase_l - 0.05))
+    for side in "lr":
+        st[f"{side}_hip_x"] = 4.0 * DEG * np.sin(2 * np.pi * (phase_l - 0.05))
+        st[f"{side}_hip_z"] = -5.0 * DEG * np.cos(2 * np.pi * phase_l)
+    _walk_legs(st, phase_l, amp, rng)
+    _stand_on_floor(module, st)
+    return st.Q
+
+
+# ----------------------------------------------------------------------------- tap dance
+
+def _window(tau, start: float, stop: float, rise: float = 0.12, period: float = 4.0):
+    """Periodic C2 smooth box: 1 inside [start, stop] (mod period), 0 outside, quintic ramps of
+    ``rise`` s centred on the edges. tau (T,) s -> (T,)."""
+    def ramp(x):
+        x = np.clip(x, 0.0, 1.0)
+        return x ** 3 * (10 - 15 * x + 6 * x * x)
+    return sum(ramp((tau + k - start) / rise + 0.5) * ramp((stop - tau - k) / rise + 0.5)
+               for k in (-period, 0.0, period))
+
+
+def _tap_moves(tau, t, f):
+    """Gesture-leg targets (thigh_y, thigh_x, knee, foot) per 4 s bar for the left (0-2 s) and
+    right (2-4 s) legs; ``f`` the tap rate (Hz). Returns {side: (4, T) rad}."""
+    w = 2 * np.pi * f * t
+    shuffle = np.array([-0.22 - 0.16 * np.sin(w), 0 * t, 0.5 + 0.2 * np.sin(w + 1.0),
+                        0.25 + 0.3 * np.sin(w + 0.5)])
+    cross = np.array([-0.35 + 0 * t, -0.26 + 0 * t, 0.45 + 0.12 * np.sin(0.75 * w),
+                      0.3 + 0.28 * np.sin(0.75 * w)])
+    heel_toe = np.array([-0.18 + 0.05 * np.sin(0.5 * w), 0 * t, 0.3 + 0.25 * np.sin(0.5 * w),
+                         0.05 + 0.45 * np.sin(0.5 * w)])
+    rest = np.array([-0.06 + 0 * t, 0 * t, 0.15 + 0 * t, -0.08 + 0 * t])
+    out = {}
+    for side, t0 in (("l", 0.0), ("r", 2.0)):
+        moves = [(shuffle, t0 + 0.2, t0 + 1.0),
+                 (cross if side == "l" else heel_toe, t0 + 1.0, t0 + 1.8)]
+        weight = sum(_window(tau, a, b) for _, a, b in moves)
+        out[side] = sum(m * _window(tau, a, b) for m, a, b in moves) + rest * (1 - weight)
+    return out
+
+
+def tap_dance(module, fps: float = 60.0, duration: float = 20.0, seed: int = 0) -> np.ndarray:
+    """Tap dancing on the spot: in each 4 s bar the left leg shuffles then crosses in front of
+    the right with toe taps, then the right leg shuffles and does heel/toe taps, at ~3.5-4 Hz.
+    Returns Q (T, N_STATE)."""
+    t, rng = _frames(fps, duration), np.random.default_rng(seed)
+    f = 3.75 * (1.0 + 0.04 * rng.standard_normal())
+    amp = 1.0 + 0.05 * rng.standard_normal()
+    st = _State(module, len(t))
+    st["a_x"] = 0.015 * np.sin(2 * np.pi * 0.5 * t)
+    st["a_y"] = 0.03 * np.sin(2 * np.pi * 0.25 * t - 0.3)   # weight over the supporting leg
+    moves = _tap_moves(np.mod(t, 4.0), t, f)
+    for side in "lr":
+        thigh_y, thigh_x, knee, foot = moves[side]
+        st[f"{side}_thigh_y"] = amp * thigh_y
+        st[f"{side}_thigh_x"] = amp * thigh_x * (1.0 if side == "l" else -1.0)
+        st[f"{side}_shank_angle"] = amp * knee
+        st[f"{side}_foot_angle"] = amp * foot
+        st[f"{side}_hip_x"] = 0.03 * np.sin(2 * np.pi * 0.25 * t)
+        st[f"{side}_hip_z"] = 0.06 * np.sin(2 * np.pi * 0.25 * t + 1.0)
+    tau = np.mod(t, 4.0)
+    left_support = _window(tau, 2.0, 4.0, rise=0.2)
+    _stand_on_support(module, st, left_support, fps)
+    return st.Q
+
+
+def _stand_on_support(module, st: _State, left_weight, fps: float) -> None:
+    """Set a_z so the supporting foot (blend: left_weight (T,) in [0, 1]) stands on the floor,
+    then lift smoothly wherever the gesturing foot would go through the floor."""
+    from scipy.ndimage import gaussian_filter1d, maximum_filter1d
+    c = floor_clearance(module, st.Q)                        # (T, 4): l heel, r heel, l toe, r toe
+    foot = np.stack([_softmin(c[:, [0, 2]]), _softmin(c[:, [1, 3]])], axis=1)
+    st["a_z"] = st["a_z"] - (left_weight * foot[:, 0] + (1 - left_weight) * foot[:, 1])
+    deficit = np.maximum(0.0, -floor_clearance(module, st.Q).min(axis=1))
+    env = gaussian_filter1d(maximum_filter1d(deficit, size=int(0.25 * fps) | 1), 0.04 * fps,
+                            mode="nearest")
+    st["a_z"] = st["a_z"] + np.maximum(env, deficit)
+
+
+# ----------------------------------------------------------------------------- golf
+
+GOLF_CYCLE = 2.8      # s: a 1.5 s swing (0.3 takeaway -> 1.8 finish), return to address
+GOLF_TIMES = [0.0, 0.3, 1.0, 1.12, 1.25, 1.45, 1.8, 2.3]
+#       address  takeaway  top   mid-down impact follow finish relax
+GOLF_KEYS = {
+    "a_y":             [0.0, 0.0, -0.03, -0.01, 0.02, 0.04, 0.05, 0.02],
+    "a_z":             [1.4, 1.4, 1.41, 1.39, 1.38, 1.39, 1.42, 1.41],
+    "shoulder_z":      [0.0, 0.0, -1.3, -0.7, 0.15, 0.9, 1.3, 0.5],
+    "shoulder_x":      [0.0, 0.0, -0.3, -0.2, 0.05, 0.2, 0.3, 0.1],
+    "l_upper_arm_y":   [-0.5, -0.5, -1.6, -1.0, -0.55, -1.3, -2.0, -1.0],
+    "l_upper_arm_x":   [-0.3, -0.3, -0.9, -0.6, -0.25, 0.4, 0.5, 0.0],
+    "l_forearm_angle": [0.15, 0.15, 0.1, 0.1, 0.1, 0.9, 1.8, 0.6],
+    "l_hand_y":        [-0.3, -0.3, -1.2, -1.1, 0.0, 1.0, 1.0, 0.2],
+    "l_hand_z":        [0.0, 0.0, 0.6, 0.5, 0.0, -0.8, -0.6, -0.2],
+    "r_upper_arm_y":   [-0.5, -0.5, -1.4, -0.9, -0.5, -1.4, -2.2, -1.0],
+    "r_upper_arm_x":   [0.3, 0.3, -0.5, -0.2, 0.3, 0.9, 0.7, 0.3],
+    "r_forearm_angle": [0.3, 0.3, 1.6, 1.0, 0.3, 0.1, 0.8, 0.5],
+    "r_hand_y":        [-0.3, -0.3, -1.2, -1.1, 0.0, 1.0, 1.0, 0.2],
+    "r_hand_z":        [0.0, 0.0, 0.6, 0.5, 0.0, -0.8, -0.6, -0.2],
+}
+
+
+def periodic_pchip(times, values, period: float):
+    """Shape-preserving (no overshoot), C1, periodic interpolant. Returns f(t) -> values."""
+    from scipy.interpolate import PchipInterpolator
+    tt = np.concatenate([np.asarray(times) + k * period for k in (-1, 0, 1)])
+    spline = PchipInterpolator(tt, np.tile(np.asarray(values, float), 3))
+    return lambda t: spline(np.mod(t, period))
+
+
+def golf(module, fps: float = 60.0, duration: float = 20.0, seed: int = 0) -> np.ndarray:
+    """Golf swings (right-handed, target towards +Y), one every GOLF_CYCLE s: address,
+    backswing with an 75 deg shoulder turn, fast downswing, follow-through, finish, return.
+    Returns Q (T, N_STATE)."""
+    t, rng = _frames(fps, duration), np.random.default_rng(seed)
+    tempo = 1.0 + 0.03 * rng.standard_normal()
+    amp = 1.0 + 0.04 * rng.standard_normal()
+    st = _State(module, len(t))
+    times = np.asarray(GOLF_TIMES) * tempo
+    for key, values in GOLF_KEYS.items():
+        curve = periodic_pchip(times, values, GOLF_CYCLE * tempo)(t)
+        scale = 1.0 if key.startswith("a_") else amp
+        names = [f"{s}_{key}" for s in "lr"] if key.startswith("shoulder") else [key]
+        for name in names:
+            st[name] = scale * curve
+    return st.Q
+
+
+MOTIONS = {
+    "walking": ("two_legs", walking),
+    "tap_dance": ("two_legs", tap_dance),
+    "golf": ("two_arms", golf),
+}

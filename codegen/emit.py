@@ -22,6 +22,8 @@ from gamodel.spec import Model
 
 GENERATOR_VERSION = "0.1.0"
 CHUNK_NODES = 1500  # expression-DAG nodes per emitted function (keeps gcc -O2 fast on big models)
+PROJECTION_OPS = 129  # arithmetic operations of project() with its Jacobian in module.c.j2 (counted by hand)
+COLUMN_OPS = 10  # per non-zero Jacobian column: two rows of a 3-term dot product
 KINDS = ("markers", "markers_jacobian", "params_jacobian", "joints")
 _ENV = jinja2.Environment(loader=jinja2.FileSystemLoader(str(Path(__file__).parent / "templates")),
                           keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True,
@@ -148,6 +150,7 @@ def emit(model: Model, backends=("python", "c"), regen: str | None = None, plan:
     if "c" in backends:
         ctx = context(model, plan, "c", regen)
         ctx["columns"] = _marker_columns(plan.deriv)
+        ctx["proj_ops"] = PROJECTION_OPS
         files[f"{stem}.c"] = _ENV.get_template("module.c.j2").render(ctx)
     return files
 

@@ -225,3 +225,147 @@ class PythonBackend(Backend):
         for k in self.kernels[kind]:
             k(cols, ps, out, np.cos, np.sin)
         return out.T
+
+
+# ---------------------------------------------------------------------------- C backend (cffi)
+
+C_CDEF = """
+void gam_markers(const double *q, const double *p, double *out, int n);
+void gam_markers_jacobian(const double *q, const double *p, double *out, int n);
+void gam_params_jacobian(const double *q, const double *p, double *out, int n);
+void gam_joints(const double *q, const double *p, double *out, int n);
+void gam_measure(const double *q, const double *p, const double *cams, const int *pairs, int npairs,
+                 double *y, double *H);
+void gam_measure_all(const double *q, const double *p, const double *cams, int ncam, double *y, double *H);
+void gam_measure_batch(const double *Q, const double *p, const double *cams, const int *pairs,
+                       int npairs, double *Y, int n);
+const char *gam_model_name(void);
+void gam_sizes(int *out);
+"""
+C_FLAGS = ("-O2", "-std=c99", "-fno-strict-aliasing")
+_WARNED: set = set()
+
+
+class CompileUnavailable(RuntimeError):
+    """No working C compiler (or cffi) on this machine."""
+
+
+def build_c(source: str, folder: Path | None = None):
+    """Compile C ``source`` with cffi (API mode) into ``folder`` (default: the cache), keyed by its hash.
+
+    Returns the extension module (``.ffi``, ``.lib``). Raises CompileUnavailable without a compiler.
+    """
+    import importlib.machinery
+    key = hashlib.sha256("\0".join((source, C_CDEF, *C_FLAGS, sys.version)).encode()).hexdigest()[:20]
+    name = f"_gamodel_c_{key}"
+    folder = Path(folder) if folder else cache_dir() / "c"
+    folder.mkdir(parents=True, exist_ok=True)
+    target = folder / (name + importlib.machinery.EXTENSION_SUFFIXES[0])
+    if not target.is_file():
+        _compile(name, source, folder, target)
+    spec = importlib.util.spec_from_file_location(name, target)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _compile(name: str, source: str, folder: Path, target: Path) -> None:
+    import tempfile
+    try:
+        import cffi
+    except ImportError as err:
+        raise CompileUnavailable(f"cffi is not installed ({err})") from None
+    ffi = cffi.FFI()
+    ffi.cdef(C_CDEF)
+    ffi.set_source(name, source, extra_compile_args=list(C_FLAGS), libraries=["m"])
+    with tempfile.TemporaryDirectory(dir=folder, prefix=".build-") as tmp:
+        try:
+            built = ffi.compile(tmpdir=tmp, verbose=False)
+        except Exception as err:  # distutils/setuptools raise various types when gcc is missing
+            raise CompileUnavailable(" ".join(str(err).split())[:200]) from None
+        os.replace(built, target)
+
+
+def c_backend(info: dict, c_path: Path):
+    """The compiled backend of a generated module, or its Python backend with a one-line warning."""
+    try:
+        if not Path(c_path).is_file():
+            raise CompileUnavailable(f"{Path(c_path).name} was not generated (use --backend python,c)")
+        module = build_c(Path(c_path).read_text(encoding="utf-8"))
+        return CBackend(info, module.ffi, module.lib)
+    except CompileUnavailable as err:
+        if str(c_path) not in _WARNED:
+            _WARNED.add(str(c_path))
+            warnings.warn(f"gamodel: C backend unavailable, using Python ({err})", RuntimeWarning, stacklevel=3)
+        return PythonBackend(info)
+
+
+class CBackend(Backend):
+    """Calls the compiled functions; outputs are fresh numpy arrays, inputs are passed without copies."""
+
+    name = "c"
+
+    def __init__(self, info: dict, ffi, lib):
+        super().__init__(info)
+        self.ffi, self.lib = ffi, lib
+        sizes = ffi.new("int[4]")
+        lib.gam_sizes(sizes)
+        if tuple(sizes) != (self.n, self.np_, self.m, self.s):
+            raise CompileUnavailable(f"C source sizes {tuple(sizes)} do not match the Python module")
+        self._fn = {"markers": lib.gam_markers, "markers_jacobian": lib.gam_markers_jacobian,
+                    "params_jacobian": lib.gam_params_jacobian, "joints": lib.gam_joints}
+        self._buf = ffi.from_buffer
+        self._pd = self._ptr(self.default_p)
+        self._cams = (None, None)
+
+    def _ptr(self, arr, kind: str = "double[]"):
+        return self._buf(kind, arr) if arr.size else self.ffi.NULL
+
+    def _run(self, kind, q, p, size) -> np.ndarray:
+        out = np.empty(size)
+        self._fn[kind](self._ptr(q), self._ptr(p), self._ptr(out), 1)
+        return out
+
+    def _run_batch(self, kind, Q, p, size) -> np.ndarray:
+        out = np.empty((len(Q), size))
+        if len(Q):
+            self._fn[kind](self._ptr(Q), self._ptr(p), self._ptr(out), len(Q))
+        return out
+
+    def _cam_ptr(self, cameras):
+        """Packed cameras and their pointer (cached for the last array passed in)."""
+        last, ptr = self._cams
+        if cameras is last:
+            return last, ptr
+        cams = packed_cameras(cameras)
+        ptr = self._ptr(cams)
+        if cams is cameras:
+            self._cams = (cams, ptr)
+        return cams, ptr
+
+    def measure(self, q, cameras, pairs=None, p=None):
+        cams, cptr = self._cam_ptr(cameras)
+        q = _state(q, self.n)
+        pp = self._pd if p is None else self._ptr(self._params(p))
+        buf, n = self._buf, self.n
+        if pairs is None:
+            k = len(cams) * self.m
+            y, H = np.empty(2 * k), np.empty((2 * k, n))
+            self.lib.gam_measure_all(buf("double[]", q), pp, cptr, len(cams), buf("double[]", y), buf("double[]", H))
+            return y, H
+        pairs = pair_array(len(cams), self.m, pairs)
+        y, H = np.empty(2 * len(pairs)), np.empty((2 * len(pairs), n))
+        if len(pairs):
+            self.lib.gam_measure(buf("double[]", q), pp, cptr, self._ptr(pairs, "int[]"), len(pairs),
+                                 buf("double[]", y), buf("double[]", H))
+        return y, H
+
+    def measure_batch(self, Q, cameras, pairs=None, p=None) -> np.ndarray:
+        cams, cptr = self._cam_ptr(cameras)
+        Q = _states(Q, self.n)
+        pairs = pair_array(len(cams), self.m, pairs)
+        Y = np.empty((len(Q), 2 * len(pairs)))
+        if len(Q) and len(pairs):
+            self.lib.gam_measure_batch(self._ptr(Q), self._ptr(self._params(p)), cptr,
+                                       self._ptr(pairs, "int[]"), len(pairs), self._ptr(Y), len(Q))
+        return Y

@@ -1,0 +1,55 @@
+"""Detection probability P_D per (camera, marker) from the predicted pose: self-occlusion by rods.
+
+The paper (eq. 9) lowers a marker's probability of detection when its line of projection passes
+behind one of the body's own rods, using the distance ``d2`` between the rod and the line of
+sight (along their common perpendicular, which with the rod spans the plane the paper draws)
+and the rod width ``sigma``. What is implemented, exactly:
+
+    P_D[m, n] = pd0 * prod_{s in front} (1 - exp(-d2[m, n, s]^2 / (2 sigma_s^2)))
+
+* ``d2[m, n, s]``: shortest distance between the *segment* camera m -> marker n and the
+  *segment* rod s (:func:`gamodel.geometry.sight_rod_closest`). Using segments, not infinite
+  lines, means a rod that ends short of the line of sight, or that lies beyond the marker, does
+  not count.
+* "in front": the closest approach lies strictly between camera and marker (sight fraction
+  ``s < 1``); a rod whose nearest point to the sight is the marker itself (``s = 1``, i.e.
+  beside or behind the marker) never hides it. The same rule as :func:`gamodel.geometry.occluded`.
+* rods with ``exclude[n, s]`` (the marker's own segment and rods that end at it) are skipped:
+  the marker sits on their surface, so ``d2`` would be ~0 without any occlusion.
+* ``sigma_s`` = the rod's radius (m): a line of sight through the rod's axis gives factor 0,
+  one grazing the silhouette (d2 = radius) 0.39, and at 3 radii the rod no longer matters
+  (0.99). The smooth fall-off stands in for the uncertainty of the predicted pose, so a marker
+  predicted just at the edge keeps a usable P_D rather than flipping between pd0 and 0.
+* independent rods multiply, as independent chances of not being blocked.
+
+The tracker clips the result away from 0 and 1 before taking logarithms.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gamodel.geometry import sight_rod_closest
+
+__all__ = ["detection_probability"]
+
+
+def detection_probability(cam_centres: np.ndarray, markers: np.ndarray, rod_a: np.ndarray,
+                          rod_b: np.ndarray, radii: np.ndarray, exclude: np.ndarray | None = None,
+                          pd0: float = 0.95) -> np.ndarray:
+    """P_D (M, N) of every marker in every camera.
+
+    cam_centres (M, 3), markers (N, 3), rod_a / rod_b (S, 3) rod end points, radii (S,) rod
+    radii, all metres; exclude (N, S) bool (True: rod never hides that marker; None = none);
+    pd0 the unoccluded detection probability.
+    """
+    radii = np.asarray(radii, dtype=float)
+    if radii.size == 0:
+        return np.full((np.shape(cam_centres)[0], np.shape(markers)[0]), float(pd0))
+    d, s, _ = sight_rod_closest(cam_centres, markers, rod_a, rod_b)      # (M, N, S)
+    sigma2 = 2.0 * np.maximum(radii, 1e-9) ** 2
+    factor = -np.expm1(-(d * d) / sigma2)
+    counts = s < 1.0 - 1e-9
+    if exclude is not None:
+        counts &= ~np.asarray(exclude, dtype=bool)[None]
+    return pd0 * np.where(counts, factor, 1.0).prod(axis=-1)

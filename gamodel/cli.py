@@ -9,7 +9,7 @@ import sys
 
 from gamodel.errors import GamodelError
 
-COMMANDS = ("generate",)
+COMMANDS = ("generate", "simulate")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,117 @@
+"""``gamodel simulate``: a synthetic take (true motion, camera rig, unlabelled detections).
+
+Writes calib.toml, detections.csv, truth.csv, truth_state.csv, truth_assoc.csv and case.json
+(docs/formats.md) into --out, atomically (a run folder renamed into place).
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from gamodel.errors import InputError
+
+
+def add_parser(subparsers) -> None:
+    from gamodel.sim.motions import MOTIONS
+    p = subparsers.add_parser("simulate", help="simulate a take: motion, cameras, detections, truth",
+                              description=__doc__.splitlines()[0])
+    p.add_argument("motion", choices=sorted(MOTIONS), help="motion to simulate")
+    p.add_argument("--out", type=Path, required=True, help="output folder")
+    p.add_argument("--overwrite", action="store_true", help="replace an existing --out folder")
+    p.add_argument("--cameras", type=int, default=3, help="cameras on the default ring (default 3)")
+    p.add_argument("--calib", type=Path, default=None, help="use this calibration TOML instead of a ring")
+    p.add_argument("--radius", type=float, default=None, help="ring radius, m (default per motion)")
+    p.add_argument("--height", type=float, default=None, help="ring height, m (default per motion)")
+    length = p.add_mutually_exclusive_group()
+    length.add_argument("--frames", type=int, default=None, help="number of frames")
+    length.add_argument("--duration", type=float, default=None, help="seconds (default 20)")
+    p.add_argument("--fps", type=float, default=60.0, help="frames per second (default 60)")
+    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("--noise", type=float, default=0.5, help="pixel noise sigma, px (default 0.5)")
+    p.add_argument("--pd", type=float, default=0.95, help="detection probability P_D0 (default 0.95)")
+    p.add_argument("--false-alarms", type=float, default=1.0,
+                   help="mean false alarms per camera per frame (Poisson, default 1)")
+    p.add_argument("--reflections", type=int, default=0, help="persistent reflections per camera (default 0)")
+    p.add_argument("--merge-px", type=float, default=2.0, help="merge detections closer than this, px (default 2)")
+    p.add_argument("--no-occlusion", action="store_true", help="do not hide markers behind the body")
+    p.add_argument("--quiet", action="store_true", help="print nothing on success")
+    p.set_defaults(run=run)
+
+
+def _check_args(args) -> None:
+    if args.frames is not None and args.frames < 1:
+        raise InputError(f"must be >= 1 (got {args.frames})", key="--frames")
+    if args.duration is not None and not args.duration > 0:
+        raise InputError(f"must be > 0 (got {args.duration})", key="--duration")
+    if not args.fps > 0:
+        raise InputError(f"must be > 0 (got {args.fps})", key="--fps")
+    if args.calib is None and args.cameras < 1:
+        raise InputError(f"must be >= 1 (got {args.cameras})", key="--cameras")
+    for key in ("radius", "height"):
+        value = getattr(args, key)
+        if value is not None and not (value > 0 if key == "radius" else np.isfinite(value)):
+            raise InputError(f"must be {'> 0' if key == 'radius' else 'finite'} (got {value})", key=f"--{key}")
+
+
+def case_from_args(args):
+    """Build the SimCase the arguments describe."""
+    from gamodel.camera import load_calibration
+    from gamodel.sim.detections import simulate_case
+    _check_args(args)
+    cams = load_calibration(args.calib) if args.calib is not None else args.cameras
+    return simulate_case(args.motion, cameras=cams, duration=args.duration or 20.0, fps=args.fps,
+                         seed=args.seed, frames=args.frames, radius=args.radius, height=args.height,
+                         noise_px=args.noise, p_detect=args.pd, false_alarms=args.false_alarms,
+                         reflections=args.reflections, merge_px=args.merge_px,
+                         occlusion=not args.no_occlusion)
+
+
+def case_json(case, args=None, seconds: float | None = None) -> dict:
+    """The case.json document: model, fps, frames, rig, every simulator setting, seed, counts."""
+    from gamodel.sim.detections import settings_dict
+    doc = {"motion": case.motion, "model": case.model, "fps": case.fps, "frames": case.n_frames,
+           "seed": case.seed, "cameras": [c.name for c in case.cams], "rig": case.rig,
+           "settings": settings_dict(case.settings), "counts": dict(case.counts),
+           "markers": list(case.module.MARKER_NAMES), "states": list(case.module.STATE_NAMES)}
+    if args is not None and args.calib is not None:
+        doc["calib_source"] = str(args.calib)
+    if seconds is not None:
+        doc["simulate_seconds"] = round(seconds, 4)
+    return doc
+
+
+def write_case(case, out, overwrite: bool = False, args=None, seconds=None) -> None:
+    """Write every file of a simulated take into the folder ``out`` (atomically)."""
+    from gamodel import io
+    from gamodel.camera import save_calibration
+    res, names = case.result, [c.name for c in case.cams]
+    frames = np.arange(case.n_frames)
+    with io.output_dir(out, overwrite) as tmp:
+        save_calibration(tmp / "calib.toml", case.cams, {"adjusted": False, "error": 0.0,
+                                                         "source": f"gamodel simulate {case.motion}"})
+        det = io.Detections.from_arrays(res.frame, res.camera, res.uv, names, case.n_frames)
+        io.write_detections(tmp / "detections.csv", det)
+        io.write_markers(tmp / "truth.csv", frames, case.module.MARKER_NAMES, case.markers_true)
+        io.write_states(tmp / "truth_state.csv", frames, case.module.STATE_NAMES, case.Q_true)
+        marker = [case.module.MARKER_NAMES[k] if k >= 0 else "" for k in res.label.tolist()]
+        io.write_associations(tmp / "truth_assoc.csv", res.frame, [names[m] for m in res.camera],
+                              res.det_index, marker)
+        io.write_json(tmp / "case.json", case_json(case, args, seconds))
+
+
+def run(args) -> int:
+    start = time.perf_counter()
+    case = case_from_args(args)
+    sim_seconds = time.perf_counter() - start
+    write_case(case, args.out, args.overwrite, args, sim_seconds)
+    if not args.quiet:
+        c = case.counts
+        print(f"simulated {case.motion}: {case.n_frames} frames x {len(case.cams)} cameras in "
+              f"{sim_seconds:.2f} s (total {time.perf_counter() - start:.2f} s); detections: "
+              f"{c['true']} true, {c['false']} false, {c['occluded']} occluded, {c['dropped']} "
+              f"dropped, {c['merged']} merged -> {args.out}", file=sys.stderr)
+    return 0

@@ -268,7 +268,7 @@ def _numbers(tbl: dict, table: str, key: str, shapes, loc: _Locator) -> np.ndarr
         if isinstance(value, (str, bool)) or _has_non_number(value):
             raise TypeError
         arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise loc.error(table, key, f"must be numbers of shape {want} (got {_short(value)})") from None
     if arr.shape not in shapes:
         raise loc.error(table, key, f"must have shape {want} (got shape {arr.shape})")

@@ -1,0 +1,271 @@
+"""The paper's multi-camera data association (Ringer & Lasenby 2000, section 4), made precise.
+
+Per camera m (cost = negative log-likelihood ratio, lower is better):
+
+* gated pair (marker n, detection q):
+  ``-[ln P_D + ln N(z_q; uv_n, S_n) - ln lambda_m]``; ``lambda_m = false_alarm_rate / (w h)``
+  is the false-alarm density (px^-2), the P_FA term: every detection not given to a marker is
+  a false alarm, so after dividing the frame likelihood by ``lambda^Q`` only assigned pairs
+  carry it;
+* marker n missed: ``-ln(1 - P_D)``; markers not ``valid`` in the camera are missed at cost 0.
+
+Murty's k-best (``murty.k_best_sparse``) gives the B best assignments of each camera. Over the
+combinations of per-camera hypotheses, P_R scores each marker's multi-view consistency: the
+detections a combination gives to one marker in K >= 2 cameras are triangulated (linear DLT)
+and ``ln P_R = -sum_k r_k^2 / (2 sigma_R^2)`` with the reprojection residuals r_k (px). The
+joint cost of a combination is the sum of its per-camera costs minus the P_R terms.
+
+Combination scoring is vectorised: a P_R term depends only on the tuple of detections the
+marker receives, so per camera each hypothesis's column for marker n is replaced by the index
+of the first hypothesis with the same detection; a (combination, marker) pair then maps by
+mixed radix to a key, equal keys share one triangulation, and every distinct tuple of the
+frame is triangulated in one batched SVD. All ``prod B_m`` combinations are scored at once
+when that is at most ``max_combinations``; otherwise a beam search adds one camera at a time
+and keeps the ``beam_width`` best partial combinations (P_R on the views so far), which is
+exact for the first two cameras' pairs and a heuristic after that.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from math import comb, factorial, prod
+
+import numpy as np
+
+from gamodel.projection import project, undistort
+from gamodel.track.gating import gate_frame
+from gamodel.track.murty import _merge, k_best_sparse
+from gamodel.triangulate import normalised_projections, triangulate_normalised
+
+__all__ = ["JointHypothesis", "Associator", "NearestNeighbourAssociator", "count_combinations"]
+
+_LOG2PI = float(np.log(2.0 * np.pi))
+
+
+@dataclass
+class JointHypothesis:
+    """One joint association of a frame.
+
+    assign (M, N) int: detection index given to marker n in camera m, or -1 (missed / not seen);
+    log_score: log-likelihood ratio of the hypothesis (up to a per-frame constant);
+    prob: probability normalised over the hypotheses returned for the frame.
+    """
+    assign: np.ndarray
+    log_score: float
+    prob: float
+
+
+def count_combinations(N: int, Q_list) -> int:
+    """Exact number of joint hypotheses for N markers and Q_m detections per camera.
+
+    Per camera: partial one-to-one maps markers -> detections, ``sum_k C(N,k) C(Q,k) k!``
+    (k markers detected; the other markers missed, the other detections false alarms); the
+    cameras multiply. N = 8, Q = (7, 7, 7) gives 6.13e16 as in the paper.
+    """
+    total = 1
+    for Q in Q_list:
+        total *= sum(comb(N, k) * comb(int(Q), k) * factorial(k) for k in range(min(N, int(Q)) + 1))
+    return total
+
+
+def _camera_costs(g, pd_m, log_fa):
+    """Pair costs (P,) and miss costs (N,) of one camera from its gated pairs ``g``."""
+    logpd = np.log(np.maximum(pd_m, 1e-300))
+    pair = -(logpd[g.rows] - 0.5 * g.d2 - _LOG2PI - 0.5 * g.logdet[g.rows] - log_fa)
+    return pair, -np.log1p(-pd_m)
+
+
+def _softmax_hypotheses(assigns, costs):
+    """JointHypothesis list from assigns (n, M, N) and costs (n,) in increasing cost."""
+    ls = -np.asarray(costs, dtype=float)
+    w = np.exp(ls - ls.max()) if ls.size else ls
+    w = w / w.sum() if ls.size else w
+    return [JointHypothesis(a, float(s), float(p)) for a, s, p in zip(assigns, ls, w)]
+
+
+class _Frame:
+    """Per-frame data the P_R terms need: detections, cameras and a cache of normalised points."""
+
+    def __init__(self, detections, cams, iterations=4):
+        self.dets = [np.asarray(d, dtype=float).reshape(-1, 2) for d in detections]
+        self.cams = np.asarray(cams, dtype=float)
+        self.P = normalised_projections(self.cams)
+        self.iterations = iterations
+
+    def log_pr(self, tuples: np.ndarray, cam_idx, sigma: float) -> np.ndarray:
+        """ln P_R (U,) of detection tuples (U, K) (-1 = no view) over cameras ``cam_idx`` (K,)."""
+        views = tuples >= 0
+        out = np.zeros(tuples.shape[0])
+        multi = views.sum(axis=1) >= 2
+        if not multi.any():
+            return out
+        t, v = tuples[multi], views[multi]
+        uv = np.zeros(t.shape + (2,))
+        xy = np.zeros(t.shape + (2,))
+        for k, m in enumerate(cam_idx):
+            sel = v[:, k]
+            uv[sel, k] = self.dets[m][t[sel, k]]
+            xy[sel, k] = undistort(uv[sel, k], self.cams[m], self.iterations)
+        X = triangulate_normalised(xy, self.P[list(cam_idx)], v.astype(float))
+        r2 = np.zeros(t.shape[0])
+        for k, m in enumerate(cam_idx):
+            sel = v[:, k]
+            e = project(X[sel], self.cams[m]) - uv[sel, k]
+            r2[sel] += np.einsum("ij,ij->i", e, e)
+        out[multi] = -0.5 * np.nan_to_num(r2, nan=1e12) / sigma ** 2
+        return out
+
+
+class Associator:
+    """Multi-camera association with per-camera Murty k-best and P_R combination scoring.
+
+    B: hypotheses kept per camera; n_best: joint hypotheses returned; gate_prob: chi-square gate
+    probability; pd0: P_D used when ``pd`` is None; false_alarm_rate: expected false alarms per
+    camera per frame (spread uniformly over the image); use_pr: add the triangulation term;
+    pr_sigma_px: per-view reprojection residual std (px) of a correct multi-view assignment;
+    max_combinations / beam_width: exhaustive scoring limit and beam size above it.
+    """
+
+    def __init__(self, B: int = 8, n_best: int = 5, gate_prob: float = 0.9999, pd0: float = 0.95,
+                 false_alarm_rate: float = 1.0, use_pr: bool = True, pr_sigma_px: float = 1.0,
+                 max_combinations: int = 4096, beam_width: int = 256):
+        self.B, self.n_best, self.gate_prob, self.pd0 = int(B), int(n_best), gate_prob, pd0
+        self.false_alarm_rate, self.use_pr, self.pr_sigma_px = false_alarm_rate, use_pr, pr_sigma_px
+        self.max_combinations, self.beam_width = int(max_combinations), int(beam_width)
+        self.last_timings: dict = {}
+
+    # -- per camera -------------------------------------------------------------------------
+    def _pd(self, pd, valid):
+        pd = np.full(valid.shape, self.pd0) if pd is None else np.asarray(pd, dtype=float)
+        return np.where(valid, np.clip(pd, 1e-4, 1.0 - 1e-6), 0.0)
+
+    def camera_hypotheses(self, uv_pred, S, pd, valid, detections, image_sizes):
+        """Per-camera k-best: list of M lists of (assign (N,), cost), gating included."""
+        valid = np.asarray(valid, dtype=bool)
+        pd = self._pd(pd, valid)
+        gated = gate_frame(np.asarray(uv_pred, float), np.asarray(S, float), detections,
+                           self.gate_prob, valid)
+        area = np.prod(np.asarray(image_sizes, dtype=float), axis=1)
+        log_fa = np.log(np.maximum(self.false_alarm_rate, 1e-12) / area)
+        out = []
+        for m, g in enumerate(gated):
+            pair, miss = _camera_costs(g, pd[m], log_fa[m])
+            out.append(k_best_sparse(valid.shape[1], g.rows, g.cols, pair, miss, self.B))
+        return out
+
+    # -- combinations -----------------------------------------------------------------------
+    def _score(self, combos, A, c, frame, cams):
+        """Joint costs (C,) of combos (C, K) over cameras ``cams`` (K,); A, c per camera."""
+        base = sum(c[m][combos[:, k]] for k, m in enumerate(cams))
+        if not self.use_pr or len(cams) < 2:
+            return base
+        N = A[cams[0]].shape[1]
+        firsts = [np.argmax(A[m][:, None, :] == A[m][None, :, :], axis=1) for m in cams]
+        sizes = [A[m].shape[0] for m in cams]
+        strides = np.cumprod([1] + sizes[:-1])
+        local = sum(firsts[k][combos[:, k]] * int(strides[k]) for k in range(len(cams)))
+        space = int(prod(sizes))
+        keys = local + np.arange(N) * space                          # (C, N)
+        uk, inv = _unique_keys(keys, N * space)
+        n_u, loc = uk // space, uk % space
+        tuples = np.stack([A[m][(loc // int(strides[k])) % sizes[k], n_u]
+                           for k, m in enumerate(cams)], axis=1)      # (U, K)
+        lpr = frame.log_pr(tuples, cams, self.pr_sigma_px)
+        return base - lpr[inv].sum(axis=1)
+
+    def _combine(self, hyps, frame):
+        """Best joint combinations: (combos (n, M) int, costs (n,)) in increasing cost."""
+        A = [np.array([a for a, _ in h], dtype=int) for h in hyps]
+        c = [np.array([t for _, t in h]) for h in hyps]
+        sizes = [len(h) for h in hyps]
+        M = len(hyps)
+        if not self.use_pr or M < 2:
+            best = _merge([[(t, i) for i, t in enumerate(cm.tolist())] for cm in c], self.n_best)
+            return np.array([idx for _, idx in best], dtype=int).reshape(-1, M), \
+                np.array([t for t, _ in best])
+        if prod(sizes) <= self.max_combinations:
+            combos = np.indices(sizes).reshape(M, -1).T
+            return _top(combos, self._score(combos, A, c, frame, list(range(M))), self.n_best)
+        combos = np.zeros((1, 0), dtype=int)
+        for m in range(M):
+            combos = np.concatenate([np.repeat(combos, sizes[m], axis=0),
+                                     np.tile(np.arange(sizes[m]), combos.shape[0])[:, None]], axis=1)
+            keep = self.beam_width if m < M - 1 else self.n_best
+            combos, scores = _top(combos, self._score(combos, A, c, frame, list(range(m + 1))), keep)
+        return combos, scores
+
+    def associate(self, uv_pred, S, pd, valid, detections, cams_packed, image_sizes):
+        """The n best joint hypotheses of one frame.
+
+        uv_pred (M, N, 2) px predicted marker images; S (M, N, 2, 2) px^2 innovation
+        covariances; pd (M, N) detection probabilities (or None = pd0); valid (M, N) bool
+        (marker expected in the image); detections: list of M arrays (Q_m, 2) px;
+        cams_packed (M, 21); image_sizes (M, 2) (width, height) px.
+        Returns a list of :class:`JointHypothesis`, best first, probs summing to 1.
+        """
+        t0 = time.perf_counter()
+        hyps = self.camera_hypotheses(uv_pred, S, pd, valid, detections, image_sizes)
+        t1 = time.perf_counter()
+        combos, costs = self._combine(hyps, _Frame(detections, cams_packed))
+        A = [np.array([a for a, _ in h], dtype=int) for h in hyps]
+        assigns = [np.stack([A[m][b] for m, b in enumerate(row)]) for row in combos]
+        out = _softmax_hypotheses(assigns, costs)
+        t2 = time.perf_counter()
+        self.last_timings = {"kbest": t1 - t0, "combine": t2 - t1, "total": t2 - t0,
+                             "n_combinations": int(prod(len(h) for h in hyps))}
+        return out
+
+
+def _unique_keys(keys: np.ndarray, space: int):
+    """Distinct values of non-negative int keys (C, N) < space: (uk (U,), inverse (C, N))."""
+    if space <= (1 << 22):
+        mark = np.zeros(space, dtype=bool)
+        mark[keys] = True
+        uk = np.flatnonzero(mark)
+        ids = np.cumsum(mark) - 1
+        return uk, ids[keys]
+    uk, inv = np.unique(keys, return_inverse=True)
+    return uk, inv.reshape(keys.shape)
+
+
+def _top(combos, scores, n):
+    """The n lowest-scoring rows of combos (C, K), sorted: (combos (n', K), scores (n',))."""
+    if scores.shape[0] > n:
+        idx = np.argpartition(scores, n - 1)[:n]
+        combos, scores = combos[idx], scores[idx]
+    order = np.argsort(scores, kind="stable")
+    return combos[order], scores[order]
+
+
+class NearestNeighbourAssociator:
+    """Baseline: per camera, greedy nearest neighbour inside the gate (no Murty, no P_R).
+
+    Pairs are taken in increasing Mahalanobis distance, each marker and detection once.
+    Same constructor keywords and ``associate`` signature as :class:`Associator`; returns one
+    hypothesis with prob 1 and log_score ``-sum d1^2 / 2``.
+    """
+
+    def __init__(self, gate_prob: float = 0.9999, **_ignored):
+        self.gate_prob = gate_prob
+        self.last_timings: dict = {}
+
+    def associate(self, uv_pred, S, pd, valid, detections, cams_packed, image_sizes):
+        """See :meth:`Associator.associate`; ``pd``, ``cams_packed`` and ``image_sizes`` unused."""
+        t0 = time.perf_counter()
+        valid = np.asarray(valid, dtype=bool)
+        gated = gate_frame(np.asarray(uv_pred, float), np.asarray(S, float), detections,
+                           self.gate_prob, valid)
+        assign = np.full(valid.shape, -1, dtype=int)
+        total = 0.0
+        for m, g in enumerate(gated):
+            used: set[int] = set()
+            for i in np.argsort(g.d2, kind="stable").tolist():
+                r, q = int(g.rows[i]), int(g.cols[i])
+                if assign[m, r] < 0 and q not in used:
+                    assign[m, r] = q
+                    used.add(q)
+                    total += float(g.d2[i])
+        dt = time.perf_counter() - t0
+        self.last_timings = {"kbest": dt, "combine": 0.0, "total": dt, "n_combinations": 1}
+        return [JointHypothesis(assign, -0.5 * total, 1.0)]

@@ -1,0 +1,207 @@
+"""Multi-camera association on synthetic scenes: false alarms, misses, close markers, P_R."""
+
+import itertools
+from math import comb, factorial
+
+import numpy as np
+import pytest
+
+from gamodel.camera import Camera, pack_cameras, ring_rig
+from gamodel.projection import project, project_jacobian
+from gamodel.track.association import (Associator, JointHypothesis, NearestNeighbourAssociator,
+                                       count_combinations)
+
+SIZE = (1280, 1024)
+
+
+def _rig(distort=False, n=3):
+    cams = ring_rig(n, 4.0, 2.0, look_at=(0, 0, 1), size=SIZE)
+    if distort:
+        cams = [Camera(c.name, c.size, c.K, [-0.1, 0.02, 0.0005, -0.0005, 0.0], c.rvec, c.tvec)
+                for c in cams]
+    return pack_cameras(cams)
+
+
+def _predict(X_pred, cams, sigma_m, noise_px):
+    """uv_pred (M, N, 2) and S (M, N, 2, 2) for an isotropic 3D uncertainty sigma_m."""
+    uv, S = [], []
+    for cam in cams:
+        u, J = project_jacobian(X_pred, cam)
+        uv.append(u)
+        S.append(sigma_m ** 2 * J @ J.transpose(0, 2, 1) + noise_px ** 2 * np.eye(2))
+    return np.array(uv), np.array(S)
+
+
+def _scene(rng, cams, X, miss_p=0.05, fa_rate=1.0, noise_px=0.5, pred_sigma=0.005):
+    """Detections (shuffled), the true assignment (M, N) and predictions for true points X."""
+    M, N = len(cams), len(X)
+    dets, truth = [], np.full((M, N), -1)
+    for m, cam in enumerate(cams):
+        uv = project(X, cam) + rng.normal(0, noise_px, (N, 2))
+        seen = rng.random(N) >= miss_p
+        fa = rng.uniform([0, 0], SIZE, size=(rng.poisson(fa_rate), 2))
+        pts = np.concatenate([uv[seen], fa])
+        perm = rng.permutation(len(pts))
+        dets.append(pts[perm])
+        inv = np.argsort(perm)
+        truth[m, np.flatnonzero(seen)] = inv[:seen.sum()]
+    X_pred = X + rng.normal(0, pred_sigma, X.shape)
+    uv_pred, S = _predict(X_pred, cams, 2 * pred_sigma, noise_px)
+    return dets, truth, uv_pred, S
+
+
+def _body(rng, n=8):
+    return rng.uniform([-0.25, -0.3, 0.1], [0.25, 0.3, 1.1], size=(n, 3))
+
+
+def _run(assoc, cams, dets, uv_pred, S, pd=None):
+    M, N = uv_pred.shape[:2]
+    pd = np.full((M, N), 0.95) if pd is None else pd
+    return assoc.associate(uv_pred, S, pd, np.ones((M, N), bool), dets, cams, np.tile(SIZE, (M, 1)))
+
+
+def test_count_combinations_reproduces_the_paper():
+    assert f"{count_combinations(8, [7, 7, 7]):.3g}" == "6.13e+16"
+    assert count_combinations(8, [7, 7, 7]) == 61327526255824977
+
+
+def test_count_combinations_matches_enumeration():
+    for N, Q in [(2, 2), (3, 2), (2, 4), (3, 3)]:
+        per_cam = sum(1 for f in itertools.product(range(-1, Q), repeat=N)
+                      if len([x for x in f if x >= 0]) == len({x for x in f if x >= 0}))
+        assert count_combinations(N, [Q]) == per_cam
+        assert count_combinations(N, [Q, Q + 1]) == per_cam * count_combinations(N, [Q + 1])
+    assert count_combinations(4, []) == 1
+    assert count_combinations(3, [0, 2]) == sum(comb(3, k) * comb(2, k) * factorial(k) for k in range(3))
+
+
+@pytest.mark.parametrize("distort", [False, True])
+def test_recovers_true_assignment_with_false_alarms_and_misses(distort):
+    rng = np.random.default_rng(10 + distort)
+    cams = _rig(distort)
+    assoc = Associator()
+    correct = 0
+    for _ in range(30):
+        dets, truth, uv_pred, S = _scene(rng, cams, _body(rng), miss_p=0.1, fa_rate=3.0)
+        hyps = _run(assoc, cams, dets, uv_pred, S)
+        assert 1 <= len(hyps) <= assoc.n_best
+        assert np.isclose(sum(h.prob for h in hyps), 1.0)
+        assert all(a.log_score >= b.log_score for a, b in zip(hyps, hyps[1:]))
+        assert hyps[0].assign.shape == (3, 8)
+        correct += np.array_equal(hyps[0].assign, truth)
+    assert correct >= 29
+    assert set(assoc.last_timings) >= {"kbest", "combine", "total"}
+
+
+def _close_pair_scene(rng, cams):
+    """Two markers 2 px apart in camera 0 (along its line of sight), far apart elsewhere."""
+    C0 = -cams[0, 9:18].reshape(3, 3).T @ cams[0, 18:21]
+    XA = np.array([0.0, 0.0, 1.0])
+    ray = (XA - C0) / np.linalg.norm(XA - C0)
+    side = np.cross(ray, [0, 0, 1.0])
+    XB = XA + 0.25 * ray + 0.004 * side / np.linalg.norm(side)
+    X = np.array([XA, XB, [0.2, 0.25, 0.4], [-0.2, -0.2, 0.6]])
+    dets, truth, _, _ = _scene(rng, cams, X, miss_p=0.0, fa_rate=0.0, noise_px=0.3)
+    # prediction: A and B displaced towards each other in camera 0's image, poorly known
+    X_pred = X.copy()
+    X_pred[0] += 0.7 * (XB - XA) - 0.25 * 0.7 * ray
+    X_pred[1] -= 0.7 * (XB - XA) - 0.25 * 0.7 * ray
+    uv_pred, S = _predict(X_pred, cams, 0.02, 0.3)
+    return dets, truth, uv_pred, S
+
+
+def test_pr_disambiguates_markers_close_in_one_camera():
+    rng = np.random.default_rng(5)
+    cams = _rig()
+    wins_pr = wins_plain = 0
+    for _ in range(10):
+        dets, truth, uv_pred, S = _close_pair_scene(rng, cams)
+        sep = np.linalg.norm(dets[0][truth[0, 0]] - dets[0][truth[0, 1]])
+        assert sep < 6.0  # genuinely close in camera 0
+        with_pr = _run(Associator(use_pr=True, pr_sigma_px=0.5), cams, dets, uv_pred, S)
+        plain = _run(Associator(use_pr=False), cams, dets, uv_pred, S)
+        wins_pr += np.array_equal(with_pr[0].assign, truth)
+        wins_plain += np.array_equal(plain[0].assign, truth)
+    assert wins_pr == 10
+    assert wins_plain <= 2  # without P_R camera 0 swaps the pair
+
+
+def test_exhaustive_matches_brute_force_combination_scores():
+    rng = np.random.default_rng(6)
+    cams = _rig()
+    dets, truth, uv_pred, S = _scene(rng, cams, _body(rng, 5), miss_p=0.2, fa_rate=2.0)
+    assoc = Associator(B=4, n_best=64)
+    hyps = assoc.camera_hypotheses(uv_pred, S, None, np.ones((3, 5), bool), dets, np.tile(SIZE, (3, 1)))
+    got = _run(assoc, cams, dets, uv_pred, S)
+    ref = []
+    from gamodel.triangulate import triangulate
+    for combo in itertools.product(*[range(len(h)) for h in hyps]):
+        cost = sum(hyps[m][b][1] for m, b in enumerate(combo))
+        A = np.stack([hyps[m][b][0] for m, b in enumerate(combo)])
+        for n in range(5):
+            ms = np.flatnonzero(A[:, n] >= 0)
+            if ms.size >= 2:
+                _, res = triangulate(np.array([dets[m][A[m, n]] for m in ms]), cams[ms])
+                cost += 0.5 * (res ** 2).sum() / assoc.pr_sigma_px ** 2
+        ref.append(cost)
+    ref = np.sort(ref)[:len(got)]
+    np.testing.assert_allclose([-h.log_score for h in got], ref, rtol=1e-7, atol=1e-6)
+
+
+def test_beam_search_agrees_with_exhaustive_on_easy_frames():
+    rng = np.random.default_rng(7)
+    cams = _rig(n=4)
+    for _ in range(5):
+        dets, truth, uv_pred, S = _scene(rng, cams, _body(rng))
+        full = _run(Associator(B=6, max_combinations=10 ** 6), cams, dets, uv_pred, S)
+        beam = _run(Associator(B=6, max_combinations=10, beam_width=64), cams, dets, uv_pred, S)
+        assert np.array_equal(full[0].assign, beam[0].assign)
+        assert np.isclose(full[0].log_score, beam[0].log_score)
+        assert np.array_equal(full[0].assign, truth)
+
+
+def test_invalid_markers_and_empty_cameras():
+    rng = np.random.default_rng(8)
+    cams = _rig()
+    dets, truth, uv_pred, S = _scene(rng, cams, _body(rng, 4), miss_p=0.0, fa_rate=0.0)
+    valid = np.ones((3, 4), bool)
+    valid[1, 2] = False
+    dets[2] = np.zeros((0, 2))
+    hyps = Associator().associate(uv_pred, S, None, valid, dets, cams, np.tile(SIZE, (3, 1)))
+    assert hyps[0].assign[1, 2] == -1 and np.all(hyps[0].assign[2] == -1)
+    expect = truth.copy()
+    expect[1, 2] = -1
+    expect[2] = -1
+    assert np.array_equal(hyps[0].assign, expect)
+    assert isinstance(hyps[0], JointHypothesis)
+
+
+def test_low_pd_prefers_a_miss():
+    cams = _rig(n=2)
+    X = np.array([[0.0, 0.0, 1.0]])
+    uv_pred, S = _predict(X, cams, 0.01, 0.5)
+    dets = [project(X, cams[0]) + [6.0, 0.0], project(X, cams[1])]  # far-ish off in camera 0
+    pd = np.array([[0.95], [0.95]])
+    # 200 false alarms per frame: a detection 2 sigma off is plausibly clutter
+    hi = _run(Associator(use_pr=False, false_alarm_rate=200.0), cams, dets, uv_pred, S, pd)
+    pd[0, 0] = 1e-3
+    lo = _run(Associator(use_pr=False, false_alarm_rate=200.0), cams, dets, uv_pred, S, pd)
+    rare = _run(Associator(use_pr=False, false_alarm_rate=1.0), cams, dets, uv_pred, S, pd)
+    assert hi[0].assign[0, 0] == 0 and lo[0].assign[0, 0] == -1
+    assert rare[0].assign[0, 0] == 0  # with rare clutter even an unlikely detection is the marker
+
+
+def test_nearest_neighbour_baseline():
+    rng = np.random.default_rng(9)
+    cams = _rig()
+    dets, truth, uv_pred, S = _scene(rng, cams, _body(rng), miss_p=0.0, fa_rate=0.0)
+    nn = _run(NearestNeighbourAssociator(), cams, dets, uv_pred, S)
+    assert len(nn) == 1 and nn[0].prob == 1.0
+    assert np.array_equal(nn[0].assign, truth)
+    # on the close pair the greedy baseline takes the wrong detection, the full method does not
+    wrong = 0
+    for _ in range(5):
+        dets, truth, uv_pred, S = _close_pair_scene(rng, cams)
+        wrong += not np.array_equal(_run(NearestNeighbourAssociator(), cams, dets, uv_pred, S)[0].assign,
+                                    truth)
+    assert wrong >= 4

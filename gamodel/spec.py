@@ -7,7 +7,16 @@ naming the file, line and key path.
 
 from __future__ import annotations
 
+import dataclasses
+import hashlib
+import math
 from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+
+import yaml
+
+from gamodel.errors import ModelError
 
 JOINT_DOF = {"ball": 3, "swing": 2, "hinge": 1, "fixed": 0}
 
@@ -96,3 +105,99 @@ class Model:
 
     def segment_index(self, name: str) -> int:
         return [s.name for s in self.segments].index(name)
+
+
+# ---------------------------------------------------------------------------- loading
+
+STANDARD_MODELS = ("leg", "two_legs", "two_arms", "full_body")
+MAX_BYTES = 1_000_000  # a model is a few kB; refuse absurd files before parsing them
+
+
+def standard_model_path(name: str) -> Path:
+    """Path of a packaged standard model YAML, e.g. ``standard_model_path("two_legs")``."""
+    return Path(str(resources.files("gamodel") / "models" / f"{name}.yaml"))
+
+
+def load_model(source) -> Model:
+    """Load and validate a model: a standard model name (``"two_legs"``) or a YAML file path."""
+    path = Path(source)
+    if str(source) in available_models() and not path.exists():
+        path = standard_model_path(str(source))
+    if not path.is_file():
+        raise ModelError(f"no such model file or standard model (standard: {', '.join(available_models())})",
+                         file=str(source))
+    if path.stat().st_size > MAX_BYTES:
+        raise ModelError(f"file is too large for a model ({path.stat().st_size} bytes, limit {MAX_BYTES})",
+                         file=str(source))
+    raw = path.read_bytes()
+    return parse_model(raw, str(source))
+
+
+def available_models() -> tuple[str, ...]:
+    """Names of the packaged models (the standard ones and the real marker sets)."""
+    folder = resources.files("gamodel") / "models"
+    return tuple(sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml")))
+
+
+def parse_model(raw: bytes, filename: str = "<memory>") -> Model:
+    """Validate YAML bytes into a :class:`Model`; every problem raises a one-line ModelError."""
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as err:
+        raise ModelError(f"is not UTF-8 text ({err.reason} at byte {err.start})", file=filename) from None
+    from gamodel import spec_parse  # the validator: one module owns the YAML rules
+
+    data, lines = spec_parse.safe_load(text, filename)
+    model = spec_parse.build_model(spec_parse.Ctx(filename, lines), data)
+    return dataclasses.replace(model, source=filename, source_sha256=hashlib.sha256(raw).hexdigest())
+
+
+# ---------------------------------------------------------------------------- writing back
+
+def with_params(model: Model, values: dict) -> Model:
+    """A copy of ``model`` with estimated parameters replaced by ``values`` {param name: value}."""
+    def upd(s: Scalar) -> Scalar:
+        return dataclasses.replace(s, value=float(values[s.name])) if s.estimate and s.name in values else s
+    segs = tuple(dataclasses.replace(s, length=upd(s.length)) for s in model.segments)
+    marks = tuple(dataclasses.replace(m, offset=tuple(upd(c) for c in m.offset)) for m in model.markers)
+    return dataclasses.replace(model, segments=segs, markers=marks)
+
+
+def to_dict(model: Model) -> dict:
+    """Plain data that :func:`parse_model` turns back into an equal model."""
+    return {
+        "name": model.name, "description": model.description,
+        "measurement_noise": model.measurement_noise,
+        "origin": {"name": model.origin.name, "position": list(model.origin.position),
+                   "noise": model.origin.noise},
+        "segments": [_segment_dict(s, model.origin.name) for s in model.segments],
+        "markers": [_marker_dict(m) for m in model.markers],
+    }
+
+
+def _segment_dict(s: Segment, root: str) -> dict:
+    j = s.joint
+    joint = {"type": j.type, "names": list(j.dof_names), "noise": list(j.noise),
+             "limits": [[math.degrees(lo), math.degrees(hi)] for lo, hi in j.limits]}
+    if j.type == "ball":
+        joint["order"] = j.axes
+    elif j.type == "swing":
+        joint["axes"] = j.axes
+    elif j.type == "hinge":
+        joint["axis"] = list(j.axis)
+    length = {"value": s.length.value, "estimate": True} if s.length.estimate else s.length.value
+    return {"name": s.name, "parent": "origin" if s.parent == root else s.parent, "length": length,
+            "direction": list(s.direction), "radius": s.radius, "joint": joint}
+
+
+def _marker_dict(m: Marker) -> dict:
+    out = {"name": m.name, "segment": m.segment, "at": m.at, "offset": [c.value for c in m.offset]}
+    if any(c.estimate for c in m.offset):
+        out["estimate_offset"] = True
+    return out
+
+
+def dump_model(model: Model) -> str:
+    """YAML text of ``model`` (load_model reads it back to an equal model)."""
+    header = f"# gamodel model {model.name!r}\n"
+    return header + yaml.safe_dump(to_dict(model), sort_keys=False, allow_unicode=True, width=100)

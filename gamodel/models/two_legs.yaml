@@ -1,0 +1,114 @@
+# Two legs sharing the mid-hip origin a (the paper's walking and tap-dance model, 8 markers).
+# Units: metres, degrees, rad/s^2, pixels. World: Z up, subject faces +X, +Y is the subject's left.
+name: two_legs
+description: Both legs sharing the origin a at mid-hip (the paper's N = 8 markers).
+origin:
+  name: a
+  position: [0.0, 0.0, 0.92]
+  noise: 1.0
+defaults: {joint_noise: 30.0, radius: 0.05}
+measurement_noise: 0.5
+segments:
+- name: l_hip
+  parent: origin
+  length: {value: 0.09, estimate: true}
+  direction: [0, 1, 0]
+  radius: 0.06
+  joint:
+    type: swing
+    axes: xz
+    limits:
+    - [-30, 30]
+    - [-35, 35]
+    noise: 15.0
+- name: l_thigh
+  parent: l_hip
+  length: {value: 0.45, estimate: true}
+  direction: [0, 0, -1]
+  radius: 0.07
+  joint:
+    type: ball
+    order: yxz
+    limits:
+    - [-120, 40]
+    - [-45, 45]
+    - [-60, 60]
+    noise: [40.0, 20.0, 20.0]
+- name: l_shank
+  parent: l_thigh
+  length: {value: 0.43, estimate: true}
+  direction: [0, 0, -1]
+  radius: 0.05
+  joint:
+    type: hinge
+    axis: [0, 1, 0]
+    limits:
+    - [0, 150]
+    noise: 60.0
+- name: l_foot
+  parent: l_shank
+  length: {value: 0.17, estimate: true}
+  direction: [0.88, 0, -0.475]
+  radius: 0.04
+  joint:
+    type: hinge
+    axis: [0, 1, 0]
+    limits:
+    - [-50, 50]
+    noise: 60.0
+- name: r_hip
+  parent: origin
+  length: {value: 0.09, estimate: true}
+  direction: [0, -1, 0]
+  radius: 0.06
+  joint:
+    type: swing
+    axes: xz
+    limits:
+    - [-30, 30]
+    - [-35, 35]
+    noise: 15.0
+- name: r_thigh
+  parent: r_hip
+  length: {value: 0.45, estimate: true}
+  direction: [0, 0, -1]
+  radius: 0.07
+  joint:
+    type: ball
+    order: yxz
+    limits:
+    - [-120, 40]
+    - [-45, 45]
+    - [-60, 60]
+    noise: [40.0, 20.0, 20.0]
+- name: r_shank
+  parent: r_thigh
+  length: {value: 0.43, estimate: true}
+  direction: [0, 0, -1]
+  radius: 0.05
+  joint:
+    type: hinge
+    axis: [0, 1, 0]
+    limits:
+    - [0, 150]
+    noise: 60.0
+- name: r_foot
+  parent: r_shank
+  length: {value: 0.17, estimate: true}
+  direction: [0.88, 0, -0.475]
+  radius: 0.04
+  joint:
+    type: hinge
+    axis: [0, 1, 0]
+    limits:
+    - [-50, 50]
+    noise: 60.0
+markers:
+- {name: l_hip, segment: l_hip}
+- {name: l_knee, segment: l_thigh}
+- {name: l_ankle, segment: l_shank}
+- {name: l_toe, segment: l_foot}
+- {name: r_hip, segment: r_hip}
+- {name: r_knee, segment: r_thigh}
+- {name: r_ankle, segment: r_shank}
+- {name: r_toe, segment: r_foot}

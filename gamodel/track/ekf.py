@@ -88,3 +88,57 @@ def rts_smooth(xs: np.ndarray, Ps: np.ndarray, x_preds: np.ndarray, P_preds: np.
         P = Ps[k] + C @ (Ps_s[k + 1] - P_preds[k + 1]) @ C.T
         Ps_s[k] = 0.5 * (P + P.T)
     return xs_s, Ps_s
+
+
+# ---------------------------------------------------------------------------- BLAS threads
+_SET = ("scipy_openblas_set_num_threads64_", "scipy_openblas_set_num_threads", "openblas_set_num_threads")
+_GET = ("scipy_openblas_get_num_threads64_", "scipy_openblas_get_num_threads", "openblas_get_num_threads")
+
+
+def _openblas_libs() -> list:
+    """(set, get) ctypes functions of every OpenBLAS loaded in this process (Linux; else [])."""
+    import ctypes
+
+    try:
+        with open("/proc/self/maps") as fh:
+            paths = sorted({ln.split()[-1] for ln in fh if "openblas" in ln.lower() and "/" in ln})
+    except OSError:
+        return []
+    out = []
+    for path in paths:
+        try:
+            lib = ctypes.CDLL(path)
+        except OSError:
+            continue
+        s = next((getattr(lib, n) for n in _SET if hasattr(lib, n)), None)
+        g = next((getattr(lib, n) for n in _GET if hasattr(lib, n)), None)
+        if s is not None and g is not None:
+            out.append((s, g))
+    return out
+
+
+class blas_threads:
+    """Context manager running OpenBLAS with ``n`` threads (restored on exit).
+
+    The filters work on small matrices (tens of rows), where OpenBLAS's threading costs far more
+    than it saves (a 48 x 48 Cholesky solve took 0.8 ms with 2 threads, 45 us with one).
+    """
+
+    def __init__(self, n: int = 1):
+        self.n, self._saved = int(n), []
+
+    def __enter__(self):
+        import ctypes
+
+        for s, g in _openblas_libs():
+            g.restype = ctypes.c_int
+            self._saved.append((s, g()))
+            s(ctypes.c_int(self.n))
+        return self
+
+    def __exit__(self, *exc):
+        import ctypes
+
+        for s, prev in self._saved:
+            s(ctypes.c_int(prev))
+        self._saved = []

@@ -29,6 +29,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.linalg import cho_solve, solve_triangular
 from scipy.special import logsumexp
 
 from gamodel.track.dynamics import ProcessModel
@@ -67,13 +68,19 @@ class ParticleFilter:
 
     def __init__(self, process: ProcessModel, n_particles: int = 500, limits=None,
                  rng: np.random.Generator | None = None, proposal: str = "linearised",
-                 resample_threshold: float = 0.5, keep_samples: bool = False):
+                 resample_threshold: float = 0.5, keep_samples: bool = False,
+                 kernel: float | None = None):
         if proposal not in PROPOSALS:
             raise ValueError(f"proposal must be one of {', '.join(PROPOSALS)} (got {proposal!r})")
         self.pm, self.n, self.proposal = process, int(n_particles), proposal
         self.rng = rng if rng is not None else np.random.default_rng(0)
         self.limits = None if limits is None else np.asarray(limits, dtype=float)
         self.resample_threshold, self.keep_samples = resample_threshold, keep_samples
+        # h^2 of the regularising kernel (linearised proposal); default: the Gaussian-optimal
+        # bandwidth h = (4 / (P (n_x + 2)))^(1 / (n_x + 4)) (~0.8 for 500 particles, 34 states)
+        d = process.n_x
+        h_opt = (4.0 / (self.n * (d + 2))) ** (1.0 / (d + 4))
+        self.kernel = float(h_opt**2 if kernel is None else kernel)
         self.samples: list[tuple[np.ndarray, np.ndarray]] = []
         self.X = np.zeros((self.n, process.n_x))
         self.logw = np.full(self.n, -np.log(self.n))
@@ -162,20 +169,28 @@ class ParticleFilter:
         return logsumexp(self._alpha, axis=0)
 
     def _linearised(self, Y, hyps, r_var, H) -> None:
-        Gq, W = self.pm.G[: self.pm.n_q], self.pm.sigma_w**2
-        Hw_all = H @ Gq
+        w, nq = self.weights, self.pm.n_q
+        xbar = w @ self.X
+        D = self.X - xbar
+        Sig = (D * w[:, None]).T @ D
+        a = np.sqrt(1.0 - self.kernel)
+        Xc = xbar + a * D  # Liu-West shrinkage keeps the mean and the covariance
+        B = self.pm.Q + self.kernel * Sig  # kernel (n_x, n_x)
+        dq = (a - 1.0) * D[:, :nq]
         L, means, chols = [], [], []
         for h in hyps:
-            ll, mu, C = _woodbury_terms(h.z - Y[:, h.rows], Hw_all[h.rows], W, r_var)
-            L.append(ll), means.append(mu), chols.append(C)
+            Hh = H[h.rows]
+            E = h.z - Y[:, h.rows] - dq @ Hh.T
+            ll, Kt, cov = _gaussian_terms(E, Hh, B, r_var)
+            L.append(ll), means.append(E @ Kt), chols.append(_chol_psd(cov))
         loglik = self._mixture(np.stack(L), hyps)
         choice = self._choose(self._alpha)
-        eps = self.rng.standard_normal((self.n, W.size))
-        w = np.empty((self.n, W.size))
+        eps = self.rng.standard_normal((self.n, self.pm.n_x))
+        X = Xc.copy()
         for j, (mu, C) in enumerate(zip(means, chols)):
             sel = choice == j
-            w[sel] = mu[sel] + eps[sel] @ C.T
-        self.X = self.X + w @ self.pm.G.T
+            X[sel] += mu[sel] + eps[sel] @ C.T
+        self.X = X
         self._enforce_limits()
         self._finish(loglik)
 
@@ -220,16 +235,23 @@ class ParticleFilter:
         self.X[:, self.pm.vel_index[has]] = V
 
 
-def _woodbury_terms(E: np.ndarray, Hw: np.ndarray, W: np.ndarray, r_var: float):
-    """For residuals E (P, m), H_w (m, n_w), W (n_w,) and R = r_var I: per-particle
-    log N(e; 0, H_w W H_w^T + R) (P,), proposal means of w (P, n_w), and chol(Sigma_w)."""
-    m = E.shape[1]
-    A = np.diag(1.0 / W) + Hw.T @ Hw / r_var  # Sigma_w^-1
-    La = np.linalg.cholesky(A)
-    B = E @ Hw / r_var  # (P, n_w)
-    V = np.linalg.solve(La, B.T)  # La^-1 b
-    maha = np.einsum("pm,pm->p", E, E) / r_var - np.einsum("wp,wp->p", V, V)
-    logdet = m * np.log(r_var) + 2 * np.log(np.diag(La)).sum() + np.log(W).sum()
-    mu = np.linalg.solve(La.T, V).T  # Sigma_w b
-    C = np.linalg.inv(La).T  # Sigma_w = C C^T
-    return -0.5 * (maha + logdet + m * LOG_2PI), mu, C
+def _gaussian_terms(E: np.ndarray, H: np.ndarray, B: np.ndarray, r_var: float):
+    """Linearised update of kernels N(x_i, B) by residuals E (P, m), H (m, n_q), R = r_var I:
+    per-particle log N(e_i; 0, S) (P,) with S = H B_qq H^T + R, K^T (m, n_x) and the kernel
+    posterior covariance B - K S K^T (n_x, n_x)."""
+    nq, m = H.shape[1], H.shape[0]
+    BHt = B[:, :nq] @ H.T  # (n_x, m)
+    S = H @ BHt[:nq] + r_var * np.eye(m)
+    L = np.linalg.cholesky(S)
+    V = solve_triangular(L, E.T, lower=True, check_finite=False)  # (m, P)
+    maha = np.einsum("mp,mp->p", V, V)
+    logdet = 2.0 * np.log(np.diag(L)).sum()
+    Kt = cho_solve((L, True), BHt.T, check_finite=False)  # S^-1 H B = K^T
+    return -0.5 * (maha + logdet + m * LOG_2PI), Kt, B - BHt @ Kt
+
+
+def _chol_psd(C: np.ndarray) -> np.ndarray:
+    """Cholesky factor of a symmetric positive semi-definite C (tiny jitter added)."""
+    C = 0.5 * (C + C.T)
+    jitter = 1e-12 * max(float(np.trace(C)) / len(C), 1e-300)
+    return np.linalg.cholesky(C + jitter * np.eye(len(C)))

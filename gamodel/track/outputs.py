@@ -68,3 +68,113 @@ class Recorder:
                            tracker.p.copy(), self.reinit, tm, self.init_info, self.cov, samples)
 
 
+
+# ---------------------------------------------------------------------------- smoothing
+
+def segments(status: np.ndarray) -> list[tuple[int, int]]:
+    """Uninterrupted filter runs [lo, hi) of a status history (T,): a LOST frame ends one and a
+    REINIT frame starts a new one."""
+    out, lo = [], None
+    for k, s in enumerate(status.tolist()):
+        if s == LOST or (s == REINIT and lo is not None):
+            if lo is not None:
+                out.append((lo, k))
+            lo = None if s == LOST else k
+        elif lo is None:
+            lo = k
+    if lo is not None:
+        out.append((lo, len(status)))
+    return out
+
+
+def smooth(result: TrackResult, F: np.ndarray) -> TrackResult:
+    """RTS-smoothed copy of an EKF result (needs ``keep_covariances``), run per segment."""
+    from gamodel.track.ekf import rts_smooth
+
+    cov = result.covariances
+    if cov is None:
+        raise ValueError("smoothing needs a run with keep_covariances=True")
+    x, std = result.x.copy(), result.std.copy()
+    for lo, hi in segments(result.status):
+        xs, Ps = rts_smooth(result.x[lo:hi], cov["P"][lo:hi], cov["x_pred"][lo:hi],
+                            cov["P_pred"][lo:hi], F)
+        x[lo:hi] = xs
+        std[lo:hi] = np.sqrt(np.maximum(np.diagonal(Ps, axis1=1, axis2=2), 0.0))
+    return TrackResult(result.frames, x, std, result.assign, result.status, result.nis,
+                       result.p, result.reinit_frames, result.timings, result.init_info,
+                       None, result.samples)
+
+
+# ---------------------------------------------------------------------------- run folder
+
+def marker_positions(module, result: TrackResult, backend=None) -> np.ndarray:
+    """(T, N_MARKER, 3) metres from the estimated states, NaN where nothing was estimated."""
+    be = backend or getattr(module, "c", None) or module
+    q = result.x[:, : module.N_STATE]
+    ok = np.isfinite(q).all(axis=1)
+    out = np.full((len(q), module.N_MARKER, 3), np.nan)
+    if ok.any():
+        out[ok] = be.markers_batch(np.ascontiguousarray(q[ok]), result.p)
+    return out
+
+
+def state_columns(module, pm) -> tuple[list[str], np.ndarray]:
+    """state.csv names (positions, then ``<name>_dot`` velocities) and their x indices."""
+    names = list(module.STATE_NAMES)
+    has = np.flatnonzero(pm.vel_index >= 0)
+    names += [f"{module.STATE_NAMES[j]}_dot" for j in has]
+    return names, np.concatenate([np.arange(pm.n_q), pm.vel_index[has]])
+
+
+def association_rows(result: TrackResult, detections, cam_names, marker_names):
+    """Every detection of every frame with the marker the chosen hypothesis gave it ('' = false
+    alarm): (frame (K,), camera names, det_index (K,), marker names)."""
+    frames, cams, dets, marks = [], [], [], []
+    T, M, _ = result.assign.shape
+    for k in range(T):
+        per = detections.per_camera(k) if hasattr(detections, "per_camera") else detections[k]
+        for m in range(M):
+            label = [""] * len(per[m])
+            for n, d in enumerate(result.assign[k, m].tolist()):
+                if d >= 0:
+                    label[d] = marker_names[n]
+            frames += [k] * len(label)
+            cams += [cam_names[m]] * len(label)
+            dets += range(len(label))
+            marks += label
+    return np.array(frames, dtype=np.int64), cams, np.array(dets, dtype=np.int64), marks
+
+
+def write_run(folder, module, pm, result: TrackResult, detections, cam_names,
+              report: dict) -> None:
+    """Write markers.csv, state.csv, associations.csv and report.json into ``folder`` (the
+    temporary folder of gamodel.io.output_dir)."""
+    from pathlib import Path
+
+    from gamodel import io
+
+    folder = Path(folder)
+    X = marker_positions(module, result)
+    io.write_markers(folder / "markers.csv", result.frames, module.MARKER_NAMES, X)
+    names, idx = state_columns(module, pm)
+    io.write_states(folder / "state.csv", result.frames, names, result.x[:, idx],
+                    result.std[:, idx])
+    io.write_associations(folder / "associations.csv",
+                          *association_rows(result, detections, cam_names, module.MARKER_NAMES))
+    io.write_json(folder / "report.json", report)
+
+
+def run_report(module, result: TrackResult, settings: dict) -> dict:
+    """report.json content: settings, fitted parameters, re-initialisations, timings."""
+    T = len(result.frames)
+    tm = {k: v for k, v in result.timings.items() if not k.startswith("assoc.n_")}
+    per_frame = {k: v / max(T, 1) * 1e6 for k, v in tm.items() if k != "frames_per_second"}
+    return {
+        "model": module.MODEL_NAME, "settings": settings, "frames": T,
+        "params": dict(zip(module.PARAM_NAMES, result.p.tolist())),
+        "reinitialised_frames": list(result.reinit_frames), "initialisations": result.init_info,
+        "frames_tracked": int((result.status != LOST).sum()),
+        "frames_lost": int((result.status == LOST).sum()),
+        "timings_s": tm, "timings_us_per_frame": per_frame,
+        "fps": tm.get("frames_per_second"),
+    }

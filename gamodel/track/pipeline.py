@@ -311,7 +311,8 @@ class Tracker:
         tm["association"] += t3 - t2
         tm["update"] += t4 - t3
         for key, val in (getattr(self.associator, "last_timings", None) or {}).items():
-            tm["assoc." + key] = tm.get("assoc." + key, 0.0) + float(val)
+            if not key.startswith("n_"):
+                tm["assoc." + key] = tm.get("assoc." + key, 0.0) + float(val)
 
     @property
     def _centres(self) -> np.ndarray:

@@ -1,0 +1,127 @@
+"""``gamodel track``: track a subject from unlabelled detections (association + EKF or PF).
+
+Writes markers.csv, state.csv, associations.csv and report.json (docs/formats.md) into --out,
+atomically. The filters, association and loss handling are described in docs/tracking.md.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from gamodel.errors import InputError
+
+
+def add_parser(subparsers) -> None:
+    p = subparsers.add_parser("track", help="track markers from unlabelled detections",
+                              description=__doc__.splitlines()[0])
+    p.add_argument("--model", required=True, help="standard model name or a model .yaml / generated .py")
+    p.add_argument("--calib", type=Path, required=True, help="calibration TOML")
+    p.add_argument("--detections", type=Path, required=True, help="detections.csv")
+    p.add_argument("--fps", type=float, required=True, help="frames per second")
+    p.add_argument("--out", type=Path, required=True, help="output folder")
+    p.add_argument("--filter", choices=("ekf", "pf"), default="ekf", help="filter (default ekf)")
+    p.add_argument("--particles", type=int, default=500, help="particles for --filter pf (default 500)")
+    p.add_argument("--smooth", action="store_true", help="RTS smoother after the EKF")
+    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar or summary")
+    p.add_argument("--overwrite", action="store_true", help="replace an existing --out folder")
+    p.add_argument("--init-state", type=Path, default=None,
+                   help="state CSV (truth_state.csv / state.csv layout): start from its first row")
+    p.add_argument("--lengths", choices=("fit", "fixed"), default="fit",
+                   help="fit subject lengths at start-up (default) or keep the model's")
+    p.add_argument("--association", choices=("full", "nn"), default="full",
+                   help="the paper's multi-camera association (default) or nearest neighbour")
+    p.add_argument("--origin", choices=("constant_velocity", "random_walk"),
+                   default="constant_velocity", help="origin process model (default constant_velocity)")
+    p.set_defaults(run=run)
+
+
+def _check_args(args) -> None:
+    if not (math.isfinite(args.fps) and args.fps > 0):
+        raise InputError(f"must be a finite number > 0 (got {args.fps})", key="--fps")
+    if args.particles < 10:
+        raise InputError(f"must be >= 10 (got {args.particles})", key="--particles")
+    if args.smooth and args.filter != "ekf":
+        raise InputError("works with --filter ekf only", key="--smooth")
+    for key in ("calib", "detections", "init_state"):
+        path = getattr(args, key)
+        if path is not None and not path.is_file():
+            raise InputError("file not found", file=str(path))
+
+
+def read_init_state(path, module, fps: float):
+    """(q, q_dot) from a state CSV: its first row, the velocity from the first two rows."""
+    from gamodel import io
+
+    table = io.read_states(path, names=list(module.STATE_NAMES))
+    if len(table.frames) == 0 or not np.isfinite(table.values[0]).all():
+        raise InputError("needs a first row with every state finite", file=str(path))
+    q = table.values[0]
+    qdot = np.zeros_like(q)
+    if len(table.frames) > 1 and np.isfinite(table.values[1]).all():
+        gap = max(int(table.frames[1] - table.frames[0]), 1)
+        qdot = (table.values[1] - q) * fps / gap
+    return q, qdot
+
+
+def _progress(enabled: bool):
+    if not enabled:
+        return None
+
+    def bar(k: int, T: int) -> None:
+        if k % 50 == 0 or k == T - 1:
+            done = int(40 * (k + 1) / T)
+            sys.stderr.write(f"\rtracking [{'#' * done}{'.' * (40 - done)}] {k + 1}/{T}")
+            if k == T - 1:
+                sys.stderr.write("\n")
+            sys.stderr.flush()
+
+    return bar
+
+
+def build_tracker(args, module, cams):
+    """Tracker configured from the command-line arguments."""
+    from gamodel.track import association
+    from gamodel.track.pipeline import Tracker, TrackerConfig
+
+    cfg = TrackerConfig(filter=args.filter, n_particles=args.particles, seed=args.seed,
+                        fit_lengths=args.lengths == "fit", origin=args.origin,
+                        keep_covariances=args.smooth)
+    kind = association.Associator if args.association == "full" else association.NearestNeighbourAssociator
+    return Tracker(module, cams, args.fps, cfg, associator=kind())
+
+
+def settings(args) -> dict:
+    keys = ("model", "calib", "detections", "fps", "filter", "particles", "smooth", "seed",
+            "init_state", "lengths", "association", "origin")
+    return {k: (str(getattr(args, k)) if isinstance(getattr(args, k), Path) else getattr(args, k))
+            for k in keys}
+
+
+def run(args) -> int:
+    from gamodel import io, model
+    from gamodel.camera import load_calibration
+    from gamodel.track import outputs
+
+    _check_args(args)
+    module = model.load(args.model)
+    cams = load_calibration(args.calib)
+    det = io.read_detections(args.detections, cameras=[c.name for c in cams])
+    init = read_init_state(args.init_state, module, args.fps) if args.init_state else None
+    tracker = build_tracker(args, module, cams)
+    show = not args.quiet and sys.stderr.isatty()
+    result = tracker.run(det, init_state=init, progress=_progress(show))
+    if args.smooth:
+        result = outputs.smooth(result, tracker.pm.F)
+    report = outputs.run_report(module, result, settings(args))
+    with io.output_dir(args.out, overwrite=args.overwrite) as folder:
+        outputs.write_run(folder, module, tracker.pm, result, det, [c.name for c in cams], report)
+    if not args.quiet:
+        print(f"tracked {report['frames_tracked']}/{report['frames']} frames at "
+              f"{report['fps']:.0f} frames/s, re-initialised at {report['reinitialised_frames']}; "
+              f"wrote {args.out}")
+    return 0

@@ -97,7 +97,7 @@ def _back_and_forth(t, length: float, speed: float):
     grid = np.linspace(0.0, 0.5, 4001)
     mean_half = np.trapezoid(sq(grid), grid) / 0.5          # mean |velocity| / speed over a pass
     period = 2.0 * length / (speed * mean_half)
-    fine = np.linspace(0.0, t[-1] + 1.0 / 600 if len(t) else 0.0, max(2, 10 * len(t) + 2))
+    fine = np.arange(0.0, (t[-1] if len(t) else 0.0) + 0.01, 1.0 / 2400)   # fps-independent
     v = speed * sq(fine / period)
     s = np.concatenate([[0.0], np.cumsum(0.5 * (v[1:] + v[:-1]) * np.diff(fine))])
     return np.interp(t, fine, s)
@@ -151,7 +151,7 @@ def _tap_moves(tau, t, f):
     """Gesture-leg targets (thigh_y, thigh_x, knee, foot) per 4 s bar for the left (0-2 s) and
     right (2-4 s) legs; ``f`` the tap rate (Hz). Returns {side: (4, T) rad}."""
     w = 2 * np.pi * f * t
-    shuffle = np.array([-0.22 - 0.16 * np.sin(w), 0 * t, 0.5 + 0.2 * np.sin(w + 1.0),
+    shuffle = np.array([-0.22 - 0.12 * np.sin(w), 0 * t, 0.5 + 0.15 * np.sin(w + 1.0),
                         0.25 + 0.3 * np.sin(w + 0.5)])
     cross = np.array([-0.35 + 0 * t, -0.26 + 0 * t, 0.45 + 0.12 * np.sin(0.75 * w),
                       0.3 + 0.28 * np.sin(0.75 * w)])
@@ -192,6 +192,28 @@ def tap_dance(module, fps: float = 60.0, duration: float = 20.0, seed: int = 0) 
     return st.Q
 
 
+def _shorten_leg(module, st: _State, side: str, k: int, fps: float, iterations: int = 20) -> None:
+    """Where the foot of leg ``side`` (column k of floor_clearance) would go through the floor,
+    bend that leg (knee += lam, hip flexion += lam / 2, the smallest lam >= 0 found by
+    bisection) so the foot just brushes the floor instead, as a tap or shuffle does."""
+    def clearance(lam):
+        Q = st.Q.copy()
+        Q[:, st.index[f"{side}_thigh_y"]] -= 0.5 * lam
+        Q[:, st.index[f"{side}_shank_angle"]] += lam
+        return floor_clearance(module, Q)[:, [k, k + 2]].min(axis=1)
+    need = clearance(np.zeros(len(st.Q))) < 0
+    lo, hi = np.zeros(len(st.Q)), np.where(need, 0.8, 0.0)
+    for _ in range(iterations):
+        mid = 0.5 * (lo + hi)
+        ok = clearance(mid) >= 0
+        lo, hi = np.where(ok, lo, mid), np.where(ok, mid, hi)
+    from scipy.ndimage import gaussian_filter1d, maximum_filter1d
+    smooth = gaussian_filter1d(maximum_filter1d(hi, int(0.15 * fps) | 1), 0.033 * fps, mode="nearest")
+    lam = np.maximum(hi, smooth)
+    st[f"{side}_thigh_y"] = st[f"{side}_thigh_y"] - 0.5 * lam
+    st[f"{side}_shank_angle"] = st[f"{side}_shank_angle"] + lam
+
+
 def _stand_on_support(module, st: _State, left_weight, fps: float) -> None:
     """Set a_z so the supporting foot (blend: left_weight (T,) in [0, 1]) stands on the floor,
     then lift smoothly wherever the gesturing foot would go through the floor."""
@@ -199,6 +221,8 @@ def _stand_on_support(module, st: _State, left_weight, fps: float) -> None:
     c = floor_clearance(module, st.Q)                        # (T, 4): l heel, r heel, l toe, r toe
     foot = np.stack([_softmin(c[:, [0, 2]]), _softmin(c[:, [1, 3]])], axis=1)
     st["a_z"] = st["a_z"] - (left_weight * foot[:, 0] + (1 - left_weight) * foot[:, 1])
+    for k, side in enumerate("lr"):
+        _shorten_leg(module, st, side, k, fps)
     deficit = np.maximum(0.0, -floor_clearance(module, st.Q).min(axis=1))
     env = gaussian_filter1d(maximum_filter1d(deficit, size=int(0.25 * fps) | 1), 0.04 * fps,
                             mode="nearest")

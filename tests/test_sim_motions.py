@@ -1,0 +1,141 @@
+"""The paper's motions: ranges, floor contact, smoothness, determinism, staying in view."""
+
+import numpy as np
+import pytest
+
+from gamodel import model
+from gamodel.sim import motions as M
+from gamodel.sim.detections import default_rig
+
+DEG = np.pi / 180
+
+
+@pytest.fixture(scope="module")
+def takes():
+    out = {}
+    for name, (model_name, fn) in M.MOTIONS.items():
+        mod = model.load(model_name)
+        out[name] = (mod, fn(mod, fps=60, duration=20.0, seed=0))
+    return out
+
+
+def col(mod, Q, name):
+    return Q[:, mod.STATE_NAMES.index(name)]
+
+
+def mk(mod, X, name):
+    return X[:, mod.MARKER_NAMES.index(name)]
+
+
+@pytest.mark.parametrize("name", sorted(M.MOTIONS))
+def test_shape_limits_and_determinism(takes, name):
+    mod, Q = takes[name]
+    assert Q.shape == (1200, mod.N_STATE) and np.isfinite(Q).all()
+    lo, hi = mod.LIMITS[:, 0], mod.LIMITS[:, 1]
+    assert ((Q >= lo - 1e-12) & (Q <= hi + 1e-12)).all(), "a joint leaves its YAML limits"
+    fn = M.MOTIONS[name][1]
+    assert np.array_equal(fn(mod, fps=60, duration=20.0, seed=0), Q)
+    other = fn(mod, fps=60, duration=20.0, seed=1)
+    assert not np.allclose(other, Q)
+    moving = np.ptp(Q, axis=0) > 1e-3                                # small subject variation
+    assert np.allclose(np.ptp(other, axis=0)[moving], np.ptp(Q, axis=0)[moving], rtol=0.3)
+
+
+@pytest.mark.parametrize("name,bound,fps_tol", [("walking", 150.0, 1e-6), ("tap_dance", 800.0, 0.1),
+                                                ("golf", 400.0, 1e-9)])
+def test_smooth_no_jumps(takes, name, bound, fps_tol):
+    """Angular accelerations (finite differences at 60 fps) stay bounded: no jumps anywhere."""
+    mod, Q = takes[name]
+    acc = np.abs(np.diff(Q, 2, axis=0)) * 60.0 ** 2
+    assert acc.max() < bound
+    # and the trajectory sampled at 120 fps agrees with the 60 fps one at shared instants
+    fine = M.MOTIONS[name][1](mod, fps=120, duration=20.0, seed=0)
+    assert np.abs(fine[::2] - Q).max() < fps_tol    # tap_dance: floor lift filtered per frame
+
+
+@pytest.mark.parametrize("name", ["walking", "tap_dance"])
+def test_knees_and_feet(takes, name):
+    mod, Q = takes[name]
+    for side in "lr":
+        assert col(mod, Q, f"{side}_shank_angle").min() >= 0.0      # never hyperextends
+    clear = M.floor_clearance(mod, Q)
+    assert clear.min() > -1e-6                                      # never through the floor
+    assert clear.min(axis=1).max() < 0.05                           # some foot near it (tap: hops)
+    assert np.median(clear.min(axis=1)) < 0.01
+
+
+def test_walking_gait(takes):
+    mod, Q = takes["walking"]
+    X = mod.markers_batch(Q)
+    vx = np.diff(col(mod, Q, "a_x")) * 60
+    cruise = np.abs(vx) > 0.5 * np.abs(vx).max()
+    assert 1.2 < np.median(np.abs(vx[cruise])) < 1.36                  # ~1.3 m/s
+    assert np.ptp(col(mod, Q, "a_x")) == pytest.approx(3 * 1.3 * 1.1, rel=0.1)   # 3-stride walkway
+    hip = -col(mod, Q, "l_thigh_y") / DEG
+    knee, ankle = col(mod, Q, "l_shank_angle") / DEG, col(mod, Q, "l_foot_angle") / DEG
+    assert 20 < hip.max() < 32 and -20 < hip.min() < -8
+    assert 55 < knee.max() < 70 and knee.min() < 6
+    assert -20 < ankle.min() < -5 and 10 < ankle.max() < 22
+    bob = col(mod, Q, "a_z")[1:][cruise]
+    assert 0.01 < np.ptp(bob) < 0.07
+    # the legs pass each other (ankle order along X swaps) about twice per stride
+    order = np.sign(mk(mod, X, "l_ankle")[:, 0] - mk(mod, X, "r_ankle")[:, 0])
+    passes = np.count_nonzero(np.diff(order) != 0)
+    assert passes >= 20
+    # half-cycle phase offset: right knee curve = left knee curve shifted by half a stride
+    assert np.corrcoef(col(mod, Q, "l_shank_angle"), col(mod, Q, "r_shank_angle"))[0, 1] < 0.2
+
+
+def test_walking_cycle_time(takes):
+    """During cruise the knee flexion peaks ~1.1 s apart."""
+    mod, Q = takes["walking"]
+    knee = col(mod, Q, "l_shank_angle")
+    peaks = np.flatnonzero((knee[1:-1] > knee[:-2]) & (knee[1:-1] >= knee[2:]) & (knee[1:-1] > 0.9))
+    gaps = np.diff(peaks) / 60.0
+    assert 1.0 < np.median(gaps) < 1.25
+
+
+def test_tap_dance(takes):
+    mod, Q = takes["tap_dance"]
+    X = mod.markers_batch(Q)
+    assert np.ptp(Q[:, :2], axis=0).max() < 0.1                       # origin nearly still
+    la, ra = mk(mod, X, "l_ankle"), mk(mod, X, "r_ankle")
+    crossing = (la[:, 1] < ra[:, 1]) & (la[:, 0] > ra[:, 0] + 0.05)
+    assert crossing.sum() > 60                                         # left crosses in front
+    f = np.fft.rfftfreq(len(Q), 1 / 60)
+    for side in "lr":
+        foot = col(mod, Q, f"{side}_foot_angle")
+        spec = np.abs(np.fft.rfft(foot - foot.mean()))
+        assert f[f > 1.0][spec[f > 1.0].argmax()] > 1.5                # taps at several Hz
+    speed = np.linalg.norm(np.diff(mk(mod, X, "l_toe"), axis=0), axis=1) * 60
+    assert speed.max() > 3.0
+
+
+def test_golf(takes):
+    mod, Q = takes["golf"]
+    X = mod.markers_batch(Q)
+    hand_speed = np.linalg.norm(np.diff(mk(mod, X, "r_hand"), axis=0), axis=1) * 60
+    assert hand_speed.max() > 6.0                                      # fast downswing
+    # arms cross the body: each wrist reaches beyond the opposite shoulder
+    assert (mk(mod, X, "l_wrist")[:, 1] < mk(mod, X, "r_shoulder")[:, 1]).any()
+    assert (mk(mod, X, "r_wrist")[:, 1] > mk(mod, X, "l_shoulder")[:, 1]).any()
+    turn = col(mod, Q, "l_shoulder_z")
+    assert turn.min() < -60 * DEG and turn.max() > 60 * DEG
+    assert np.array_equal(turn, col(mod, Q, "r_shoulder_z"))          # rigid shoulder turn
+    # one swing every ~2.8 s: address (turn ~ 0) recurs
+    assert np.abs(turn[: int(0.3 * 60)]).max() < 1e-6
+
+
+@pytest.mark.parametrize("name", sorted(M.MOTIONS))
+def test_default_rig_sees_everything_for_20_s(takes, name):
+    mod, Q = takes[name]
+    cams, _ = default_rig(name, 3)
+    X = mod.markers_batch(Q).reshape(-1, 3)
+    for cam in cams:
+        assert cam.visible(X, margin=10.0).all(), f"{cam.name} loses a marker in {name}"
+
+
+def test_bad_duration():
+    from gamodel.errors import InputError
+    with pytest.raises(InputError):
+        M.walking(model.load("two_legs"), duration=0)

@@ -9,7 +9,7 @@ import sys
 
 from gamodel.errors import GamodelError
 
-COMMANDS = ("generate", "simulate")
+COMMANDS = ("generate", "simulate", "track")
 
 
 def build_parser() -> argparse.ArgumentParser:

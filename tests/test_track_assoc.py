@@ -126,26 +126,66 @@ def test_pr_disambiguates_markers_close_in_one_camera():
     assert wins_plain <= 2  # without P_R camera 0 swaps the pair
 
 
-def test_exhaustive_matches_brute_force_combination_scores():
+def _brute_force_joint(cams, dets, uv_pred, S, pd, fa_rate, sigma, gate_prob):
+    """Every joint hypothesis inside the gate, scored from scratch (scipy densities, cv-free DLT)."""
+    from scipy.stats import multivariate_normal
+
+    from gamodel.track.gating import gate_threshold
+    from gamodel.triangulate import triangulate
+    M, N = uv_pred.shape[:2]
+    lam = fa_rate / (SIZE[0] * SIZE[1])
+    per_cam = []
+    for m in range(M):
+        opts = []
+        for n in range(N):
+            o = [(-1, -np.log(1 - pd[m, n]))]
+            for q, z in enumerate(dets[m]):
+                e = z - uv_pred[m, n]
+                if e @ np.linalg.solve(S[m, n], e) <= gate_threshold(gate_prob):
+                    ll = multivariate_normal(uv_pred[m, n], S[m, n]).logpdf(z)
+                    o.append((q, -(np.log(pd[m, n]) + ll - np.log(lam))))
+            opts.append(o)
+        hyps = []
+        for combo in itertools.product(*opts):
+            used = [q for q, _ in combo if q >= 0]
+            if len(used) == len(set(used)):
+                hyps.append((np.array([q for q, _ in combo]), sum(c for _, c in combo)))
+        per_cam.append(hyps)
+    cache, scores = {}, []
+    for joint in itertools.product(*per_cam):
+        A = np.stack([h[0] for h in joint])
+        cost = sum(h[1] for h in joint)
+        for n in range(N):
+            key = tuple(A[:, n])
+            if key not in cache:
+                ms = np.flatnonzero(A[:, n] >= 0)
+                cache[key] = 0.0
+                if ms.size >= 2:
+                    _, res = triangulate(np.array([dets[m][A[m, n]] for m in ms]), cams[ms])
+                    cache[key] = 0.5 * (res ** 2).sum() / sigma ** 2
+            cost += cache[key]
+        scores.append((cost, A))
+    scores.sort(key=lambda x: x[0])
+    return scores
+
+
+@pytest.mark.parametrize("use_pr", [True, False])
+def test_matches_brute_force_over_the_whole_gated_space(use_pr):
     rng = np.random.default_rng(6)
     cams = _rig()
-    dets, truth, uv_pred, S = _scene(rng, cams, _body(rng, 5), miss_p=0.2, fa_rate=2.0)
-    assoc = Associator(B=4, n_best=64)
-    hyps = assoc.camera_hypotheses(uv_pred, S, None, np.ones((3, 5), bool), dets, np.tile(SIZE, (3, 1)))
-    got = _run(assoc, cams, dets, uv_pred, S)
-    ref = []
-    from gamodel.triangulate import triangulate
-    for combo in itertools.product(*[range(len(h)) for h in hyps]):
-        cost = sum(hyps[m][b][1] for m, b in enumerate(combo))
-        A = np.stack([hyps[m][b][0] for m, b in enumerate(combo)])
-        for n in range(5):
-            ms = np.flatnonzero(A[:, n] >= 0)
-            if ms.size >= 2:
-                _, res = triangulate(np.array([dets[m][A[m, n]] for m in ms]), cams[ms])
-                cost += 0.5 * (res ** 2).sum() / assoc.pr_sigma_px ** 2
-        ref.append(cost)
-    ref = np.sort(ref)[:len(got)]
-    np.testing.assert_allclose([-h.log_score for h in got], ref, rtol=1e-7, atol=1e-6)
+    dets, truth, uv_pred, S = _close_pair_scene(rng, cams)
+    dets[1] = np.concatenate([dets[1], dets[1][truth[1, 2]][None] + [2.0, -1.0]])   # clutter
+    dets[2] = np.concatenate([dets[2], dets[2][truth[2, 3]][None] + [-1.5, 1.0]])
+    pd = np.full((3, 4), 0.9)
+    assoc = Associator(B=1000, n_best=25, use_pr=use_pr, pr_sigma_px=0.7, false_alarm_rate=2.0)
+    got = _run(assoc, cams, dets, uv_pred, S, pd)
+    assert assoc.last_timings["n_blocks"] == 1          # the close pair is coupled in camera 0
+    ref = _brute_force_joint(cams, dets, uv_pred, S, pd, 2.0, 0.7 if use_pr else np.inf,
+                             assoc.gate_prob)
+    np.testing.assert_allclose([-h.log_score for h in got], [c for c, _ in ref[:25]],
+                               rtol=1e-9, atol=1e-7)
+    assert np.array_equal(got[0].assign, ref[0][1])
+    assert len({h.assign.tobytes() for h in got}) == len(got)
 
 
 def test_beam_search_agrees_with_exhaustive_on_easy_frames():

@@ -35,7 +35,7 @@ import numpy as np
 
 from gamodel.projection import project, undistort
 from gamodel.track.gating import gate_frame
-from gamodel.track.murty import _merge, k_best_sparse
+from gamodel.track.murty import k_best_sparse, merge_sums
 from gamodel.triangulate import normalised_projections, triangulate_normalised
 
 __all__ = ["JointHypothesis", "Associator", "NearestNeighbourAssociator", "count_combinations"]
@@ -117,14 +117,68 @@ class _Frame:
         return out
 
 
-class Associator:
-    """Multi-camera association with per-camera Murty k-best and P_R combination scoring.
+def _link_markers(gated, N):
+    """Block label (N,) per marker: markers sharing a gated detection in any camera are linked."""
+    parent = list(range(N))
 
-    B: hypotheses kept per camera; n_best: joint hypotheses returned; gate_prob: chi-square gate
-    probability; pd0: P_D used when ``pd`` is None; false_alarm_rate: expected false alarms per
-    camera per frame (spread uniformly over the image); use_pr: add the triangulation term;
-    pr_sigma_px: per-view reprojection residual std (px) of a correct multi-view assignment;
-    max_combinations / beam_width: exhaustive scoring limit and beam size above it.
+    def find(x):
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    for g in gated:
+        if g.cols.size < 2:
+            continue
+        order = np.argsort(g.cols, kind="stable")
+        c, r = g.cols[order], g.rows[order]
+        for i in np.flatnonzero(c[1:] == c[:-1]).tolist():
+            ra, rb = find(int(r[i])), find(int(r[i + 1]))
+            if ra != rb:
+                parent[ra] = rb
+    return np.array([find(x) for x in range(N)])
+
+
+def _option_table(gated, pair_costs, miss, markers, M):
+    """Per-camera options of independent markers: cost (M, n, J), det (M, n, J); option 0 = miss."""
+    N = miss.shape[1]
+    local = np.full(N, -1)
+    local[markers] = np.arange(markers.size)
+    sel = [local[g.rows] >= 0 for g in gated]
+    counts = np.array([np.bincount(g.rows[s], minlength=N) for g, s in zip(gated, sel)])
+    J = 1 + int(counts[:, markers].max(initial=0))
+    cost = np.full((M, markers.size, J), np.inf)
+    det = np.full((M, markers.size, J), -1)
+    cost[:, :, 0] = miss[:, markers]
+    for m, (g, s) in enumerate(zip(gated, sel)):
+        rows = g.rows[s]                                   # sorted by marker
+        starts = np.cumsum(counts[m]) - counts[m]
+        j = 1 + np.arange(rows.size) - starts[rows]
+        cost[m, local[rows], j] = pair_costs[m][s]
+        det[m, local[rows], j] = g.cols[s]
+    return cost, det
+
+
+def _grid(cost, det):
+    """All option combinations over cameras: totals (n, J^M) and detection tuples (n, J^M, M)."""
+    M, n, J = cost.shape
+    tot, tup = cost[0], det[0][:, :, None]
+    for m in range(1, M):
+        tot = (tot[:, :, None] + cost[m][:, None, :]).reshape(n, -1)
+        tup = np.concatenate([np.repeat(tup, J, axis=1),
+                              np.tile(det[m], (1, tup.shape[1]))[:, :, None]], axis=2)
+    return tot, tup
+
+
+class Associator:
+    """Multi-camera association: per-camera k-best (Murty), P_R over camera combinations.
+
+    B: hypotheses kept per camera for coupled markers; n_best: joint hypotheses returned;
+    gate_prob: chi-square gate probability; pd0: P_D used when ``pd`` is None;
+    false_alarm_rate: expected false alarms per camera per frame (uniform over the image);
+    use_pr: add the triangulation term; pr_sigma_px: per-view reprojection residual std (px) of
+    a correct multi-view assignment; max_combinations / beam_width: exhaustive-scoring limit
+    per block and the beam size above it.
     """
 
     def __init__(self, B: int = 8, n_best: int = 5, gate_prob: float = 0.9999, pd0: float = 0.95,
@@ -135,26 +189,57 @@ class Associator:
         self.max_combinations, self.beam_width = int(max_combinations), int(beam_width)
         self.last_timings: dict = {}
 
-    # -- per camera -------------------------------------------------------------------------
     def _pd(self, pd, valid):
         pd = np.full(valid.shape, self.pd0) if pd is None else np.asarray(pd, dtype=float)
         return np.where(valid, np.clip(pd, 1e-4, 1.0 - 1e-6), 0.0)
 
-    def camera_hypotheses(self, uv_pred, S, pd, valid, detections, image_sizes):
-        """Per-camera k-best: list of M lists of (assign (N,), cost), gating included."""
-        valid = np.asarray(valid, dtype=bool)
-        pd = self._pd(pd, valid)
-        gated = gate_frame(np.asarray(uv_pred, float), np.asarray(S, float), detections,
-                           self.gate_prob, valid)
+    def _costs(self, gated, pd, image_sizes):
+        """Pair costs (list of M (P_m,)) and miss costs (M, N)."""
         area = np.prod(np.asarray(image_sizes, dtype=float), axis=1)
         log_fa = np.log(np.maximum(self.false_alarm_rate, 1e-12) / area)
-        out = []
+        pairs, miss = [], []
         for m, g in enumerate(gated):
-            pair, miss = _camera_costs(g, pd[m], log_fa[m])
-            out.append(k_best_sparse(valid.shape[1], g.rows, g.cols, pair, miss, self.B))
-        return out
+            p, q = _camera_costs(g, pd[m], log_fa[m])
+            pairs.append(p)
+            miss.append(q)
+        return pairs, np.array(miss)
 
-    # -- combinations -----------------------------------------------------------------------
+    # -- independent markers: every option combination, vectorised ----------------------------
+    def _table_parts(self, gated, pairs, miss, markers, frame):
+        """Sorted hypothesis lists [(cost, (n, tuple (M,)))] of independent ``markers``."""
+        cost, det = _option_table(gated, pairs, miss, markers, len(gated))
+        tot, tup = _grid(cost, det)
+        if self.use_pr and len(gated) > 1:
+            ok = np.isfinite(tot) & ((tup >= 0).sum(axis=2) >= 2)
+            tot[ok] -= frame.log_pr(tup[ok], range(len(gated)), self.pr_sigma_px)
+        k = min(self.n_best, tot.shape[1])
+        idx = np.argpartition(tot, k - 1, axis=1)[:, :k] if tot.shape[1] > k else \
+            np.broadcast_to(np.arange(tot.shape[1]), tot.shape)
+        best = np.take_along_axis(tot, idx, axis=1)
+        order = np.argsort(best, axis=1, kind="stable")
+        idx, best = np.take_along_axis(idx, order, 1), np.take_along_axis(best, order, 1)
+        parts = []
+        for i, n in enumerate(markers.tolist()):
+            fin = np.isfinite(best[i])
+            parts.append([(t, ([n], tup[i, j][:, None])) for t, j in
+                          zip(best[i, fin].tolist(), idx[i, fin].tolist())])
+        return parts
+
+    # -- coupled markers: per-camera Murty k-best, then combinations ----------------------------
+    def _block_part(self, gated, pairs, miss, block, frame):
+        """Sorted hypothesis list [(cost, (block, assign (M, n_b)))] of one coupled block."""
+        local = np.full(miss.shape[1], -1)
+        local[block] = np.arange(len(block))
+        hyps = []
+        for m, g in enumerate(gated):
+            s = local[g.rows] >= 0
+            hyps.append(k_best_sparse(len(block), local[g.rows[s]], g.cols[s], pairs[m][s],
+                                      miss[m, block], self.B))
+        A = [np.array([a for a, _ in h], dtype=int).reshape(-1, len(block)) for h in hyps]
+        combos, costs = self._combine(A, [np.array([t for _, t in h]) for h in hyps], frame)
+        return [(float(t), (block, np.stack([A[m][b] for m, b in enumerate(row)])))
+                for row, t in zip(combos, costs)]
+
     def _score(self, combos, A, c, frame, cams):
         """Joint costs (C,) of combos (C, K) over cameras ``cams`` (K,); A, c per camera."""
         base = sum(c[m][combos[:, k]] for k, m in enumerate(cams))
@@ -174,16 +259,10 @@ class Associator:
         lpr = frame.log_pr(tuples, cams, self.pr_sigma_px)
         return base - lpr[inv].sum(axis=1)
 
-    def _combine(self, hyps, frame):
-        """Best joint combinations: (combos (n, M) int, costs (n,)) in increasing cost."""
-        A = [np.array([a for a, _ in h], dtype=int) for h in hyps]
-        c = [np.array([t for _, t in h]) for h in hyps]
-        sizes = [len(h) for h in hyps]
-        M = len(hyps)
-        if not self.use_pr or M < 2:
-            best = _merge([[(t, i) for i, t in enumerate(cm.tolist())] for cm in c], self.n_best)
-            return np.array([idx for _, idx in best], dtype=int).reshape(-1, M), \
-                np.array([t for t, _ in best])
+    def _combine(self, A, c, frame):
+        """Best combinations of per-camera hypotheses: (combos (n, M) int, costs (n,))."""
+        sizes = [a.shape[0] for a in A]
+        M = len(A)
         if prod(sizes) <= self.max_combinations:
             combos = np.indices(sizes).reshape(M, -1).T
             return _top(combos, self._score(combos, A, c, frame, list(range(M))), self.n_best)
@@ -205,16 +284,49 @@ class Associator:
         Returns a list of :class:`JointHypothesis`, best first, probs summing to 1.
         """
         t0 = time.perf_counter()
-        hyps = self.camera_hypotheses(uv_pred, S, pd, valid, detections, image_sizes)
+        valid = np.asarray(valid, dtype=bool)
+        M, N = valid.shape
+        gated = gate_frame(np.asarray(uv_pred, float), np.asarray(S, float), detections,
+                           self.gate_prob, valid)
+        pairs, miss = self._costs(gated, self._pd(pd, valid), image_sizes)
         t1 = time.perf_counter()
-        combos, costs = self._combine(hyps, _Frame(detections, cams_packed))
-        A = [np.array([a for a, _ in h], dtype=int) for h in hyps]
-        assigns = [np.stack([A[m][b] for m, b in enumerate(row)]) for row in combos]
-        out = _softmax_hypotheses(assigns, costs)
+        frame = _Frame(detections, cams_packed)
+        single, blocks = self._split(gated, miss)
+        parts = self._table_parts(gated, pairs, miss, single, frame) if single.size else []
         t2 = time.perf_counter()
-        self.last_timings = {"kbest": t1 - t0, "combine": t2 - t1, "total": t2 - t0,
-                             "n_combinations": int(prod(len(h) for h in hyps))}
+        parts += [self._block_part(gated, pairs, miss, b, frame) for b in blocks]
+        t3 = time.perf_counter()
+        out = self._assemble(parts, M, N)
+        t4 = time.perf_counter()
+        self.last_timings = {"gate": t1 - t0, "independent": t2 - t1, "kbest": t3 - t2,
+                             "combine": t4 - t3 + (t2 - t1), "total": t4 - t0,
+                             "n_blocks": len(blocks)}
         return out
+
+    def _split(self, gated, miss):
+        """Independent markers to enumerate (int array) and coupled blocks (list of lists)."""
+        M, N = miss.shape
+        labels = _link_markers(gated, N)
+        lone = np.bincount(labels, minlength=N)[labels] == 1
+        opts = 1 + np.array([np.bincount(g.rows, minlength=N) for g in gated])   # (M, N)
+        fits = opts.max(axis=0).astype(float) ** M <= self.max_combinations
+        single = np.flatnonzero(lone & fits)
+        blocks: dict[int, list[int]] = {}
+        for n in np.flatnonzero(~(lone & fits)).tolist():
+            blocks.setdefault(int(labels[n]), []).append(n)
+        return single, list(blocks.values())
+
+    def _assemble(self, parts, M, N):
+        """Merge the sorted per-part lists into the n best JointHypothesis."""
+        assigns, costs = [], []
+        for total, idx in merge_sums(parts, self.n_best):
+            a = np.full((M, N), -1, dtype=int)
+            for part, i in zip(parts, idx):
+                cols, val = part[i][1]
+                a[:, cols] = val
+            assigns.append(a)
+            costs.append(total)
+        return _softmax_hypotheses(assigns, costs)
 
 
 def _unique_keys(keys: np.ndarray, space: int):

@@ -28,7 +28,7 @@ import itertools
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-__all__ = ["k_best", "k_best_sparse", "murty_plain", "brute_force"]
+__all__ = ["k_best", "k_best_sparse", "merge_sums", "murty_plain", "brute_force"]
 
 ENUM_LIMIT = 96  # enumerate a component when the product of its row option counts <= this
 
@@ -151,8 +151,11 @@ def _enumerate(options: list[list[tuple[int, float]]], k: int):
     return [(np.array(c, dtype=int), float(t)) for t, c in sols[:k]]
 
 
-def _merge(parts: list[list[tuple[float, object]]], k: int) -> list[tuple[float, tuple]]:
-    """k smallest sums choosing one entry from each sorted list ``parts[i]`` of (cost, item)."""
+def merge_sums(parts: list[list[tuple[float, object]]], k: int) -> list[tuple[float, tuple]]:
+    """k smallest sums choosing one entry from each sorted list ``parts[i]`` of (cost, item).
+
+    Returns [(total, index tuple into parts)] in increasing total (a heap over index tuples).
+    """
     if any(not p for p in parts):
         return []
     start = (0,) * len(parts)
@@ -219,7 +222,7 @@ def _kbest_options(options: list[list[tuple[int, float]]], k: int):
     comps = _components(n, ((r, c) for r in range(n) for c, _ in options[r] if c >= 0))
     parts = [_component_kbest(options, rows, k) for rows in comps]
     out = []
-    for total, idx in _merge(parts, k):
+    for total, idx in merge_sums(parts, k):
         cols = np.empty(n, dtype=int)
         for rows, part, i in zip(comps, parts, idx):
             cols[rows] = part[i][1]
@@ -280,7 +283,7 @@ def k_best(cost: np.ndarray, k: int) -> list[tuple[np.ndarray, float]]:
         colsets.append(cols)
         parts.append(_dense_kbest(cost[np.ix_(rows, cols)], k) if cols.size >= len(rows) else [])
     out = []
-    for total, idx in _merge(parts, k):
+    for total, idx in merge_sums(parts, k):
         assign = np.empty(cost.shape[0], dtype=int)
         for rows, cols, part, i in zip(comps, colsets, parts, idx):
             assign[rows] = cols[list(part[i][1])]

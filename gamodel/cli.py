@@ -9,7 +9,7 @@ import sys
 
 from gamodel.errors import GamodelError
 
-COMMANDS = ("generate", "simulate", "track")
+COMMANDS = ("generate", "simulate", "track", "evaluate")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -22,8 +22,7 @@ from gamodel.spec import Model
 
 GENERATOR_VERSION = "0.1.0"
 CHUNK_NODES = 1500  # expression-DAG nodes per emitted function (keeps gcc -O2 fast on big models)
-PROJECTION_OPS = 129  # arithmetic operations of project() with its Jacobian in module.c.j2 (counted by hand)
-COLUMN_OPS = 10  # per non-zero Jacobian column: two rows of a 3-term dot product
+PROJECTION_OPS = 121  # arithmetic operations of project() with its Jacobian in module.c.j2 (counted by hand)
 KINDS = ("markers", "markers_jacobian", "params_jacobian", "joints")
 _ENV = jinja2.Environment(loader=jinja2.FileSystemLoader(str(Path(__file__).parent / "templates")),
                           keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True,
@@ -149,17 +148,29 @@ def emit(model: Model, backends=("python", "c"), regen: str | None = None, plan:
     files = {f"{stem}.py": _ENV.get_template("module.py.j2").render(context(model, plan, "py", regen))}
     if "c" in backends:
         ctx = context(model, plan, "c", regen)
-        ctx["columns"] = _marker_columns(plan.deriv)
+        ctx["chains"] = _marker_chains(plan.deriv)
         ctx["proj_ops"] = PROJECTION_OPS
+        ctx["measure_ops"] = [measure_ops(ctx, k) for k in (1, 2, 3)]
         files[f"{stem}.c"] = _ENV.get_template("module.c.j2").render(ctx)
     return files
 
 
-def _marker_columns(d: derive.Derivation) -> list:
-    """Per marker, the state indices its position depends on (non-zero Jacobian columns)."""
+def _marker_chains(d: derive.Derivation) -> list:
+    """Per marker and state column j: [(row a, dq is exactly 1)] over the structurally non-zero dX_a/dq_j."""
     n = d.n_state
     out = []
     for k in range(len(d.markers) // 3):
-        cols = [j for j in range(n) if any(d.dq[(3 * k + a) * n + j] != 0 for a in range(3))]
+        cols = []
+        for j in range(n):
+            entries = [(a, d.dq[(3 * k + a) * n + j]) for a in range(3)]
+            cols.append([(a, e == 1) for a, e in entries if e != 0])
         out.append(cols)
     return out
+
+
+def measure_ops(ctx: dict, n_cam: int) -> int:
+    """Arithmetic operations of gam_measure_all for ``n_cam`` cameras: kernel + projection + chain rule."""
+    chain_ops = sum(2 * (sum(1 for _, one in col if not one) + max(len(col) - 1, 0))
+                    for cols in ctx["chains"] for col in cols)
+    per_cam = PROJECTION_OPS * len(ctx["chains"]) + chain_ops
+    return ctx["ops"]["markers_jacobian"] + n_cam * per_cam

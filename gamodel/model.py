@@ -24,6 +24,7 @@ import numpy as np
 from gamodel import projection
 from gamodel.errors import InputError, ModelError
 
+_F64 = np.dtype(np.float64)
 STANDARD_MODELS = ("leg", "two_legs", "two_arms", "full_body")
 
 
@@ -243,6 +244,8 @@ const char *gam_model_name(void);
 void gam_sizes(int *out);
 """
 C_FLAGS = ("-O2", "-std=c99", "-fno-strict-aliasing")
+C_FLAGS_LARGE = ("-O1", "-std=c99", "-fno-strict-aliasing")  # gcc -O2 time grows fast with size
+LARGE_SOURCE = 150_000  # characters of C above which C_FLAGS_LARGE is used
 _WARNED: set = set()
 
 
@@ -256,20 +259,21 @@ def build_c(source: str, folder: Path | None = None):
     Returns the extension module (``.ffi``, ``.lib``). Raises CompileUnavailable without a compiler.
     """
     import importlib.machinery
-    key = hashlib.sha256("\0".join((source, C_CDEF, *C_FLAGS, sys.version)).encode()).hexdigest()[:20]
+    flags = C_FLAGS_LARGE if len(source) > LARGE_SOURCE else C_FLAGS
+    key = hashlib.sha256("\0".join((source, C_CDEF, *flags, sys.version)).encode()).hexdigest()[:20]
     name = f"_gamodel_c_{key}"
     folder = Path(folder) if folder else cache_dir() / "c"
     folder.mkdir(parents=True, exist_ok=True)
     target = folder / (name + importlib.machinery.EXTENSION_SUFFIXES[0])
     if not target.is_file():
-        _compile(name, source, folder, target)
+        _compile(name, source, folder, target, flags)
     spec = importlib.util.spec_from_file_location(name, target)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
 
 
-def _compile(name: str, source: str, folder: Path, target: Path) -> None:
+def _compile(name: str, source: str, folder: Path, target: Path, flags) -> None:
     import tempfile
     try:
         import cffi
@@ -277,7 +281,7 @@ def _compile(name: str, source: str, folder: Path, target: Path) -> None:
         raise CompileUnavailable(f"cffi is not installed ({err})") from None
     ffi = cffi.FFI()
     ffi.cdef(C_CDEF)
-    ffi.set_source(name, source, extra_compile_args=list(C_FLAGS), libraries=["m"])
+    ffi.set_source(name, source, extra_compile_args=list(flags), libraries=["m"])
     with tempfile.TemporaryDirectory(dir=folder, prefix=".build-") as tmp:
         try:
             built = ffi.compile(tmpdir=tmp, verbose=False)
@@ -316,7 +320,9 @@ class CBackend(Backend):
                     "params_jacobian": lib.gam_params_jacobian, "joints": lib.gam_joints}
         self._buf = ffi.from_buffer
         self._pd = self._ptr(self.default_p)
-        self._cams = (None, None)
+        self._cams = (None, None, 0, None)
+        self._qshape = (self.n,)
+        self._all_size = 2 * self.m * (1 + self.n)
 
     def _ptr(self, arr, kind: str = "double[]"):
         return self._buf(kind, arr) if arr.size else self.ffi.NULL
@@ -332,32 +338,34 @@ class CBackend(Backend):
             self._fn[kind](self._ptr(Q), self._ptr(p), self._ptr(out), len(Q))
         return out
 
-    def _cam_ptr(self, cameras):
-        """Packed cameras and their pointer (cached for the last array passed in)."""
-        last, ptr = self._cams
-        if cameras is last:
-            return last, ptr
+    def _set_cameras(self, cameras) -> None:
+        """Pack cameras once and keep their pointer while the same array object is passed again."""
         cams = packed_cameras(cameras)
-        ptr = self._ptr(cams)
-        if cams is cameras:
-            self._cams = (cams, ptr)
-        return cams, ptr
+        self._cams = (cameras if cams is cameras else None, self._ptr(cams), len(cams), cams)
+
+    def _cam_ptr(self, cameras):
+        if cameras is not self._cams[0]:
+            self._set_cameras(cameras)
+        return self._cams[3], self._cams[1]
 
     def measure(self, q, cameras, pairs=None, p=None):
-        cams, cptr = self._cam_ptr(cameras)
-        q = _state(q, self.n)
+        if cameras is not self._cams[0]:
+            self._set_cameras(cameras)
+        _, cptr, ncam, _ = self._cams
+        if not (type(q) is np.ndarray and q.dtype == _F64 and q.shape == self._qshape and q.flags.c_contiguous):
+            q = _state(q, self.n)
         pp = self._pd if p is None else self._ptr(self._params(p))
-        buf, n = self._buf, self.n
         if pairs is None:
-            k = len(cams) * self.m
-            y, H = np.empty(2 * k), np.empty((2 * k, n))
-            self.lib.gam_measure_all(buf("double[]", q), pp, cptr, len(cams), buf("double[]", y), buf("double[]", H))
-            return y, H
-        pairs = pair_array(len(cams), self.m, pairs)
-        y, H = np.empty(2 * len(pairs)), np.empty((2 * len(pairs), n))
+            out = np.empty(self._all_size * ncam)
+            y = out[:2 * self.m * ncam]
+            self.lib.gam_measure_all(self._buf("double[]", q), pp, cptr, ncam, self._buf("double[]", out),
+                                     self._buf("double[]", out[len(y):]))
+            return y, out[len(y):].reshape(-1, self.n)
+        pairs = pair_array(ncam, self.m, pairs)
+        y, H = np.empty(2 * len(pairs)), np.empty((2 * len(pairs), self.n))
         if len(pairs):
-            self.lib.gam_measure(buf("double[]", q), pp, cptr, self._ptr(pairs, "int[]"), len(pairs),
-                                 buf("double[]", y), buf("double[]", H))
+            self.lib.gam_measure(self._buf("double[]", q), pp, cptr, self._ptr(pairs, "int[]"), len(pairs),
+                                 self._buf("double[]", y), self._buf("double[]", H))
         return y, H
 
     def measure_batch(self, Q, cameras, pairs=None, p=None) -> np.ndarray:

@@ -3,8 +3,8 @@
  * Generator: gamodel codegen 0.1.0
  * Regenerate with: gamodel generate two_legs
  * Operation counts (C kernels, after cse): markers 350, markers_jacobian 1586, params_jacobian 312, joints 292
- * Measurement (per (camera, marker) pair, added to markers_jacobian): projection with Jacobian
- * 129 operations + 10 per non-zero Jacobian column of the marker.
+ * Measurement (gam_measure_all, 1 / 2 / 3 cameras): 2926 / 4266 / 5606 operations
+ * (markers_jacobian + 121 per projection with its Jacobian + the chain rule per marker).
  *
  * Layouts (row-major, per state): markers (N_MARKER, 3); markers_jacobian: positions (N_MARKER, 3)
  * then d/dq (N_MARKER, 3, N_STATE); params_jacobian (N_MARKER, 3, N_PARAM); joints (N_SEGMENT + 1, 3).
@@ -21,8 +21,6 @@
 #define N_PJ 192
 
 static const char model_name[] = "two_legs";
-static const int marker_cols_start[NM + 1] = { 0, 5, 12, 21, 31, 36, 43, 52, 62 };
-static const int marker_cols[62] = { 0, 1, 2, 3, 4, 0, 1, 2, 3, 4, 5, 6, 0, 1, 2, 3, 4, 5, 6, 7, 8, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 0, 1, 2, 10, 11, 0, 1, 2, 10, 11, 12, 13, 0, 1, 2, 10, 11, 12, 13, 14, 15, 0, 1, 2, 10, 11, 12, 13, 14, 15, 16,  };
 
 /* 204 operations */
 static void k_markers_0(const double *restrict q, const double *restrict p, double *restrict out)
@@ -639,221 +637,6 @@ static void k_markers_jacobian_0(const double *restrict q, const double *restric
     out[324] = t298 - (((t282 + t286)*t93 + t109*t280)*t106 + t104*t302 - s13*t297)*p[5];
     out[325] = -(t101 - t105*t109)*p[5];
     out[326] = -(-c12*t109*t303 - t100*t305 - t304)*p[5];
-    out[25] = 0.0;
-    out[26] = 0.0;
-    out[27] = 0.0;
-    out[29] = 0.0;
-    out[30] = 0.0;
-    out[31] = 0.0;
-    out[32] = 0.0;
-    out[33] = 0.0;
-    out[34] = 0.0;
-    out[35] = 0.0;
-    out[36] = 0.0;
-    out[37] = 0.0;
-    out[38] = 0.0;
-    out[39] = 0.0;
-    out[40] = 0.0;
-    out[41] = 0.0;
-    out[43] = 0.0;
-    out[46] = 0.0;
-    out[47] = 0.0;
-    out[48] = 0.0;
-    out[49] = 0.0;
-    out[50] = 0.0;
-    out[51] = 0.0;
-    out[52] = 0.0;
-    out[53] = 0.0;
-    out[54] = 0.0;
-    out[55] = 0.0;
-    out[56] = 0.0;
-    out[57] = 0.0;
-    out[58] = 0.0;
-    out[59] = 0.0;
-    out[63] = 0.0;
-    out[64] = 0.0;
-    out[65] = 0.0;
-    out[66] = 0.0;
-    out[67] = 0.0;
-    out[68] = 0.0;
-    out[69] = 0.0;
-    out[70] = 0.0;
-    out[71] = 0.0;
-    out[72] = 0.0;
-    out[73] = 0.0;
-    out[74] = 0.0;
-    out[76] = 0.0;
-    out[77] = 0.0;
-    out[82] = 0.0;
-    out[83] = 0.0;
-    out[84] = 0.0;
-    out[85] = 0.0;
-    out[86] = 0.0;
-    out[87] = 0.0;
-    out[88] = 0.0;
-    out[89] = 0.0;
-    out[90] = 0.0;
-    out[91] = 0.0;
-    out[92] = 0.0;
-    out[94] = 0.0;
-    out[99] = 0.0;
-    out[100] = 0.0;
-    out[101] = 0.0;
-    out[102] = 0.0;
-    out[103] = 0.0;
-    out[104] = 0.0;
-    out[105] = 0.0;
-    out[106] = 0.0;
-    out[107] = 0.0;
-    out[108] = 0.0;
-    out[109] = 0.0;
-    out[110] = 0.0;
-    out[116] = 0.0;
-    out[117] = 0.0;
-    out[118] = 0.0;
-    out[119] = 0.0;
-    out[120] = 0.0;
-    out[121] = 0.0;
-    out[122] = 0.0;
-    out[123] = 0.0;
-    out[124] = 0.0;
-    out[125] = 0.0;
-    out[127] = 0.0;
-    out[128] = 0.0;
-    out[135] = 0.0;
-    out[136] = 0.0;
-    out[137] = 0.0;
-    out[138] = 0.0;
-    out[139] = 0.0;
-    out[140] = 0.0;
-    out[141] = 0.0;
-    out[142] = 0.0;
-    out[143] = 0.0;
-    out[145] = 0.0;
-    out[152] = 0.0;
-    out[153] = 0.0;
-    out[154] = 0.0;
-    out[155] = 0.0;
-    out[156] = 0.0;
-    out[157] = 0.0;
-    out[158] = 0.0;
-    out[159] = 0.0;
-    out[160] = 0.0;
-    out[161] = 0.0;
-    out[169] = 0.0;
-    out[170] = 0.0;
-    out[171] = 0.0;
-    out[172] = 0.0;
-    out[173] = 0.0;
-    out[174] = 0.0;
-    out[175] = 0.0;
-    out[176] = 0.0;
-    out[178] = 0.0;
-    out[179] = 0.0;
-    out[187] = 0.0;
-    out[188] = 0.0;
-    out[189] = 0.0;
-    out[190] = 0.0;
-    out[191] = 0.0;
-    out[192] = 0.0;
-    out[193] = 0.0;
-    out[194] = 0.0;
-    out[196] = 0.0;
-    out[204] = 0.0;
-    out[205] = 0.0;
-    out[206] = 0.0;
-    out[207] = 0.0;
-    out[208] = 0.0;
-    out[209] = 0.0;
-    out[210] = 0.0;
-    out[211] = 0.0;
-    out[212] = 0.0;
-    out[221] = 0.0;
-    out[222] = 0.0;
-    out[223] = 0.0;
-    out[224] = 0.0;
-    out[225] = 0.0;
-    out[226] = 0.0;
-    out[227] = 0.0;
-    out[229] = 0.0;
-    out[230] = 0.0;
-    out[231] = 0.0;
-    out[232] = 0.0;
-    out[233] = 0.0;
-    out[234] = 0.0;
-    out[235] = 0.0;
-    out[236] = 0.0;
-    out[237] = 0.0;
-    out[238] = 0.0;
-    out[240] = 0.0;
-    out[241] = 0.0;
-    out[242] = 0.0;
-    out[243] = 0.0;
-    out[244] = 0.0;
-    out[245] = 0.0;
-    out[247] = 0.0;
-    out[248] = 0.0;
-    out[249] = 0.0;
-    out[250] = 0.0;
-    out[251] = 0.0;
-    out[252] = 0.0;
-    out[253] = 0.0;
-    out[254] = 0.0;
-    out[257] = 0.0;
-    out[258] = 0.0;
-    out[259] = 0.0;
-    out[260] = 0.0;
-    out[261] = 0.0;
-    out[262] = 0.0;
-    out[263] = 0.0;
-    out[265] = 0.0;
-    out[266] = 0.0;
-    out[267] = 0.0;
-    out[268] = 0.0;
-    out[269] = 0.0;
-    out[270] = 0.0;
-    out[271] = 0.0;
-    out[274] = 0.0;
-    out[275] = 0.0;
-    out[276] = 0.0;
-    out[277] = 0.0;
-    out[278] = 0.0;
-    out[280] = 0.0;
-    out[281] = 0.0;
-    out[282] = 0.0;
-    out[283] = 0.0;
-    out[284] = 0.0;
-    out[285] = 0.0;
-    out[286] = 0.0;
-    out[287] = 0.0;
-    out[288] = 0.0;
-    out[293] = 0.0;
-    out[294] = 0.0;
-    out[295] = 0.0;
-    out[296] = 0.0;
-    out[298] = 0.0;
-    out[299] = 0.0;
-    out[300] = 0.0;
-    out[301] = 0.0;
-    out[302] = 0.0;
-    out[303] = 0.0;
-    out[304] = 0.0;
-    out[305] = 0.0;
-    out[310] = 0.0;
-    out[311] = 0.0;
-    out[312] = 0.0;
-    out[313] = 0.0;
-    out[314] = 0.0;
-    out[316] = 0.0;
-    out[317] = 0.0;
-    out[318] = 0.0;
-    out[319] = 0.0;
-    out[320] = 0.0;
-    out[321] = 0.0;
-    out[322] = 0.0;
-    out[327] = 0.0;
-    out[328] = 0.0;
-    out[329] = 0.0;
     (void)q;
     (void)p;
     (void)out;
@@ -1136,63 +919,6 @@ static void k_markers_jacobian_1(const double *restrict q, const double *restric
     out[429] = (t183*t192 - s15*t206)*t61 + t184 - (c15*t206 + t183*t190)*t64;
     out[430] = (c16*t207 + t208)*t61 + t185 - (s16*t207 + t71)*t64;
     out[431] = (t208 - t73)*t61 - t64*t72;
-    out[331] = 0.0;
-    out[332] = 0.0;
-    out[333] = 0.0;
-    out[334] = 0.0;
-    out[335] = 0.0;
-    out[336] = 0.0;
-    out[337] = 0.0;
-    out[338] = 0.0;
-    out[339] = 0.0;
-    out[346] = 0.0;
-    out[347] = 0.0;
-    out[349] = 0.0;
-    out[350] = 0.0;
-    out[351] = 0.0;
-    out[352] = 0.0;
-    out[353] = 0.0;
-    out[354] = 0.0;
-    out[355] = 0.0;
-    out[356] = 0.0;
-    out[363] = 0.0;
-    out[364] = 0.0;
-    out[365] = 0.0;
-    out[367] = 0.0;
-    out[368] = 0.0;
-    out[369] = 0.0;
-    out[370] = 0.0;
-    out[371] = 0.0;
-    out[372] = 0.0;
-    out[373] = 0.0;
-    out[380] = 0.0;
-    out[382] = 0.0;
-    out[383] = 0.0;
-    out[384] = 0.0;
-    out[385] = 0.0;
-    out[386] = 0.0;
-    out[387] = 0.0;
-    out[388] = 0.0;
-    out[389] = 0.0;
-    out[390] = 0.0;
-    out[398] = 0.0;
-    out[400] = 0.0;
-    out[401] = 0.0;
-    out[402] = 0.0;
-    out[403] = 0.0;
-    out[404] = 0.0;
-    out[405] = 0.0;
-    out[406] = 0.0;
-    out[407] = 0.0;
-    out[415] = 0.0;
-    out[416] = 0.0;
-    out[418] = 0.0;
-    out[419] = 0.0;
-    out[420] = 0.0;
-    out[421] = 0.0;
-    out[422] = 0.0;
-    out[423] = 0.0;
-    out[424] = 0.0;
     (void)q;
     (void)p;
     (void)out;
@@ -1318,111 +1044,6 @@ static void k_params_jacobian_0(const double *restrict q, const double *restrict
     out[133] = -(t55 - s13*t48 - t53);
     out[140] = t51;
     out[141] = -((t40 + t45)*t47*t52 + t46*t50*t55 - s13*t50);
-    out[1] = 0.0;
-    out[2] = 0.0;
-    out[3] = 0.0;
-    out[4] = 0.0;
-    out[5] = 0.0;
-    out[6] = 0.0;
-    out[7] = 0.0;
-    out[9] = 0.0;
-    out[10] = 0.0;
-    out[11] = 0.0;
-    out[12] = 0.0;
-    out[13] = 0.0;
-    out[14] = 0.0;
-    out[15] = 0.0;
-    out[17] = 0.0;
-    out[18] = 0.0;
-    out[19] = 0.0;
-    out[20] = 0.0;
-    out[21] = 0.0;
-    out[22] = 0.0;
-    out[23] = 0.0;
-    out[26] = 0.0;
-    out[27] = 0.0;
-    out[28] = 0.0;
-    out[29] = 0.0;
-    out[30] = 0.0;
-    out[31] = 0.0;
-    out[34] = 0.0;
-    out[35] = 0.0;
-    out[36] = 0.0;
-    out[37] = 0.0;
-    out[38] = 0.0;
-    out[39] = 0.0;
-    out[42] = 0.0;
-    out[43] = 0.0;
-    out[44] = 0.0;
-    out[45] = 0.0;
-    out[46] = 0.0;
-    out[47] = 0.0;
-    out[51] = 0.0;
-    out[52] = 0.0;
-    out[53] = 0.0;
-    out[54] = 0.0;
-    out[55] = 0.0;
-    out[59] = 0.0;
-    out[60] = 0.0;
-    out[61] = 0.0;
-    out[62] = 0.0;
-    out[63] = 0.0;
-    out[67] = 0.0;
-    out[68] = 0.0;
-    out[69] = 0.0;
-    out[70] = 0.0;
-    out[71] = 0.0;
-    out[76] = 0.0;
-    out[77] = 0.0;
-    out[78] = 0.0;
-    out[79] = 0.0;
-    out[84] = 0.0;
-    out[85] = 0.0;
-    out[86] = 0.0;
-    out[87] = 0.0;
-    out[92] = 0.0;
-    out[93] = 0.0;
-    out[94] = 0.0;
-    out[95] = 0.0;
-    out[96] = 0.0;
-    out[97] = 0.0;
-    out[98] = 0.0;
-    out[99] = 0.0;
-    out[101] = 0.0;
-    out[102] = 0.0;
-    out[103] = 0.0;
-    out[104] = 0.0;
-    out[105] = 0.0;
-    out[106] = 0.0;
-    out[107] = 0.0;
-    out[109] = 0.0;
-    out[110] = 0.0;
-    out[111] = 0.0;
-    out[112] = 0.0;
-    out[113] = 0.0;
-    out[114] = 0.0;
-    out[115] = 0.0;
-    out[117] = 0.0;
-    out[118] = 0.0;
-    out[119] = 0.0;
-    out[120] = 0.0;
-    out[121] = 0.0;
-    out[122] = 0.0;
-    out[123] = 0.0;
-    out[126] = 0.0;
-    out[127] = 0.0;
-    out[128] = 0.0;
-    out[129] = 0.0;
-    out[130] = 0.0;
-    out[131] = 0.0;
-    out[134] = 0.0;
-    out[135] = 0.0;
-    out[136] = 0.0;
-    out[137] = 0.0;
-    out[138] = 0.0;
-    out[139] = 0.0;
-    out[142] = 0.0;
-    out[143] = 0.0;
     (void)q;
     (void)p;
     (void)out;
@@ -1507,33 +1128,6 @@ static void k_params_jacobian_1(const double *restrict q, const double *restrict
     out[189] = t34;
     out[190] = t37;
     out[191] = 0.8799890002062457*(c16*t40 - s16*t36) - 0.47499406261132576*(c16*t36 + s16*t40);
-    out[144] = 0.0;
-    out[145] = 0.0;
-    out[146] = 0.0;
-    out[147] = 0.0;
-    out[151] = 0.0;
-    out[152] = 0.0;
-    out[153] = 0.0;
-    out[154] = 0.0;
-    out[155] = 0.0;
-    out[159] = 0.0;
-    out[160] = 0.0;
-    out[161] = 0.0;
-    out[162] = 0.0;
-    out[163] = 0.0;
-    out[167] = 0.0;
-    out[168] = 0.0;
-    out[169] = 0.0;
-    out[170] = 0.0;
-    out[171] = 0.0;
-    out[176] = 0.0;
-    out[177] = 0.0;
-    out[178] = 0.0;
-    out[179] = 0.0;
-    out[184] = 0.0;
-    out[185] = 0.0;
-    out[186] = 0.0;
-    out[187] = 0.0;
     (void)q;
     (void)p;
     (void)out;
@@ -1692,6 +1286,7 @@ static void k_joints_0(const double *restrict q, const double *restrict p, doubl
 
 static void one_markers(const double *q, const double *p, double *out)
 {
+    memset(out, 0, (3 * NM) * sizeof(double)); /* structural zeros; kernels write the rest */
     k_markers_0(q, p, out);
     k_markers_1(q, p, out);
 }
@@ -1704,6 +1299,7 @@ void gam_markers(const double *q, const double *p, double *out, int n)
 
 static void one_markers_jacobian(const double *q, const double *p, double *out)
 {
+    memset(out, 0, (N_MJ) * sizeof(double)); /* structural zeros; kernels write the rest */
     k_markers_jacobian_0(q, p, out);
     k_markers_jacobian_1(q, p, out);
 }
@@ -1716,6 +1312,7 @@ void gam_markers_jacobian(const double *q, const double *p, double *out, int n)
 
 static void one_params_jacobian(const double *q, const double *p, double *out)
 {
+    memset(out, 0, (N_PJ) * sizeof(double)); /* structural zeros; kernels write the rest */
     k_params_jacobian_0(q, p, out);
     k_params_jacobian_1(q, p, out);
 }
@@ -1728,6 +1325,7 @@ void gam_params_jacobian(const double *q, const double *p, double *out, int n)
 
 static void one_joints(const double *q, const double *p, double *out)
 {
+    memset(out, 0, (NJ) * sizeof(double)); /* structural zeros; kernels write the rest */
     k_joints_0(q, p, out);
 }
 
@@ -1763,15 +1361,17 @@ static void project(const double *restrict cam, const double *restrict X, double
     const double xx = x * x, yy = y * y, xy = x * y;
     const double r2 = xx + yy;
     const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
-    uv[0] = fx * (x * radial + 2.0 * p1 * xy + p2 * (r2 + 2.0 * xx)) + cx;
-    uv[1] = fy * (y * radial + p1 * (r2 + 2.0 * yy) + 2.0 * p2 * xy) + cy;
+    const double tp1 = 2.0 * p1, tp2 = 2.0 * p2;
+    uv[0] = fx * (x * radial + tp1 * xy + p2 * (r2 + 2.0 * xx)) + cx;
+    uv[1] = fy * (y * radial + p1 * (r2 + 2.0 * yy) + tp2 * xy) + cy;
     if (!D)
         return;
-    const double drad = k1 + r2 * (2.0 * k2 + 3.0 * k3 * r2);
-    const double a = radial + 2.0 * xx * drad + 2.0 * p1 * y + 6.0 * p2 * x;
-    const double b = 2.0 * xy * drad + 2.0 * p1 * x + 2.0 * p2 * y;
-    const double d = radial + 2.0 * yy * drad + 6.0 * p1 * y + 2.0 * p2 * x;
-    const double ua = fx * a * iz, ub = fx * b * iz, vb = fy * b * iz, vd = fy * d * iz;
+    const double w = 2.0 * (k1 + r2 * (2.0 * k2 + 3.0 * k3 * r2)); /* 2 d radial / d r2 */
+    const double a = radial + xx * w + tp1 * y + 3.0 * tp2 * x;
+    const double b = xy * w + tp1 * x + tp2 * y;
+    const double d = radial + yy * w + 3.0 * tp1 * y + tp2 * x;
+    const double fxi = fx * iz, fyi = fy * iz;
+    const double ua = fxi * a, ub = fxi * b, vb = fyi * b, vd = fyi * d;
     const double uz = -(ua * x + ub * y), vz = -(vb * x + vd * y);
     for (int j = 0; j < 3; ++j) {
         D[j] = ua * R[j] + ub * R[3 + j] + uz * R[6 + j];
@@ -1779,23 +1379,188 @@ static void project(const double *restrict cam, const double *restrict X, double
     }
 }
 
-/* Rows 2k, 2k + 1 of H for marker m: D (2, 3) times the marker's Jacobian (3, NS). */
-static void chain_rows(const double *restrict D, const double *restrict J, int m, double *restrict H)
+/* Rows 2k, 2k + 1 of H for one marker: D (2, 3) times the marker's Jacobian J (3, NS), with its
+ * structural zeros and ones resolved at generation time. */
+static void chain_m0(const double *restrict D, const double *restrict J, double *restrict H)
 {
     memset(H, 0, 2 * NS * sizeof(double));
-    for (int c = marker_cols_start[m]; c < marker_cols_start[m + 1]; ++c) {
-        const int j = marker_cols[c];
-        const double j0 = J[j], j1 = J[NS + j], j2 = J[2 * NS + j];
-        H[j] = D[0] * j0 + D[1] * j1 + D[2] * j2;
-        H[NS + j] = D[3] * j0 + D[4] * j1 + D[5] * j2;
-    }
+    H[0] = D[0];
+    H[17] = D[3];
+    H[1] = D[1];
+    H[18] = D[4];
+    H[2] = D[2];
+    H[19] = D[5];
+    H[3] = D[1] * J[20] + D[2] * J[37];
+    H[20] = D[4] * J[20] + D[5] * J[37];
+    H[4] = D[0] * J[4] + D[1] * J[21] + D[2] * J[38];
+    H[21] = D[3] * J[4] + D[4] * J[21] + D[5] * J[38];
+    (void)J;
 }
+
+static void chain_m1(const double *restrict D, const double *restrict J, double *restrict H)
+{
+    memset(H, 0, 2 * NS * sizeof(double));
+    H[0] = D[0];
+    H[17] = D[3];
+    H[1] = D[1];
+    H[18] = D[4];
+    H[2] = D[2];
+    H[19] = D[5];
+    H[3] = D[0] * J[3] + D[1] * J[20] + D[2] * J[37];
+    H[20] = D[3] * J[3] + D[4] * J[20] + D[5] * J[37];
+    H[4] = D[0] * J[4] + D[1] * J[21] + D[2] * J[38];
+    H[21] = D[3] * J[4] + D[4] * J[21] + D[5] * J[38];
+    H[5] = D[0] * J[5] + D[1] * J[22] + D[2] * J[39];
+    H[22] = D[3] * J[5] + D[4] * J[22] + D[5] * J[39];
+    H[6] = D[0] * J[6] + D[1] * J[23] + D[2] * J[40];
+    H[23] = D[3] * J[6] + D[4] * J[23] + D[5] * J[40];
+    (void)J;
+}
+
+static void chain_m2(const double *restrict D, const double *restrict J, double *restrict H)
+{
+    memset(H, 0, 2 * NS * sizeof(double));
+    H[0] = D[0];
+    H[17] = D[3];
+    H[1] = D[1];
+    H[18] = D[4];
+    H[2] = D[2];
+    H[19] = D[5];
+    H[3] = D[0] * J[3] + D[1] * J[20] + D[2] * J[37];
+    H[20] = D[3] * J[3] + D[4] * J[20] + D[5] * J[37];
+    H[4] = D[0] * J[4] + D[1] * J[21] + D[2] * J[38];
+    H[21] = D[3] * J[4] + D[4] * J[21] + D[5] * J[38];
+    H[5] = D[0] * J[5] + D[1] * J[22] + D[2] * J[39];
+    H[22] = D[3] * J[5] + D[4] * J[22] + D[5] * J[39];
+    H[6] = D[0] * J[6] + D[1] * J[23] + D[2] * J[40];
+    H[23] = D[3] * J[6] + D[4] * J[23] + D[5] * J[40];
+    H[7] = D[0] * J[7] + D[1] * J[24] + D[2] * J[41];
+    H[24] = D[3] * J[7] + D[4] * J[24] + D[5] * J[41];
+    H[8] = D[0] * J[8] + D[1] * J[25] + D[2] * J[42];
+    H[25] = D[3] * J[8] + D[4] * J[25] + D[5] * J[42];
+    (void)J;
+}
+
+static void chain_m3(const double *restrict D, const double *restrict J, double *restrict H)
+{
+    memset(H, 0, 2 * NS * sizeof(double));
+    H[0] = D[0];
+    H[17] = D[3];
+    H[1] = D[1];
+    H[18] = D[4];
+    H[2] = D[2];
+    H[19] = D[5];
+    H[3] = D[0] * J[3] + D[1] * J[20] + D[2] * J[37];
+    H[20] = D[3] * J[3] + D[4] * J[20] + D[5] * J[37];
+    H[4] = D[0] * J[4] + D[1] * J[21] + D[2] * J[38];
+    H[21] = D[3] * J[4] + D[4] * J[21] + D[5] * J[38];
+    H[5] = D[0] * J[5] + D[1] * J[22] + D[2] * J[39];
+    H[22] = D[3] * J[5] + D[4] * J[22] + D[5] * J[39];
+    H[6] = D[0] * J[6] + D[1] * J[23] + D[2] * J[40];
+    H[23] = D[3] * J[6] + D[4] * J[23] + D[5] * J[40];
+    H[7] = D[0] * J[7] + D[1] * J[24] + D[2] * J[41];
+    H[24] = D[3] * J[7] + D[4] * J[24] + D[5] * J[41];
+    H[8] = D[0] * J[8] + D[1] * J[25] + D[2] * J[42];
+    H[25] = D[3] * J[8] + D[4] * J[25] + D[5] * J[42];
+    H[9] = D[0] * J[9] + D[1] * J[26] + D[2] * J[43];
+    H[26] = D[3] * J[9] + D[4] * J[26] + D[5] * J[43];
+    (void)J;
+}
+
+static void chain_m4(const double *restrict D, const double *restrict J, double *restrict H)
+{
+    memset(H, 0, 2 * NS * sizeof(double));
+    H[0] = D[0];
+    H[17] = D[3];
+    H[1] = D[1];
+    H[18] = D[4];
+    H[2] = D[2];
+    H[19] = D[5];
+    H[10] = D[1] * J[27] + D[2] * J[44];
+    H[27] = D[4] * J[27] + D[5] * J[44];
+    H[11] = D[0] * J[11] + D[1] * J[28] + D[2] * J[45];
+    H[28] = D[3] * J[11] + D[4] * J[28] + D[5] * J[45];
+    (void)J;
+}
+
+static void chain_m5(const double *restrict D, const double *restrict J, double *restrict H)
+{
+    memset(H, 0, 2 * NS * sizeof(double));
+    H[0] = D[0];
+    H[17] = D[3];
+    H[1] = D[1];
+    H[18] = D[4];
+    H[2] = D[2];
+    H[19] = D[5];
+    H[10] = D[0] * J[10] + D[1] * J[27] + D[2] * J[44];
+    H[27] = D[3] * J[10] + D[4] * J[27] + D[5] * J[44];
+    H[11] = D[0] * J[11] + D[1] * J[28] + D[2] * J[45];
+    H[28] = D[3] * J[11] + D[4] * J[28] + D[5] * J[45];
+    H[12] = D[0] * J[12] + D[1] * J[29] + D[2] * J[46];
+    H[29] = D[3] * J[12] + D[4] * J[29] + D[5] * J[46];
+    H[13] = D[0] * J[13] + D[1] * J[30] + D[2] * J[47];
+    H[30] = D[3] * J[13] + D[4] * J[30] + D[5] * J[47];
+    (void)J;
+}
+
+static void chain_m6(const double *restrict D, const double *restrict J, double *restrict H)
+{
+    memset(H, 0, 2 * NS * sizeof(double));
+    H[0] = D[0];
+    H[17] = D[3];
+    H[1] = D[1];
+    H[18] = D[4];
+    H[2] = D[2];
+    H[19] = D[5];
+    H[10] = D[0] * J[10] + D[1] * J[27] + D[2] * J[44];
+    H[27] = D[3] * J[10] + D[4] * J[27] + D[5] * J[44];
+    H[11] = D[0] * J[11] + D[1] * J[28] + D[2] * J[45];
+    H[28] = D[3] * J[11] + D[4] * J[28] + D[5] * J[45];
+    H[12] = D[0] * J[12] + D[1] * J[29] + D[2] * J[46];
+    H[29] = D[3] * J[12] + D[4] * J[29] + D[5] * J[46];
+    H[13] = D[0] * J[13] + D[1] * J[30] + D[2] * J[47];
+    H[30] = D[3] * J[13] + D[4] * J[30] + D[5] * J[47];
+    H[14] = D[0] * J[14] + D[1] * J[31] + D[2] * J[48];
+    H[31] = D[3] * J[14] + D[4] * J[31] + D[5] * J[48];
+    H[15] = D[0] * J[15] + D[1] * J[32] + D[2] * J[49];
+    H[32] = D[3] * J[15] + D[4] * J[32] + D[5] * J[49];
+    (void)J;
+}
+
+static void chain_m7(const double *restrict D, const double *restrict J, double *restrict H)
+{
+    memset(H, 0, 2 * NS * sizeof(double));
+    H[0] = D[0];
+    H[17] = D[3];
+    H[1] = D[1];
+    H[18] = D[4];
+    H[2] = D[2];
+    H[19] = D[5];
+    H[10] = D[0] * J[10] + D[1] * J[27] + D[2] * J[44];
+    H[27] = D[3] * J[10] + D[4] * J[27] + D[5] * J[44];
+    H[11] = D[0] * J[11] + D[1] * J[28] + D[2] * J[45];
+    H[28] = D[3] * J[11] + D[4] * J[28] + D[5] * J[45];
+    H[12] = D[0] * J[12] + D[1] * J[29] + D[2] * J[46];
+    H[29] = D[3] * J[12] + D[4] * J[29] + D[5] * J[46];
+    H[13] = D[0] * J[13] + D[1] * J[30] + D[2] * J[47];
+    H[30] = D[3] * J[13] + D[4] * J[30] + D[5] * J[47];
+    H[14] = D[0] * J[14] + D[1] * J[31] + D[2] * J[48];
+    H[31] = D[3] * J[14] + D[4] * J[31] + D[5] * J[48];
+    H[15] = D[0] * J[15] + D[1] * J[32] + D[2] * J[49];
+    H[32] = D[3] * J[15] + D[4] * J[32] + D[5] * J[49];
+    H[16] = D[0] * J[16] + D[1] * J[33] + D[2] * J[50];
+    H[33] = D[3] * J[16] + D[4] * J[33] + D[5] * J[50];
+    (void)J;
+}
+
+typedef void (*chain_fn)(const double *, const double *, double *);
+static const chain_fn chains[8] = { chain_m0, chain_m1, chain_m2, chain_m3, chain_m4, chain_m5, chain_m6, chain_m7,  };
 
 static void measure_pair(const double *mj, const double *cam, int m, double *y, double *H)
 {
     double D[6];
     project(cam, mj + 3 * m, y, D);
-    chain_rows(D, mj + 3 * NM + 3 * m * NS, m, H);
+    chains[m](D, mj + 3 * NM + 3 * m * NS, H);
 }
 
 /* y (2 npairs,), H (2 npairs, NS) for one state; pairs (npairs, 2) = (camera, marker). */

@@ -19,6 +19,7 @@ with ``B = I n`` rotates right-handedly by ``t`` about unit ``n``, applied as ``
 
 from __future__ import annotations
 
+import functools
 import math
 
 import clifford
@@ -41,9 +42,22 @@ _GMT = tuple((int(i), int(k), int(j), int(s))
 def rotor(axis, angle: float) -> clifford.MultiVector:
     """Numeric rotor ``exp(-angle/2 I n)`` for a right-handed rotation by ``angle`` (rad) about ``axis`` (3,)."""
     n = np.asarray(axis, dtype=float)
-    n = n / np.linalg.norm(n)
-    bivector = I3 * vector(n)
-    return math.cos(angle / 2) - math.sin(angle / 2) * bivector
+    if n.shape != (3,) or not np.linalg.norm(n) > 0:
+        raise ValueError(f"rotor axis must be a non-zero 3-vector (got {axis!r})")
+    bivector = _unit_bivector(tuple(n / np.linalg.norm(n)))
+    value = -math.sin(angle / 2) * bivector
+    value[0] = math.cos(angle / 2)
+    return layout.MultiVector(value=value)
+
+
+@functools.lru_cache(maxsize=256)
+def _unit_bivector_cached(n: tuple) -> np.ndarray:
+    return (I3 * vector(n)).value.copy()
+
+
+def _unit_bivector(n: tuple) -> np.ndarray:
+    """Coefficients (8,) of ``I n`` for unit n (cached: rotors about a few fixed axes recur)."""
+    return _unit_bivector_cached(n).copy()
 
 
 def swing_rotor(d, d2) -> clifford.MultiVector:
@@ -54,7 +68,9 @@ def swing_rotor(d, d2) -> clifford.MultiVector:
 
 def vector(x) -> clifford.MultiVector:
     """Grade-1 multivector from a (3,) array."""
-    return float(x[0]) * e1 + float(x[1]) * e2 + float(x[2]) * e3
+    value = np.zeros(8)
+    value[1:4] = x
+    return layout.MultiVector(value=value)
 
 
 def reverse(r: clifford.MultiVector) -> clifford.MultiVector:

@@ -182,8 +182,9 @@ def test_matches_brute_force_over_the_whole_gated_space(use_pr):
     assert assoc.last_timings["n_blocks"] == 1          # the close pair is coupled in camera 0
     ref = _brute_force_joint(cams, dets, uv_pred, S, pd, 2.0, 0.7 if use_pr else np.inf,
                              assoc.gate_prob)
-    np.testing.assert_allclose([-h.log_score for h in got], [c for c, _ in ref[:25]],
-                               rtol=1e-9, atol=1e-7)
+    # the reference triangulates by SVD and measures distorted-pixel residuals; the associator
+    # uses the inhomogeneous DLT and ideal-pixel residuals: equal to well below 0.01 nats here
+    np.testing.assert_allclose([-h.log_score for h in got], [c for c, _ in ref[:25]], atol=2e-3)
     assert np.array_equal(got[0].assign, ref[0][1])
     assert len({h.assign.tobytes() for h in got}) == len(got)
 

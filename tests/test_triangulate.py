@@ -135,3 +135,24 @@ def test_epipolar_distance_against_cv2_lines():
     d1 = np.abs(l1 @ np.c_[ideal[0], np.ones(12)].T).T
     np.testing.assert_allclose(D, 0.5 * (d1 + d2), atol=1e-5)
     assert np.median(D[~np.eye(12, dtype=bool)]) > 5.0
+
+
+def test_fast_inhomogeneous_dlt():
+    from gamodel.projection import undistort
+    from gamodel.triangulate import triangulate_lsq, triangulate_normalised
+    packed, cams = _distorted_rig(3)
+    rng = np.random.default_rng(6)
+    X = rng.uniform([-0.8, -0.8, 0.2], [0.8, 0.8, 1.8], size=(40, 3))
+    uv = np.stack([_cv_project(X, c) for c in cams], axis=1)
+    xy = np.stack([undistort(uv[:, k], packed[k]) for k in range(3)], axis=1)
+    P = normalised_projections(packed)
+    w = np.ones((40, 3))
+    w[:5, 2] = 0.0
+    w[5, 1:] = 0.0                       # a single view: undetermined
+    got = triangulate_lsq(xy, P, w)
+    ok = np.arange(40) != 5
+    np.testing.assert_allclose(got[ok], X[ok], atol=1e-9)
+    assert np.all(np.isnan(got[5]))
+    noisy = xy + rng.normal(0, 1e-3, xy.shape)
+    np.testing.assert_allclose(triangulate_lsq(noisy, P, w)[ok],
+                               triangulate_normalised(noisy, P, w)[ok], atol=2e-3)

@@ -33,10 +33,10 @@ from math import comb, factorial, prod
 
 import numpy as np
 
-from gamodel.projection import project, undistort
+from gamodel.projection import undistort
 from gamodel.track.gating import gate_frame
 from gamodel.track.murty import k_best_sparse, merge_sums
-from gamodel.triangulate import normalised_projections, triangulate_normalised
+from gamodel.triangulate import normalised_projections, triangulate_lsq
 
 __all__ = ["JointHypothesis", "Associator", "NearestNeighbourAssociator", "count_combinations"]
 
@@ -85,13 +85,25 @@ def _softmax_hypotheses(assigns, costs):
 
 
 class _Frame:
-    """Per-frame data the P_R terms need: detections, cameras and a cache of normalised points."""
+    """Per-frame data for the P_R terms: undistorted gated detections and the cameras.
 
-    def __init__(self, detections, cams, iterations=4):
-        self.dets = [np.asarray(d, dtype=float).reshape(-1, 2) for d in detections]
+    Residuals are measured in ideal (undistorted) pixels, ``f * (x_reprojected - x_detected)``
+    in normalised coordinates, which differs from distorted-pixel residuals only by the local
+    distortion scale; that keeps the whole P_R evaluation one vectorised pass.
+    """
+
+    def __init__(self, detections, cams, gated, iterations: int = 4):
         self.cams = np.asarray(cams, dtype=float)
-        self.P = normalised_projections(self.cams)
-        self.iterations = iterations
+        self.P = normalised_projections(self.cams)                   # (M, 3, 4)
+        self.f = self.cams[:, 0:2]
+        self.xy = []
+        for m, (d, g) in enumerate(zip(detections, gated)):
+            d = np.asarray(d, dtype=float).reshape(-1, 2)
+            xy = np.full(d.shape, np.nan)
+            idx = np.unique(g.cols)
+            if idx.size:
+                xy[idx] = undistort(d[idx], self.cams[m], iterations)
+            self.xy.append(xy)
 
     def log_pr(self, tuples: np.ndarray, cam_idx, sigma: float) -> np.ndarray:
         """ln P_R (U,) of detection tuples (U, K) (-1 = no view) over cameras ``cam_idx`` (K,)."""
@@ -100,20 +112,17 @@ class _Frame:
         multi = views.sum(axis=1) >= 2
         if not multi.any():
             return out
+        cams = list(cam_idx)
         t, v = tuples[multi], views[multi]
-        uv = np.zeros(t.shape + (2,))
         xy = np.zeros(t.shape + (2,))
-        for k, m in enumerate(cam_idx):
-            sel = v[:, k]
-            uv[sel, k] = self.dets[m][t[sel, k]]
-            xy[sel, k] = undistort(uv[sel, k], self.cams[m], self.iterations)
-        X = triangulate_normalised(xy, self.P[list(cam_idx)], v.astype(float))
-        r2 = np.zeros(t.shape[0])
-        for k, m in enumerate(cam_idx):
-            sel = v[:, k]
-            e = project(X[sel], self.cams[m]) - uv[sel, k]
-            r2[sel] += np.einsum("ij,ij->i", e, e)
-        out[multi] = -0.5 * np.nan_to_num(r2, nan=1e12) / sigma ** 2
+        for k, m in enumerate(cams):
+            xy[v[:, k], k] = self.xy[m][t[v[:, k], k]]
+        P = self.P[cams]
+        X = triangulate_lsq(xy, P, v.astype(float))
+        Xc = np.einsum("kij,uj->uki", P[:, :, :3], X) + P[:, :, 3]
+        e = (Xc[..., :2] / Xc[..., 2:3] - xy) * self.f[cams]
+        r2 = np.where(v, e[..., 0] ** 2 + e[..., 1] ** 2, 0.0).sum(axis=1)
+        out[multi] = -0.5 * np.where(np.isnan(r2), 1e12, r2) / sigma ** 2
         return out
 
 
@@ -206,7 +215,8 @@ class Associator:
 
     # -- independent markers: every option combination, vectorised ----------------------------
     def _table_parts(self, gated, pairs, miss, markers, frame):
-        """Sorted hypothesis lists [(cost, (n, tuple (M,)))] of independent ``markers``."""
+        """Per-marker sorted lists [(cost, j)] of independent ``markers`` and their best
+        detection tuples (n, k, M) (entry j of marker i's list is tuple [i, j])."""
         cost, det = _option_table(gated, pairs, miss, markers, len(gated))
         tot, tup = _grid(cost, det)
         if self.use_pr and len(gated) > 1:
@@ -218,12 +228,10 @@ class Associator:
         best = np.take_along_axis(tot, idx, axis=1)
         order = np.argsort(best, axis=1, kind="stable")
         idx, best = np.take_along_axis(idx, order, 1), np.take_along_axis(best, order, 1)
-        parts = []
-        for i, n in enumerate(markers.tolist()):
-            fin = np.isfinite(best[i])
-            parts.append([(t, ([n], tup[i, j][:, None])) for t, j in
-                          zip(best[i, fin].tolist(), idx[i, fin].tolist())])
-        return parts
+        fin = np.isfinite(best)
+        parts = [[(t, j) for t, j, ok in zip(b, range(k), f) if ok]
+                 for b, f in zip(best.tolist(), fin.tolist())]
+        return parts, np.take_along_axis(tup, idx[:, :, None], axis=1)   # (n, k, M)
 
     # -- coupled markers: per-camera Murty k-best, then combinations ----------------------------
     def _block_part(self, gated, pairs, miss, block, frame):
@@ -290,16 +298,16 @@ class Associator:
                            self.gate_prob, valid)
         pairs, miss = self._costs(gated, self._pd(pd, valid), image_sizes)
         t1 = time.perf_counter()
-        frame = _Frame(detections, cams_packed)
+        frame = _Frame(detections, cams_packed, gated)
         single, blocks = self._split(gated, miss)
-        parts = self._table_parts(gated, pairs, miss, single, frame) if single.size else []
+        table = self._table_parts(gated, pairs, miss, single, frame) if single.size else ([], None)
         t2 = time.perf_counter()
-        parts += [self._block_part(gated, pairs, miss, b, frame) for b in blocks]
+        parts = [self._block_part(gated, pairs, miss, b, frame) for b in blocks]
         t3 = time.perf_counter()
-        out = self._assemble(parts, M, N)
+        out = self._assemble(single, table, parts, M, N)
         t4 = time.perf_counter()
         self.last_timings = {"gate": t1 - t0, "independent": t2 - t1, "kbest": t3 - t2,
-                             "combine": t4 - t3 + (t2 - t1), "total": t4 - t0,
+                             "merge": t4 - t3, "combine": t4 - t1, "total": t4 - t0,
                              "n_blocks": len(blocks)}
         return out
 
@@ -316,12 +324,16 @@ class Associator:
             blocks.setdefault(int(labels[n]), []).append(n)
         return single, list(blocks.values())
 
-    def _assemble(self, parts, M, N):
-        """Merge the sorted per-part lists into the n best JointHypothesis."""
+    def _assemble(self, single, table, block_parts, M, N):
+        """Merge the independent markers' and the blocks' sorted lists into the n best."""
+        lists, tup = table
+        ns = len(lists)
         assigns, costs = [], []
-        for total, idx in merge_sums(parts, self.n_best):
+        for total, idx in merge_sums(lists + block_parts, self.n_best):
             a = np.full((M, N), -1, dtype=int)
-            for part, i in zip(parts, idx):
+            if ns:
+                a[:, single] = tup[np.arange(ns), idx[:ns]].T
+            for part, i in zip(block_parts, idx[ns:]):
                 cols, val = part[i][1]
                 a[:, cols] = val
             assigns.append(a)

@@ -86,6 +86,20 @@ def test_walking_gait(takes):
     assert np.corrcoef(col(mod, Q, "l_shank_angle"), col(mod, Q, "r_shank_angle"))[0, 1] < 0.2
 
 
+def test_walking_stance_foot_barely_slips(takes):
+    """The weighted lowest floor-contact point moves much slower than the body (planted foot)."""
+    mod, Q = takes["walking"]
+    h = M.floor_clearance(mod, Q)
+    w = np.exp(-(h - h.min(axis=1, keepdims=True)) / 0.003)
+    w /= w.sum(axis=1, keepdims=True)
+    v = np.diff(M._contact_points(mod, Q)[:, :, :2], axis=0) * 60
+    slip = np.abs((w[1:, :, None] * v).sum(axis=1))                  # (T-1, 2) m/s
+    body = np.abs(np.diff(col(mod, Q, "a_x"))) * 60
+    cruise = body > 1.0
+    assert np.median(slip[cruise, 0]) < 0.1 * np.median(body[cruise])
+    assert np.median(slip[cruise, 1]) < 0.15
+
+
 def test_walking_cycle_time(takes):
     """During cruise the knee flexion peaks ~1.1 s apart."""
     mod, Q = takes["walking"]

@@ -7,14 +7,17 @@ trackable. States are looked up by name in ``module.STATE_NAMES``; any state a m
 drive stays 0. The seed varies subject-level amplitudes and timing by a few percent.
 
 - ``walking`` (two_legs): sagittal hip/knee/ankle curves shaped like the normal-gait averages of
-  Winter (*Biomechanics and Motor Control of Human Movement*), pelvic list and rotation, a
-  1.1 s cycle at 1.3 m/s. The subject walks back and forth along X over a 3-stride walkway
-  (the models have no whole-body heading, so it cannot turn round): the gait phase is tied to the
-  distance walked, so the return pass is the time-reversed gait (which backward walking closely
-  resembles, Thorstensson 1986) and the stance foot keeps the same slip at any speed; the
-  reversals happen in double support. The height of the origin is set so the lowest foot point
-  (heel ~ ankle - 0.10 m, sole ~ toe - 0.02 m) touches the floor z = 0 (a smooth minimum, so the
-  feet are never below the floor and at most a few mm above it), which yields the vertical bob.
+  Winter (*Biomechanics and Motor Control of Human Movement*), pelvic list (compensated at the
+  hip) and rotation, ~1.3 m/s with a ~1.1 s cycle. The horizontal origin motion over a cycle is
+  the one that keeps the weighted floor-contact point still (``stride_profile``, smoothed to two
+  harmonics), so the stance foot barely slips and the stride length follows from the joint
+  curves; the cycle time is stride / speed. The subject walks back and forth along X over a
+  3-stride walkway (the models have no whole-body heading, so it cannot turn round): the gait
+  phase is tied to the distance walked, so the return pass is the time-reversed gait (which
+  backward walking closely resembles, Thorstensson 1986), and the reversals happen at rest in
+  double support. The height of the origin is set so the lowest foot point (heel ~ ankle -
+  0.10 m, sole ~ toe - 0.02 m) touches the floor z = 0 (a smooth minimum, so the feet are never
+  below the floor and at most a few mm above it), which yields the vertical bob.
 - ``tap_dance`` (two_legs): 3-4 Hz shuffles, toe and heel taps, alternating legs, the left leg
   crossing in front of the right, origin nearly still.
 - ``golf`` (two_arms): address, backswing (0.7 s), downswing (0.25 s, hands and wrists at high
@@ -103,34 +106,73 @@ def _back_and_forth(t, length: float, speed: float):
     return np.interp(t, fine, s)
 
 
-def _walk_legs(st: _State, phase_l, amp, rng) -> None:
+def _gait_pose(module, phase_l, amp, twist) -> _State:
+    """Pelvis and leg angles at left-leg gait phases (T,) (0 = left heel strike), origin at 0.
+    amp (3,): hip, knee, ankle amplitude scales; twist (2,) rad: thigh rotation offsets."""
+    st = _State(module, len(phase_l))
     hip = periodic_curve(GAIT_HIP_FLEXION, DEG * amp[0])
     knee = periodic_curve(GAIT_KNEE_FLEXION, DEG * amp[1])
     ankle = periodic_curve(GAIT_ANKLE_DORSI, DEG * amp[2])
-    for side, ph in (("l", phase_l), ("r", phase_l + 0.5)):
+    for k, (side, ph) in enumerate((("l", phase_l), ("r", phase_l + 0.5))):
         sign = 1.0 if side == "l" else -1.0
+        pelvic_list = 4.0 * DEG * np.sin(2 * np.pi * (phase_l - 0.05))
+        st[f"{side}_hip_x"] = pelvic_list
+        st[f"{side}_hip_z"] = -5.0 * DEG * np.cos(2 * np.pi * phase_l)           # rotation
         st[f"{side}_thigh_y"] = -hip(ph)
-        st[f"{side}_thigh_x"] = sign * DEG * (-3.0 * np.cos(2 * np.pi * (ph - 0.15)) + 1.0)
-        st[f"{side}_thigh_z"] = sign * DEG * (3.0 * np.sin(2 * np.pi * ph) + rng.normal(0, 1))
+        # hip ab/adduction compensates the list (feet stay under the hips) plus a small swing
+        st[f"{side}_thigh_x"] = (sign * DEG * (-1.5 * np.cos(2 * np.pi * (ph - 0.15)) + 1.0)
+                                 - pelvic_list)
+        st[f"{side}_thigh_z"] = sign * (3.0 * DEG * np.sin(2 * np.pi * ph) + twist[k])
         st[f"{side}_shank_angle"] = knee(ph)
         st[f"{side}_foot_angle"] = -ankle(ph)
+    return st
+
+
+def _contact_points(module, Q) -> np.ndarray:
+    """The four floor contact points (heels, soles) of floor_clearance, (T, 4, 3) m."""
+    X = module.markers_batch(Q)
+    names = list(module.MARKER_NAMES)
+    idx = [names.index(f"{s}_{m}") for m, s in (("ankle", "l"), ("ankle", "r"), ("toe", "l"), ("toe", "r"))]
+    return X[:, idx]
+
+
+def stride_profile(module, amp, twist, harmonics: int = 2, n: int = 720):
+    """Horizontal motion of the origin over one gait cycle that keeps the floor contact point
+    still (the weighted lowest contact point of the legs, as on a treadmill), smoothed to its
+    mean and first ``harmonics`` harmonics. Returns (stride m, XY(phase) -> (..., 2) m, with
+    XY(0) = 0; x advances by ``stride`` per cycle, y is a periodic sway)."""
+    ph = np.arange(n) / n
+    st = _gait_pose(module, ph, amp, twist)
+    _stand_on_floor(module, st)
+    h = floor_clearance(module, st.Q)
+    w = np.exp(-(h - h.min(axis=1, keepdims=True)) / 0.003)
+    w /= w.sum(axis=1, keepdims=True)
+    rel = _contact_points(module, st.Q)[:, :, :2]                    # relative to a (a = 0)
+    drel = (np.roll(rel, -1, axis=0) - np.roll(rel, 1, axis=0)) * (n / 2.0)
+    spec = np.fft.rfft(-(w[..., None] * drel).sum(axis=1), axis=0) / n   # d(origin)/d(phase)
+    stride, k = spec[0, 0].real, np.arange(1, harmonics + 1)[:, None]
+    c = 2.0 * spec[1:harmonics + 1]                                  # (H, 2)
+
+    def XY(phase):
+        phase = np.asarray(phase, float)[..., None, None]
+        wave = (c / (2j * np.pi * k) * (np.exp(2j * np.pi * k * phase) - 1.0)).real.sum(-2)
+        return wave + np.array([stride, 0.0]) * phase[..., 0, :]
+    return stride, XY
 
 
 def walking(module, fps: float = 60.0, duration: float = 20.0, seed: int = 0) -> np.ndarray:
     """Walking back and forth along X (see the module docstring). Returns Q (T, N_STATE)."""
     t, rng = _frames(fps, duration), np.random.default_rng(seed)
-    amp = 1.0 + 0.04 * rng.standard_normal(3)
-    cycle = 1.1 * (1.0 + 0.03 * rng.standard_normal())
-    stride = 1.3 * cycle
-    s = _back_and_forth(t, 3.0 * stride, 1.3)
+    amp = np.array([1.05, 1.04, 1.0]) * (1.0 + 0.04 * rng.standard_normal(3))
+    twist = DEG * rng.standard_normal(2)
+    speed = 1.3 * (1.0 + 0.03 * rng.standard_normal())
+    stride, progress = stride_profile(module, amp, twist)
+    s = _back_and_forth(t, 3.0 * stride, speed)
     phase_l = 0.05 + s / stride                      # reversals at left loading response
-    st = _State(module, len(t))
-    st["a_x"] = s - 1.5 * stride
-    st["a_y"] = 0.02 * np.sin(2 * np.pi * (phase_l - 0.05))
-    for side in "lr":
-        st[f"{side}_hip_x"] = 4.0 * DEG * np.sin(2 * np.pi * (phase_l - 0.05))
-        st[f"{side}_hip_z"] = -5.0 * DEG * np.cos(2 * np.pi * phase_l)
-    _walk_legs(st, phase_l, amp, rng)
+    st = _gait_pose(module, phase_l, amp, twist)
+    xy = progress(phase_l) - progress(0.05)
+    st["a_x"] = xy[:, 0] - 1.5 * stride
+    st["a_y"] = xy[:, 1] - (progress(np.linspace(0, 1, 100))[:, 1]).mean()
     _stand_on_floor(module, st)
     return st.Q
 

@@ -9,7 +9,7 @@ import sys
 
 from gamodel.errors import GamodelError
 
-COMMANDS = ("generate", "simulate", "track", "evaluate")
+COMMANDS = ("generate", "simulate", "track", "evaluate", "render")
 
 
 def build_parser() -> argparse.ArgumentParser:

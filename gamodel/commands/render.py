@@ -1,0 +1,99 @@
+"""``gamodel render``: project a real recording's 3D markers into cameras, like ``gamodel simulate``.
+
+Writes calib.toml, detections.csv, truth.csv, truth_assoc.csv and case.json into --out, atomically.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+from gamodel.errors import InputError
+
+
+def add_parser(subparsers) -> None:
+    p = subparsers.add_parser("render", help="render a real recording (.c3d/.trc) into cameras",
+                              description=__doc__.splitlines()[0])
+    p.add_argument("recording", type=Path, help="recording (.c3d or .trc)")
+    p.add_argument("--markers", required=True,
+                   help="tracked markers: LABEL or NAME=LABEL, comma-separated, or a model (name or "
+                        ".yaml) whose marker names are the labels")
+    rig = p.add_mutually_exclusive_group(required=True)
+    rig.add_argument("--calib", type=Path, help="calibration TOML")
+    rig.add_argument("--ring", type=int, help="this many cameras on a ring fitted to the subject")
+    p.add_argument("--out", type=Path, required=True, help="output folder")
+    p.add_argument("--overwrite", action="store_true", help="replace an existing --out folder")
+    p.add_argument("--clutter", default=None,
+                   help="other recording labels shown unlabelled (comma-separated, or 'rest')")
+    p.add_argument("--frames", default=None, help="frame range A:B of the recording (default all)")
+    p.add_argument("--capsules", default="", help="occluding limbs A-B[:RADIUS m], comma-separated")
+    p.add_argument("--up", choices=("z", "y"), default=None, help="the recording's up axis "
+                   "(default: what the file says, else z); y-up is turned Z-up")
+    p.add_argument("--rotate-z", type=float, default=0.0, help="then rotate about Z, degrees")
+    p.add_argument("--shift", default="0,0,0", help="then shift X,Y,Z metres (default 0,0,0)")
+    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("--noise", type=float, default=0.5, help="pixel noise sigma, px (default 0.5)")
+    p.add_argument("--pd", type=float, default=0.95, help="detection probability P_D0 (default 0.95)")
+    p.add_argument("--false-alarms", type=float, default=1.0,
+                   help="mean false alarms per camera per frame (Poisson, default 1)")
+    p.add_argument("--reflections", type=int, default=0, help="persistent reflections per camera")
+    p.add_argument("--merge-px", type=float, default=2.0, help="merge detections closer than this, px")
+    p.add_argument("--no-occlusion", action="store_true", help="do not hide markers behind capsules")
+    p.add_argument("--quiet", action="store_true", help="print nothing on success")
+    p.set_defaults(run=run)
+
+
+def marker_pairs(text: str) -> list[tuple[str, str]]:
+    """--markers: a model (its marker names are the labels) or the label list."""
+    from gamodel import render
+    from gamodel.spec import available_models, load_model
+    if text in available_models() or text.endswith((".yaml", ".yml")):
+        return [(n, n) for n in load_model(text).marker_names]
+    return render.parse_markers(text)
+
+
+def _shift(text: str) -> tuple:
+    try:
+        values = tuple(float(x) for x in text.split(","))
+    except ValueError:
+        values = ()
+    if len(values) != 3 or not all(abs(v) < 1e6 for v in values):
+        raise InputError(f"must be three numbers X,Y,Z in metres (got {text!r})", key="--shift")
+    return values
+
+
+def case_from_args(args):
+    """Build the RenderCase the arguments describe."""
+    from gamodel import render
+    from gamodel.camera import load_calibration
+    from gamodel.sim.detections import SimSettings
+    labels, points, fps, up = render.load_recording(args.recording, args.up)
+    clutter = None if args.clutter is None else (
+        "rest" if args.clutter.strip() == "rest" else [x.strip() for x in args.clutter.split(",") if x.strip()])
+    settings = SimSettings(noise_px=args.noise, p_detect=args.pd, false_alarms=args.false_alarms,
+                           reflections=args.reflections, merge_px=args.merge_px,
+                           occlusion=not args.no_occlusion)
+    cams = load_calibration(args.calib) if args.calib is not None else None
+    return render.render(labels, points, fps, marker_pairs(args.markers), cams=cams, ring=args.ring,
+                         clutter=clutter, capsules=render.parse_capsules(args.capsules),
+                         settings=settings, seed=args.seed,
+                         frames=render.parse_frames(args.frames, len(points)), up=up,
+                         placement=render.Placement(args.rotate_z, _shift(args.shift)),
+                         source=str(args.recording))
+
+
+def run(args) -> int:
+    from gamodel import render
+    start = time.perf_counter()
+    case = case_from_args(args)
+    extra = {"calib_source": str(args.calib)} if args.calib is not None else {}
+    render.write_render(case, args.out, args.overwrite, extra)
+    if not args.quiet:
+        c = case.counts
+        print(f"rendered {args.recording.name}: {case.n_frames} frames x {len(case.cams)} cameras, "
+              f"{len(case.names)} markers + {len(case.clutter)} clutter in "
+              f"{time.perf_counter() - start:.2f} s; detections: {c['true']} true, {c['clutter']} "
+              f"clutter, {c['false_alarms']} false alarms, {c['occluded']} occluded, {c['gaps']} "
+              f"gaps, {c['dropped']} dropped, {c['merged']} merged -> {args.out}", file=sys.stderr)
+    return 0

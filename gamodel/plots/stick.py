@@ -1,0 +1,125 @@
+"""Stick figures in 3D: the paper's Figs. 3-5a (tracked poses at regular times, darker for later
+times, truth faint behind) and drawings of a model at rest (docs/models.md)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gamodel.errors import InputError
+from gamodel.plots.style import TRUTH_COLOUR, marker_colours, need, plt, save
+
+
+def _rods(module, q: np.ndarray, p) -> np.ndarray:
+    """(S, 2, 3) rod end points of pose q from the generated ``joints`` and SEGMENT_ENDS."""
+    J = np.asarray(module.joints(np.asarray(q, float), p))
+    return J[np.asarray(module.SEGMENT_ENDS)]
+
+
+def _marker_rods(module, X: np.ndarray) -> np.ndarray:
+    """Rods between markers when no state is known: each marker to its parent segment's marker."""
+    seg = list(module.MARKER_SEGMENT)
+    names = [s["name"] for s in module.SEGMENTS]
+    pairs = []
+    for n, s in enumerate(seg):
+        parent = module.SEGMENTS[s]["parent"]
+        if parent in names and names.index(parent) in seg:
+            pairs.append((seg.index(names.index(parent)), n))
+    return X[np.array(pairs, dtype=int).reshape(-1, 2)] if pairs else np.zeros((0, 2, 3))
+
+
+def _draw_pose(ax, rods, X, colour, lw, alpha, colours=None, z=2):
+    for a, b in rods:
+        ax.plot(*np.c_[a, b], color=colour, lw=lw, alpha=alpha, zorder=z, solid_capstyle="round")
+    if X is not None and colours is not None:
+        ax.scatter(*X.T, c=colours, s=10, alpha=alpha, depthshade=False, zorder=z + 1)
+
+
+def _equal_axes(ax, pts: np.ndarray) -> None:
+    pts = pts[np.isfinite(pts).all(axis=1)]
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    span = np.maximum(hi - lo, max(0.2, 0.4 * float((hi - lo).max())))
+    mid = (lo + hi) / 2
+    for set_lim, c, s in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), mid, span):
+        set_lim(c - s / 2 - 0.05, c + s / 2 + 0.05)
+    ax.set_box_aspect(tuple(span + 0.1), zoom=1.25)
+    from matplotlib.ticker import MaxNLocator
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_major_locator(MaxNLocator(4))
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_zlabel("z (m)")
+
+
+def _pose_frames(data, n_poses: int) -> np.ndarray:
+    ok = np.isfinite(data.est).all(axis=(1, 2)) if data.est is not None else np.zeros(data.T, bool)
+    idx = np.flatnonzero(ok)
+    if idx.size == 0:
+        raise InputError("the run has no tracked frame to draw")
+    return idx[np.unique(np.linspace(0, idx.size - 1, min(n_poses, idx.size)).round().astype(int))]
+
+
+def stick_figure(data, path, n_poses: int = 8, elev: float = 18.0, azim: float = -65.0):
+    """Tracked stick figure at ``n_poses`` regular times, grey to black; truth faint behind."""
+    if n_poses < 1:
+        raise InputError(f"must be >= 1 (got {n_poses})", key="n_poses")
+    frames = _pose_frames(data, n_poses)
+    mod, colours = data.module, marker_colours(data.module.N_MARKER)
+    fig = plt.figure(figsize=(9, 6))
+    ax = fig.add_subplot(projection="3d")
+    shades = plt.get_cmap("Greys")(np.linspace(0.35, 1.0, len(frames)))
+    pts = []
+    for shade, k in zip(shades, frames):
+        if data.truth is not None and np.isfinite(data.truth[k]).all():
+            tr = (_rods(mod, data.truth_q[k], None) if data.truth_q is not None
+                  else _marker_rods(mod, data.truth[k]))
+            _draw_pose(ax, tr, None, TRUTH_COLOUR, 4.0, 0.25, z=1)
+        rods = (_rods(mod, data.q[k], data.params) if data.q is not None and np.isfinite(data.q[k]).all()
+                else _marker_rods(mod, data.est[k]))
+        _draw_pose(ax, rods, data.est[k], shade, 2.0, 1.0, colours)
+        pts += [rods.reshape(-1, 3), data.est[k]]
+    _equal_axes(ax, np.concatenate(pts))
+    ax.view_init(elev=elev, azim=azim)
+    _pose_legend(ax, data, frames, shades)
+    fig.subplots_adjust(left=0.0, right=0.80, bottom=0.02, top=0.95)
+    ax.set_title(f"{mod.MODEL_NAME}: tracked pose every {(frames[1] - frames[0]) / data.fps if len(frames) > 1 else 0:.2f} s "
+                 f"({frames[0] / data.fps:.2f}-{frames[-1] / data.fps:.2f} s), darker = later")
+    return save(fig, path)
+
+
+def _pose_legend(ax, data, frames, shades) -> None:
+    from matplotlib.lines import Line2D
+    handles = [Line2D([], [], color=shades[0], lw=2, label=f"tracked, t = {frames[0] / data.fps:.2f} s"),
+               Line2D([], [], color=shades[-1], lw=2, label=f"tracked, t = {frames[-1] / data.fps:.2f} s")]
+    if data.truth is not None:
+        handles.append(Line2D([], [], color=TRUTH_COLOUR, lw=4, alpha=0.3, label="truth"))
+    colours = marker_colours(data.module.N_MARKER)
+    handles += [Line2D([], [], ls="", marker="o", color=c, label=n)
+                for c, n in zip(colours, data.marker_names)]
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0), frameon=False)
+
+
+def model_figure(module, path, q=None, p=None, elev: float = 15.0, azim: float = -60.0):
+    """A model at pose q (default: rest, origin at 0): rods with their radii, markers, names."""
+    if q is None:
+        q = np.zeros(module.N_STATE)
+        q[2] = -min(np.asarray(module.joints(q, p))[:, 2].min(), np.asarray(module.markers(q, p))[:, 2].min())
+    q = np.asarray(q, dtype=float)
+    if q.shape != (module.N_STATE,):
+        raise InputError(f"q must have {module.N_STATE} values (got {q.size})")
+    rods = _rods(module, q, p)
+    X = np.asarray(module.markers(q, p))
+    colours = marker_colours(module.N_MARKER)
+    fig = plt.figure(figsize=(7, 6))
+    ax = fig.add_subplot(projection="3d")
+    for (a, b), r in zip(rods, module.SEGMENT_RADII):
+        ax.plot(*np.c_[a, b], color="0.55", lw=max(1.5, 120 * r), alpha=0.45, solid_capstyle="round")
+        ax.plot(*np.c_[a, b], color="k", lw=1.2)
+    for x, c, name in zip(X, colours, module.MARKER_NAMES):
+        ax.scatter(*x, color=c, s=28, depthshade=False)
+        ax.text(*(x + [0.0, 0.0, 0.03]), name, fontsize=7, color=c)
+    ax.scatter(*rods[0, 0], marker="s", color="k", s=30)
+    _equal_axes(ax, np.concatenate([rods.reshape(-1, 3), X]))
+    ax.view_init(elev=elev, azim=azim)
+    ax.set_title(f"model {module.MODEL_NAME}: {module.N_SEGMENT} segments, {module.N_MARKER} markers, "
+                 f"{module.N_STATE} states (rest pose standing on z = 0;\nsquare = origin, grey = rod radius)")
+    return save(fig, path)

@@ -1,28 +1,33 @@
 """The paper's multi-camera data association (Ringer & Lasenby 2000, section 4), made precise.
 
-Per camera m (cost = negative log-likelihood ratio, lower is better):
+Costs are negative log-likelihood ratios (lower is better). In camera m:
 
-* gated pair (marker n, detection q):
-  ``-[ln P_D + ln N(z_q; uv_n, S_n) - ln lambda_m]``; ``lambda_m = false_alarm_rate / (w h)``
-  is the false-alarm density (px^-2), the P_FA term: every detection not given to a marker is
-  a false alarm, so after dividing the frame likelihood by ``lambda^Q`` only assigned pairs
-  carry it;
+* gated pair (marker n, detection q): ``-[ln P_D + ln N(z_q; uv_n, S_n) - ln lambda_m]``, with
+  ``lambda_m = false_alarm_rate / (w h)`` the false-alarm density (px^-2), the P_FA term:
+  every detection not given to a marker is a false alarm, so after dividing the frame
+  likelihood by ``lambda^Q`` only assigned pairs carry it;
 * marker n missed: ``-ln(1 - P_D)``; markers not ``valid`` in the camera are missed at cost 0.
 
-Murty's k-best (``murty.k_best_sparse``) gives the B best assignments of each camera. Over the
-combinations of per-camera hypotheses, P_R scores each marker's multi-view consistency: the
-detections a combination gives to one marker in K >= 2 cameras are triangulated (linear DLT)
-and ``ln P_R = -sum_k r_k^2 / (2 sigma_R^2)`` with the reprojection residuals r_k (px). The
-joint cost of a combination is the sum of its per-camera costs minus the P_R terms.
+P_R scores a marker's multi-view consistency: the detections a joint hypothesis gives one
+marker in K >= 2 cameras are triangulated (linear DLT) and ``ln P_R = -sum_k r_k^2 /
+(2 sigma_R^2)`` with the reprojection residuals r_k (ideal pixels). A joint hypothesis costs
+the sum of its per-camera costs minus its P_R terms.
 
-Combination scoring is vectorised: a P_R term depends only on the tuple of detections the
-marker receives, so per camera each hypothesis's column for marker n is replaced by the index
-of the first hypothesis with the same detection; a (combination, marker) pair then maps by
-mixed radix to a key, equal keys share one triangulation, and every distinct tuple of the
-frame is triangulated in one batched SVD. All ``prod B_m`` combinations are scored at once
-when that is at most ``max_combinations``; otherwise a beam search adds one camera at a time
-and keeps the ``beam_width`` best partial combinations (P_R on the views so far), which is
-exact for the first two cameras' pairs and a heuristic after that.
+Search (exact restructuring of "B best per camera, then the B^M combinations"):
+
+1. Markers are *coupled* when they share a gated detection in some camera; otherwise the
+   frame's cost splits into independent per-marker terms (per-camera costs and P_R are both
+   per marker), and the joint n best are the n smallest sums of per-marker lists.
+2. Independent markers: every combination of a marker's per-camera options (miss or a gated
+   detection; ``prod_m (1 + gated_mn)``, usually 8) is scored at once for all markers — one
+   batched triangulation for the whole frame. This is the common case.
+3. Coupled blocks: Murty's k-best (``murty.k_best_sparse``) gives each camera's B best
+   assignments of the block; all ``prod B_m`` combinations are scored when that is at most
+   ``max_combinations`` (P_R terms depend only on the detection tuple a marker gets, so equal
+   tuples share one triangulation), otherwise a beam search adds one camera at a time keeping
+   ``beam_width`` partial combinations (a heuristic beyond the exhaustive limit).
+4. A heap merge (``murty.merge_sums``) of the per-marker and per-block sorted lists gives the
+   n best joint hypotheses; their probabilities are normalised over those n.
 """
 
 from __future__ import annotations
@@ -34,7 +39,7 @@ from math import comb, factorial, prod
 import numpy as np
 
 from gamodel.projection import undistort
-from gamodel.track.gating import gate_frame
+from gamodel.track.gating import gate_frame, gate_pairs
 from gamodel.track.murty import k_best_sparse, merge_sums
 from gamodel.triangulate import normalised_projections, triangulate_lsq
 
@@ -69,54 +74,37 @@ def count_combinations(N: int, Q_list) -> int:
     return total
 
 
-def _camera_costs(g, pd_m, log_fa):
-    """Pair costs (P,) and miss costs (N,) of one camera from its gated pairs ``g``."""
-    logpd = np.log(np.maximum(pd_m, 1e-300))
-    pair = -(logpd[g.rows] - 0.5 * g.d2 - _LOG2PI - 0.5 * g.logdet[g.rows] - log_fa)
-    return pair, -np.log1p(-pd_m)
-
-
-def _softmax_hypotheses(assigns, costs):
-    """JointHypothesis list from assigns (n, M, N) and costs (n,) in increasing cost."""
-    ls = -np.asarray(costs, dtype=float)
-    w = np.exp(ls - ls.max()) if ls.size else ls
-    w = w / w.sum() if ls.size else w
-    return [JointHypothesis(a, float(s), float(p)) for a, s, p in zip(assigns, ls, w)]
-
-
 class _Frame:
-    """Per-frame data for the P_R terms: undistorted gated detections and the cameras.
+    """Detections of a frame, flattened, with their ideal normalised coordinates.
 
-    Residuals are measured in ideal (undistorted) pixels, ``f * (x_reprojected - x_detected)``
-    in normalised coordinates, which differs from distorted-pixel residuals only by the local
-    distortion scale; that keeps the whole P_R evaluation one vectorised pass.
+    Residuals are measured in ideal (undistorted) pixels ``f * (x_reprojected - x_detected)``,
+    which differ from distorted-pixel residuals only by the local distortion scale; that keeps
+    the P_R evaluation one vectorised pass.
     """
 
-    def __init__(self, detections, cams, gated, iterations: int = 4):
+    def __init__(self, detections, cams, fp, iterations: int = 4):
         self.cams = np.asarray(cams, dtype=float)
-        self.P = normalised_projections(self.cams)                   # (M, 3, 4)
+        self.P = normalised_projections(self.cams)                  # (M, 3, 4)
         self.f = self.cams[:, 0:2]
-        self.xy = []
-        for m, (d, g) in enumerate(zip(detections, gated)):
-            d = np.asarray(d, dtype=float).reshape(-1, 2)
-            xy = np.full(d.shape, np.nan)
-            idx = np.unique(g.cols)
-            if idx.size:
-                xy[idx] = undistort(d[idx], self.cams[m], iterations)
-            self.xy.append(xy)
+        sizes = [len(d) for d in detections]
+        self.offset = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(int)
+        uv = np.concatenate([np.asarray(d, dtype=float).reshape(-1, 2) for d in detections])
+        cam_of = np.repeat(np.arange(len(sizes)), sizes)
+        self.xy = (uv - self.cams[cam_of, 2:4]) / self.f[cam_of]     # exact without distortion
+        for m in np.flatnonzero(np.any(self.cams[:, 4:9] != 0, axis=1)).tolist():
+            idx = self.offset[m] + np.unique(fp.cols[fp.cam == m])
+            self.xy[idx] = undistort(uv[idx], self.cams[m], iterations)
 
-    def log_pr(self, tuples: np.ndarray, cam_idx, sigma: float) -> np.ndarray:
-        """ln P_R (U,) of detection tuples (U, K) (-1 = no view) over cameras ``cam_idx`` (K,)."""
+    def log_pr(self, tuples: np.ndarray, cams, sigma: float) -> np.ndarray:
+        """ln P_R (U,) of detection tuples (U, K) (-1 = no view) seen by cameras ``cams`` (K,)."""
         views = tuples >= 0
         out = np.zeros(tuples.shape[0])
         multi = views.sum(axis=1) >= 2
         if not multi.any():
             return out
-        cams = list(cam_idx)
+        cams = list(cams)
         t, v = tuples[multi], views[multi]
-        xy = np.zeros(t.shape + (2,))
-        for k, m in enumerate(cams):
-            xy[v[:, k], k] = self.xy[m][t[v[:, k], k]]
+        xy = self.xy[np.where(v, t + self.offset[cams], 0)]            # (U, K, 2)
         P = self.P[cams]
         X = triangulate_lsq(xy, P, v.astype(float))
         Xc = np.einsum("kij,uj->uki", P[:, :, :3], X) + P[:, :, 3]
@@ -126,8 +114,13 @@ class _Frame:
         return out
 
 
-def _link_markers(gated, N):
-    """Block label (N,) per marker: markers sharing a gated detection in any camera are linked."""
+def _link_markers(fp, N):
+    """Block label (N,) per marker: markers sharing a gated detection in a camera are linked."""
+    key = fp.cam * (int(fp.cols.max(initial=0)) + 1) + fp.cols
+    order = np.argsort(key, kind="stable")
+    dup = np.flatnonzero(key[order][1:] == key[order][:-1])
+    if dup.size == 0:
+        return np.arange(N)
     parent = list(range(N))
 
     def find(x):
@@ -136,35 +129,30 @@ def _link_markers(gated, N):
             x = parent[x]
         return x
 
-    for g in gated:
-        if g.cols.size < 2:
-            continue
-        order = np.argsort(g.cols, kind="stable")
-        c, r = g.cols[order], g.rows[order]
-        for i in np.flatnonzero(c[1:] == c[:-1]).tolist():
-            ra, rb = find(int(r[i])), find(int(r[i + 1]))
-            if ra != rb:
-                parent[ra] = rb
+    rows = fp.rows[order]
+    for i in dup.tolist():
+        ra, rb = find(int(rows[i])), find(int(rows[i + 1]))
+        if ra != rb:
+            parent[ra] = rb
     return np.array([find(x) for x in range(N)])
 
 
-def _option_table(gated, pair_costs, miss, markers, M):
-    """Per-camera options of independent markers: cost (M, n, J), det (M, n, J); option 0 = miss."""
-    N = miss.shape[1]
+def _option_table(fp, pair, miss, counts, single):
+    """Options of independent markers: cost (M, n, J) and detection (M, n, J); option 0 = miss."""
+    M, N = miss.shape
     local = np.full(N, -1)
-    local[markers] = np.arange(markers.size)
-    sel = [local[g.rows] >= 0 for g in gated]
-    counts = np.array([np.bincount(g.rows[s], minlength=N) for g, s in zip(gated, sel)])
-    J = 1 + int(counts[:, markers].max(initial=0))
-    cost = np.full((M, markers.size, J), np.inf)
-    det = np.full((M, markers.size, J), -1)
-    cost[:, :, 0] = miss[:, markers]
-    for m, (g, s) in enumerate(zip(gated, sel)):
-        rows = g.rows[s]                                   # sorted by marker
-        starts = np.cumsum(counts[m]) - counts[m]
-        j = 1 + np.arange(rows.size) - starts[rows]
-        cost[m, local[rows], j] = pair_costs[m][s]
-        det[m, local[rows], j] = g.cols[s]
+    local[single] = np.arange(single.size)
+    flat = counts.ravel()
+    group = fp.cam * N + fp.rows                                       # pairs sorted by group
+    j = 1 + np.arange(group.size) - (np.cumsum(flat) - flat)[group]
+    sel = local[fp.rows] >= 0
+    J = 1 + int(counts[:, single].max(initial=0))
+    cost = np.full((M, single.size, J), np.inf)
+    det = np.full((M, single.size, J), -1)
+    cost[:, :, 0] = miss[:, single]
+    at = (fp.cam[sel], local[fp.rows[sel]], j[sel])
+    cost[at] = pair[sel]
+    det[at] = fp.cols[sel]
     return cost, det
 
 
@@ -179,72 +167,152 @@ def _grid(cost, det):
     return tot, tup
 
 
+def _top(combos, scores, n):
+    """The n lowest-scoring rows of combos (C, K), sorted: (combos (n', K), scores (n',))."""
+    if scores.shape[0] > n:
+        idx = np.argpartition(scores, n - 1)[:n]
+        combos, scores = combos[idx], scores[idx]
+    order = np.argsort(scores, kind="stable")
+    return combos[order], scores[order]
+
+
+def _unique_keys(keys: np.ndarray, space: int):
+    """Distinct values of non-negative int keys (C, N) < space: (uk (U,), inverse (C, N))."""
+    if space <= (1 << 22):
+        mark = np.zeros(space, dtype=bool)
+        mark[keys] = True
+        return np.flatnonzero(mark), (np.cumsum(mark) - 1)[keys]
+    uk, inv = np.unique(keys, return_inverse=True)
+    return uk, inv.reshape(keys.shape)
+
+
+def _softmax_hypotheses(assigns, costs):
+    """JointHypothesis list from assigns [(M, N)] and costs (n,) in increasing cost."""
+    ls = -np.asarray(costs, dtype=float)
+    w = np.exp(ls - ls.max()) if ls.size else ls
+    w = w / w.sum() if ls.size else w
+    return [JointHypothesis(a, float(s), float(p)) for a, s, p in zip(assigns, ls.tolist(), w.tolist())]
+
+
 class Associator:
-    """Multi-camera association: per-camera k-best (Murty), P_R over camera combinations.
+    """Multi-camera association: per-camera Murty k-best, P_R over camera combinations.
 
     B: hypotheses kept per camera for coupled markers; n_best: joint hypotheses returned;
     gate_prob: chi-square gate probability; pd0: P_D used when ``pd`` is None;
     false_alarm_rate: expected false alarms per camera per frame (uniform over the image);
     use_pr: add the triangulation term; pr_sigma_px: per-view reprojection residual std (px) of
     a correct multi-view assignment; max_combinations / beam_width: exhaustive-scoring limit
-    per block and the beam size above it.
+    (per block, and per independent marker) and the beam size above it; prune_gap: per-camera
+    hypotheses of a coupled block costing more than the camera's best + prune_gap (nats) are
+    dropped (their prior odds are below e^-prune_gap).
     """
 
     def __init__(self, B: int = 8, n_best: int = 5, gate_prob: float = 0.9999, pd0: float = 0.95,
                  false_alarm_rate: float = 1.0, use_pr: bool = True, pr_sigma_px: float = 1.0,
-                 max_combinations: int = 4096, beam_width: int = 256):
+                 max_combinations: int = 4096, beam_width: int = 256, prune_gap: float = 30.0):
         self.B, self.n_best, self.gate_prob, self.pd0 = int(B), int(n_best), gate_prob, pd0
         self.false_alarm_rate, self.use_pr, self.pr_sigma_px = false_alarm_rate, use_pr, pr_sigma_px
         self.max_combinations, self.beam_width = int(max_combinations), int(beam_width)
+        self.prune_gap = float(prune_gap)
         self.last_timings: dict = {}
+
+    def associate(self, uv_pred, S, pd, valid, detections, cams_packed, image_sizes):
+        """The n best joint hypotheses of one frame.
+
+        uv_pred (M, N, 2) px predicted marker images; S (M, N, 2, 2) px^2 innovation
+        covariances; pd (M, N) detection probabilities (or None = pd0); valid (M, N) bool
+        (marker expected in the image); detections: list of M arrays (Q_m, 2) px;
+        cams_packed (M, 21); image_sizes (M, 2) (width, height) px.
+        Returns a list of :class:`JointHypothesis`, best first, probs summing to 1.
+        ``last_timings`` then holds seconds per stage: gate, independent (option tables and
+        their P_R), kbest (coupled blocks: Murty + combinations), merge, total.
+        """
+        t0 = time.perf_counter()
+        valid = np.asarray(valid, dtype=bool)
+        M, N = valid.shape
+        fp = gate_pairs(np.asarray(uv_pred, float), np.asarray(S, float), detections,
+                        self.gate_prob, valid)
+        pair, miss = self._costs(fp, self._pd(pd, valid), image_sizes)
+        t1 = time.perf_counter()
+        frame = _Frame(detections, cams_packed, fp)
+        counts = np.bincount(fp.cam * N + fp.rows, minlength=M * N).reshape(M, N)
+        single, blocks = self._split(fp, counts, M, N)
+        table = self._table(fp, pair, miss, counts, single, frame) if single.size else ([], None)
+        t2 = time.perf_counter()
+        parts = self._blocks(fp, pair, miss, blocks, frame) if blocks else []
+        t3 = time.perf_counter()
+        out = self._assemble(single, table, parts, M, N)
+        t4 = time.perf_counter()
+        self.last_timings = {"gate": t1 - t0, "independent": t2 - t1, "kbest": t3 - t2,
+                             "merge": t4 - t3, "combine": t4 - t1, "total": t4 - t0,
+                             "n_blocks": len(blocks)}
+        return out
 
     def _pd(self, pd, valid):
         pd = np.full(valid.shape, self.pd0) if pd is None else np.asarray(pd, dtype=float)
         return np.where(valid, np.clip(pd, 1e-4, 1.0 - 1e-6), 0.0)
 
-    def _costs(self, gated, pd, image_sizes):
-        """Pair costs (list of M (P_m,)) and miss costs (M, N)."""
+    def _costs(self, fp, pd, image_sizes):
+        """Pair costs (P,) and miss costs (M, N)."""
         area = np.prod(np.asarray(image_sizes, dtype=float), axis=1)
-        log_fa = np.log(np.maximum(self.false_alarm_rate, 1e-12) / area)
-        pairs, miss = [], []
-        for m, g in enumerate(gated):
-            p, q = _camera_costs(g, pd[m], log_fa[m])
-            pairs.append(p)
-            miss.append(q)
-        return pairs, np.array(miss)
+        log_fa = np.log(max(self.false_alarm_rate, 1e-12) / area)
+        ll = -0.5 * fp.d2 - _LOG2PI - 0.5 * fp.logdet[fp.cam, fp.rows]
+        return -(np.log(pd[fp.cam, fp.rows]) + ll - log_fa[fp.cam]), -np.log1p(-pd)
+
+    def _split(self, fp, counts, M, N):
+        """Independent markers to enumerate (int array) and coupled blocks (list of lists)."""
+        labels = _link_markers(fp, N)
+        lone = np.bincount(labels, minlength=N)[labels] == 1
+        fits = (1.0 + counts.max(axis=0)) ** M <= self.max_combinations
+        single = np.flatnonzero(lone & fits)
+        if single.size == N:
+            return single, []
+        blocks: dict[int, list[int]] = {}
+        for n in np.flatnonzero(~(lone & fits)).tolist():
+            blocks.setdefault(int(labels[n]), []).append(n)
+        return single, list(blocks.values())
 
     # -- independent markers: every option combination, vectorised ----------------------------
-    def _table_parts(self, gated, pairs, miss, markers, frame):
-        """Per-marker sorted lists [(cost, j)] of independent ``markers`` and their best
-        detection tuples (n, k, M) (entry j of marker i's list is tuple [i, j])."""
-        cost, det = _option_table(gated, pairs, miss, markers, len(gated))
+    def _table(self, fp, pair, miss, counts, single, frame):
+        """Per-marker sorted lists [(cost, j)] of independent markers and their best detection
+        tuples (n, k, M): entry j of marker i's list is tuple [i, j]."""
+        cost, det = _option_table(fp, pair, miss, counts, single)
         tot, tup = _grid(cost, det)
-        if self.use_pr and len(gated) > 1:
+        M = cost.shape[0]
+        if self.use_pr and M > 1:
             ok = np.isfinite(tot) & ((tup >= 0).sum(axis=2) >= 2)
-            tot[ok] -= frame.log_pr(tup[ok], range(len(gated)), self.pr_sigma_px)
+            tot[ok] -= frame.log_pr(tup[ok], range(M), self.pr_sigma_px)
         k = min(self.n_best, tot.shape[1])
-        idx = np.argpartition(tot, k - 1, axis=1)[:, :k] if tot.shape[1] > k else \
-            np.broadcast_to(np.arange(tot.shape[1]), tot.shape)
-        best = np.take_along_axis(tot, idx, axis=1)
+        if tot.shape[1] > k:
+            idx = np.argpartition(tot, k - 1, axis=1)[:, :k]
+            best = np.take_along_axis(tot, idx, axis=1)
+        else:
+            idx, best = np.broadcast_to(np.arange(k), tot.shape), tot
         order = np.argsort(best, axis=1, kind="stable")
         idx, best = np.take_along_axis(idx, order, 1), np.take_along_axis(best, order, 1)
-        fin = np.isfinite(best)
-        parts = [[(t, j) for t, j, ok in zip(b, range(k), f) if ok]
-                 for b, f in zip(best.tolist(), fin.tolist())]
-        return parts, np.take_along_axis(tup, idx[:, :, None], axis=1)   # (n, k, M)
+        lists = [[(t, j) for j, t in enumerate(b) if t < np.inf] for b in best.tolist()]
+        return lists, np.take_along_axis(tup, idx[:, :, None], axis=1)
 
     # -- coupled markers: per-camera Murty k-best, then combinations ----------------------------
+    def _blocks(self, fp, pair, miss, blocks, frame):
+        """Sorted lists [(cost, (block, assign (M, n_b)))], one per coupled block."""
+        gated = fp.split()
+        bounds = np.searchsorted(fp.cam, np.arange(len(gated) + 1)).tolist()
+        pairs = [pair[a:b] for a, b in zip(bounds[:-1], bounds[1:])]
+        return [self._block_part(gated, pairs, miss, b, frame) for b in blocks]
+
     def _block_part(self, gated, pairs, miss, block, frame):
-        """Sorted hypothesis list [(cost, (block, assign (M, n_b)))] of one coupled block."""
         local = np.full(miss.shape[1], -1)
         local[block] = np.arange(len(block))
-        hyps = []
+        A, c = [], []
         for m, g in enumerate(gated):
             s = local[g.rows] >= 0
-            hyps.append(k_best_sparse(len(block), local[g.rows[s]], g.cols[s], pairs[m][s],
-                                      miss[m, block], self.B))
-        A = [np.array([a for a, _ in h], dtype=int).reshape(-1, len(block)) for h in hyps]
-        combos, costs = self._combine(A, [np.array([t for _, t in h]) for h in hyps], frame)
+            h = k_best_sparse(len(block), local[g.rows[s]], g.cols[s], pairs[m][s],
+                              miss[m, block], self.B)
+            h = [x for x in h if x[1] <= h[0][1] + self.prune_gap]
+            A.append(np.array([a for a, _ in h], dtype=int).reshape(-1, len(block)))
+            c.append(np.array([t for _, t in h]))
+        combos, costs = self._combine(A, c, frame)
         return [(float(t), (block, np.stack([A[m][b] for m, b in enumerate(row)])))
                 for row, t in zip(combos, costs)]
 
@@ -254,18 +322,18 @@ class Associator:
         if not self.use_pr or len(cams) < 2:
             return base
         N = A[cams[0]].shape[1]
+        # per camera, hypothesis b's detection for marker n is identified with the first
+        # hypothesis giving n the same detection; keys then name distinct detection tuples
         firsts = [np.argmax(A[m][:, None, :] == A[m][None, :, :], axis=1) for m in cams]
         sizes = [A[m].shape[0] for m in cams]
         strides = np.cumprod([1] + sizes[:-1])
         local = sum(firsts[k][combos[:, k]] * int(strides[k]) for k in range(len(cams)))
         space = int(prod(sizes))
-        keys = local + np.arange(N) * space                          # (C, N)
-        uk, inv = _unique_keys(keys, N * space)
+        uk, inv = _unique_keys(local + np.arange(N) * space, N * space)      # (C, N) keys
         n_u, loc = uk // space, uk % space
         tuples = np.stack([A[m][(loc // int(strides[k])) % sizes[k], n_u]
-                           for k, m in enumerate(cams)], axis=1)      # (U, K)
-        lpr = frame.log_pr(tuples, cams, self.pr_sigma_px)
-        return base - lpr[inv].sum(axis=1)
+                           for k, m in enumerate(cams)], axis=1)          # (U, K)
+        return base - frame.log_pr(tuples, cams, self.pr_sigma_px)[inv].sum(axis=1)
 
     def _combine(self, A, c, frame):
         """Best combinations of per-camera hypotheses: (combos (n, M) int, costs (n,))."""
@@ -282,84 +350,22 @@ class Associator:
             combos, scores = _top(combos, self._score(combos, A, c, frame, list(range(m + 1))), keep)
         return combos, scores
 
-    def associate(self, uv_pred, S, pd, valid, detections, cams_packed, image_sizes):
-        """The n best joint hypotheses of one frame.
-
-        uv_pred (M, N, 2) px predicted marker images; S (M, N, 2, 2) px^2 innovation
-        covariances; pd (M, N) detection probabilities (or None = pd0); valid (M, N) bool
-        (marker expected in the image); detections: list of M arrays (Q_m, 2) px;
-        cams_packed (M, 21); image_sizes (M, 2) (width, height) px.
-        Returns a list of :class:`JointHypothesis`, best first, probs summing to 1.
-        """
-        t0 = time.perf_counter()
-        valid = np.asarray(valid, dtype=bool)
-        M, N = valid.shape
-        gated = gate_frame(np.asarray(uv_pred, float), np.asarray(S, float), detections,
-                           self.gate_prob, valid)
-        pairs, miss = self._costs(gated, self._pd(pd, valid), image_sizes)
-        t1 = time.perf_counter()
-        frame = _Frame(detections, cams_packed, gated)
-        single, blocks = self._split(gated, miss)
-        table = self._table_parts(gated, pairs, miss, single, frame) if single.size else ([], None)
-        t2 = time.perf_counter()
-        parts = [self._block_part(gated, pairs, miss, b, frame) for b in blocks]
-        t3 = time.perf_counter()
-        out = self._assemble(single, table, parts, M, N)
-        t4 = time.perf_counter()
-        self.last_timings = {"gate": t1 - t0, "independent": t2 - t1, "kbest": t3 - t2,
-                             "merge": t4 - t3, "combine": t4 - t1, "total": t4 - t0,
-                             "n_blocks": len(blocks)}
-        return out
-
-    def _split(self, gated, miss):
-        """Independent markers to enumerate (int array) and coupled blocks (list of lists)."""
-        M, N = miss.shape
-        labels = _link_markers(gated, N)
-        lone = np.bincount(labels, minlength=N)[labels] == 1
-        opts = 1 + np.array([np.bincount(g.rows, minlength=N) for g in gated])   # (M, N)
-        fits = opts.max(axis=0).astype(float) ** M <= self.max_combinations
-        single = np.flatnonzero(lone & fits)
-        blocks: dict[int, list[int]] = {}
-        for n in np.flatnonzero(~(lone & fits)).tolist():
-            blocks.setdefault(int(labels[n]), []).append(n)
-        return single, list(blocks.values())
-
     def _assemble(self, single, table, block_parts, M, N):
         """Merge the independent markers' and the blocks' sorted lists into the n best."""
         lists, tup = table
         ns = len(lists)
         assigns, costs = [], []
+        rows = np.arange(ns)
         for total, idx in merge_sums(lists + block_parts, self.n_best):
             a = np.full((M, N), -1, dtype=int)
             if ns:
-                a[:, single] = tup[np.arange(ns), idx[:ns]].T
+                a[:, single] = tup[rows, idx[:ns]].T
             for part, i in zip(block_parts, idx[ns:]):
                 cols, val = part[i][1]
                 a[:, cols] = val
             assigns.append(a)
             costs.append(total)
         return _softmax_hypotheses(assigns, costs)
-
-
-def _unique_keys(keys: np.ndarray, space: int):
-    """Distinct values of non-negative int keys (C, N) < space: (uk (U,), inverse (C, N))."""
-    if space <= (1 << 22):
-        mark = np.zeros(space, dtype=bool)
-        mark[keys] = True
-        uk = np.flatnonzero(mark)
-        ids = np.cumsum(mark) - 1
-        return uk, ids[keys]
-    uk, inv = np.unique(keys, return_inverse=True)
-    return uk, inv.reshape(keys.shape)
-
-
-def _top(combos, scores, n):
-    """The n lowest-scoring rows of combos (C, K), sorted: (combos (n', K), scores (n',))."""
-    if scores.shape[0] > n:
-        idx = np.argpartition(scores, n - 1)[:n]
-        combos, scores = combos[idx], scores[idx]
-    order = np.argsort(scores, kind="stable")
-    return combos[order], scores[order]
 
 
 class NearestNeighbourAssociator:
@@ -391,5 +397,6 @@ class NearestNeighbourAssociator:
                     used.add(q)
                     total += float(g.d2[i])
         dt = time.perf_counter() - t0
-        self.last_timings = {"kbest": dt, "combine": 0.0, "total": dt, "n_combinations": 1}
+        self.last_timings = {"gate": dt, "independent": 0.0, "kbest": 0.0, "merge": 0.0,
+                             "combine": 0.0, "total": dt, "n_blocks": 0}
         return [JointHypothesis(assign, -0.5 * total, 1.0)]

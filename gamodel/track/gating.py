@@ -19,7 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["gate_threshold", "inverse_2x2", "Gated", "gate", "gate_frame", "DENSE_LIMIT"]
+__all__ = ["gate_threshold", "inverse_2x2", "Gated", "FramePairs", "gate", "gate_frame", "gate_pairs",
+           "DENSE_LIMIT"]
 
 DENSE_LIMIT = 256  # detections per camera above which the sorted-strip pre-filter is used
 
@@ -94,55 +95,82 @@ def gate(uv_pred: np.ndarray, S: np.ndarray, detections: np.ndarray, gate_prob: 
                       [detections], gate_prob, valid)[0]
 
 
+@dataclass
+class FramePairs:
+    """Gated pairs of a whole frame, flat and sorted by (camera, marker, detection).
+
+    cam, rows, cols (P,) int: camera, marker and detection index; d2 (P,) squared Mahalanobis
+    distance; logdet (M, N) ``ln det S`` (NaN where not valid).
+    """
+    cam: np.ndarray
+    rows: np.ndarray
+    cols: np.ndarray
+    d2: np.ndarray
+    logdet: np.ndarray
+
+    def split(self) -> list[Gated]:
+        """Per-camera :class:`Gated` views."""
+        M = self.logdet.shape[0]
+        b = np.searchsorted(self.cam, np.arange(M + 1)).tolist()
+        return [Gated(self.rows[b[m]:b[m + 1]], self.cols[b[m]:b[m + 1]], self.d2[b[m]:b[m + 1]],
+                      self.logdet[m]) for m in range(M)]
+
+
 def gate_frame(uv_pred: np.ndarray, S: np.ndarray, detections: list, gate_prob: float = 0.9999,
                valid: np.ndarray | None = None) -> list[Gated]:
+    """Gate every camera of a frame: list of M :class:`Gated` (see :func:`gate_pairs`)."""
+    return gate_pairs(uv_pred, S, detections, gate_prob, valid).split()
+
+
+def gate_pairs(uv_pred: np.ndarray, S: np.ndarray, detections: list, gate_prob: float = 0.9999,
+               valid: np.ndarray | None = None) -> FramePairs:
     """Gate every camera of a frame at once.
 
     uv_pred (M, N, 2) px, S (M, N, 2, 2) px^2, detections: list of M arrays (Q_m, 2) px,
-    valid (M, N) bool or None. Cameras with at most ``DENSE_LIMIT`` detections are gated
-    together on a padded (M, N, Q_max) grid; larger ones by sorted strips. Returns M
-    :class:`Gated`.
+    valid (M, N) bool or None. When no camera has more than ``DENSE_LIMIT`` detections all
+    cameras are gated together on one padded (M, N, Q_max) grid; otherwise camera by camera,
+    large ones by sorted strips. Returns :class:`FramePairs`.
     """
     M, N = uv_pred.shape[:2]
     valid = np.ones((M, N), dtype=bool) if valid is None else np.asarray(valid, dtype=bool)
-    dets = [np.asarray(d, dtype=float).reshape(-1, 2) for d in detections]
     a, b, d = S[..., 0, 0], S[..., 0, 1], S[..., 1, 1]
     det = np.where(valid, a * d - b * b, 1.0)
     inv = (d / det, -b / det, a / det)                      # (M, N) each: S^-1 entries 00, 01, 11
     logdet = np.where(valid, np.log(det), np.nan)
     gamma = gate_threshold(gate_prob)
-    sizes = [x.shape[0] for x in dets]
-    out: list = [None] * M
+    sizes = [len(x) for x in detections]
     if max(sizes, default=0) <= DENSE_LIMIT:
-        for m, g in enumerate(_dense_frame(uv_pred, inv, dets, valid, gamma)):
-            out[m] = Gated(g[0], g[1], g[2], logdet[m])
-        return out
+        return FramePairs(*_dense_frame(uv_pred, inv, detections, valid, gamma), logdet)
+    parts = []
     for m in range(M):
+        dets = np.asarray(detections[m], dtype=float).reshape(-1, 2)
         idx = np.flatnonzero(valid[m])
         inv_m = np.stack([np.stack([inv[0][m, idx], inv[1][m, idx]], -1),
                           np.stack([inv[1][m, idx], inv[2][m, idx]], -1)], -2)
-        if sizes[m] <= DENSE_LIMIT:
-            r, c, d2 = _dense(uv_pred[m, idx], inv_m, dets[m], gamma)
-        else:
-            r, c, d2 = _strips(uv_pred[m, idx], S[m, idx], inv_m, dets[m], gamma)
-        out[m] = Gated(idx[r], c, d2, logdet[m])
-    return out
+        fn = _dense if sizes[m] <= DENSE_LIMIT else _strips
+        r, c, d2 = fn(uv_pred[m, idx], inv_m, dets, gamma) if fn is _dense else \
+            fn(uv_pred[m, idx], S[m, idx], inv_m, dets, gamma)
+        parts.append((np.full(r.size, m), idx[r], c, d2))
+    cam, rows, cols, d2 = (np.concatenate(x) for x in zip(*parts))
+    return FramePairs(cam, rows, cols, d2, logdet)
 
 
 def _dense_frame(uv, inv, dets, valid, gamma):
-    """Padded dense gating of M cameras: uv (M, N, 2), inv 3 x (M, N), dets list of M (Q_m, 2)."""
+    """Padded dense gating of M cameras: uv (M, N, 2), inv 3 x (M, N), dets list of M (Q_m, 2).
+
+    Returns flat (cam, rows, cols, d2) sorted by (camera, marker, detection).
+    """
     M = len(dets)
-    qmax = max([x.shape[0] for x in dets], default=0)
+    qmax = max([len(x) for x in dets], default=0)
     if qmax == 0:
         e = np.zeros(0, dtype=int)
-        return [(e, e, np.zeros(0))] * M
+        return e, e, e, np.zeros(0)
     pad = np.full((M, qmax, 2), np.nan)
     for m, x in enumerate(dets):
-        pad[m, :x.shape[0]] = x
+        if len(x):
+            pad[m, :len(x)] = x
     du = pad[:, None, :, 0] - uv[:, :, None, 0]
     dv = pad[:, None, :, 1] - uv[:, :, None, 1]
     d2 = (inv[0][..., None] * du + 2.0 * inv[1][..., None] * dv) * du + inv[2][..., None] * dv * dv
     cam, rows, cols = np.nonzero((d2 <= gamma) & valid[:, :, None])
-    vals = d2[cam, rows, cols]
-    bounds = np.searchsorted(cam, np.arange(M + 1)).tolist()
-    return [(rows[a:b], cols[a:b], vals[a:b]) for a, b in zip(bounds[:-1], bounds[1:])]
+    return cam, rows, cols, d2[cam, rows, cols]

@@ -153,3 +153,17 @@ def test_bad_duration():
     from gamodel.errors import InputError
     with pytest.raises(InputError):
         M.walking(model.load("two_legs"), duration=0)
+
+
+@pytest.mark.parametrize("name", ["walking", "tap_dance"])
+def test_legs_do_not_pass_through_each_other(takes, name):
+    """Thigh, shank and foot capsules of the two legs never overlap by more than 1 cm."""
+    from gamodel.geometry import segment_closest
+    mod, Q = takes[name]
+    J, ends, radii = mod.joints_batch(Q), mod.SEGMENT_ENDS, mod.SEGMENT_RADII
+    names = [s["name"] for s in mod.SEGMENTS]
+    for a in ("thigh", "shank", "foot"):
+        for b in ("thigh", "shank", "foot"):
+            i, j = names.index(f"l_{a}"), names.index(f"r_{b}")
+            d, _, _ = segment_closest(J[:, ends[i, 0]], J[:, ends[i, 1]], J[:, ends[j, 0]], J[:, ends[j, 1]])
+            assert (d > radii[i] + radii[j] - 0.01).all(), f"l_{a} goes through r_{b}"

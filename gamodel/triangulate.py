@@ -67,24 +67,18 @@ def triangulate_lsq(xy: np.ndarray, P: np.ndarray, weights: np.ndarray) -> np.nd
     """Fast inhomogeneous DLT: the same rows with ``X_h = (X, 1)``, solved in closed form.
 
     xy (U, K, 2) normalised points, P (K, 3, 4), weights (U, K) (0 = view unused). Minimises
-    ``sum w^2 |A [X; 1]|^2`` through the 3x3 normal equations and an adjugate inverse, all
-    element-wise numpy (no LAPACK loop), for the association's many small sets. Sets with a
-    singular system (fewer than two views) give NaN. Returns X (U, 3) metres.
+    ``sum w^2 |A [X; 1]|^2`` through the 3x3 normal equations (one batched solve, a relative
+    ridge of 1e-12 keeps degenerate sets finite), for the association's many small sets.
+    Sets with fewer than two views are NaN. Returns X (U, 3) metres.
     """
-    rows = _dlt_rows(np.asarray(xy, dtype=float), P[None]) * np.asarray(weights, float)[..., None, None]
+    w = np.asarray(weights, dtype=float)
+    rows = _dlt_rows(np.asarray(xy, dtype=float), P[None]) * w[..., None, None]
     A = rows.reshape(rows.shape[0], -1, 4)
-    G = np.einsum("uri,urj->uij", A[..., :3], A[..., :3])
-    b = -np.einsum("uri,ur->ui", A[..., :3], A[..., 3])
-    g00, g01, g02, g11, g12, g22 = (G[:, i, j] for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)))
-    c00, c01, c02 = g11 * g22 - g12 * g12, g02 * g12 - g01 * g22, g01 * g12 - g02 * g11
-    c11, c12, c22 = g00 * g22 - g02 * g02, g01 * g02 - g00 * g12, g00 * g11 - g01 * g01
-    det = g00 * c00 + g01 * c01 + g02 * c02                          # adjugate of symmetric G
-    scale = (g00 + g11 + g22) ** 3
-    b0, b1, b2 = b[:, 0], b[:, 1], b[:, 2]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        X = np.stack([c00 * b0 + c01 * b1 + c02 * b2, c01 * b0 + c11 * b1 + c12 * b2,
-                      c02 * b0 + c12 * b1 + c22 * b2], axis=-1) / det[:, None]
-    X[~(np.abs(det) > 1e-12 * scale)] = np.nan
+    At = A[..., :3].transpose(0, 2, 1)
+    G = At @ A[..., :3]
+    G += (1e-12 * np.trace(G, axis1=1, axis2=2))[:, None, None] * np.eye(3)
+    X = -np.linalg.solve(G, At @ A[..., 3:4])[..., 0]
+    X[(w > 0).sum(axis=1) < 2] = np.nan
     return X
 
 

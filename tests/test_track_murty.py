@@ -108,3 +108,19 @@ def test_sparse_forced_rows_and_shared_detection():
                         np.array([0.0, np.inf]), 5)
     assert [a.tolist() for a, _ in got] == [[-1, 0]]
     assert got[0][1] == -1.0
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_merge_sums_matches_enumeration(seed):
+    from gamodel.track.murty import merge_sums
+    rng = np.random.default_rng(500 + seed)
+    parts = [sorted((float(x), i) for i, x in enumerate(rng.integers(0, 6, size=rng.integers(1, 4))))
+             for _ in range(rng.integers(1, 5))]
+    k = int(rng.integers(1, 15))
+    got = merge_sums(parts, k)
+    ref = sorted(sum(p[j][0] for p, j in zip(parts, combo))
+                 for combo in itertools.product(*[range(len(p)) for p in parts]))[:k]
+    np.testing.assert_allclose([t for t, _ in got], ref)
+    assert len({idx for _, idx in got}) == len(got)
+    for t, idx in got:
+        assert np.isclose(sum(p[j][0] for p, j in zip(parts, idx)), t)

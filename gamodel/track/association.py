@@ -156,14 +156,22 @@ def _option_table(fp, pair, miss, counts, single):
     return cost, det
 
 
+_DIGITS: dict = {}
+
+
+def _digits(J: int, M: int) -> np.ndarray:
+    """Mixed-radix digits (M, J^M): column c lists the option index per camera of combination c."""
+    if (J, M) not in _DIGITS:
+        _DIGITS[(J, M)] = np.indices((J,) * M).reshape(M, -1)
+    return _DIGITS[(J, M)]
+
+
 def _grid(cost, det):
     """All option combinations over cameras: totals (n, J^M) and detection tuples (n, J^M, M)."""
     M, n, J = cost.shape
-    tot, tup = cost[0], det[0][:, :, None]
-    for m in range(1, M):
-        tot = (tot[:, :, None] + cost[m][:, None, :]).reshape(n, -1)
-        tup = np.concatenate([np.repeat(tup, J, axis=1),
-                              np.tile(det[m], (1, tup.shape[1]))[:, :, None]], axis=2)
+    dig = _digits(J, M)
+    tot = sum(cost[m][:, dig[m]] for m in range(M))
+    tup = np.stack([det[m][:, dig[m]] for m in range(M)], axis=2)
     return tot, tup
 
 

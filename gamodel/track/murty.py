@@ -155,16 +155,30 @@ def merge_sums(parts: list[list[tuple[float, object]]], k: int) -> list[tuple[fl
     """k smallest sums choosing one entry from each sorted list ``parts[i]`` of (cost, item).
 
     Returns [(total, index tuple into parts)] in increasing total (a heap over index tuples).
+    Entries whose excess over their list's first entry is larger than the (k-1)-th smallest
+    such excess overall can never be among the k best (each single change is itself a
+    candidate), so they are dropped first; lists left with one entry become constants.
     """
-    if any(not p for p in parts):
+    if k <= 0 or any(not p for p in parts):
         return []
-    start = (0,) * len(parts)
-    heap = [(sum(p[0][0] for p in parts), start)]
-    seen, out = {start}, []
+    excess = sorted(e[0] - p[0][0] for p in parts for e in p[1:])
+    if k == 1:
+        thr = -np.inf
+    else:
+        thr = excess[k - 2] if len(excess) >= k - 1 else np.inf
+    active = [i for i, p in enumerate(parts) if len(p) > 1 and p[1][0] - p[0][0] <= thr]
+    trimmed = [[e for e in parts[i] if e[0] - parts[i][0][0] <= thr] for i in active]
+    total0 = sum(p[0][0] for p in parts)
+    zero = [0] * len(parts)
+    start = (0,) * len(active)
+    heap, seen, out = [(total0, start)], {start}, []
     while heap and len(out) < k:
         total, idx = heapq.heappop(heap)
-        out.append((total, idx))
-        for i, p in enumerate(parts):
+        full = zero.copy()
+        for i, j in zip(active, idx):
+            full[i] = j
+        out.append((total, tuple(full)))
+        for i, p in enumerate(trimmed):
             if idx[i] + 1 < len(p):
                 nxt = idx[:i] + (idx[i] + 1,) + idx[i + 1:]
                 if nxt not in seen:

@@ -9,7 +9,7 @@ import sys
 
 from gamodel.errors import GamodelError
 
-COMMANDS = ("generate", "simulate", "track", "evaluate", "render")
+COMMANDS = ("generate", "simulate", "track", "evaluate", "render", "plot", "demo")
 
 
 def build_parser() -> argparse.ArgumentParser:

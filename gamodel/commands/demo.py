@@ -1,0 +1,138 @@
+"""``gamodel demo``: simulate a take, track it, evaluate it against the truth and draw it.
+
+With no arguments: 10 s of walking (two_legs) seen by 3 cameras, tracked with the EKF. Writes
+--out (default demo_out/) atomically: the simulated take (calib.toml, detections.csv, truth*.csv,
+case.json), the tracking run (markers.csv, state.csv, associations.csv, report.json),
+metrics.json, figures/*.png and report.html (one self-contained page).
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+from gamodel.errors import InputError
+
+MOTIONS = ("walking", "tap_dance", "golf")
+
+
+def add_parser(subparsers) -> None:
+    p = subparsers.add_parser("demo", help="simulate, track, evaluate and draw a take (no input needed)",
+                              description=__doc__.splitlines()[0])
+    p.add_argument("--motion", choices=MOTIONS, default="walking", help="motion to simulate (default walking)")
+    p.add_argument("--filter", choices=("ekf", "pf"), default="ekf", help="filter (default ekf)")
+    p.add_argument("--out", type=Path, default=Path("demo_out"), help="output folder (default demo_out)")
+    p.add_argument("--overwrite", action="store_true", help="replace an existing --out folder")
+    p.add_argument("--duration", type=float, default=10.0, help="seconds to simulate (default 10)")
+    p.add_argument("--cameras", type=int, default=3, help="cameras on the ring (default 3)")
+    p.add_argument("--particles", type=int, default=500, help="particles for --filter pf (default 500)")
+    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("--quiet", action="store_true", help="print nothing on success")
+    p.set_defaults(run=run)
+
+
+def _check(args) -> None:
+    if not 0 < args.duration <= 600:
+        raise InputError(f"must be in (0, 600] seconds (got {args.duration})", key="--duration")
+    if not 1 <= args.cameras <= 32:
+        raise InputError(f"must be in 1..32 (got {args.cameras})", key="--cameras")
+    if args.particles < 10:
+        raise InputError(f"must be >= 10 (got {args.particles})", key="--particles")
+    out = Path(args.out)
+    if out.is_dir() and any(out.iterdir()) and not args.overwrite:
+        raise InputError(f"output folder {out} exists; use --overwrite")
+
+
+def settings(args, case) -> dict:
+    """The demo's settings (report.json's and report.html's settings table)."""
+    return {"command": "gamodel demo", "motion": args.motion, "model": case.model, "fps": case.fps,
+            "frames": case.n_frames, "duration_s": args.duration, "cameras": len(case.cams),
+            "filter": args.filter, "particles": args.particles if args.filter == "pf" else None,
+            "seed": args.seed, "association": "full", "lengths": "fit", "smooth": False,
+            "initialisation": "automatic" if automatic_init_available() else "true first state",
+            "simulator": dict(vars(case.settings)), "rig": dict(case.rig)}
+
+
+def automatic_init_available() -> bool:
+    import importlib.util
+    return importlib.util.find_spec("gamodel.track.init") is not None
+
+
+def track(case, args):
+    """Track the simulated detections with automatic initialisation (from the true first
+    state only where this build has no initialiser; the report says so); (tracker, result)."""
+    from gamodel.track.pipeline import Tracker, TrackerConfig
+    cfg = TrackerConfig(filter=args.filter, n_particles=args.particles, seed=args.seed,
+                        keep_covariances=args.filter == "ekf", keep_samples=args.filter == "pf")
+    tracker = Tracker(case.module, case.cams, case.fps, cfg)
+    init = None
+    if not automatic_init_available():
+        Q = case.Q_true
+        init = (Q[0], (Q[1] - Q[0]) * case.fps if len(Q) > 1 else None)
+    return tracker, tracker.run(detections(case), init_state=init)
+
+
+def detections(case):
+    from gamodel import io
+    res = case.result
+    return io.Detections.from_arrays(res.frame, res.camera, res.uv, [c.name for c in case.cams],
+                                     case.n_frames)
+
+
+def write_outputs(folder: Path, case, tracker, result, sett: dict) -> dict:
+    """Every file of the demo into ``folder`` (a fresh, empty folder); returns the metrics."""
+    from gamodel import evaluate, io
+    from gamodel.commands.simulate import write_case
+    from gamodel.track import outputs
+    write_case(case, folder, overwrite=True)  # fills the empty folder atomically
+    report = outputs.run_report(case.module, result, sett)
+    outputs.write_run(folder, case.module, tracker.pm, result, detections(case),
+                      [c.name for c in case.cams], report)
+    metrics = evaluate.evaluate(folder, folder)
+    io.write_json(folder / "metrics.json", metrics)
+    return metrics
+
+
+def draw(folder: Path, case, tracker, result, metrics: dict, sett: dict) -> Path:
+    """figures/*.png and report.html; returns the report's path."""
+    from gamodel import plots, report
+    data = plots.from_memory(case.module, case.fps, result, case, metrics, {"settings": sett}, tracker.pm)
+    (folder / "figures").mkdir()
+    paths = plots.plot_run(data, folder / "figures")
+    figs = [(p, plots.figure_title(p.name)) for p in paths]
+    title = f"gamodel demo: {case.motion} ({case.model}), {len(case.cams)} cameras, {sett['filter'].upper()}"
+    return report.write_report(folder / "report.html", title, sett, report.headline(metrics) | {"all": metrics},
+                               figs, notes=[_summary(case, metrics)])
+
+
+def _summary(case, metrics: dict) -> str:
+    def pct(key):
+        v = metrics.get(key)
+        return "-" if v is None else f"{100 * v:.2f} %"
+
+    def mm(key):
+        v = metrics.get(key)
+        return "-" if v is None else f"{v:.2f} mm"
+    return (f"{case.n_frames} frames ({case.n_frames / case.fps:.1f} s at {case.fps:g} fps): marker RMSE "
+            f"{mm('rmse_mm')}, median {mm('median_mm')}, 95th percentile {mm('p95_mm')}; association "
+            f"accuracy {pct('association_accuracy')}; coverage {pct('coverage')}; identity swaps "
+            f"{metrics.get('swaps', '-')}; re-initialised at {metrics.get('reinitialised_frames', [])}; "
+            f"{metrics.get('fps') or 0:.0f} frames/s")
+
+
+def run(args) -> int:
+    from gamodel import io
+    from gamodel.sim.detections import simulate_case
+    _check(args)
+    t0 = time.perf_counter()
+    case = simulate_case(args.motion, cameras=args.cameras, duration=args.duration, seed=args.seed)
+    sett = settings(args, case)
+    tracker, result = track(case, args)
+    with io.output_dir(args.out, overwrite=args.overwrite) as folder:
+        metrics = write_outputs(folder, case, tracker, result, sett)
+        draw(folder, case, tracker, result, metrics, sett)
+    if not args.quiet:
+        print(f"gamodel demo: {_summary(case, metrics)}")
+        print(f"wrote {args.out}/ in {time.perf_counter() - t0:.1f} s; open {Path(args.out) / 'report.html'}")
+    return 0

@@ -9,7 +9,7 @@ import sys
 
 from gamodel.errors import GamodelError
 
-COMMANDS = ("generate", "simulate", "track", "evaluate", "render", "plot", "demo")
+COMMANDS = ("generate", "simulate", "track", "evaluate", "render", "plot", "demo", "bench")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -63,8 +63,8 @@ def error_over_time(data, path):
     fig, ax = plt.subplots(figsize=(11, 4.2))
     for n, name in enumerate(data.marker_names):
         ax.plot(t, err[:, n], color=colours[n], lw=0.8, alpha=0.8, label=name)
-    with np.errstate(all="ignore"):
-        mean = np.nanmean(np.where(np.isfinite(err), err, np.nan), axis=1) if np.isfinite(err).any() else err[:, 0]
+    count = np.isfinite(err).sum(axis=1)
+    mean = np.where(count > 0, np.nansum(err, axis=1) / np.maximum(count, 1), np.nan)
     ax.plot(t, mean, color="k", lw=1.8, label="mean over markers")
     _gaps(ax, data, t, ~np.isfinite(err).any(axis=1), True)
     reinit_lines(ax, data)
@@ -96,8 +96,7 @@ def coverage_timeline(data, path):
     est = np.isfinite(data.est).all(axis=2)
     M = len(data.cams) if data.cams is not None else int(max(used.max(), 1))
     img = np.ma.masked_where(~est.T, used.T)
-    cmap = plt.get_cmap("viridis", M + 1).copy()
-    cmap.set_bad(GAP_COLOUR)
+    cmap = plt.get_cmap("viridis", M + 1).with_extremes(bad=GAP_COLOUR)
     N, t = data.module.N_MARKER, data.times
     fig, ax = plt.subplots(figsize=(11, 0.35 * N + 1.8))
     dt = 1.0 / data.fps
@@ -106,13 +105,14 @@ def coverage_timeline(data, path):
     ax.set_yticks(range(N), [f"{n}  {100 * est[:, i].mean():.0f} %" for i, n in enumerate(data.marker_names)])
     for tick, c in zip(ax.get_yticklabels(), marker_colours(N)):
         tick.set_color(c)
-    reinit_lines(ax, data)
+    for f in data.reinit:
+        ax.axvline(f / data.fps, color="r", lw=2.0, ls="--")
     ax.grid(False)
     bar = fig.colorbar(im, ax=ax, ticks=range(M + 1), pad=0.01)
     bar.set_label("cameras used by the association" if data.assign is not None else "estimated")
     ax.set_xlabel("time (s)")
     ax.set_title("coverage per marker (label: % of frames estimated; grey = not estimated)")
     if data.reinit:
-        ax.legend(loc="upper right", frameon=True, fontsize=7)
+        ax.set_title(ax.get_title() + "; red dashed = (re-)initialised")
     fig.tight_layout()
     return save(fig, path)

@@ -198,3 +198,31 @@ def test_speed_10s_walking_3_cameras():
     dt = time.perf_counter() - start
     print(f"\nsimulate walking 10 s @ 60 fps, 3 cameras: {dt:.3f} s  counts {case.counts}")
     assert case.n_frames == 600
+
+
+REAL_CALIB = "/work/shared/data/calib/pose2sim_demo_Calib_qualisys.toml"
+
+
+def test_real_calibration_detections_match_opencv():
+    """A real (distorted) calibration: clean detections equal cv2.projectPoints of the truth."""
+    import os
+    cv2 = pytest.importorskip("cv2")
+    if not os.path.exists(REAL_CALIB):
+        pytest.skip("shared calibration not available")
+    from gamodel.camera import load_calibration
+    cams = load_calibration(REAL_CALIB)
+    case = simulate_case("golf", cameras=cams, duration=0.5, **CLEAN)
+    assert case.counts["true"] > 0.8 * case.n_frames * len(cams) * case.module.N_MARKER
+    for m, cam in enumerate(cams):
+        assert np.abs(cam.dist).max() > 0
+        ref, _ = cv2.projectPoints(case.markers_true.reshape(-1, 3), cam.rvec, cam.tvec, cam.K, cam.dist)
+        ref = ref.reshape(case.n_frames, -1, 2)
+        w, h = cam.size
+        for t in range(case.n_frames):
+            uv, lab = case.detections[t][m], case.labels[t][m]
+            assert np.abs(uv - ref[t, lab]).max(initial=0) < 1e-6
+            # every marker left out is really outside that image
+            missing = np.setdiff1d(np.arange(case.module.N_MARKER), lab)
+            r = ref[t, missing]
+            assert ((r[:, 0] < -0.5) | (r[:, 0] > w - 0.5) | (r[:, 1] < -0.5) | (r[:, 1] > h - 0.5)
+                    | ~cam.visible(case.markers_true[t, missing])).all()

@@ -39,13 +39,13 @@ from gamodel.triangulate import camera_centres  # noqa: E402
 
 
 def _best_of(fn, reps=3, number=200):
-    """Best mean seconds per call over ``reps`` passes of ``number`` calls."""
+    """Best mean CPU seconds per call over ``reps`` passes of ``number`` calls."""
     best = np.inf
     for _ in range(reps):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         for _ in range(number):
             fn()
-        best = min(best, (time.perf_counter() - t0) / number)
+        best = min(best, (time.process_time() - t0) / number)
     return best
 
 
@@ -55,13 +55,17 @@ def bench_murty():
     dense = np.full((N, Q + N), np.inf)
     dense[:, :Q] = rng.uniform(-5, 5, (N, Q))
     dense[np.arange(N), Q + np.arange(N)] = 3.0
-    gated = dense.copy()
-    mask = rng.random((N, Q)) < 0.12               # ~2 gated detections per marker
-    mask[np.arange(N), rng.permutation(Q)[:N]] = True
-    gated[:, :Q][~mask] = np.inf
-    print("Murty k-best, 8 markers x 23 options, k = 10 (ms per camera)")
+    cases = [("fully gated (dense)", dense)]
+    for name, p in (("~3.5 gated / marker", 0.12), ("~1.5 gated / marker", 0.04)):
+        gated = dense.copy()
+        mask = rng.random((N, Q)) < p
+        mask[np.arange(N), rng.permutation(Q)[:N]] = True     # every marker gates its own
+        gated[:, :Q][~mask] = np.inf
+        cases.append((name, gated))
+    print("Murty k-best, 8 markers x 23 options (15 detections + 8 misses), k = 10, "
+          "ms per camera")
     print(f"{'matrix':<22}{'textbook Murty':>16}{'k_best':>10}")
-    for name, c in (("fully gated (dense)", dense), ("realistically gated", gated)):
+    for name, c in cases:
         a, b = _best_of(lambda: murty_plain(c, 10)), _best_of(lambda: k_best(c, 10))
         ref, got = murty_plain(c, 10), k_best(c, 10)
         assert np.allclose([t for _, t in ref], [t for _, t in got])
@@ -128,17 +132,17 @@ def bench_case(motion, frames, sigma_q, seed=0):
                ("Murty, no P_R", Associator(B=8, use_pr=False)),
                ("nearest neighbour", NearestNeighbourAssociator())]
     print(f"\n{motion}: {frames} frames, 3 cameras, state perturbed by {sigma_q:g}")
+    print("CPU ms per frame (best of 3 passes) and mean per-stage wall ms; gate = gating and "
+          "costs,\nindep = independent markers (option tables + P_R), blocks = coupled markers "
+          "(Murty + combinations)")
     print(f"{'method':<20}{'ms/frame':>9}{'gate':>7}{'indep':>7}{'blocks':>7}{'merge':>7}"
           f"{'frames ok':>11}{'dets ok':>9}")
     for name, A in methods:
-        best, stage = np.inf, None
+        best = np.inf
         for _ in range(3):
-            acc = {"gate": 0.0, "independent": 0.0, "kbest": 0.0, "total": 0.0}
-            t0 = time.perf_counter()
+            t0 = time.process_time()
             hyps = [A.associate(uv, S, pd, va, d, packed, sizes)[0] for uv, S, pd, va, d in inputs]
-            for _ in range(1):
-                pass
-            dt = (time.perf_counter() - t0) / frames
+            dt = (time.process_time() - t0) / frames
             if dt < best:
                 best, chosen = dt, hyps
         stage = _stage_means(A, inputs, packed, sizes)

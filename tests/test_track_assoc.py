@@ -246,3 +246,19 @@ def test_nearest_neighbour_baseline():
         wrong += not np.array_equal(_run(NearestNeighbourAssociator(), cams, dets, uv_pred, S)[0].assign,
                                     truth)
     assert wrong >= 4
+
+
+def test_dense_clutter_camera_and_single_camera():
+    rng = np.random.default_rng(11)
+    cams = _rig()
+    X = _body(rng)
+    dets, truth, uv_pred, S = _scene(rng, cams, X, miss_p=0.0, fa_rate=0.0, pred_sigma=0.002)
+    clutter = rng.uniform([0, 0], SIZE, size=(10000, 2))
+    far = np.min(np.linalg.norm(clutter[:, None] - dets[1][None], axis=-1), axis=1) > 15.0
+    dets[1] = np.concatenate([dets[1], clutter[far]])           # true detections keep their index
+    assoc = Associator(false_alarm_rate=10000.0)
+    hyps = _run(assoc, cams, dets, uv_pred, S)
+    assert np.array_equal(hyps[0].assign, truth)
+    one = Associator().associate(uv_pred[:1], S[:1], None, np.ones((1, 8), bool), dets[:1], cams[:1],
+                                 np.array([SIZE]))
+    assert np.array_equal(one[0].assign, truth[:1])

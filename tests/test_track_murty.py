@@ -37,8 +37,11 @@ def test_k_best_matches_brute_force(seed):
 
 
 @pytest.mark.parametrize("seed", range(10))
-def test_dense_murty_paths_match_brute_force(seed, monkeypatch):
-    monkeypatch.setattr(murty, "ENUM_LIMIT", 0)  # force the lazy Murty path
+@pytest.mark.parametrize("path", ["vectorised", "murty"])
+def test_dense_murty_paths_match_brute_force(seed, path, monkeypatch):
+    monkeypatch.setattr(murty, "ENUM_LIMIT", 0)  # force the numpy enumeration ...
+    if path == "murty":
+        monkeypatch.setattr(murty, "VEC_ENUM_LIMIT", 0)  # ... or the lazy Murty path
     rng = np.random.default_rng(100 + seed)
     cost = _random_cost(rng, 5, 7, p_inf=0.2 * (seed % 3))
     ref = brute_force(cost, 40)
@@ -46,8 +49,10 @@ def test_dense_murty_paths_match_brute_force(seed, monkeypatch):
     _check_same(murty_plain(cost, 40), ref, cost)
 
 
-def test_integer_ties_have_no_duplicates(monkeypatch):
+@pytest.mark.parametrize("vec_limit", [0, 10 ** 6])
+def test_integer_ties_have_no_duplicates(monkeypatch, vec_limit):
     monkeypatch.setattr(murty, "ENUM_LIMIT", 0)
+    monkeypatch.setattr(murty, "VEC_ENUM_LIMIT", vec_limit)
     rng = np.random.default_rng(7)
     cost = rng.integers(0, 3, size=(4, 6)).astype(float)
     _check_same(k_best(cost, 200), brute_force(cost, 200), cost)
@@ -83,7 +88,10 @@ def _sparse_brute(n, rows, cols, costs, miss, k):
 
 
 @pytest.mark.parametrize("seed", range(30))
-def test_sparse_partial_assignment_matches_brute_force(seed):
+@pytest.mark.parametrize("limits", [(96, 20000), (0, 20000), (0, 0)])
+def test_sparse_partial_assignment_matches_brute_force(seed, limits, monkeypatch):
+    monkeypatch.setattr(murty, "ENUM_LIMIT", limits[0])
+    monkeypatch.setattr(murty, "VEC_ENUM_LIMIT", limits[1])
     rng = np.random.default_rng(1000 + seed)
     n, q = int(rng.integers(1, 7)), int(rng.integers(0, 6))
     pairs = [(r, c) for r in range(n) for c in range(q) if rng.random() < 0.35]

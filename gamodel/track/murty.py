@@ -10,7 +10,8 @@ Speed-ups over a plain Murty (all exact, checked against brute force in the test
 1. The bipartite graph of finite entries is split into connected components; the k best of
    the whole problem are the k smallest sums of one solution per component (a heap merge).
    In tracking almost every marker gates one or two detections, so components are tiny.
-2. A component small enough is solved by direct enumeration (products of row options).
+2. A component small enough is solved by direct enumeration of the product of its row
+   options (plain Python up to ``ENUM_LIMIT`` combinations, numpy up to ``VEC_ENUM_LIMIT``).
 3. Larger components run Murty's partitioning with *lazy* children: each child is pushed with
    a cheap relaxation lower bound (row minima, ignoring column conflicts) and only solved by
    ``linear_sum_assignment`` when it reaches the top of the queue.
@@ -30,7 +31,8 @@ from scipy.optimize import linear_sum_assignment
 
 __all__ = ["k_best", "k_best_sparse", "merge_sums", "murty_plain", "brute_force"]
 
-ENUM_LIMIT = 96  # enumerate a component when the product of its row option counts <= this
+ENUM_LIMIT = 96  # enumerate a component in Python when the product of its row option counts <= this
+VEC_ENUM_LIMIT = 20000  # ... with numpy up to this many combinations; Murty above
 
 
 def _lsa(cost: np.ndarray):
@@ -151,6 +153,25 @@ def _enumerate(options: list[list[tuple[int, float]]], k: int):
     return [(np.array(c, dtype=int), float(t)) for t, c in sols[:k]]
 
 
+def _enumerate_vec(options: list[list[tuple[int, float]]], k: int):
+    """:func:`_enumerate` in numpy: the product is grown row by row, dropping partial
+    assignments that reuse a column as soon as they appear (a miss, -1, never conflicts)."""
+    cols = np.zeros((1, 0), dtype=int)
+    tot = np.zeros(1)
+    for o in options:
+        oc = np.array([c for c, _ in o], dtype=int)
+        ox = np.array([x for _, x in o])
+        n_prev, J = tot.size, oc.size
+        prev = np.repeat(cols, J, axis=0)
+        new = np.tile(oc, n_prev)
+        ok = ~((prev == new[:, None]).any(axis=1) & (new >= 0))
+        cols = np.concatenate([prev[ok], new[ok, None]], axis=1)
+        tot = (np.repeat(tot, J) + np.tile(ox, n_prev))[ok]
+    sel = np.argpartition(tot, k - 1)[:k] if tot.size > k else np.arange(tot.size)
+    sel = sel[np.argsort(tot[sel], kind="stable")]
+    return [(cols[i], float(tot[i])) for i in sel.tolist()]
+
+
 def merge_sums(parts: list[list[tuple[float, object]]], k: int) -> list[tuple[float, tuple]]:
     """k smallest sums choosing one entry from each sorted list ``parts[i]`` of (cost, item).
 
@@ -217,8 +238,11 @@ def _component_kbest(options, rows, k):
         opts = sorted((x, c) for c, x in options[rows[0]])
         return [(x, (c,)) for x, c in opts[:k]]
     sub = [options[r] for r in rows]
-    if np.prod([len(o) for o in sub], dtype=float) <= ENUM_LIMIT:
+    size = np.prod([len(o) for o in sub], dtype=float)
+    if size <= ENUM_LIMIT:
         return [(t, tuple(s)) for s, t in _enumerate(sub, k)]
+    if size <= VEC_ENUM_LIMIT:
+        return [(t, tuple(s.tolist())) for s, t in _enumerate_vec(sub, k)]
     cols = sorted({c for o in sub for c, _ in o if c >= 0})
     pos = {c: i for i, c in enumerate(cols)}
     n = len(rows)
@@ -266,10 +290,12 @@ def k_best_sparse(n_rows: int, rows: np.ndarray, cols: np.ndarray, costs: np.nda
 def _dense_kbest(mat: np.ndarray, k: int) -> list[tuple[float, tuple]]:
     """k best of one connected dense block ``mat`` (n, c), n <= c: [(cost, cols tuple)]."""
     finite = np.isfinite(mat)
-    if np.prod(finite.sum(axis=1), dtype=float) <= ENUM_LIMIT:
+    size = np.prod(finite.sum(axis=1), dtype=float)
+    if size <= VEC_ENUM_LIMIT:
         opts = [[(int(c), float(mat[r, c])) for c in np.flatnonzero(finite[r])]
                 for r in range(mat.shape[0])]
-        return [(t, tuple(s.tolist())) for s, t in _enumerate(opts, k)]
+        fn = _enumerate if size <= ENUM_LIMIT else _enumerate_vec
+        return [(t, tuple(np.asarray(s).tolist())) for s, t in fn(opts, k)]
     return [(t, tuple(s.tolist())) for s, t in _murty_lazy(mat, k)]
 
 
@@ -288,6 +314,8 @@ def k_best(cost: np.ndarray, k: int) -> list[tuple[np.ndarray, float]]:
         return [(_invert(a, cost.shape[0]), t) for a, t in k_best(cost.T, k)]
     finite = np.isfinite(cost)
     if finite.all(axis=0).any():  # one column reaches every row: a single component
+        if np.prod(finite.sum(axis=1), dtype=float) > VEC_ENUM_LIMIT:
+            return [(s, t) for s, t in _murty_lazy(cost, k)]
         comps = [list(range(cost.shape[0]))]
     else:
         comps = _components(cost.shape[0], zip(*np.nonzero(finite)))

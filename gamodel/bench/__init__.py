@@ -1,0 +1,1 @@
+"""Benchmarks (tools, not runtime): ``python -m gamodel.bench.codegen [--quick]``."""

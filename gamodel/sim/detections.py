@@ -41,15 +41,16 @@ class SimSettings:
     occlusion: bool = True
 
     def check(self) -> None:
+        """Raise InputError naming the CLI flag of the first out-of-range knob."""
         from gamodel.errors import InputError
-        bad = [(k, v, why) for k, v, why in (
-            ("noise", self.noise_px, self.noise_px >= 0), ("pd", self.p_detect, 0 <= self.p_detect <= 1),
-            ("false-alarms", self.false_alarms, self.false_alarms >= 0),
-            ("reflections", self.reflections, self.reflections >= 0),
-            ("merge-px", self.merge_px, self.merge_px >= 0)) if not why]
-        if bad:
-            k, v, _ = bad[0]
-            raise InputError(f"must be >= 0 (and pd <= 1) (got {v})", key=f"--{k}")
+        rules = (("--noise", self.noise_px, self.noise_px >= 0, ">= 0 px"),
+                 ("--pd", self.p_detect, 0 <= self.p_detect <= 1, "in [0, 1]"),
+                 ("--false-alarms", self.false_alarms, self.false_alarms >= 0, ">= 0 per frame"),
+                 ("--reflections", self.reflections, self.reflections >= 0, ">= 0"),
+                 ("--merge-px", self.merge_px, self.merge_px >= 0, ">= 0 px"))
+        for key, value, ok, expected in rules:
+            if not (ok and np.isfinite(value)):
+                raise InputError(f"must be {expected} (got {value})", key=key)
 
 
 @dataclass

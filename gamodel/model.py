@@ -206,6 +206,24 @@ class Backend:
         return Y.reshape(len(X), -1)
 
 
+    def measure_jacobian_batch(self, Q, cameras, pairs=None, p=None):
+        """Y (P, 2K) pixels and H (P, 2K, N_STATE) for states Q (P, N_STATE) (vectorised numpy)."""
+        cams = packed_cameras(cameras)
+        pairs = pair_array(len(cams), self.m, pairs)
+        Q = _states(Q, self.n)
+        out = self._run_batch("markers_jacobian", Q, self._params(p), 3 * self.m * (1 + self.n))
+        X = out[:, :3 * self.m].reshape(len(Q), self.m, 3)
+        J = out[:, 3 * self.m:].reshape(len(Q), self.m, 3, self.n)
+        Y, H = np.empty((len(Q), len(pairs), 2)), np.empty((len(Q), len(pairs), 2, self.n))
+        for c in np.unique(pairs[:, 0]):
+            sel = pairs[:, 0] == c
+            idx = pairs[sel, 1]
+            uv, D = projection.project_jacobian(X[:, idx].reshape(-1, 3), cams[c])
+            Y[:, sel] = uv.reshape(len(Q), -1, 2)
+            H[:, sel] = D.reshape(len(Q), -1, 2, 3) @ J[:, idx]
+        return Y.reshape(len(Q), -1), H.reshape(len(Q), -1, self.n)
+
+
 class PythonBackend(Backend):
     """Runs the generated Python kernels: lists of floats for one state, numpy columns for a batch."""
 
@@ -240,6 +258,8 @@ void gam_measure(const double *q, const double *p, const double *cams, const int
 void gam_measure_all(const double *q, const double *p, const double *cams, int ncam, double *y, double *H);
 void gam_measure_batch(const double *Q, const double *p, const double *cams, const int *pairs,
                        int npairs, double *Y, int n);
+void gam_measure_jacobian_batch(const double *Q, const double *p, const double *cams, const int *pairs,
+                                int npairs, double *Y, double *H, int n);
 const char *gam_model_name(void);
 void gam_sizes(int *out);
 """
@@ -377,3 +397,15 @@ class CBackend(Backend):
             self.lib.gam_measure_batch(self._ptr(Q), self._ptr(self._params(p)), cptr,
                                        self._ptr(pairs, "int[]"), len(pairs), self._ptr(Y), len(Q))
         return Y
+
+    def measure_jacobian_batch(self, Q, cameras, pairs=None, p=None):
+        """Y (P, 2K) pixels and H (P, 2K, N_STATE) for states Q (P, N_STATE)."""
+        cams, cptr = self._cam_ptr(cameras)
+        Q = _states(Q, self.n)
+        pairs = pair_array(len(cams), self.m, pairs)
+        Y, H = np.empty((len(Q), 2 * len(pairs))), np.empty((len(Q), 2 * len(pairs), self.n))
+        if len(Q) and len(pairs):
+            self.lib.gam_measure_jacobian_batch(self._ptr(Q), self._ptr(self._params(p)), cptr,
+                                                self._ptr(pairs, "int[]"), len(pairs), self._ptr(Y),
+                                                self._ptr(H), len(Q))
+        return Y, H

@@ -1458,6 +1458,11 @@ def measure_batch(Q, cameras, pairs=None, p=None):
     return _PY.measure_batch(Q, cameras, pairs, p)
 
 
+def measure_jacobian_batch(Q, cameras, pairs=None, p=None):
+    """Pixels Y (P, 2K) and H (P, 2K, N_STATE) for states Q (P, N_STATE)."""
+    return _PY.measure_jacobian_batch(Q, cameras, pairs, p)
+
+
 def __getattr__(name):
     if name == "c":  # compiled on first use from the .c file beside this one (cached by its hash)
         globals()["c"] = _runtime.c_backend(globals(), _Path(__file__).with_suffix(".c"))

@@ -1597,3 +1597,11 @@ void gam_measure_batch(const double *Q, const double *p, const double *cams, con
             project(cams + 21 * pairs[2 * k], x + 3 * pairs[2 * k + 1], y + 2 * k, 0);
     }
 }
+
+/* Y (n, 2 npairs) and H (n, 2 npairs, NS) for n states Q (n, NS). */
+void gam_measure_jacobian_batch(const double *Q, const double *p, const double *cams, const int *pairs,
+                                int npairs, double *Y, double *H, int n)
+{
+    for (int i = 0; i < n; ++i)
+        gam_measure(Q + (long)i * NS, p, cams, pairs, npairs, Y + 2L * i * npairs, H + 2L * i * npairs * NS);
+}

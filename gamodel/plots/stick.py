@@ -34,14 +34,14 @@ def _draw_pose(ax, rods, X, colour, lw, alpha, colours=None, z=2):
         ax.scatter(*X.T, c=colours, s=10, alpha=alpha, depthshade=False, zorder=z + 1)
 
 
-def _equal_axes(ax, pts: np.ndarray) -> None:
+def _equal_axes(ax, pts: np.ndarray, zoom: float = 1.25) -> None:
     pts = pts[np.isfinite(pts).all(axis=1)]
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     span = np.maximum(hi - lo, max(0.2, 0.4 * float((hi - lo).max())))
     mid = (lo + hi) / 2
     for set_lim, c, s in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), mid, span):
         set_lim(c - s / 2 - 0.05, c + s / 2 + 0.05)
-    ax.set_box_aspect(tuple(span + 0.1), zoom=1.25)
+    ax.set_box_aspect(tuple(span + 0.1), zoom=zoom)
     from matplotlib.ticker import MaxNLocator
     for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
         axis.set_major_locator(MaxNLocator(4))
@@ -118,8 +118,10 @@ def model_figure(module, path, q=None, p=None, elev: float = 15.0, azim: float =
         ax.scatter(*x, color=c, s=28, depthshade=False)
         ax.text(*(x + [0.0, 0.0, 0.03]), name, fontsize=7, color=c)
     ax.scatter(*rods[0, 0], marker="s", color="k", s=30)
-    _equal_axes(ax, np.concatenate([rods.reshape(-1, 3), X]))
+    _equal_axes(ax, np.concatenate([rods.reshape(-1, 3), X]), zoom=0.9)
     ax.view_init(elev=elev, azim=azim)
-    ax.set_title(f"model {module.MODEL_NAME}: {module.N_SEGMENT} segments, {module.N_MARKER} markers, "
-                 f"{module.N_STATE} states (rest pose standing on z = 0;\nsquare = origin, grey = rod radius)")
+    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.04, top=0.90)
+    fig.suptitle(f"model {module.MODEL_NAME}: {module.N_SEGMENT} segments, {module.N_MARKER} markers, "
+                 f"{module.N_STATE} states\nrest pose, lowest point at z = 0; square = origin, grey = rod radius",
+                 fontsize=10)
     return save(fig, path)

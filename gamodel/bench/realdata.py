@@ -54,8 +54,8 @@ class Trial:
 
 TRIALS = (
     Trial("hdm05_walk", "mocap/HDM05_mm_01-02_03_locomotion.c3d", "hdm05_lower", (3240, 3990),
-          (0, 1900, 40), ",".join(LEG_CAPSULES.format(s=s) for s in "LR"),
-          notes="upright walking with a turn; subject fitted on the marching-in-place part"),
+          (3240, 3990, 15), ",".join(LEG_CAPSULES.format(s=s) for s in "LR"),
+          notes="upright walking with a turn; subject fitted on every 15th frame of the window"),
     Trial("vicon_upper_limb", "mocap/ezc3d_Vicon_upperlimb.c3d", "upper_limb", (0, 580),
           (0, 580, 20), "ACRO_tip-EPICl:0.045,EPICl-STYLr:0.035,STYLr-INDEX:0.025,T1-T10:0.06",
           notes="seated reaching; subject fitted on every 20th frame of the same trial"),
@@ -214,34 +214,38 @@ def error_stats(E: np.ndarray, truth: np.ndarray, common: np.ndarray | None = No
     return out
 
 
-def swaps(case, assign: np.ndarray, names) -> tuple[int, int]:
-    """(identity swaps, swaps lasting > 2 frames) of the tracker's labels vs the truth labels."""
+def swaps(case, assign: np.ndarray, names) -> tuple[int, int, float]:
+    """(identity swaps, swaps lasting > 2 frames, fraction of true detections given the right
+    marker) of the tracker's labels vs the truth labels."""
     f, c, _, est = assigned_rows(case, assign)
     names = np.array(list(names) + [""], dtype=object)
     runs = swap_runs(f, c, names[case.result.label], names[est])
-    return len(runs), int(sum(r > 2 for r in runs))
+    true = case.result.label >= 0
+    right = float((est[true] == case.result.label[true]).mean()) if true.any() else np.nan
+    return len(runs), int(sum(r > 2 for r in runs)), right
 
 
 def rows_for(run: Run, module) -> list[dict]:
     truth = run.case.markers_true
     orc_ok = np.isfinite(run.estimates["oracle"]).all(axis=2)
-    n_sw, n_long = swaps(run.case, run.assign, module.MARKER_NAMES)
+    n_sw, n_long, right = swaps(run.case, run.assign, module.MARKER_NAMES)
     rows = []
     for method, E in run.estimates.items():
         row = {"trial": run.trial.name, "rig": run.rig, "method": method,
                **error_stats(E, truth, orc_ok), "swaps": "-", "sustained": "-", "lost": "-",
-               "fps": "-"}
+               "fps": "-", "assoc": "-"}
         if method != "oracle":
-            row.update(swaps=n_sw, sustained=n_long, lost=run.lost, fps=f"{run.fps:.0f}")
+            row.update(swaps=n_sw, sustained=n_long, lost=run.lost, fps=f"{run.fps:.0f}",
+                       assoc=f"{right:.4f}")
         rows.append(row)
     return rows
 
 
-COLUMNS = (("trial", "{:<17}"), ("rig", "{:<6}"), ("method", "{:<10}"), ("rmse", "{:>7.2f}"),
+COLUMNS = (("trial", "{:<17}"), ("rig", "{:<9}"), ("method", "{:<10}"), ("rmse", "{:>7.2f}"),
            ("rmse_common", "{:>10.2f}"), ("median", "{:>7.2f}"), ("p95", "{:>7.2f}"),
-           ("coverage", "{:>8.4f}"), ("swaps", "{:>6}"), ("sustained", "{:>10}"),
+           ("coverage", "{:>8.4f}"), ("assoc", "{:>7}"), ("swaps", "{:>6}"), ("sustained", "{:>10}"),
            ("lost", "{:>5}"), ("fps", "{:>5}"))
-HEADER = ("trial", "rig", "method", "RMSE", "RMSE@orc", "median", "p95", "coverage", "swaps",
+HEADER = ("trial", "rig", "method", "RMSE", "RMSE@orc", "median", "p95", "coverage", "assoc", "swaps",
           "sust.swap", "lost", "fps")
 
 

@@ -301,3 +301,21 @@ def write_trc(path, rec: Recording, up: str | None = None) -> None:
              + "\t".join("" if v != v else f"{v:.6f}" for v in row) for t, row in enumerate(mm)]
     with atomic_write(path, newline="") as fh:
         fh.write("\n".join(head + lines) + "\n")
+
+
+# ----------------------------------------------------------------------------- by extension
+
+def read_recording(path, up: str | None = None) -> Recording:
+    """Read a .c3d or .trc file by its extension (see :func:`read_c3d`, :func:`read_trc`)."""
+    suffix = Path(path).suffix.lower()
+    if suffix not in (".c3d", ".trc"):
+        raise InputError(f"must be a .c3d or .trc recording (got {suffix or 'no extension'!r})", file=str(path))
+    return read_c3d(path, up) if suffix == ".c3d" else read_trc(path, up)
+
+
+def write_recording(path, rec: Recording, up: str | None = None) -> None:
+    """Write a .c3d or .trc file by its extension (mm, up axis stated)."""
+    suffix = Path(path).suffix.lower()
+    if suffix not in (".c3d", ".trc"):
+        raise InputError(f"must end in .c3d or .trc (got {suffix or 'no extension'!r})", file=str(path))
+    (write_c3d if suffix == ".c3d" else write_trc)(path, rec, up)

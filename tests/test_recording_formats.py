@@ -185,3 +185,18 @@ def test_not_a_c3d(tmp_path):
         read_c3d(path)
     with pytest.raises(InputError, match="cannot read C3D"):
         read_c3d(tmp_path / "missing.c3d")
+
+
+def test_read_write_by_extension(tmp_path):
+    from gamodel.recording import read_recording, write_recording
+
+    rec = _rec()
+    for name in ("r.trc", "r.c3d", "R.TRC"):
+        write_recording(tmp_path / name, rec)
+        back = read_recording(tmp_path / name)
+        np.testing.assert_allclose(back.points, rec.points, atol=1e-6)
+        assert back.up == "z"
+    with pytest.raises(InputError, match="must be a .c3d or .trc recording"):
+        read_recording(tmp_path / "r.csv")
+    with pytest.raises(InputError, match="must end in .c3d or .trc"):
+        write_recording(tmp_path / "r.txt", rec)

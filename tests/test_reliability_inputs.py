@@ -188,6 +188,7 @@ def test_existing_output_needs_overwrite(tmp_path, capsys, take):
     out = tmp_path / "sim"
     assert cli.main(["simulate", "walking", "--duration", "0.2", "--out", str(out)]) == 0
     before = {p.name: p.read_bytes() for p in out.iterdir()}
+    capsys.readouterr()
     code, err = run(capsys, "simulate", "walking", "--duration", "0.2", "--seed", "3", "--out", out)
     assert code == 2 and "--overwrite" in err and len(err.splitlines()) == 1
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before

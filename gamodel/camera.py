@@ -357,19 +357,30 @@ def load_calibration(path) -> list[Camera]:
     return read_calibration(path)[0]
 
 
+def _toml_array(values) -> str:
+    """Inline TOML array in the Pose2Sim style, floats in shortest round-trip form."""
+    if isinstance(values, (list, tuple)):
+        return "[ " + ", ".join(_toml_array(v) for v in values) + "]"
+    return repr(int(values)) if isinstance(values, (int, np.integer)) else repr(float(values))
+
+
 def calibration_toml(cams, metadata: dict | None = None) -> str:
-    """Cameras (and a metadata dict of TOML-serialisable values) -> TOML text."""
+    """Cameras (and a metadata dict of TOML-serialisable values) -> TOML text in the compact
+    layout Pose2Sim and aniposelib write (one table per camera, inline arrays)."""
     import tomli_w
 
-    doc: dict = {}
+    parts, seen = [], set()
     for cam in cams:
-        if cam.name == "metadata" or cam.name in doc:
+        if cam.name == "metadata" or cam.name in seen:
             raise InputError(f"camera name must be unique and not 'metadata' (got '{cam.name}')")
-        doc[cam.name] = {"name": cam.name, "size": list(cam.size), "matrix": cam.K.tolist(),
-                         "distortions": cam.dist.tolist(), "rotation": cam.rvec.tolist(),
-                         "translation": cam.tvec.tolist(), "fisheye": False}
-    doc["metadata"] = dict(metadata or {"adjusted": False, "error": 0.0})
-    return tomli_w.dumps(doc)
+        seen.add(cam.name)
+        rows = [("size", list(cam.size)), ("matrix", cam.K.tolist()), ("distortions", cam.dist.tolist()),
+                ("rotation", cam.rvec.tolist()), ("translation", cam.tvec.tolist())]
+        text = tomli_w.dumps({cam.name: {"name": cam.name}})
+        parts.append(text + "".join(f"{k} = {_toml_array(v)}\n" for k, v in rows) + "fisheye = false\n")
+    meta = dict(metadata if metadata is not None else {"adjusted": False, "error": 0.0})
+    parts.append(tomli_w.dumps({"metadata": meta}) if meta else "[metadata]\n")
+    return "\n".join(parts)
 
 
 def save_calibration(path, cams, metadata: dict | None = None) -> None:

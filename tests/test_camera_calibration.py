@@ -192,3 +192,15 @@ def test_save_rejects_bad_names(tmp_path):
     with pytest.raises(InputError, match="metadata"):
         save_calibration(tmp_path / "x.toml", [Camera("metadata", cam.size, cam.K, cam.dist, cam.rvec, cam.tvec)])
     assert not (tmp_path / "x.toml").exists()
+
+
+def test_written_file_reads_with_the_toml_package_aniposelib_uses(tmp_path):
+    toml = pytest.importorskip("toml")  # uiri/toml: what aniposelib and Pose2Sim load with
+    cams = load_calibration(_write(tmp_path, VALID))
+    doc = toml.loads(calibration_toml(cams, {"adjusted": False, "error": 0.0}))
+    assert sorted(doc) == ["cam_1", "cam_2", "metadata"]
+    for cam in cams:
+        t = doc[cam.name]
+        np.testing.assert_array_equal(t["matrix"], cam.K)
+        np.testing.assert_array_equal(t["rotation"], cam.rvec)
+        assert t["size"] == list(cam.size) and t["fisheye"] is False

@@ -1,8 +1,10 @@
 """``gamodel bench``: the code-generation and tracking benchmarks as one table.
 
-Runs ``gamodel.bench.codegen.main(quick)`` and ``gamodel.bench.tracking.main(quick)`` (each
-returns its rows: dicts of column -> value, or a dict with a ``rows`` list) and prints their
-rows in one table, with the machine it ran on. --quick runs the short versions (under a minute).
+Each suite ``gamodel.bench.<suite>`` gives its rows (dicts of column -> value) through, in this
+order of preference: ``rows(quick)``; ``main(quick)`` returning the rows (a list, or a dict
+with ``rows``); for the codegen suite, its ``generation_rows`` / ``speed_rows``. A suite whose
+``main`` only prints is run with its output captured and shown under the table. The rows of all
+suites are printed as one table with the machine it ran on. --quick: short runs (< 1 minute).
 """
 
 from __future__ import annotations
@@ -50,7 +52,46 @@ def rows_of(result, suite: str) -> list:
     return [{"suite": suite, **r} for r in rows]
 
 
-def run_suite(suite: str, quick: bool) -> list:
+def _seconds(value) -> float | None:
+    return None if value is None else float(value)
+
+
+def codegen_rows(module, quick: bool) -> list:
+    """Rows from the codegen suite's generation_rows / speed_rows (times in ms)."""
+    out = []
+    for name, gen, comp, ops in module.generation_rows(quick):
+        out.append({"section": "generation", "item": name, "ms": 1e3 * gen, "note": f"C ops: {ops}"})
+        out.append({"section": "C compile (gcc)", "item": name, "ms": None if comp is None else 1e3 * comp,
+                    "note": "" if comp is not None else "skipped in quick mode"})
+    single, batch, ops = module.speed_rows(quick)
+    for section, rows in (("H+J single call", single), (f"H+J batch {getattr(module, 'BATCH', '')}", batch)):
+        best = min((s for _, s, _ in rows if s is not None), default=None)
+        for label, sec, note in rows:
+            out.append({"section": section, "item": label, "ms": None if sec is None else 1e3 * sec,
+                        "x best": None if sec is None or not best else sec / best, "note": note})
+    for key, value in ops.items():
+        out.append({"section": "op count", "item": key, "count": value, "note": ""})
+    return out
+
+
+def _suite_rows(module, suite: str, quick: bool):
+    """(rows, captured text of a suite that only prints)."""
+    import contextlib
+    import io as _io
+    if hasattr(module, "rows"):
+        return rows_of(module.rows(quick=quick), suite), ""
+    if suite == "codegen" and hasattr(module, "generation_rows") and hasattr(module, "speed_rows"):
+        return rows_of(codegen_rows(module, quick), suite), ""
+    buf = _io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        result = module.main(quick=quick)
+    if isinstance(result, (list, tuple, dict)):
+        return rows_of(result, suite), buf.getvalue()
+    return [], buf.getvalue()
+
+
+def run_suite(suite: str, quick: bool):
+    """(rows, printed text) of one suite."""
     try:
         module = importlib.import_module(f"gamodel.bench.{suite}")
     except ModuleNotFoundError as err:
@@ -58,9 +99,9 @@ def run_suite(suite: str, quick: bool) -> list:
             raise
         raise InputError(f"benchmark suite {suite} (gamodel.bench.{suite}) is not in this build") from None
     t0 = time.perf_counter()
-    rows = rows_of(module.main(quick=quick), suite)
+    rows, text = _suite_rows(module, suite, quick)
     print(f"bench {suite}: {len(rows)} rows in {time.perf_counter() - t0:.1f} s", file=sys.stderr)
-    return rows
+    return rows, text
 
 
 def _cell(value) -> str:
@@ -73,18 +114,28 @@ def _cell(value) -> str:
     return str(value)
 
 
-def format_table(rows: list) -> str:
-    """One plain-text table: the union of the rows' columns, in order of first appearance."""
+def columns(rows: list) -> list:
+    """The union of the rows' columns in order of first appearance, ``note`` last."""
     cols = list(dict.fromkeys(k for r in rows for k in r))
+    return [c for c in cols if c != "note"] + (["note"] if "note" in cols else [])
+
+
+def format_table(rows: list) -> str:
+    """One plain-text table of every row: numbers right-aligned, text left-aligned."""
+    cols = columns(rows)
     cells = [[_cell(r.get(c)) for c in cols] for r in rows]
     width = [max([len(c)] + [len(row[i]) for row in cells]) for i, c in enumerate(cols)]
-    line = lambda vals: "  ".join(v.rjust(w) if i else v.ljust(w) for i, (v, w) in enumerate(zip(vals, width)))
+    numeric = [all(isinstance(r.get(c), (int, float)) or r.get(c) is None for r in rows) for c in cols]
+
+    def line(vals):
+        return "  ".join(v.rjust(w) if num else v.ljust(w)
+                         for v, w, num in zip(vals, width, numeric)).rstrip()
     return "\n".join([line(cols), line(["-" * w for w in width])] + [line(r) for r in cells])
 
 
 def format_markdown(rows: list) -> str:
     """The same table in Markdown (docs/benchmarks.md)."""
-    cols = list(dict.fromkeys(k for r in rows for k in r))
+    cols = columns(rows)
     out = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     out += ["| " + " | ".join(_cell(r.get(c)) for c in cols) + " |" for r in rows]
     return "\n".join(out)
@@ -93,12 +144,18 @@ def format_markdown(rows: list) -> str:
 def run(args) -> int:
     from gamodel import io
     suites = [args.only] if args.only else list(SUITES)
-    rows = []
+    rows, texts = [], {}
     for suite in suites:
-        rows += run_suite(suite, args.quick)
+        got, text = run_suite(suite, args.quick)
+        rows += got
+        if text.strip():
+            texts[suite] = text
     info = machine()
     print(f"machine: {info['cpu']}, {info['cores']} cores, Python {info['python']}, numpy {info['numpy']}")
-    print(format_table(rows))
+    if rows:
+        print(format_table(rows))
+    for suite, text in texts.items():
+        print(f"\n[{suite}]\n{text.rstrip()}")
     if args.json is not None:
-        io.write_json(args.json, {"quick": args.quick, "machine": info, "rows": rows})
+        io.write_json(args.json, {"quick": args.quick, "machine": info, "rows": rows, "printed": texts})
     return 0

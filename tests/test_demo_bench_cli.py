@@ -1,0 +1,62 @@
+"""gamodel bench combines the suites' rows into one table (suites replaced by fakes here; the
+real suites are exercised by their own tests and by `gamodel bench --quick`)."""
+
+from __future__ import annotations
+
+import json
+import sys
+import types
+
+import pytest
+
+from gamodel.cli import main
+
+
+@pytest.fixture
+def fake_suites(monkeypatch):
+    calls = []
+    cg = types.ModuleType("gamodel.bench.codegen")
+    cg.rows = lambda quick: calls.append(("codegen", quick)) or [
+        {"section": "generation", "item": "two_legs", "ms": 512.0, "note": "C ops 5606"}]
+    tr = types.ModuleType("gamodel.bench.tracking")
+
+    def tracking_main(quick=False):
+        calls.append(("tracking", quick))
+        print("legacy text table")
+        return {"rows": [{"section": "EKF", "item": "walking", "frames/s": 1234.5, "rmse mm": 2.1}]}
+    tr.main = tracking_main
+    monkeypatch.setitem(sys.modules, "gamodel.bench.codegen", cg)
+    monkeypatch.setitem(sys.modules, "gamodel.bench.tracking", tr)
+    return calls
+
+
+def test_bench_combines_rows(fake_suites, tmp_path, capsys):
+    out = tmp_path / "bench.json"
+    assert main(["bench", "--quick", "--json", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert fake_suites == [("codegen", True), ("tracking", True)]
+    header = next(ln for ln in text.splitlines() if ln.startswith("suite"))
+    assert header.split() == ["suite", "section", "item", "ms", "frames/s", "rmse", "mm", "note"]
+    assert "1234" in text and "512" in text and "legacy text table" in text and "machine:" in text
+    doc = json.loads(out.read_text())
+    assert [r["suite"] for r in doc["rows"]] == ["codegen", "tracking"] and doc["quick"] is True
+
+
+def test_bench_only_one_suite(fake_suites, capsys):
+    assert main(["bench", "--only", "tracking"]) == 0
+    assert fake_suites == [("tracking", False)]
+
+
+def test_bench_rejects_a_suite_without_rows(monkeypatch, capsys):
+    bad = types.ModuleType("gamodel.bench.codegen")
+    bad.rows = lambda quick: "not rows"
+    monkeypatch.setitem(sys.modules, "gamodel.bench.codegen", bad)
+    assert main(["bench", "--only", "codegen"]) == 2
+    assert "returned str" in capsys.readouterr().err
+
+
+def test_markdown_table():
+    from gamodel.commands.bench import format_markdown
+    md = format_markdown([{"suite": "a", "x": 1.23456, "note": "n"}, {"suite": "b", "y": None}])
+    assert md.splitlines()[0] == "| suite | x | y | note |"
+    assert md.splitlines()[2] == "| a | 1.23 | - | n |"

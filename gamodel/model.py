@@ -214,13 +214,18 @@ class Backend:
         out = self._run_batch("markers_jacobian", Q, self._params(p), 3 * self.m * (1 + self.n))
         X = out[:, :3 * self.m].reshape(len(Q), self.m, 3)
         J = out[:, 3 * self.m:].reshape(len(Q), self.m, 3, self.n)
-        Y, H = np.empty((len(Q), len(pairs), 2)), np.empty((len(Q), len(pairs), 2, self.n))
-        for c in np.unique(pairs[:, 0]):
-            sel = pairs[:, 0] == c
-            idx = pairs[sel, 1]
-            uv, D = projection.project_jacobian(X[:, idx].reshape(-1, 3), cams[c])
-            Y[:, sel] = uv.reshape(len(Q), -1, 2)
-            H[:, sel] = D.reshape(len(Q), -1, 2, 3) @ J[:, idx]
+        groups = [np.flatnonzero(pairs[:, 0] == c) for c in np.unique(pairs[:, 0])]
+        Ys, Hs = [], []
+        for rows in groups:
+            idx = pairs[rows, 1]
+            uv, D = projection.project_jacobian(X[:, idx].reshape(-1, 3), cams[pairs[rows[0], 0]])
+            Ys.append(uv.reshape(len(Q), -1, 2))
+            Hs.append(D.reshape(len(Q), -1, 2, 3) @ J[:, idx])
+        Y, H = np.concatenate(Ys, axis=1), np.concatenate(Hs, axis=1)
+        order = np.concatenate(groups)
+        if not np.array_equal(order, np.arange(len(order))):  # pairs not camera-major: restore their order
+            inverse = np.argsort(order)
+            Y, H = Y[:, inverse], H[:, inverse]
         return Y.reshape(len(Q), -1), H.reshape(len(Q), -1, self.n)
 
 
@@ -243,7 +248,7 @@ class PythonBackend(Backend):
         cols, ps = list(Q.T), p.tolist()
         for k in self.kernels[kind]:
             k(cols, ps, out, np.cos, np.sin)
-        return out.T
+        return np.ascontiguousarray(out.T)  # (P, size); later gathers on the strided view are slow
 
 
 # ---------------------------------------------------------------------------- C backend (cffi)

@@ -66,6 +66,10 @@ def test_c_batched_equals_looped(mod):
     assert close(Y, np.array([c.measure(q, packed)[0] for q in Q]), 1e3)  # other kernel, other cse
     assert close(Y, mod.measure_batch(Q, packed), 1e3)
     assert c.measure_batch(Q[:0], packed).shape == (0, 2 * 3 * mod.N_MARKER)
+    Yj, Hj = c.measure_jacobian_batch(Q, packed)
+    assert np.array_equal(Hj[4], c.measure(Q[4], packed)[1]) and np.array_equal(Yj[4], c.measure(Q[4], packed)[0])
+    Yp, Hp = mod.measure_jacobian_batch(Q, packed)
+    assert close(Yj, Yp, 1e3) and close(Hj, Hp, 1e3)
 
 
 def test_c_outputs_are_fresh_arrays(mod):

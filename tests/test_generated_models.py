@@ -128,3 +128,13 @@ def test_bad_inputs_raise_one_line_errors():
         g.markers(np.zeros(3))
     with pytest.raises(InputError, match="pairs"):
         g.measure(np.zeros(g.N_STATE), distorted_rig(), pairs=[[5, 0]])
+
+
+def test_measure_jacobian_batch_equals_looped_measure():
+    g, cams = gen("two_legs"), distorted_rig()
+    Q = states(g, 6)
+    for pairs in (None, np.array([[2, 1], [0, 3], [2, 0], [1, 7]])):
+        Y, H = g.measure_jacobian_batch(Q, cams, pairs)
+        for i, q in enumerate(Q):
+            y, h = g.measure(q, cams, pairs)
+            assert np.allclose(Y[i], y, rtol=0, atol=1e-9) and np.allclose(H[i], h, rtol=1e-12, atol=1e-9)

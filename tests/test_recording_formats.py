@@ -200,3 +200,25 @@ def test_read_write_by_extension(tmp_path):
         read_recording(tmp_path / "r.csv")
     with pytest.raises(InputError, match="must end in .c3d or .trc"):
         write_recording(tmp_path / "r.txt", rec)
+
+
+def _doc_block(start: str) -> str:
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "formats.md").read_text()
+    i = text.index(start)
+    return text[i:text.index("```", i)]
+
+
+def test_docs_examples_parse(tmp_path):
+    from gamodel.camera import read_calibration
+    from gamodel.io import read_detections
+
+    rec = read_trc(_file(tmp_path, _doc_block("PathFileType")))
+    assert rec.labels == ("LASI", "RASI") and rec.up == "z" and rec.n_frames == 3
+    assert np.isnan(rec.points[1, 1]).all()
+    np.testing.assert_allclose(rec.points[2, 1], [1.021, -0.132, 0.907])
+    cams, meta = read_calibration(_file(tmp_path, _doc_block("[cam_1]"), "c.toml"))
+    assert cams[0].name == "cam_1" and meta["adjusted"] is False
+    det = read_detections(_file(tmp_path, _doc_block("frame,camera,u,v"), "d.csv"), ["cam_1", "cam_2"])
+    assert det.frames.tolist() == [0, 2] and det.get(0, 0).shape == (2, 2) and det.get(1, 0).shape == (0, 2)

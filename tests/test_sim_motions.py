@@ -115,7 +115,8 @@ def test_tap_dance(takes):
     assert np.ptp(Q[:, :2], axis=0).max() < 0.1                       # origin nearly still
     la, ra = mk(mod, X, "l_ankle"), mk(mod, X, "r_ankle")
     crossing = (la[:, 1] < ra[:, 1]) & (la[:, 0] > ra[:, 0] + 0.05)
-    assert crossing.sum() > 60                                         # left crosses in front
+    bars = np.arange(len(Q)) // (4 * 60)                               # left crosses in front,
+    assert all(crossing[bars == b].sum() >= 5 for b in range(5))      # in every 4 s bar
     f = np.fft.rfftfreq(len(Q), 1 / 60)
     for side in "lr":
         foot = col(mod, Q, f"{side}_foot_angle")

@@ -179,7 +179,7 @@ def walking(module, fps: float = 60.0, duration: float = 20.0, seed: int = 0) ->
 
 # ----------------------------------------------------------------------------- tap dance
 
-def _window(tau, start: float, stop: float, rise: float = 0.12, period: float = 4.0):
+def _window(tau, start: float, stop: float, rise: float = 0.25, period: float = 4.0):
     """Periodic C2 smooth box: 1 inside [start, stop] (mod period), 0 outside, quintic ramps of
     ``rise`` s centred on the edges. tau (T,) s -> (T,)."""
     def ramp(x):
@@ -191,12 +191,14 @@ def _window(tau, start: float, stop: float, rise: float = 0.12, period: float = 
 
 def _tap_moves(tau, t, f):
     """Gesture-leg targets (thigh_y, thigh_x, knee, foot) per 4 s bar for the left (0-2 s) and
-    right (2-4 s) legs; ``f`` the tap rate (Hz). The crossing adducts only once the leg is
-    forward, so it passes in front of the other leg. Returns {side: (4, T) rad}."""
+    right (2-4 s) legs; ``f`` the tap rate (Hz). The crossing leg swings across in front of the
+    other leg and back at f / 4 once it is forward (so it never passes through it).
+    Returns {side: (4, T) rad}."""
     w = 2 * np.pi * f * t
     shuffle = np.array([-0.22 - 0.12 * np.sin(w), 0 * t, 0.5 + 0.15 * np.sin(w + 1.0),
                         0.25 + 0.3 * np.sin(w + 0.5)])
-    cross = np.array([-0.6 + 0 * t, -0.3 * _window(tau, 1.12, 1.68), 0.6 + 0.12 * np.sin(0.75 * w),
+    swing = (-0.16 - 0.18 * np.cos(0.5 * w)) * _window(tau, 1.15, 1.65, rise=0.2)
+    cross = np.array([-0.6 + 0 * t, swing, 0.6 + 0.12 * np.sin(0.75 * w),
                       0.3 + 0.28 * np.sin(0.75 * w)])
     heel_toe = np.array([-0.18 + 0.05 * np.sin(0.5 * w), 0 * t, 0.3 + 0.25 * np.sin(0.5 * w),
                          0.05 + 0.45 * np.sin(0.5 * w)])

@@ -52,10 +52,19 @@ class Trial:
     notes: str = ""
 
 
+BTS_LABELS = {"SACR": "sacrum", "RASI": "r asis", "LASI": "l asis",
+              **{f"{S}{k}": v.format(s=s, S=S) for S, s in (("R", "r"), ("L", "l")) for k, v in (
+                  ("KNE", "{s} knee 1"), ("KNB", "{s} bar 1"), ("TTU", "{S}ATT"), ("SC1", "SC{S}1"),
+                  ("SC2", "SC{S}2"), ("SHB", "{s} bar 2"), ("HEE", "{s} heel"), ("MET", "{s} met"))}}
+
 TRIALS = (
     Trial("hdm05_walk", "mocap/HDM05_mm_01-02_03_locomotion.c3d", "hdm05_lower", (3240, 3990),
           (3240, 3990, 15), ",".join(LEG_CAPSULES.format(s=s) for s in "LR"),
           notes="upright walking with a turn; subject fitted on every 15th frame of the window"),
+    Trial("bts_walk", "mocap/BTS_gait_walk.c3d", "pig_lower", (360, 600), (360, 600, 8),
+          "RASI-RKNE:0.06,RKNE-RSHB:0.045,RHEE-RMET:0.03,LASI-LKNE:0.06,LKNE-LSHB:0.045,"
+          "LHEE-LMET:0.03", up="y", markers=tuple(BTS_LABELS.items()),
+          notes="Y-up file; the window where the walkway's cameras saw the subject (gaps remain)"),
     Trial("vicon_upper_limb", "mocap/ezc3d_Vicon_upperlimb.c3d", "upper_limb", (0, 580),
           (0, 580, 20), "ACRO_tip-EPICl:0.045,EPICl-STYLr:0.035,STYLr-INDEX:0.025,T1-T10:0.06",
           notes="seated reaching; subject fitted on every 20th frame of the same trial"),
@@ -82,7 +91,9 @@ def load_trial(trial: Trial, root: Path = SHARED):
     """(labels, points (T, N, 3) m, fps, up, marker pairs) of a trial."""
     from gamodel.spec import load_model
     labels, points, fps, up = render.load_recording(root / trial.file, trial.up)
-    pairs = list(trial.markers) or [(n, n) for n in load_model(trial.model).marker_names]
+    names = load_model(trial.model).marker_names
+    mapping = dict(trial.markers)
+    pairs = [(n, mapping.get(n, n)) for n in names]
     return labels, points, fps, up, pairs
 
 

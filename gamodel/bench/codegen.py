@@ -55,6 +55,7 @@ def workload(n: int = BATCH):
 def generation_rows(quick: bool) -> list:
     """[(model, generation s, C compile s or None, C op counts dict)]."""
     from codegen import emit
+    from codegen.cbuild import compile_seconds
     rows = []
     for name in MODELS:
         model = load_model(name)
@@ -63,10 +64,7 @@ def generation_rows(quick: bool) -> list:
         source = files[f"{name}.c"]
         compile_s = None
         if not quick or name == "two_legs":
-            with tempfile.TemporaryDirectory() as tmp:
-                t = time.perf_counter()
-                runtime.build_c(source, tmp)
-                compile_s = time.perf_counter() - t
+            compile_s = compile_seconds(source)
         rows.append((name, gen, compile_s, _op_line(source)))
     return rows
 

@@ -22,6 +22,8 @@ def add_parser(subparsers) -> None:
                    help="model YAML files or standard model names (default: every standard model)")
     p.add_argument("--out", type=Path, default=None, help="output folder (default: the generated/ package)")
     p.add_argument("--backend", default="python,c", help="comma-separated subset of python,c (default: both)")
+    p.add_argument("--build", action="store_true",
+                   help="also compile the C backend into the cache now (default: on first use)")
     p.add_argument("--check", action="store_true",
                    help="do not write; exit 1 with a diff summary if any file in --out is stale")
     p.set_defaults(run=run)
@@ -77,6 +79,15 @@ def write(out: Path, files: dict) -> None:
             fh.write(text)
 
 
+def _build(out: Path, files: dict) -> None:
+    from codegen.cbuild import CompileUnavailable, prebuild
+    for name in sorted(f for f in files if f.endswith(".c")):
+        try:
+            print(f"compiled {name} ({prebuild(out / name):.2f} s)")
+        except CompileUnavailable as err:
+            print(f"warning: {name} not compiled, the Python backend will be used ({err})")
+
+
 def run(args) -> int:
     backends = parse_backends(args.backend)
     out = args.out or default_out()
@@ -88,6 +99,8 @@ def run(args) -> int:
             continue
         write(out, files)
         print(f"generated {', '.join(sorted(files))} in {out} ({seconds:.2f} s)")
+        if args.build:
+            _build(out, files)
     if args.check:
         for line in problems:
             print(line)

@@ -206,7 +206,7 @@ def _doc_block(start: str) -> str:
     from pathlib import Path
 
     text = (Path(__file__).resolve().parents[1] / "docs" / "formats.md").read_text()
-    i = text.index(start)
+    i = text.index(start) + len(start)
     return text[i:text.index("```", i)]
 
 
@@ -214,11 +214,11 @@ def test_docs_examples_parse(tmp_path):
     from gamodel.camera import read_calibration
     from gamodel.io import read_detections
 
-    rec = read_trc(_file(tmp_path, _doc_block("PathFileType")))
+    rec = read_trc(_file(tmp_path, _doc_block("Tab separated:\n\n```\n")))
     assert rec.labels == ("LASI", "RASI") and rec.up == "z" and rec.n_frames == 3
     assert np.isnan(rec.points[1, 1]).all()
     np.testing.assert_allclose(rec.points[2, 1], [1.021, -0.132, 0.907])
-    cams, meta = read_calibration(_file(tmp_path, _doc_block("```toml\n")[8:], "c.toml"))
+    cams, meta = read_calibration(_file(tmp_path, _doc_block("```toml\n"), "c.toml"))
     assert cams[0].name == "cam_1" and meta["adjusted"] is False
-    det = read_detections(_file(tmp_path, _doc_block("```csv\nframe,camera,u,v")[7:], "d.csv"), ["cam_1", "cam_2"])
+    det = read_detections(_file(tmp_path, _doc_block("```csv\n"), "d.csv"), ["cam_1", "cam_2"])
     assert det.frames.tolist() == [0, 2] and det.get(0, 0).shape == (2, 2) and det.get(1, 0).shape == (0, 2)

@@ -43,6 +43,7 @@ def add_parser(subparsers) -> None:
 
 
 def _check_args(args) -> None:
+    """InputError naming the flag for out-of-range lengths, rate or rig values."""
     if args.frames is not None and args.frames < 1:
         raise InputError(f"must be >= 1 (got {args.frames})", key="--frames")
     if args.duration is not None and not args.duration > 0:
@@ -104,6 +105,7 @@ def write_case(case, out, overwrite: bool = False, args=None, seconds=None) -> N
 
 
 def run(args) -> int:
+    """Simulate, write the run folder, print a one-line summary with the timing to stderr."""
     start = time.perf_counter()
     case = case_from_args(args)
     sim_seconds = time.perf_counter() - start

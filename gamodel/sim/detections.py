@@ -176,6 +176,7 @@ def merge_close(uv, valid, labels, merge_px: float):
 
 
 def _merge_chunk(uv, valid, labels, merge_px: float):
+    """merge_close on a block of frames (bounded memory for the (T, M, K, K) distances)."""
     d = np.linalg.norm(uv[:, :, :, None] - uv[:, :, None, :], axis=-1)
     close = (d < merge_px) & valid[..., None] & valid[..., None, :]
     close |= np.eye(uv.shape[2], dtype=bool)
@@ -213,6 +214,8 @@ def simulate_detections(module, cams, Q, settings: SimSettings | None = None, se
 
 
 def _shuffle_and_pack(uv, valid, labels, rng, counts) -> SimResult:
+    """Random order of the valid slots per frame and camera (uv (T, M, K, 2), valid and labels
+    (T, M, K)) -> SimResult with per-frame lists, flat rows and the true / false counts."""
     keys = np.where(valid, rng.random(valid.shape), np.inf)
     order = np.argsort(keys, axis=-1, kind="stable")
     uv = np.take_along_axis(uv, order[..., None], axis=2)
@@ -302,4 +305,5 @@ def simulate_case(motion: str, cameras=3, duration: float = 20.0, fps: float = 6
 
 
 def settings_dict(s: SimSettings) -> dict:
+    """SimSettings -> plain dict (for case.json)."""
     return asdict(s)

@@ -34,7 +34,7 @@ def _draw_pose(ax, rods, X, colour, lw, alpha, colours=None, z=2):
         ax.scatter(*X.T, c=colours, s=10, alpha=alpha, depthshade=False, zorder=z + 1)
 
 
-def _equal_axes(ax, pts: np.ndarray, zoom: float = 1.25) -> None:
+def _equal_axes(ax, pts: np.ndarray, zoom: float = 1.05) -> None:
     pts = pts[np.isfinite(pts).all(axis=1)]
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     span = np.maximum(hi - lo, max(0.2, 0.4 * float((hi - lo).max())))
@@ -64,8 +64,8 @@ def stick_figure(data, path, n_poses: int = 8, elev: float = 18.0, azim: float =
         raise InputError(f"must be >= 1 (got {n_poses})", key="n_poses")
     frames = _pose_frames(data, n_poses)
     mod, colours = data.module, marker_colours(data.module.N_MARKER)
-    fig = plt.figure(figsize=(9, 6))
-    ax = fig.add_subplot(projection="3d")
+    fig = plt.figure(figsize=(10, 6))
+    ax = fig.add_axes((0.0, 0.0, 0.80, 0.92), projection="3d")
     shades = plt.get_cmap("Greys")(np.linspace(0.35, 1.0, len(frames)))
     pts = []
     for shade, k in zip(shades, frames):
@@ -79,14 +79,13 @@ def stick_figure(data, path, n_poses: int = 8, elev: float = 18.0, azim: float =
         pts += [rods.reshape(-1, 3), data.est[k]]
     _equal_axes(ax, np.concatenate(pts))
     ax.view_init(elev=elev, azim=azim)
-    _pose_legend(ax, data, frames, shades)
-    fig.subplots_adjust(left=0.0, right=0.80, bottom=0.02, top=0.95)
-    ax.set_title(f"{mod.MODEL_NAME}: tracked pose every {(frames[1] - frames[0]) / data.fps if len(frames) > 1 else 0:.2f} s "
+    _pose_legend(fig, data, frames, shades)
+    fig.suptitle(f"{mod.MODEL_NAME}: tracked pose every {(frames[1] - frames[0]) / data.fps if len(frames) > 1 else 0:.2f} s "
                  f"({frames[0] / data.fps:.2f}-{frames[-1] / data.fps:.2f} s), darker = later")
     return save(fig, path)
 
 
-def _pose_legend(ax, data, frames, shades) -> None:
+def _pose_legend(fig, data, frames, shades) -> None:
     from matplotlib.lines import Line2D
     handles = [Line2D([], [], color=shades[0], lw=2, label=f"tracked, t = {frames[0] / data.fps:.2f} s"),
                Line2D([], [], color=shades[-1], lw=2, label=f"tracked, t = {frames[-1] / data.fps:.2f} s")]
@@ -95,7 +94,7 @@ def _pose_legend(ax, data, frames, shades) -> None:
     colours = marker_colours(data.module.N_MARKER)
     handles += [Line2D([], [], ls="", marker="o", color=c, label=n)
                 for c, n in zip(colours, data.marker_names)]
-    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0), frameon=False)
+    fig.legend(handles=handles, loc="upper left", bbox_to_anchor=(0.81, 0.92), frameon=False)
 
 
 def model_figure(module, path, q=None, p=None, elev: float = 15.0, azim: float = -60.0):

@@ -319,14 +319,16 @@ def render(labels, points, fps: float, markers, cams=None, ring: int | None = No
 
     markers: [(name, label)] to track (see :func:`parse_markers`); cams: list of Camera, or
     ``ring`` cameras on an automatic ring (:func:`auto_ring`); clutter: labels, ``"rest"`` or
-    None; capsules: [(label A, label B, radius)]; settings: SimSettings; frames: (first, stop).
+    None; capsules: [(A, B, radius)], A and B recording labels or tracked marker names; settings: SimSettings; frames: (first, stop).
     """
     from gamodel.sim.detections import SimSettings
     placement = placement or Placement()
     first, stop = frames[0], (frames[1] if frames[1] is not None else len(points))
     idx = [resolve_label(labels, lab) for _, lab in markers]
     cl = select_clutter(labels, points, idx, clutter)
-    cap = [(resolve_label(labels, a), resolve_label(labels, b), r) for a, b, r in capsules]
+    alias = dict(markers)  # capsule ends may name tracked markers by their written names
+    cap = [(resolve_label(labels, alias.get(a, a)), resolve_label(labels, alias.get(b, b)), r)
+           for a, b, r in capsules]
     W = to_world(np.asarray(points, float)[first:stop], up, placement)
     if cams is None:
         if not ring or ring < 1:

@@ -237,7 +237,7 @@ def _trc_labels(path: Path, line: str, n: int) -> list:
 
 
 def _trc_rows(path: Path, lines: list, head: dict, labels: list):
-    n, width = head["N"], 2 + 3 * head["N"]
+    width = 2 + 3 * head["N"]
     rows, numbers = [], []
     for i in range(5, len(lines)):
         fields = lines[i].split("\t")

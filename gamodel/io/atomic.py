@@ -1,0 +1,120 @@
+"""Atomic output: files renamed into place, run folders built beside their target."""
+
+from __future__ import annotations
+
+import ctypes
+import os
+import shutil
+import tempfile
+from contextlib import contextmanager, suppress
+from pathlib import Path
+
+from gamodel.errors import InputError
+
+
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+@contextmanager
+def atomic_write(path, mode: str = "w", encoding: str = "utf-8", newline: str | None = None):
+    """Open a temporary file beside ``path`` for writing; on success fsync it and rename it onto
+    ``path`` (atomic on POSIX), on any exception (KeyboardInterrupt included) remove it."""
+    if mode not in ("w", "wt", "wb"):
+        raise ValueError(f"atomic_write mode must be 'w' or 'wb' (got {mode!r})")
+    path = Path(path)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    except OSError as err:
+        raise InputError(f"cannot write here ({err.strerror or err})", file=str(path)) from None
+    try:
+        binary = "b" in mode
+        with os.fdopen(fd, mode, encoding=None if binary else encoding,
+                       newline=None if binary else newline) as fh:
+            yield fh
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.chmod(tmp, 0o666 & ~_umask())
+        os.replace(tmp, path)
+    except BaseException:
+        with suppress(FileNotFoundError):
+            os.unlink(tmp)
+        raise
+
+
+@contextmanager
+def atomic_path(path, suffix: str = ""):
+    """Yield a temporary path beside ``path`` for libraries that write by file name (ezc3d);
+    on success it is fsynced and renamed onto ``path``, on any exception removed."""
+    path = Path(path)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix or path.suffix, dir=path.parent)
+    except OSError as err:
+        raise InputError(f"cannot write here ({err.strerror or err})", file=str(path)) from None
+    os.close(fd)
+    try:
+        yield Path(tmp)
+        with open(tmp, "rb+") as fh:
+            os.fsync(fh.fileno())
+        os.chmod(tmp, 0o666 & ~_umask())
+        os.replace(tmp, path)
+    except BaseException:
+        with suppress(FileNotFoundError):
+            os.unlink(tmp)
+        raise
+
+
+def _exchange(a: Path, b: Path) -> bool:
+    """Atomically swap two paths with Linux renameat2(RENAME_EXCHANGE); False if unsupported."""
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        fn = libc.renameat2
+    except (OSError, AttributeError):
+        return False
+    at_fdcwd, rename_exchange = -100, 2
+    return fn(at_fdcwd, os.fsencode(a), at_fdcwd, os.fsencode(b), rename_exchange) == 0
+
+
+def _install(tmp: Path, target: Path, overwrite: bool) -> None:
+    """Move the finished folder ``tmp`` onto ``target``, replacing an old one only if allowed."""
+    if not target.exists() or (target.is_dir() and not any(target.iterdir())):
+        os.replace(tmp, target)  # replaces an empty folder; fails if one appeared meanwhile
+        return
+    if not overwrite:
+        raise InputError(f"output folder {target} exists; use --overwrite")
+    if _exchange(tmp, target):
+        shutil.rmtree(tmp)  # tmp now holds the old run
+        return
+    old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old-", dir=target.parent))
+    os.replace(target, old / "run")
+    os.replace(tmp, target)
+    shutil.rmtree(old)
+
+
+@contextmanager
+def output_dir(path, overwrite: bool = False):
+    """Build a run folder as a hidden temporary sibling of ``path`` and yield it (a Path).
+
+    On success the folder is renamed into place (an existing run is replaced only with
+    ``overwrite`` and only now); on any exception, KeyboardInterrupt included, the temporary
+    folder is removed and ``path`` is left as it was.
+    """
+    target = Path(path)
+    if target.exists() and not target.is_dir():
+        raise InputError("output path exists and is not a folder", file=str(target))
+    if target.is_dir() and any(target.iterdir()) and not overwrite:
+        raise InputError(f"output folder {target} exists; use --overwrite")
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.tmp-", dir=target.parent))
+    except OSError as err:
+        raise InputError(f"cannot create output folder ({err.strerror or err})", file=str(target)) from None
+    try:
+        os.chmod(tmp, 0o777 & ~_umask())
+        yield tmp
+        _install(tmp, target, overwrite)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise

@@ -95,16 +95,22 @@ _SET = ("scipy_openblas_set_num_threads64_", "scipy_openblas_set_num_threads", "
 _GET = ("scipy_openblas_get_num_threads64_", "scipy_openblas_get_num_threads", "openblas_get_num_threads")
 
 
+_LIBS: dict = {}
+
+
 def _openblas_libs() -> list:
-    """(set, get) ctypes functions of every OpenBLAS loaded in this process (Linux; else [])."""
+    """(set, get) ctypes functions of every OpenBLAS loaded in this process (Linux; else []),
+    looked up once (numpy's and scipy's are loaded by the time the filters run)."""
     import ctypes
 
+    if "done" in _LIBS:
+        return _LIBS["done"]
     try:
         with open("/proc/self/maps") as fh:
             paths = sorted({ln.split()[-1] for ln in fh if "openblas" in ln.lower() and "/" in ln})
     except OSError:
         return []
-    out = []
+    out = _LIBS.setdefault("done", [])
     for path in paths:
         try:
             lib = ctypes.CDLL(path)

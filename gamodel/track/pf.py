@@ -76,11 +76,10 @@ class ParticleFilter:
         self.rng = rng if rng is not None else np.random.default_rng(0)
         self.limits = None if limits is None else np.asarray(limits, dtype=float)
         self.resample_threshold, self.keep_samples = resample_threshold, keep_samples
-        # h^2 of the regularising kernel (linearised proposal); default: the Gaussian-optimal
-        # bandwidth h = (4 / (P (n_x + 2)))^(1 / (n_x + 4)) (~0.8 for 500 particles, 34 states)
-        d = process.n_x
-        h_opt = (4.0 / (self.n * (d + 2))) ** (1.0 / (d + 4))
-        self.kernel = float(h_opt**2 if kernel is None else kernel)
+        # h^2 of the regularising kernel (linearised proposal). The Gaussian-optimal bandwidth
+        # (4 / (P (n_x + 2)))^(2 / (n_x + 4)) ~ 0.64 for 500 particles and 34 states diverged on
+        # 1 of 2 simulated 2 s walks; 0.9-0.99 tracked walking, tap_dance and golf (docs/tracking.md)
+        self.kernel = float(0.95 if kernel is None else kernel)
         self.samples: list[tuple[np.ndarray, np.ndarray]] = []
         self.X = np.zeros((self.n, process.n_x))
         self.logw = np.full(self.n, -np.log(self.n))

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from gamodel.errors import InputError
 from gamodel.track import dynamics
 from gamodel.track.outputs import LOST, REINIT, TRACKED, Recorder, TrackResult
 from gamodel.track.pf import Hypothesis, ParticleFilter
@@ -134,7 +135,18 @@ class EKFStage(_Stage):
         rows, z, _ = frame_pairs(assign, dets)
         nis = mean_nis(assign, dets, uv, S)
         self.ekf.update(z, self._y[rows], self._H[rows], self.r_var)
+        self._enforce_limits()
         return assign, nis
+
+    def _enforce_limits(self) -> None:
+        """Project the estimate onto the joint limits (clip q, zero the velocity pushing out)."""
+        x, lim = self.ekf.x, self.module.LIMITS
+        q = x[: self.nq]
+        out = (q < lim[:, 0]) | (q > lim[:, 1])
+        if out.any():
+            x[: self.nq] = np.clip(q, lim[:, 0], lim[:, 1])
+            v = self.pm.vel_index[out]
+            x[v[v >= 0]] = 0.0
 
     x = property(lambda self: self.ekf.x)
     P = property(lambda self: self.ekf.P)
@@ -202,9 +214,25 @@ def _default_occlusion():
 
 
 def _default_initialiser():
-    from gamodel.track.init import initialise
-
+    try:
+        from gamodel.track.init import initialise
+    except ImportError:
+        raise InputError("automatic initialisation is not available here; give an initial "
+                         "state (--init-state)") from None
     return initialise
+
+
+def _init_failed() -> tuple:
+    """Exception types meaning "no initialisation from this window" (gamodel.track.init)."""
+    try:
+        from gamodel.track.init import InitFailed
+    except ImportError:
+        return (InitFailedHere,)
+    return (InitFailed, InitFailedHere)
+
+
+class InitFailedHere(Exception):
+    """Raised by custom initialisers when a window does not allow a start-up."""
 
 
 class Tracker:
@@ -229,7 +257,7 @@ class Tracker:
         self.rng = np.random.default_rng(self.cfg.seed)
         self.stage = self._make_stage()
         self.timings = {"prediction": 0.0, "occlusion": 0.0, "association": 0.0, "update": 0.0}
-        self._exclude = None
+        self._exclude, self._in_run = None, False
 
     def _make_stage(self):
         args = (self.module, self.be, self.pm, self.cams_packed, self.sizes)
@@ -266,12 +294,10 @@ class Tracker:
         """Call the initialiser on a window (list over frames of per-camera (Q, 2) arrays);
         return (frame offset, info) on success, None on InitFailed."""
         init = self._initialiser or _default_initialiser()
-        from gamodel.track import init as init_mod
-
         fit = self.cfg.fit_lengths and refit
         try:
             res = init(self.module, self.cams, frames_dets, self.fps, fit_lengths=fit)
-        except init_mod.InitFailed:
+        except _init_failed():
             return None
         if fit:
             self.p = np.asarray(res.p, dtype=float)
@@ -282,6 +308,12 @@ class Tracker:
     def step(self, dets: list) -> tuple[np.ndarray, float, bool]:
         """Process one frame's detections (list over cameras of (Q_m, 2) pixel arrays).
         Returns (assign (M, N) int, mean normalised innovation, frame was bad)."""
+        if self._in_run:
+            return self._step(dets)
+        with blas_threads(1):  # small matrices: threads only cost (see ekf.blas_threads)
+            return self._step(dets)
+
+    def _step(self, dets: list):
         t0 = time.perf_counter()
         if not self._skip_predict:
             self.stage.predict()
@@ -334,9 +366,13 @@ class Tracker:
                         self.cfg.keep_covariances)
         t_start = time.perf_counter()
         with blas_threads(1):
-            if init_state is not None:
-                self.start(*init_state)
-            _Loop(self, get, T, rec, init_state is None, progress).run()
+            self._in_run = True
+            try:
+                if init_state is not None:
+                    self.start(*init_state)
+                _Loop(self, get, T, rec, init_state is None, progress).run()
+            finally:
+                self._in_run = False
         wall = time.perf_counter() - t_start
         return rec.result(self, wall)
 

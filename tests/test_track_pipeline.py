@@ -1,0 +1,147 @@
+"""End-to-end tracking on short simulated takes: accuracy, smoother, PF limits, determinism,
+track loss with re-initialisation, and a long run keeping P symmetric positive definite."""
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from gamodel.sim.detections import simulate_case
+from gamodel.track import association
+from gamodel.track.outputs import LOST, REINIT, marker_positions, smooth
+from gamodel.track.pipeline import InitFailedHere, Tracker, TrackerConfig, frame_pairs
+
+
+@pytest.fixture(scope="module")
+def walk():
+    return simulate_case("walking", duration=2.0, seed=3)
+
+
+def _start(case):
+    Q = case.Q_true
+    return Q[0], np.gradient(Q, 1.0 / case.fps, axis=0)[0]
+
+
+def _errors_mm(case, res):
+    X = marker_positions(case.module, res)
+    return 1000 * np.linalg.norm(X - case.markers_true, axis=-1)
+
+
+def _assoc_accuracy(case, res):
+    ok = tot = 0
+    for k, per in enumerate(case.labels):
+        for m, lab in enumerate(per):
+            got = np.full(len(lab), -1)
+            a = res.assign[k, m]
+            got[a[a >= 0]] = np.flatnonzero(a >= 0)
+            ok += int((got[lab >= 0] == lab[lab >= 0]).sum())
+            tot += int((lab >= 0).sum())
+    return ok / tot
+
+
+def _run(case, **cfg):
+    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig(**cfg))
+    return tr, tr.run(case.detections, init_state=_start(case))
+
+
+def test_frame_pairs_builds_rows_and_measurements():
+    dets = [np.array([[1.0, 2.0], [3.0, 4.0]]), np.zeros((0, 2)), np.array([[5.0, 6.0]])]
+    assign = np.array([[1, -1], [-1, -1], [-1, 0]])
+    rows, z, pairs = frame_pairs(assign, dets)
+    assert rows.tolist() == [0, 1, 10, 11]  # camera-major (M=3, N=2), u and v rows
+    assert z.tolist() == [3.0, 4.0, 5.0, 6.0]
+    assert pairs.tolist() == [[0, 0], [2, 1]]
+
+
+def test_ekf_tracks_walking_and_smoother_lowers_error(walk):
+    tr, res = _run(walk, keep_covariances=True)
+    err = _errors_mm(walk, res)
+    rmse = np.sqrt(np.mean(err**2))
+    assert rmse < 5.0 and not (res.status == LOST).any()
+    assert _assoc_accuracy(walk, res) > 0.99
+    sm = smooth(res, tr.pm.F)
+    rmse_s = np.sqrt(np.mean(_errors_mm(walk, sm) ** 2))
+    assert rmse_s < 0.9 * rmse
+    assert set(res.timings) >= {"prediction", "occlusion", "association", "update"}
+
+
+def test_pf_tracks_walking_within_limits(walk):
+    tr, res = _run(walk, filter="pf", n_particles=200, seed=1)
+    rmse = np.sqrt(np.mean(_errors_mm(walk, res) ** 2))
+    assert rmse < 8.0 and not (res.status == LOST).any()
+    lim = walk.module.LIMITS
+    X = tr.stage.pf.X[:, : walk.module.N_STATE]
+    assert np.all(X >= lim[:, 0]) and np.all(X <= lim[:, 1])
+
+
+def test_same_seed_gives_identical_results(walk):
+    short = [walk.detections[k] for k in range(30)]
+    outs = []
+    for _ in range(2):
+        tr = Tracker(walk.module, walk.cams, walk.fps, TrackerConfig(filter="pf", n_particles=100,
+                                                                     seed=5))
+        outs.append(tr.run(short, init_state=_start(walk)))
+    assert np.array_equal(outs[0].x, outs[1].x) and np.array_equal(outs[0].assign, outs[1].assign)
+
+
+def test_loss_is_detected_and_reinitialised(walk):
+    dets = [list(d) for d in walk.detections]
+    empty = [np.zeros((0, 2))] * len(walk.cams)
+    for k in range(40, 70):  # a burst of 30 frames without any detection
+        dets[k] = empty
+    calls = []
+
+    def initialiser(module, cams, window, fps, fit_lengths=True):
+        start = len(calls) and 70  # the fake initialiser sees the truth, like a perfect one
+        calls.append(len(window))
+        if all(len(d) == 0 for d in window[0]):
+            raise InitFailedHere("no detections")
+        k = next(i for i in range(len(dets)) if dets[i] is window[0])
+        return SimpleNamespace(q=walk.Q_true[k], qdot=np.zeros(len(walk.Q_true[k])), p=module.DEFAULT_PARAMS,
+                               frame_offset=0, residual_px=0.3, labels=None)
+
+    cfg = TrackerConfig(loss_frames=8, retry_frames=3)
+    tr = Tracker(walk.module, walk.cams, walk.fps, cfg, initialiser=initialiser)
+    res = tr.run(dets, init_state=_start(walk))
+    assert res.reinit_frames and 48 <= res.reinit_frames[0] <= 75
+    assert (res.status[45:65] == LOST).all() and res.status[res.reinit_frames[0]] == REINIT
+    err = _errors_mm(walk, res)
+    assert np.sqrt(np.mean(err[90:] ** 2)) < 5.0  # tracking again after the re-start
+
+
+class _StillSubject:
+    """Detections of a still subject generated on demand: noise, clutter, and every 500 frames
+    a 50-frame stretch with 30 % of the markers missed."""
+
+    def __init__(self, y_true, sizes, n_frames, seed=0):
+        self.y, self.sizes, self.n_frames = y_true, sizes, n_frames
+        self.rng = np.random.default_rng(seed)
+
+    def __getitem__(self, k):
+        pd = 0.7 if k % 500 < 50 else 0.95
+        out = []
+        for m, y in enumerate(self.y):
+            d = np.vstack([y[self.rng.random(len(y)) < pd], self.rng.random((1, 2)) * self.sizes[m]])
+            out.append(d + 0.5 * self.rng.standard_normal(d.shape))
+        return out
+
+
+def test_long_run_keeps_P_symmetric_positive_definite():
+    case = simulate_case("tap_dance", duration=0.2, seed=2)
+    mod, cams = case.module, case.cams
+    tr = Tracker(mod, cams, case.fps, TrackerConfig(),
+                 associator=association.NearestNeighbourAssociator())
+    y_true, _ = mod.measure(case.Q_true[0], cams)
+    dets = _StillSubject(y_true.reshape(len(cams), mod.N_MARKER, 2), [c.size for c in cams], 10000)
+    checked = []
+
+    def check(k, T):
+        if k % 2500 == 2499:
+            P = tr.stage.P
+            checked.append(bool(np.array_equal(P, P.T) and np.linalg.eigvalsh(P).min() > 0))
+
+    res = tr.run(dets, init_state=(case.Q_true[0], None), progress=check)
+    assert checked == [True] * 4
+    assert np.isfinite(res.x).all() and not (res.status == LOST).any()
+    err = np.linalg.norm(mod.markers(tr.stage.x[: mod.N_STATE]) - case.markers_true[0], axis=-1)
+    assert err.max() < 0.01

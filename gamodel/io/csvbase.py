@@ -15,7 +15,7 @@ from gamodel.io.atomic import atomic_write
 @dataclass
 class _Table:
     path: str
-    columns: dict  # column name -> list of str
+    columns: dict  # column name -> sequence of str
     lines: object  # file line of each data row (list or range)
     n: int
 
@@ -38,7 +38,7 @@ def _read_csv(path, required: tuple[str, ...]) -> _Table:
     except (OSError, UnicodeDecodeError, csv.Error) as err:
         raise InputError(f"cannot read CSV ({type(err).__name__}: {err})", file=path) from None
     cols = list(zip(*rows)) if rows else [()] * len(header)
-    return _Table(path, {h: list(c) for h, c in zip(header, cols)}, lines, len(rows))
+    return _Table(path, dict(zip(header, cols)), lines, len(rows))
 
 
 def _check_header(path: str, header: list, required: tuple[str, ...]) -> None:
@@ -54,13 +54,13 @@ def _rows(path: str, reader, width: int):
     """Data rows (blank lines dropped) and their file lines (one record per line assumed)."""
     rows = list(reader)
     lines = range(2, len(rows) + 2)
-    if not all(rows) or any(len(r) == 1 and not r[0].strip() for r in rows):
-        keep = [i for i, r in enumerate(rows) if r and (len(r) > 1 or r[0].strip())]
-        rows, lines = [rows[i] for i in keep], [i + 2 for i in keep]
-    if any(len(r) != width for r in rows):
-        i = next(i for i, r in enumerate(rows) if len(r) != width)
-        raise InputError(f"row {i + 1} has {len(rows[i])} fields (expected {width})",
-                         file=path, line=lines[i])
+    if set(map(len, rows)) <= {width}:
+        return rows, lines
+    keep = [i for i, r in enumerate(rows) if r and (len(r) > 1 or r[0].strip())]
+    rows, lines = [rows[i] for i in keep], [i + 2 for i in keep]
+    for i, r in enumerate(rows):
+        if len(r) != width:
+            raise InputError(f"row {i + 1} has {len(r)} fields (expected {width})", file=path, line=lines[i])
     return rows, lines
 
 

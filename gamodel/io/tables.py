@@ -99,7 +99,9 @@ def read_detections(path, cameras=None, n_frames: int | None = None) -> Detectio
     if n_frames is not None and frame.size and frame.max() >= n_frames:
         i = int(np.argmax(frame))
         raise InputError(f"must be < {n_frames} frames (got {frame[i]})", **t.where(i, "frame"))
-    return Detections.from_arrays(frame, np.array(names, dtype=object), uv, cameras, n_frames)
+    lookup = {c: i for i, c in enumerate(cameras)}
+    index = np.fromiter(map(lookup.__getitem__, names), np.int64, len(names))
+    return Detections.from_arrays(frame, index, uv, cameras, n_frames)
 
 
 def write_detections(path, det: Detections) -> None:

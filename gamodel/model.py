@@ -50,6 +50,7 @@ def load(name_or_path):
 
 
 def _import_file(path: Path):
+    """Import a generated .py by path (once per resolved path)."""
     key = hashlib.sha256(str(path.resolve()).encode()).hexdigest()[:16]
     name = f"_gamodel_generated_{key}"
     if name in sys.modules:
@@ -292,10 +293,11 @@ def build_c(source: str, folder: Path | None = None):
     target = folder / (name + importlib.machinery.EXTENSION_SUFFIXES[0])
     if not target.is_file():
         _compile(name, source, folder, target, flags)
-    spec = importlib.util.spec_from_file_location(name, target)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    if name not in sys.modules:  # the same source (e.g. a cached copy of a model) loads once
+        spec = importlib.util.spec_from_file_location(name, target)
+        sys.modules[name] = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(sys.modules[name])
+    return sys.modules[name]
 
 
 def _compile(name: str, source: str, folder: Path, target: Path, flags) -> None:

@@ -131,3 +131,41 @@ def test_load_yaml_generates_into_cache(tmp_path, monkeypatch):
     assert runtime.load(src) is g
     with pytest.raises(Exception, match="standard model"):
         runtime.load(tmp_path / "nope.yaml")
+
+
+def oblique_model():
+    """Non-axis-aligned rods and hinge axes, another Euler order, a fixed joint, proximal markers."""
+    from gamodel.spec import Joint, Marker, Model, Origin, Scalar, Segment
+    d1 = tuple(np.array([0.3, -0.2, -0.93]) / np.linalg.norm([0.3, -0.2, -0.93]))
+    ax = tuple(np.array([0.2, 0.95, 0.1]) / np.linalg.norm([0.2, 0.95, 0.1]))
+    segs = (
+        Segment("rod", "o", Scalar(0.2, True, "rod.length"), (0.0, 0.6, 0.8),
+                Joint("swing", "xz", None, ("rod_x", "rod_z")), 0.05),
+        Segment("upper", "rod", Scalar(0.5), d1, Joint("ball", "zyx", None, ("u_z", "u_y", "u_x")), 0.05),
+        Segment("lower", "upper", Scalar(0.4, True, "lower.length"), (0.6, 0.0, -0.8),
+                Joint("hinge", "", ax, ("l_angle",)), 0.04),
+        Segment("tip", "lower", Scalar(0.1), (1.0, 0.0, 0.0), Joint("fixed"), 0.02),
+    )
+    z = Scalar(0.0)
+    marks = (Marker("m_tip", "tip"), Marker("m_low", "lower", "proximal", (Scalar(0.03, True, "m_low.offset_x"), z, Scalar(-0.01))),
+             Marker("m_rod", "rod"))
+    return Model("oblique", Origin("o"), segs, marks)
+
+
+def test_oblique_model_generates_correct_code(tmp_path):
+    model = oblique_model()
+    files = emit.emit(model, backends=("python",))
+    path = tmp_path / "oblique.py"
+    path.write_text(files["oblique.py"])
+    spec = importlib.util.spec_from_file_location("oblique_gen", path)
+    g = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(g)
+    rng = np.random.default_rng(4)
+    for _ in range(100):
+        q, p = rng.uniform(-1.5, 1.5, g.N_STATE), g.DEFAULT_PARAMS * rng.uniform(0.5, 1.5, g.N_PARAM)
+        joints, marks = chain.reference(model, q, p)
+        assert np.abs(g.markers(q, p) - marks).max() < 1e-13
+        assert np.abs(g.joints(q, p) - joints).max() < 1e-13
+    h = 1e-6
+    fd = np.stack([(g.markers(q + h * e, p) - g.markers(q - h * e, p)) / (2 * h) for e in np.eye(g.N_STATE)], -1)
+    assert np.abs(fd - g.markers_jacobian(q, p)).max() < 1e-7

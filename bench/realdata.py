@@ -1,6 +1,6 @@
 """Real-data benchmark: real recordings rendered into cameras, tracked, compared with the real 3D.
 
-    python bench/realdata.py [--quick]
+    python bench/realdata.py [--quick] [--plots docs/img]
 
 Prints one table per run (see gamodel/bench/realdata.py for what each column means). Needs
 ../shared/data (the repository's sibling folder); without it, prints a note and exits 0.
@@ -17,4 +17,6 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from gamodel.bench.realdata import main  # noqa: E402
 
 if __name__ == "__main__":
-    raise SystemExit(main(quick="--quick" in sys.argv[1:]))
+    args = sys.argv[1:]
+    raise SystemExit(main(quick="--quick" in args,
+                          plots=args[args.index("--plots") + 1] if "--plots" in args else None))

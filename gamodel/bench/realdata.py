@@ -270,6 +270,50 @@ def format_table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
+# ----------------------------------------------------------------------------- plots
+
+def plot_run(run: Run, module, out_dir, markers=("LKNE", "LANK", "RTOE"), seconds: float = 3.0):
+    """Two small PNGs in out_dir: tracked vs real trajectories (z and x of ``markers`` over the
+    first ``seconds``) and the per-frame marker error (median and max over markers) of the run."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    case, T = run.case, int(seconds * run.case.fps)
+    t = np.arange(case.n_frames) / case.fps
+    fig, axes = plt.subplots(2, 1, figsize=(7.0, 4.6), sharex=True, dpi=90)
+    for k, name in enumerate(markers):
+        i = list(module.MARKER_NAMES).index(name)
+        for ax, c in zip(axes, (2, 0)):
+            ax.plot(t[:T], case.markers_true[:T, i, c], color=f"C{k}", lw=2.2, alpha=0.45,
+                    label=f"{name} real" if c == 2 else None)
+            ax.plot(t[:T], run.estimates["track"][:T, i, c], color=f"C{k}", lw=0.9, ls="--",
+                    label=f"{name} tracked" if c == 2 else None)
+    axes[0].set_ylabel("z (m)"), axes[1].set_ylabel("x (m)"), axes[1].set_xlabel("time (s)")
+    axes[0].legend(ncol=3, fontsize=7, loc="upper right")
+    axes[0].set_title(f"{run.trial.name}, {run.rig}: tracked (model) vs real markers", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out_dir / f"realdata_{run.trial.name}_{run.rig}_traj.png")
+    plt.close(fig)
+    _plot_error(run, t, out_dir, plt)
+
+
+def _plot_error(run: Run, t, out_dir: Path, plt) -> None:
+    fig, ax = plt.subplots(figsize=(7.0, 2.4), dpi=90)
+    for k, (method, E) in enumerate(run.estimates.items()):
+        d = np.linalg.norm(E - run.case.markers_true, axis=2) * 1e3
+        with np.errstate(all="ignore"):
+            ax.plot(t, np.nanmedian(d, axis=1), color=f"C{k}", lw=1.0, label=f"{method} median")
+            ax.plot(t, np.nanmax(d, axis=1), color=f"C{k}", lw=0.6, alpha=0.5, ls=":")
+    ax.set_yscale("log"), ax.set_ylabel("error (mm)"), ax.set_xlabel("time (s)")
+    ax.legend(fontsize=7, ncol=3, loc="upper right")
+    ax.set_title(f"{run.trial.name}, {run.rig}: per-frame marker error (dotted: max)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out_dir / f"realdata_{run.trial.name}_{run.rig}_error.png")
+    plt.close(fig)
+
+
 # ----------------------------------------------------------------------------- driver
 
 def run_trial(trial: Trial, quick: bool = False, rigs=("ring3", "qualisys4"), log=print):
@@ -294,8 +338,9 @@ def run_trial(trial: Trial, quick: bool = False, rigs=("ring3", "qualisys4"), lo
     return runs, sub
 
 
-def main(quick: bool = False) -> int:
-    """Print the real-data table (and the subject-fit residuals per marker) for every trial."""
+def main(quick: bool = False, plots=None) -> int:
+    """Print the real-data table (and the subject-fit residuals per marker) for every trial;
+    with ``plots`` (a folder), also write the plots of the first trial's runs there."""
     if not (SHARED / "mocap").is_dir():
         print(f"real data not found at {SHARED}; nothing to do")
         return 0
@@ -305,6 +350,8 @@ def main(quick: bool = False) -> int:
         module = module_for(trial)
         for run in runs:
             rows += rows_for(run, module)
+            if plots is not None and trial is TRIALS[0]:
+                plot_run(run, module, plots)
             c = run.case.counts
             notes.append(f"{trial.name}/{run.rig}: {run.case.n_frames} frames, {len(run.case.cams)} "
                          f"cameras, {len(run.case.clutter)} clutter markers, started from "
@@ -320,4 +367,6 @@ def main(quick: bool = False) -> int:
 
 if __name__ == "__main__":
     import sys
-    raise SystemExit(main(quick="--quick" in sys.argv[1:]))
+    args = sys.argv[1:]
+    raise SystemExit(main(quick="--quick" in args,
+                          plots=args[args.index("--plots") + 1] if "--plots" in args else None))

@@ -29,13 +29,21 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import cho_solve, solve_triangular
-from scipy.special import logsumexp
+from scipy.linalg import cho_solve
 
 from gamodel.track.dynamics import ProcessModel
 
 PROPOSALS = ("linearised", "prior")
 LOG_2PI = np.log(2.0 * np.pi)
+
+
+def logsumexp(a: np.ndarray, axis=None):
+    """log sum exp(a) along ``axis`` (numpy only; -inf when every entry is -inf)."""
+    a = np.asarray(a, dtype=float)
+    top = np.max(a, axis=axis, keepdims=True)
+    top = np.where(np.isfinite(top), top, 0.0)
+    out = np.log(np.sum(np.exp(a - top), axis=axis, keepdims=True)) + top
+    return out.item() if axis is None else np.squeeze(out, axis=axis)
 
 
 @dataclass
@@ -69,7 +77,7 @@ class ParticleFilter:
     def __init__(self, process: ProcessModel, n_particles: int = 500, limits=None,
                  rng: np.random.Generator | None = None, proposal: str = "linearised",
                  resample_threshold: float = 0.5, keep_samples: bool = False,
-                 kernel: float | None = None):
+                 kernel: float | None = None, min_prob: float = 1e-3):
         if proposal not in PROPOSALS:
             raise ValueError(f"proposal must be one of {', '.join(PROPOSALS)} (got {proposal!r})")
         self.pm, self.n, self.proposal = process, int(n_particles), proposal
@@ -80,6 +88,7 @@ class ParticleFilter:
         # (4 / (P (n_x + 2)))^(2 / (n_x + 4)) ~ 0.64 for 500 particles and 34 states diverged on
         # 1 of 2 simulated 2 s walks; 0.9-0.99 tracked walking, tap_dance and golf (docs/tracking.md)
         self.kernel = float(0.95 if kernel is None else kernel)
+        self.min_prob = float(min_prob)  # hypotheses below min_prob * best are left out
         self.samples: list[tuple[np.ndarray, np.ndarray]] = []
         self.X = np.zeros((self.n, process.n_x))
         self.logw = np.full(self.n, -np.log(self.n))
@@ -134,8 +143,8 @@ class ParticleFilter:
         particles' predictions Y (P, m), including R = r_var I and (linearised) H G W G^T H^T."""
         w = self.weights
         mean = w @ Y
-        D = (Y - mean).reshape(self.n, -1, 2)
-        S = np.einsum("p,pka,pkb->kab", w, D, D)
+        D = (Y - mean).reshape(self.n, -1, 2).transpose(1, 0, 2)  # (K, P, 2)
+        S = (D * w[None, :, None]).transpose(0, 2, 1) @ D
         S += r_var * np.eye(2)
         if self.proposal == "linearised" and H is not None:
             Hw = (H @ self.pm.G[: self.pm.n_q]).reshape(-1, 2, self.pm.sigma_w.size)
@@ -147,7 +156,8 @@ class ParticleFilter:
         """Weight (and, linearised, move) the particles given their predicted measurements
         Y (P, m_all), hypotheses ``hyps`` (rows index Y's columns), R = r_var I (pixels^2) and the
         Jacobian H (m_all, n_q) at the predicted mean (required for the linearised proposal)."""
-        hyps = [h for h in hyps if h.prob > 0]
+        top = max((h.prob for h in hyps), default=0.0)
+        hyps = [h for h in hyps if h.prob > self.min_prob * top]
         if not hyps:
             self._finish(np.zeros(self.n))
             return
@@ -175,21 +185,21 @@ class ParticleFilter:
         a = np.sqrt(1.0 - self.kernel)
         Xc = xbar + a * D  # Liu-West shrinkage keeps the mean and the covariance
         B = self.pm.Q + self.kernel * Sig  # kernel (n_x, n_x)
-        dq = (a - 1.0) * D[:, :nq]
-        L, means, chols = [], [], []
+        Yc = Y + ((a - 1.0) * D[:, :nq]) @ H.T  # predictions at the shrunk particles
+        L, terms = [], []
         for h in hyps:
             Hh = H[h.rows]
-            E = h.z - Y[:, h.rows] - dq @ Hh.T
-            ll, Kt, cov = _gaussian_terms(E, Hh, B, r_var)
-            L.append(ll), means.append(E @ Kt), chols.append(_chol_psd(cov))
+            E = h.z - Yc[:, h.rows]
+            ll, W, BHt, cov = _gaussian_terms(E, Hh, B, r_var)
+            L.append(ll), terms.append((W, BHt, cov))
         loglik = self._mixture(np.stack(L), hyps)
         choice = self._choose(self._alpha)
         eps = self.rng.standard_normal((self.n, self.pm.n_x))
-        X = Xc.copy()
-        for j, (mu, C) in enumerate(zip(means, chols)):
+        for j, (W, BHt, cov) in enumerate(terms):
             sel = choice == j
-            X[sel] += mu[sel] + eps[sel] @ C.T
-        self.X = X
+            if sel.any():  # x = x_c + K e + chol(B - K S K^T) eps, with K e = B H^T S^-1 e
+                Xc[sel] += W[sel] @ BHt.T + eps[sel] @ _chol_psd(cov).T
+        self.X = Xc
         self._enforce_limits()
         self._finish(loglik)
 
@@ -236,17 +246,17 @@ class ParticleFilter:
 
 def _gaussian_terms(E: np.ndarray, H: np.ndarray, B: np.ndarray, r_var: float):
     """Linearised update of kernels N(x_i, B) by residuals E (P, m), H (m, n_q), R = r_var I:
-    per-particle log N(e_i; 0, S) (P,) with S = H B_qq H^T + R, K^T (m, n_x) and the kernel
-    posterior covariance B - K S K^T (n_x, n_x)."""
+    per-particle log N(e_i; 0, S) (P,) with S = H B_qq H^T + R; W = E S^-1 (P, m); B H^T
+    (n_x, m); and the kernel posterior covariance B - B H^T S^-1 H B (n_x, n_x)."""
     nq, m = H.shape[1], H.shape[0]
     BHt = B[:, :nq] @ H.T  # (n_x, m)
     S = H @ BHt[:nq] + r_var * np.eye(m)
     L = np.linalg.cholesky(S)
-    V = solve_triangular(L, E.T, lower=True, check_finite=False)  # (m, P)
-    maha = np.einsum("mp,mp->p", V, V)
+    Sinv = cho_solve((L, True), np.eye(m), check_finite=False)
+    W = E @ Sinv
+    maha = np.einsum("pm,pm->p", E, W)
     logdet = 2.0 * np.log(np.diag(L)).sum()
-    Kt = cho_solve((L, True), BHt.T, check_finite=False)  # S^-1 H B = K^T
-    return -0.5 * (maha + logdet + m * LOG_2PI), Kt, B - BHt @ Kt
+    return -0.5 * (maha + logdet + m * LOG_2PI), W, BHt, B - BHt @ Sinv @ BHt.T
 
 
 def _chol_psd(C: np.ndarray) -> np.ndarray:

@@ -27,7 +27,7 @@ TRC_KEYS = ("DataRate", "CameraRate", "NumFrames", "NumMarkers", "Units", "OrigD
 
 @dataclass(frozen=True, eq=False)
 class Recording:
-    """labels (N,); points (T, N, 3) metres, NaN = gap; fps Hz; units of the source file;
+    """labels (N,); points (T, N, 3) metres, NaN = gap (a NaN coordinate blanks the point); fps Hz; units of the source file;
     first_frame: 0-based index of the first frame in the original take; up: 'z' or 'y'."""
 
     labels: tuple
@@ -39,10 +39,11 @@ class Recording:
     source: str = ""
 
     def __post_init__(self):
-        pts = np.asarray(self.points, dtype=float)
+        pts = np.array(self.points, dtype=float)
         object.__setattr__(self, "labels", tuple(str(x) for x in self.labels))
         if pts.ndim != 3 or pts.shape[2] != 3 or pts.shape[1] != len(self.labels):
             raise ValueError(f"points must be (T, {len(self.labels)}, 3) (got {pts.shape})")
+        pts[np.isnan(pts).any(axis=-1)] = np.nan  # a gap is a whole point
         if not self.fps > 0 or self.up not in ("z", "y"):
             raise ValueError(f"fps must be > 0 and up 'z' or 'y' (got {self.fps}, {self.up!r})")
         object.__setattr__(self, "points", pts)

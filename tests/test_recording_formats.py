@@ -222,3 +222,11 @@ def test_docs_examples_parse(tmp_path):
     assert cams[0].name == "cam_1" and meta["adjusted"] is False
     det = read_detections(_file(tmp_path, _doc_block("```csv\n"), "d.csv"), ["cam_1", "cam_2"])
     assert det.frames.tolist() == [0, 2] and det.get(0, 0).shape == (2, 2) and det.get(1, 0).shape == (0, 2)
+
+
+def test_partial_nan_blanks_the_whole_point():
+    pts = np.ones((2, 1, 3))
+    pts[1, 0, 1] = np.nan
+    rec = Recording(("a",), pts, 60.0)
+    assert np.isnan(rec.points[1, 0]).all() and np.isfinite(rec.points[0, 0]).all()
+    assert np.isfinite(pts[1, 0, 0])  # the caller's array is not modified

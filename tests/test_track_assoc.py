@@ -169,17 +169,25 @@ def _brute_force_joint(cams, dets, uv_pred, S, pd, fa_rate, sigma, gate_prob):
     return scores
 
 
-@pytest.mark.parametrize("use_pr", [True, False])
-def test_matches_brute_force_over_the_whole_gated_space(use_pr):
+@pytest.mark.parametrize("use_pr,path", [(True, "tables"), (False, "tables"), (True, "murty"),
+                                         (False, "murty")])
+def test_matches_brute_force_over_the_whole_gated_space(use_pr, path):
     rng = np.random.default_rng(6)
     cams = _rig()
     dets, truth, uv_pred, S = _close_pair_scene(rng, cams)
     dets[1] = np.concatenate([dets[1], dets[1][truth[1, 2]][None] + [2.0, -1.0]])   # clutter
     dets[2] = np.concatenate([dets[2], dets[2][truth[2, 3]][None] + [-1.5, 1.0]])
     pd = np.full((3, 4), 0.9)
-    assoc = Associator(B=1000, n_best=25, use_pr=use_pr, pr_sigma_px=0.7, false_alarm_rate=2.0)
+    # "murty": per-camera Murty k-best + combinations (forced by a tiny table limit; the beam
+    # is wider than all combinations, so exact); "tables": per-marker tables + constrained search
+    limits = dict(max_combinations=7, beam_width=10 ** 6) if path == "murty" else {}
+    assoc = Associator(B=1000, n_best=25, use_pr=use_pr, pr_sigma_px=0.7, false_alarm_rate=2.0,
+                       prune_gap=1e3, **limits)
     got = _run(assoc, cams, dets, uv_pred, S, pd)
-    assert assoc.last_timings["n_blocks"] == 1          # the close pair is coupled in camera 0
+    if path == "murty":
+        assert assoc.last_timings["n_blocks"] == 3       # every group goes to Murty
+    else:
+        assert assoc.last_timings["n_coupled"] == 1      # the close pair is coupled in camera 0
     ref = _brute_force_joint(cams, dets, uv_pred, S, pd, 2.0, 0.7 if use_pr else np.inf,
                              assoc.gate_prob)
     # the reference triangulates by SVD and measures distorted-pixel residuals; the associator

@@ -175,6 +175,59 @@ def _grid(cost, det):
     return tot, tup
 
 
+def _clash(picks, cand_tup):
+    """(P, L) bool: candidate tuple l (L, M) reuses a detection of partial pick p (P, M, i)."""
+    same = (picks[:, None, :, :] == cand_tup[None, :, :, None]) & (cand_tup >= 0)[None, :, :, None]
+    return same.any(axis=(2, 3))
+
+
+def _greedy_total(tot, tup) -> float:
+    """Cost of a feasible pick (markers in turn take their cheapest conflict-free tuple)."""
+    taken = np.zeros((0, tup.shape[2]), dtype=tup.dtype)
+    total = 0.0
+    for t, u in zip(tot, tup):
+        bad = ((u[:, None, :] == taken[None]) & (u >= 0)[:, None, :]).any(axis=(1, 2))
+        j = int(np.argmin(np.where(bad, np.inf, t)))
+        taken = np.concatenate([taken, u[j][None]])
+        total += float(t[j])
+    return total
+
+
+def _coupled_kbest(tot, tup, k: int, gap: float, cap: int):
+    """The k cheapest conflict-free picks of one detection tuple per coupled marker, among those
+    within ``gap`` nats of the best pick (the best itself is always exact).
+
+    tot (n, T) tuple costs, tup (n, T, M) detection tuples (-1 = miss). A greedy feasible pick
+    bounds the best (UB); a tuple whose excess over its marker's minimum is above
+    ``UB + gap - sum of minima`` cannot take part, and partial picks whose cost plus the
+    remaining markers' minima exceeds ``UB + gap`` are dropped while the product is grown
+    marker by marker (partial picks giving one detection to two markers in a camera are
+    dropped too; at most ``cap`` partial picks are kept, lowest cost first: the same markers
+    remain for all, so this is best-bound order).
+    Returns (costs (k',), picks (k', M, n)) in increasing cost.
+    """
+    mins = tot.min(axis=1)
+    limit = _greedy_total(tot, tup) + gap
+    keep = [np.flatnonzero(t - m <= limit - mins.sum()) for t, m in zip(tot, mins)]
+    rest = (np.cumsum(mins[::-1])[::-1] - mins).tolist()                 # minima still to add
+    cost, picks = tot[0, keep[0]], tup[0, keep[0]][:, :, None]             # (P,), (P, M, 1)
+    for i in range(1, tot.shape[0]):
+        ci, ti = tot[i, keep[i]], tup[i, keep[i]]                          # (L,), (L, M)
+        cand = cost[:, None] + ci[None, :]
+        cand[_clash(picks, ti) | (cand + rest[i] > limit)] = np.inf
+        p, l = np.nonzero(cand < np.inf)
+        if p.size > cap:
+            sel = np.argpartition(cand[p, l], cap - 1)[:cap]
+            p, l = p[sel], l[sel]
+        cost = cand[p, l]
+        picks = np.concatenate([picks[p], ti[l][:, :, None]], axis=2)
+    if cost.size > k:
+        sel = np.argpartition(cost, k - 1)[:k]
+        cost, picks = cost[sel], picks[sel]
+    order = np.argsort(cost, kind="stable")
+    return cost[order], picks[order]
+
+
 def _top(combos, scores, n):
     """The n lowest-scoring rows of combos (C, K), sorted: (combos (n', K), scores (n',))."""
     if scores.shape[0] > n:
@@ -210,14 +263,14 @@ class Associator:
     false_alarm_rate: expected false alarms per camera per frame (uniform over the image);
     use_pr: add the triangulation term; pr_sigma_px: per-view reprojection residual std (px) of
     a correct multi-view assignment; max_combinations / beam_width: exhaustive-scoring limit
-    (per block, and per independent marker) and the beam size above it; prune_gap: per-camera
-    hypotheses of a coupled block costing more than the camera's best + prune_gap (nats) are
-    dropped (their prior odds are below e^-prune_gap).
+    (per block, and per independent marker) and the beam size above it; prune_gap: joint
+    hypotheses of a coupled group (and per-camera hypotheses on the Murty path) costing more
+    than the best + prune_gap nats are not kept (odds below e^-prune_gap; the best is exact).
     """
 
     def __init__(self, B: int = 8, n_best: int = 5, gate_prob: float = 0.9999, pd0: float = 0.95,
                  false_alarm_rate: float = 1.0, use_pr: bool = True, pr_sigma_px: float = 1.0,
-                 max_combinations: int = 4096, beam_width: int = 256, prune_gap: float = 30.0):
+                 max_combinations: int = 4096, beam_width: int = 256, prune_gap: float = 10.0):
         self.B, self.n_best, self.gate_prob, self.pd0 = int(B), int(n_best), gate_prob, pd0
         self.false_alarm_rate, self.use_pr, self.pr_sigma_px = false_alarm_rate, use_pr, pr_sigma_px
         self.max_combinations, self.beam_width = int(max_combinations), int(beam_width)
@@ -244,16 +297,27 @@ class Associator:
         t1 = time.perf_counter()
         frame = _Frame(detections, cams_packed, fp)
         counts = np.bincount(fp.cam * N + fp.rows, minlength=M * N).reshape(M, N)
-        single, blocks = self._split(fp, counts, M, N)
-        table = self._table(fp, pair, miss, counts, single, frame) if single.size else ([], None)
+        markers, coupled, big = self._split(fp, counts, M, N)
+        parts, lone = [], markers
+        if markers.size:
+            tot, tup = self._tables(fp, pair, miss, counts, markers, frame)
+            in_group = np.zeros(markers.size, dtype=bool)
+            for g in coupled:
+                in_group[g] = True
+                parts.append(self._coupled_part(tot[g], tup[g], markers[g]))
+            lone = markers[~in_group]
+            table = self._lone_lists(tot[~in_group], tup[~in_group])
+        else:
+            table = ([], None)
         t2 = time.perf_counter()
-        parts = self._blocks(fp, pair, miss, blocks, frame) if blocks else []
+        if big:
+            parts += self._blocks(fp, pair, miss, big, frame)
         t3 = time.perf_counter()
-        out = self._assemble(single, table, parts, M, N)
+        out = self._assemble(lone, table, parts, M, N)
         t4 = time.perf_counter()
         self.last_timings = {"gate": t1 - t0, "independent": t2 - t1, "kbest": t3 - t2,
                              "merge": t4 - t3, "combine": t4 - t1, "total": t4 - t0,
-                             "n_blocks": len(blocks)}
+                             "n_coupled": len(coupled), "n_blocks": len(big)}
         return out
 
     def _pd(self, pd, valid):
@@ -268,28 +332,38 @@ class Associator:
         return -(np.log(pd[fp.cam, fp.rows]) + ll - log_fa[fp.cam]), -np.log1p(-pd)
 
     def _split(self, fp, counts, M, N):
-        """Independent markers to enumerate (int array) and coupled blocks (list of lists)."""
+        """Partition markers: (table markers (n_t,) int, coupled groups among them as lists of
+        row indices into the table, coupled groups too large for tables as marker lists)."""
         labels = _link_markers(fp, N)
-        lone = np.bincount(labels, minlength=N)[labels] == 1
         fits = (1.0 + counts.max(axis=0)) ** M <= self.max_combinations
-        single = np.flatnonzero(lone & fits)
-        if single.size == N:
-            return single, []
-        blocks: dict[int, list[int]] = {}
-        for n in np.flatnonzero(~(lone & fits)).tolist():
-            blocks.setdefault(int(labels[n]), []).append(n)
-        return single, list(blocks.values())
+        if fits.all() and labels.size == np.unique(labels).size:
+            return np.arange(N), [], []
+        groups: dict[int, list[int]] = {}
+        for n in range(N):
+            groups.setdefault(int(labels[n]), []).append(n)
+        table, coupled, big = [], [], []
+        for g in groups.values():
+            if fits[g].all():
+                if len(g) > 1:
+                    coupled.append(list(range(len(table), len(table) + len(g))))
+                table.extend(g)
+            else:
+                big.append(g)
+        return np.array(table, dtype=int), coupled, big
 
-    # -- independent markers: every option combination, vectorised ----------------------------
-    def _table(self, fp, pair, miss, counts, single, frame):
-        """Per-marker sorted lists [(cost, j)] of independent markers and their best detection
-        tuples (n, k, M): entry j of marker i's list is tuple [i, j]."""
-        cost, det = _option_table(fp, pair, miss, counts, single)
+    # -- per-marker option tables: every option combination, vectorised ------------------------
+    def _tables(self, fp, pair, miss, counts, markers, frame):
+        """Costs (n, T) (P_C, misses and P_R) of every detection tuple (n, T, M) per marker."""
+        cost, det = _option_table(fp, pair, miss, counts, markers)
         tot, tup = _grid(cost, det)
         M = cost.shape[0]
         if self.use_pr and M > 1:
             ok = np.isfinite(tot) & ((tup >= 0).sum(axis=2) >= 2)
             tot[ok] -= frame.log_pr(tup[ok], range(M), self.pr_sigma_px)
+        return tot, tup
+
+    def _lone_lists(self, tot, tup):
+        """Per-marker sorted top-n lists [(cost, j)] and the tuples (n, k, M) they index."""
         k = min(self.n_best, tot.shape[1])
         if tot.shape[1] > k:
             idx = np.argpartition(tot, k - 1, axis=1)[:, :k]
@@ -300,6 +374,11 @@ class Associator:
         idx, best = np.take_along_axis(idx, order, 1), np.take_along_axis(best, order, 1)
         lists = [[(t, j) for j, t in enumerate(b) if t < np.inf] for b in best.tolist()]
         return lists, np.take_along_axis(tup, idx[:, :, None], axis=1)
+
+    def _coupled_part(self, tot, tup, markers):
+        """Sorted list [(cost, (markers, assign (M, n_b)))] of a coupled group from its tables."""
+        cost, picks = _coupled_kbest(tot, tup, self.n_best, self.prune_gap, self.max_combinations)
+        return [(t, (markers, a)) for t, a in zip(cost.tolist(), picks)]
 
     # -- coupled markers: per-camera Murty k-best, then combinations ----------------------------
     def _blocks(self, fp, pair, miss, blocks, frame):

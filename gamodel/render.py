@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import re
 from dataclasses import asdict, dataclass, field
-from pathlib import Path
 
 import numpy as np
 
@@ -166,32 +165,13 @@ def hidden_by_capsules(centres, P, A, B, radii, chunk: int = 400) -> np.ndarray:
 # ----------------------------------------------------------------------------- the recording
 
 def load_recording(path, up: str | None = None):
-    """Read a .c3d or .trc with gamodel.recording; returns (labels, points (T, N, 3) m with NaN
-    gaps, fps, up axis). ``up`` overrides the recording's own up axis."""
-    try:
-        from gamodel import recording
-    except ImportError:  # until gamodel.recording lands: a minimal C3D reader
-        return (*_read_c3d_minimal(path), str(up or "z").lower())
-    rec = recording.read_recording(path) if hasattr(recording, "read_recording") else (
-        recording.read_trc(path) if str(path).lower().endswith(".trc") else recording.read_c3d(path))
-    axis = str(up or getattr(rec, "up", None) or "z").lower()
+    """Read a .c3d or .trc (gamodel.recording); returns (labels, points (T, N, 3) m with NaN
+    gaps, fps, up axis). ``up`` declares the recording's up axis, overriding what the file says
+    (rendering then turns a Y-up recording Z up, see :func:`to_world`)."""
+    from gamodel.recording import read_recording
+    rec = read_recording(path)
+    axis = str(up or rec.up or "z").lower()
     return tuple(rec.labels), np.asarray(rec.points, float), float(rec.fps), axis
-
-
-def _read_c3d_minimal(path):
-    """(labels, points (T, N, 3) m, fps) of a C3D with ezc3d; negative residuals and all-zero
-    points are gaps."""
-    if not str(path).lower().endswith(".c3d") or not Path(path).is_file():
-        raise InputError("must be an existing .c3d file (TRC needs gamodel.recording)", file=str(path))
-    import ezc3d
-    c = ezc3d.c3d(str(path))
-    par = c["parameters"]["POINT"]
-    scale = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}.get(str(par["UNITS"]["value"][0]).strip(), 1e-3)
-    pts = c["data"]["points"][:3].transpose(2, 1, 0) * scale
-    res = c["data"]["meta_points"]["residuals"][0].T
-    pts[(res < 0) | (np.abs(pts).sum(axis=2) == 0)] = np.nan
-    labels = tuple(par["LABELS"]["value"])[: pts.shape[1]]
-    return labels, pts, float(par["RATE"]["value"][0])
 
 
 def select_clutter(labels, points, tracked: list[int], wanted) -> list[int]:

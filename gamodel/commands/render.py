@@ -31,7 +31,7 @@ def add_parser(subparsers) -> None:
     p.add_argument("--up", choices=("z", "y"), default=None, help="the recording's up axis "
                    "(default: what the file says, else z); y-up is turned Z-up")
     p.add_argument("--rotate-z", type=float, default=0.0, help="then rotate about Z, degrees")
-    p.add_argument("--shift", default="0,0,0", help="then shift X,Y,Z metres (default 0,0,0)")
+    p.add_argument("--shift", default="0,0,0", help="then shift X,Y,Z metres (default 0,0,0; write --shift=-1,0,0 for a negative X)")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     p.add_argument("--noise", type=float, default=0.5, help="pixel noise sigma, px (default 0.5)")
     p.add_argument("--pd", type=float, default=0.95, help="detection probability P_D0 (default 0.95)")

@@ -75,10 +75,12 @@ def occluded(cam_centres, markers, rod_a, rod_b, radii, exclude=None):
 
     cam_centres (M, 3), markers (N, 3), rod_a / rod_b (S, 3) metres, radii (S,) metres,
     exclude (N, S) bool (True: rod s is marker n's own and never hides it; None = nothing).
-    Returns (M, N) bool. Marker n is hidden from camera m when some rod capsule meets the sight
-    segment strictly in front of the marker: distance < radius at a sight fraction s < 1. A rod
-    whose nearest approach is at the marker itself or behind it (s = 1) never hides it, even when
-    its capsule contains the marker.
+    Returns (M, N) bool. Marker n is hidden from camera m when some rod's capsule is in the
+    way in front of it: the sight segment passes within the rod's radius of the rod axis at a
+    point more than that radius in front of the marker ((1 - s) |X - C| > radius). So a rod
+    whose nearest approach is at or behind the marker never hides it, and neither does a rod
+    merely touching the marker (a skin marker beside a neighbouring limb, e.g. two hands on
+    one club), even when its capsule contains the marker.
     """
     return occluded_batch(cam_centres, np.asarray(markers, float)[None],
                           np.asarray(rod_a, float)[None], np.asarray(rod_b, float)[None],
@@ -93,7 +95,9 @@ def occluded_batch(cam_centres, markers, rod_a, rod_b, radii, exclude=None):
     A = np.asarray(rod_a, float)[:, None, None, :, :]
     B = np.asarray(rod_b, float)[:, None, None, :, :]
     d, s, _ = segment_closest(C, X, A, B)                      # (T, M, N, S)
-    hit = (d < np.asarray(radii, float)) & (s < 1.0 - 1e-9)
+    radii = np.asarray(radii, float)
+    ahead = (1.0 - s) * np.linalg.norm(X - C, axis=-1)           # m in front of the marker
+    hit = (d < radii) & (ahead > radii)
     if exclude is not None:
         hit &= ~np.asarray(exclude, bool)[None, None]
     return hit.any(axis=-1)

@@ -139,3 +139,11 @@ def test_own_rods_mask():
     markers = joints[[1, 2, 3]]                    # knee, ankle, toe
     mask = own_rods(markers, joints, ends, np.array([0, 1, 2]))
     assert mask.tolist() == [[True, True, False], [False, True, True], [False, False, True]]
+
+
+def test_rod_touching_the_marker_does_not_hide_it():
+    """A neighbouring limb whose capsule contains the marker but whose axis passes less than a
+    radius in front of it leaves the marker visible; the same rod further in front hides it."""
+    cam, a, b, r = _rig()                                    # rod at x = 5, radius 0.05
+    assert occluded(cam, np.array([[5.03, 0.0, 0.0]]), a, b, r).tolist() == [[False]]
+    assert occluded(cam, np.array([[5.2, 0.0, 0.0]]), a, b, r).tolist() == [[True]]

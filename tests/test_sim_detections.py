@@ -149,7 +149,7 @@ def test_no_merge_when_apart():
 
 
 def test_merging_happens_in_a_take():
-    case = simulate_case("golf", duration=10.0, seed=1, merge_px=6.0)
+    case = simulate_case("golf", duration=4.0, seed=1, merge_px=20.0)   # hands on the club merge
     assert case.counts["merged"] > 0
     assert 0 < case.counts["merged_markers"] <= case.counts["merged"]
     for labs in case.labels:

@@ -134,6 +134,12 @@ def test_golf(takes):
     # arms cross the body: each wrist reaches beyond the opposite shoulder
     assert (mk(mod, X, "l_wrist")[:, 1] < mk(mod, X, "r_shoulder")[:, 1]).any()
     assert (mk(mod, X, "r_wrist")[:, 1] > mk(mod, X, "l_shoulder")[:, 1]).any()
+    # both hands on one club
+    grip = np.linalg.norm(mk(mod, X, "l_wrist") - mk(mod, X, "r_wrist"), axis=1)
+    assert grip.min() > 0.005 and grip.max() < 0.12
+    # lead arm nearly straight at the top and at impact, trail elbow folded at the top
+    top = np.argmin(col(mod, Q, "l_shoulder_z")[: int(2.8 * 60)])
+    assert col(mod, Q, "l_forearm_angle")[top] < 30 * DEG < 60 * DEG < col(mod, Q, "r_forearm_angle")[top]
     turn = col(mod, Q, "l_shoulder_z")
     assert turn.min() < -60 * DEG and turn.max() > 60 * DEG
     assert np.array_equal(turn, col(mod, Q, "r_shoulder_z"))          # rigid shoulder turn

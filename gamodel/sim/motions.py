@@ -21,7 +21,10 @@ drive stays 0. The seed varies subject-level amplitudes and timing by a few perc
 - ``tap_dance`` (two_legs): 3-4 Hz shuffles, toe and heel taps, alternating legs, the left leg
   crossing in front of the right, origin nearly still.
 - ``golf`` (two_arms): address, backswing (0.7 s), downswing (0.25 s, hands and wrists at high
-  speed), follow-through and finish within 1.5 s, then a return to address; repeated.
+  speed), follow-through and finish within 1.5 s, then a return to address; repeated. Shoulder
+  turn, wrists and the arms' twist are keyframed (shape-preserving periodic interpolation);
+  both hands hold one club: each arm's shoulder and elbow angles are then solved in closed
+  form so the wrists sit GRIP apart along the grip around the keyed wrists' midpoint.
 """
 
 from __future__ import annotations
@@ -287,12 +290,12 @@ GOLF_KEYS = {
     "shoulder_x":      [0.0, 0.0, -0.3, -0.2, 0.05, 0.2, 0.3, 0.1],
     "l_upper_arm_y":   [-0.5, -0.5, -1.6, -1.0, -0.55, -1.3, -2.0, -1.0],
     "l_upper_arm_x":   [-0.3, -0.3, -0.9, -0.6, -0.25, 0.4, 0.5, 0.0],
-    "l_forearm_angle": [0.15, 0.15, 0.1, 0.1, 0.1, 0.9, 1.8, 0.6],
+    "l_forearm_angle": [0.0, 0.0, 0.1, 0.1, 0.0, 0.9, 1.8, 0.6],
     "l_hand_y":        [-0.3, -0.3, -1.2, -1.1, 0.0, 1.0, 1.0, 0.2],
     "l_hand_z":        [0.0, 0.0, 0.6, 0.5, 0.0, -0.8, -0.6, -0.2],
     "r_upper_arm_y":   [-0.5, -0.5, -1.4, -0.9, -0.5, -1.4, -2.2, -1.0],
     "r_upper_arm_x":   [0.3, 0.3, -0.5, -0.2, 0.3, 0.9, 0.7, 0.3],
-    "r_forearm_angle": [0.3, 0.3, 1.6, 1.0, 0.3, 0.1, 0.8, 0.5],
+    "r_forearm_angle": [0.1, 0.1, 1.6, 1.0, 0.1, 0.1, 0.8, 0.5],
     "r_hand_y":        [-0.3, -0.3, -1.2, -1.1, 0.0, 1.0, 1.0, 0.2],
     "r_hand_z":        [0.0, 0.0, 0.6, 0.5, 0.0, -0.8, -0.6, -0.2],
 }
@@ -321,7 +324,102 @@ def golf(module, fps: float = 60.0, duration: float = 20.0, seed: int = 0) -> np
         names = [f"{s}_{key}" for s in "lr"] if key.startswith("shoulder") else [key]
         for name in names:
             st[name] = scale * curve
+    _grip(module, st)
     return st.Q
+
+
+GRIP = 0.07   # m between the wrists along the club grip
+
+
+def _soft_reach(v, reach: float):
+    """Shorten vectors v (T, 3) smoothly (C1) so none is longer than ``reach``; unchanged
+    below 0.85 reach."""
+    d = np.linalg.norm(v, axis=1, keepdims=True)
+    k = 0.95 * reach
+    soft = reach - (reach - k) * np.exp(-(d - k) / (reach - k))
+    return v * np.where(d > k, soft / np.maximum(d, 1e-12), 1.0)
+
+
+def _grip_targets(module, Q, centre=None):
+    """Wrist targets {side: (T, 3)} holding one club: centred on ``centre`` (T, 3) (default:
+    the wrists' midpoint in Q), GRIP apart along the left-hand direction, pulled within each
+    arm's reach."""
+    X = module.markers_batch(Q)
+    m = {n: X[:, i] for i, n in enumerate(module.MARKER_NAMES)}
+    u = m["l_hand"] - m["l_wrist"]
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    centre = 0.5 * (m["l_wrist"] + m["r_wrist"]) if centre is None else centre
+    out = {}
+    for side, sign in (("l", -0.5), ("r", 0.5)):
+        sh = m[f"{side}_shoulder"]
+        reach = 0.995 * (np.linalg.norm(m[f"{side}_elbow"] - sh, axis=1)
+                        + np.linalg.norm(m[f"{side}_wrist"] - m[f"{side}_elbow"], axis=1)).min()
+        out[side] = sh + _soft_reach(centre + sign * GRIP * u - sh, reach)
+    return out
+
+
+def _wrap_near(x, ref):
+    """x shifted by multiples of 2 pi to lie within pi of ref."""
+    return ref + np.mod(x - ref + np.pi, 2 * np.pi) - np.pi
+
+
+def _shoulder_frame(module, Q, side: str):
+    """Frame of arm ``side``'s shoulder rod (T, 3, 3) (columns x, y, z) and the shoulder
+    (T, 3), probed through the model: the elbow at upper-arm angles (0, 0) lies along -z, at
+    (pi/2, 0) along -x (ball order yxz, rest direction -z)."""
+    names = list(module.MARKER_NAMES)
+    e, sh = names.index(f"{side}_elbow"), names.index(f"{side}_shoulder")
+    iy, ix = module.STATE_NAMES.index(f"{side}_upper_arm_y"), module.STATE_NAMES.index(f"{side}_upper_arm_x")
+    probe = np.array(Q, float)
+    probe[:, [iy, ix]] = 0.0
+    X0 = module.markers_batch(probe)
+    probe[:, iy] = np.pi / 2
+    X1 = module.markers_batch(probe)
+    z = X0[:, sh] - X0[:, e]
+    x = X1[:, sh] - X1[:, e]
+    z /= np.linalg.norm(z, axis=1, keepdims=True)
+    x /= np.linalg.norm(x, axis=1, keepdims=True)
+    return np.stack([x, np.cross(z, x), z], axis=2), X0[:, sh]
+
+
+def _reach(module, st: _State, side: str, target) -> None:
+    """Closed-form arm IK: shoulder flexion (y), abduction (x) and elbow of arm ``side`` so its
+    wrist is on target (T, 3) m; twist (upper-arm z) as keyed; of the two shoulder solutions
+    the one nearer the keyed angles; elbow clipped to its limits when out of reach."""
+    names = list(module.MARKER_NAMES)
+    X = module.markers_batch(st.Q)
+    sh, el, wr = (X[:, names.index(f"{side}_{n}")] for n in ("shoulder", "elbow", "wrist"))
+    L1, L2 = np.linalg.norm(el - sh, axis=1), np.linalg.norm(wr - el, axis=1)
+    R, origin = _shoulder_frame(module, st.Q, side)
+    t = np.einsum("tji,tj->ti", R, target - origin)                  # target in the rod frame
+    cos_el = (np.einsum("ti,ti->t", t, t) - L1 ** 2 - L2 ** 2) / (2 * L1 * L2)
+    lim = np.asarray(module.LIMITS)[st.index[f"{side}_forearm_angle"]]
+    theta = np.clip(np.arccos(np.clip(cos_el, -1, 1)), lim[0], lim[1])
+    c = st[f"{side}_upper_arm_z"]
+    v = np.stack([L2 * np.sin(theta) * np.cos(c), L2 * np.sin(theta) * np.sin(c),
+                  -L1 - L2 * np.cos(theta)], axis=1)
+    rho, phi = np.hypot(t[:, 0], t[:, 2]), np.arctan2(t[:, 2], t[:, 0])
+    alpha = np.arccos(np.clip(v[:, 0] / np.maximum(rho, 1e-12), -1, 1))
+    a_key = st[f"{side}_upper_arm_y"]
+    cands = np.stack([_wrap_near(-phi + alpha, a_key), _wrap_near(-phi - alpha, a_key)])
+    a = np.take_along_axis(cands, np.abs(cands - a_key).argmin(axis=0)[None], 0)[0]
+    py, pz = t[:, 1], np.sin(a) * t[:, 0] + np.cos(a) * t[:, 2]      # R_y(-a) t, y and z
+    b = np.arctan2(pz, py) - np.arctan2(v[:, 2], v[:, 1])
+    st[f"{side}_upper_arm_y"] = a
+    st[f"{side}_upper_arm_x"] = _wrap_near(b, st[f"{side}_upper_arm_x"])
+    st[f"{side}_forearm_angle"] = theta
+
+
+def _grip(module, st: _State, passes: int = 3) -> None:
+    """Both hands on the club: move each wrist to its grip target (see _grip_targets),
+    re-aiming a few times as the grip direction follows the solved left forearm."""
+    X = module.markers_batch(st.Q)
+    names = list(module.MARKER_NAMES)
+    centre = 0.5 * (X[:, names.index("l_wrist")] + X[:, names.index("r_wrist")])
+    for _ in range(passes):
+        targets = _grip_targets(module, st.Q, centre)
+        for side in "lr":
+            _reach(module, st, side, targets[side])
 
 
 MOTIONS = {

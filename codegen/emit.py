@@ -18,6 +18,7 @@ import jinja2
 
 from codegen import derive, printers
 from gamodel import chain
+from gamodel.errors import ModelError
 from gamodel.spec import Model
 
 GENERATOR_VERSION = "0.1.0"
@@ -45,8 +46,20 @@ def safe_stem(name: str) -> str:
     return "model_" + hashlib.sha256(name.encode("utf-8", "surrogatepass")).hexdigest()[:12]
 
 
+def check_values(model: Model) -> None:
+    """Every numeric value that reaches generated code must be finite (ModelError otherwise)."""
+    where = [(f"segments[{i}].length", s.length.value) for i, s in enumerate(model.segments)]
+    where += [(f"segments[{i}].direction", v) for i, s in enumerate(model.segments) for v in s.direction]
+    where += [(f"segments[{i}].joint.axis", v) for i, s in enumerate(model.segments) for v in (s.joint.axis or ())]
+    where += [(f"markers[{i}].offset", c.value) for i, m in enumerate(model.markers) for c in m.offset]
+    for key, value in where:
+        if not math.isfinite(float(value)):
+            raise ModelError(f"must be a finite number (got {value!r})", file=model.source, key=key)
+
+
 def make_plan(model: Model) -> Plan:
     """Derive, split markers into chunks by expression size, and run one cse per emitted function."""
+    check_values(model)
     d = derive.derive(model)
     groups = _groups(d)
     kernels = {kind: [derive.kernel(f"{kind}_{g}", _items(d, kind, lo, hi))

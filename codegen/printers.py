@@ -11,6 +11,7 @@ output does not depend on the engine's internal hash order.
 
 from __future__ import annotations
 
+import math
 import re
 
 ATOM, MUL, ADD = 3, 2, 1
@@ -50,7 +51,11 @@ class Printer:
         self.ops = 0
 
     def number(self, x: float) -> str:
-        text = repr(float(x))
+        x = float(x)
+        if not math.isfinite(x):  # only reachable through overflow of extreme constants
+            special = "NAN" if math.isnan(x) else "INFINITY"
+            return f'float("{special.lower()[:3]}")' if self.lang == "py" else f"({special})"
+        text = repr(x)
         return text if self.lang == "py" or any(ch in text for ch in ".en") else text + ".0"
 
     def symbol(self, name: str) -> str:

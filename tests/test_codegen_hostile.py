@@ -84,3 +84,41 @@ def test_hostile_names_give_valid_harmless_c(tmp_path_factory, n):
     res = subprocess.run(["gcc", "-fsyntax-only", "-std=c99", "-Wall", "-Werror", str(path)],
                          capture_output=True, text=True, check=False)
     assert res.returncode == 0, res.stderr
+
+
+values = st.floats(min_value=-1e300, max_value=1e300, allow_nan=False, allow_infinity=False)
+positive = st.floats(min_value=1e-300, max_value=1e300)
+
+
+def valued_model(v):
+    """The benign model with hostile numbers: lengths, offsets, radii, limits, noise."""
+    segs = list(BENIGN.segments)
+    segs[0] = Segment(segs[0].name, segs[0].parent, Scalar(v[0], True, "len"), segs[0].direction,
+                      Joint("ball", "yxz", None, ("a", "b", "c"), ((v[1], v[2]),) * 3, (v[3],) * 3), v[4])
+    segs[1] = Segment(segs[1].name, segs[1].parent, Scalar(v[5]), segs[1].direction, segs[1].joint, v[6])
+    marks = list(BENIGN.markers)
+    marks[1] = Marker(marks[1].name, marks[1].segment, "distal", (Scalar(v[7]), Scalar(v[8], True, "off"), Scalar(v[9])))
+    return Model("valued", Origin("o", noise=v[10]), tuple(segs), tuple(marks), measurement_noise=v[11])
+
+
+@pytest.mark.skipif(shutil.which("gcc") is None, reason="no gcc")
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.tuples(positive, values, values, values, positive, positive, positive, values, values, values,
+                 positive, positive))
+def test_hostile_values_give_valid_code(tmp_path_factory, v):
+    files = emit.emit(valued_model(v))
+    ns = {"__name__": "valued", "__file__": "/nonexistent/valued.py"}
+    exec(compile(files["valued.py"], "valued.py", "exec"), ns)
+    assert ns["DEFAULT_PARAMS"][0] == v[0] and ns["DEFAULT_PARAMS"][1] == v[8]
+    path = tmp_path_factory.mktemp("c") / "v.c"
+    path.write_text(files["valued.c"], encoding="utf-8")
+    res = subprocess.run(["gcc", "-fsyntax-only", "-std=c99", "-Wall", "-Werror", str(path)],
+                         capture_output=True, text=True, check=False)
+    assert res.returncode == 0, res.stderr
+
+
+def test_non_finite_values_are_a_model_error():
+    from gamodel.errors import ModelError
+    bad = valued_model((1.0,) * 7 + (float("nan"),) + (1.0,) * 4)
+    with pytest.raises(ModelError, match=r"markers\[1\]\.offset must be a finite number"):
+        emit.emit(bad)

@@ -441,18 +441,17 @@ class Associator:
         """Merge the independent markers' and the blocks' sorted lists into the n best."""
         lists, tup = table
         ns = len(lists)
-        assigns, costs = [], []
-        rows = np.arange(ns)
-        for total, idx in merge_sums(lists + block_parts, self.n_best):
-            a = np.full((M, N), -1, dtype=int)
-            if ns:
-                a[:, single] = tup[rows, idx[:ns]].T
-            for part, i in zip(block_parts, idx[ns:]):
-                cols, val = part[i][1]
-                a[:, cols] = val
-            assigns.append(a)
-            costs.append(total)
-        return _softmax_hypotheses(assigns, costs)
+        best = merge_sums(lists + block_parts, self.n_best)
+        if not best:
+            return []
+        idx = np.array([i for _, i in best], dtype=int).reshape(len(best), -1)   # (H, parts)
+        out = np.full((len(best), M, N), -1, dtype=int)
+        if ns:
+            out[:, :, single] = tup[np.arange(ns), idx[:, :ns]].transpose(0, 2, 1)
+        for b, part in enumerate(block_parts):
+            cols = part[0][1][0]
+            out[:, :, cols] = np.stack([part[i][1][1] for i in idx[:, ns + b].tolist()])
+        return _softmax_hypotheses(list(out), [t for t, _ in best])
 
 
 class NearestNeighbourAssociator:

@@ -13,21 +13,19 @@ marker in K >= 2 cameras are triangulated (linear DLT) and ``ln P_R = -sum_k r_k
 (2 sigma_R^2)`` with the reprojection residuals r_k (ideal pixels). A joint hypothesis costs
 the sum of its per-camera costs minus its P_R terms.
 
-Search (exact restructuring of "B best per camera, then the B^M combinations"):
+Search (an exact restructuring of "B best per camera, then the B^M combinations"; see
+docs/tracking_association.md):
 
-1. Markers are *coupled* when they share a gated detection in some camera; otherwise the
-   frame's cost splits into independent per-marker terms (per-camera costs and P_R are both
-   per marker), and the joint n best are the n smallest sums of per-marker lists.
-2. Independent markers: every combination of a marker's per-camera options (miss or a gated
-   detection; ``prod_m (1 + gated_mn)``, usually 8) is scored at once for all markers — one
-   batched triangulation for the whole frame. This is the common case.
-3. Coupled blocks: Murty's k-best (``murty.k_best_sparse``) gives each camera's B best
-   assignments of the block; all ``prod B_m`` combinations are scored when that is at most
-   ``max_combinations`` (P_R terms depend only on the detection tuple a marker gets, so equal
-   tuples share one triangulation), otherwise a beam search adds one camera at a time keeping
-   ``beam_width`` partial combinations (a heuristic beyond the exhaustive limit).
-4. A heap merge (``murty.merge_sums``) of the per-marker and per-block sorted lists gives the
-   n best joint hypotheses; their probabilities are normalised over those n.
+1. Per-marker tables: the joint cost is a sum over markers of ``c_n(t_n)`` (its per-camera
+   costs plus its P_R) where ``t_n`` (M,) is the detection tuple marker n receives; every tuple
+   of every marker (``prod_m (1 + gated_mn)``, usually 8) is scored at once, with one batched
+   triangulation for the whole frame.
+2. Markers sharing no gated detection are independent: the joint n best are the n smallest
+   sums of per-marker lists (``murty.merge_sums``).
+3. Coupled groups (markers sharing a gated detection): the n best conflict-free picks of one
+   tuple per marker (greedy bound, ``prune_gap`` pruning, product grown marker by marker).
+4. Groups too large for tables: Murty's k-best (``murty.k_best_sparse``) per camera, then all
+   ``prod B_m`` combinations (or a beam search above ``max_combinations``).
 """
 
 from __future__ import annotations

@@ -12,7 +12,8 @@ Prints
    parameter) and S from the generated Jacobian: time per frame (best of 3 passes) with the
    per-stage breakdown, and accuracy (fraction of frames whose best joint hypothesis is the
    true one; fraction of true detections given the right marker) for the full method
-   (Murty + P_R), the same without P_R, and greedy nearest neighbour;
+   (per-marker tables + P_R), the paper's literal scheme (per-camera Murty B = 8, then the
+   B^M combinations with P_R), the full method without P_R, and greedy nearest neighbour;
 4. count_combinations(8, [7, 7, 7]).
 Not a test: figures depend on the machine and its load.
 """
@@ -128,14 +129,16 @@ def bench_case(motion, frames, sigma_q, seed=0):
     sizes = np.array([c.size for c in cams], dtype=float)
     inputs = [pred(q) + (case.detections[t],) for t, q in enumerate(case.Q_true)]
     truths = [_truth(case.labels[t], mod.N_MARKER) for t in range(frames)]
-    methods = [("Murty + P_R (B=8)", Associator(B=8, pr_sigma_px=1.0)),
-               ("Murty, no P_R", Associator(B=8, use_pr=False)),
+    methods = [("full (tables + P_R)", Associator(B=8, pr_sigma_px=1.0)),
+               ("paper (Murty B=8+P_R)", Associator(B=8, tables=False)),
+               ("full, no P_R", Associator(B=8, use_pr=False)),
                ("nearest neighbour", NearestNeighbourAssociator())]
     print(f"\n{motion}: {frames} frames, 3 cameras, state perturbed by {sigma_q:g}")
-    print("CPU ms per frame (best of 3 passes) and mean per-stage wall ms; gate = gating and "
-          "costs,\nindep = independent markers (option tables + P_R), blocks = coupled markers "
-          "(Murty + combinations)")
-    print(f"{'method':<20}{'ms/frame':>9}{'gate':>7}{'indep':>7}{'blocks':>7}{'merge':>7}"
+    print("CPU ms per frame (best of 3 passes); mean per-stage wall ms: gate = gating and costs,"
+          "\ntables = per-marker tuple tables, P_R and coupled groups, murty = per-camera Murty "
+          "k-best\nand combinations; frames ok = best hypothesis entirely right; dets ok = true "
+          "detections given\nthe right marker")
+    print(f"{'method':<23}{'ms/frame':>9}{'gate':>7}{'tables':>7}{'murty':>7}{'merge':>7}"
           f"{'frames ok':>11}{'dets ok':>9}")
     for name, A in methods:
         best = np.inf
@@ -149,7 +152,7 @@ def bench_case(motion, frames, sigma_q, seed=0):
         ok = np.mean([np.array_equal(h.assign, tr) for h, tr in zip(chosen, truths)])
         true_dets = sum(int((tr >= 0).sum()) for tr in truths)
         right = sum(int(((h.assign == tr) & (tr >= 0)).sum()) for h, tr in zip(chosen, truths))
-        print(f"{name:<20}{best * 1e3:>9.3f}" + "".join(f"{stage[k] * 1e3:>7.3f}" for k in
+        print(f"{name:<23}{best * 1e3:>9.3f}" + "".join(f"{stage[k] * 1e3:>7.3f}" for k in
               ("gate", "independent", "kbest", "merge")) + f"{ok:>11.4f}{right / true_dets:>9.4f}")
 
 

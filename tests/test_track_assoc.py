@@ -180,7 +180,7 @@ def test_matches_brute_force_over_the_whole_gated_space(use_pr, path):
     pd = np.full((3, 4), 0.9)
     # "murty": per-camera Murty k-best + combinations (forced by a tiny table limit; the beam
     # is wider than all combinations, so exact); "tables": per-marker tables + constrained search
-    limits = dict(max_combinations=7, beam_width=10 ** 6) if path == "murty" else {}
+    limits = dict(tables=False, beam_width=10 ** 6) if path == "murty" else {}
     assoc = Associator(B=1000, n_best=25, use_pr=use_pr, pr_sigma_px=0.7, false_alarm_rate=2.0,
                        prune_gap=1e3, **limits)
     got = _run(assoc, cams, dets, uv_pred, S, pd)

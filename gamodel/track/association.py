@@ -263,16 +263,18 @@ class Associator:
     a correct multi-view assignment; max_combinations / beam_width: exhaustive-scoring limit
     (per block, and per independent marker) and the beam size above it; prune_gap: joint
     hypotheses of a coupled group (and per-camera hypotheses on the Murty path) costing more
-    than the best + prune_gap nats are not kept (odds below e^-prune_gap; the best is exact).
+    than the best + prune_gap nats are not kept (odds below e^-prune_gap; the best is exact);
+    tables=False sends every group through the Murty path (the paper's algorithm, for comparison).
     """
 
     def __init__(self, B: int = 8, n_best: int = 5, gate_prob: float = 0.9999, pd0: float = 0.95,
                  false_alarm_rate: float = 1.0, use_pr: bool = True, pr_sigma_px: float = 1.0,
-                 max_combinations: int = 4096, beam_width: int = 256, prune_gap: float = 10.0):
+                 max_combinations: int = 4096, beam_width: int = 256, prune_gap: float = 10.0,
+                 tables: bool = True):
         self.B, self.n_best, self.gate_prob, self.pd0 = int(B), int(n_best), gate_prob, pd0
         self.false_alarm_rate, self.use_pr, self.pr_sigma_px = false_alarm_rate, use_pr, pr_sigma_px
         self.max_combinations, self.beam_width = int(max_combinations), int(beam_width)
-        self.prune_gap = float(prune_gap)
+        self.prune_gap, self.tables = float(prune_gap), bool(tables)
         self.last_timings: dict = {}
 
     def associate(self, uv_pred, S, pd, valid, detections, cams_packed, image_sizes):
@@ -334,6 +336,7 @@ class Associator:
         row indices into the table, coupled groups too large for tables as marker lists)."""
         labels = _link_markers(fp, N)
         fits = (1.0 + counts.max(axis=0)) ** M <= self.max_combinations
+        fits &= self.tables
         if fits.all() and labels.size == np.unique(labels).size:
             return np.arange(N), [], []
         groups: dict[int, list[int]] = {}

@@ -38,11 +38,15 @@ def cache_dir() -> Path:
 def load(name_or_path):
     """Standard model name, path to a generated ``.py``, or a model ``.yaml`` -> generated module."""
     text = str(name_or_path)
-    if text in STANDARD_MODELS and not Path(text).exists():
-        return importlib.import_module(f"generated.{text}")
     path = Path(text)
+    if not path.exists():
+        from gamodel.spec import available_models, standard_model_path
+        if text in STANDARD_MODELS:
+            return importlib.import_module(f"generated.{text}")
+        if text in available_models():  # other packaged models: generated into the cache
+            path = standard_model_path(text)
     if not path.is_file():
-        raise ModelError(f"must be a standard model ({', '.join(STANDARD_MODELS)}), a generated .py "
+        raise ModelError(f"must be a packaged model name, a generated .py "
                          f"or a model .yaml (got {text!r})", file=text)
     if path.suffix in (".yaml", ".yml"):
         path = _generate_cached(path)

@@ -129,7 +129,7 @@ def test_load_yaml_generates_into_cache(tmp_path, monkeypatch):
     q = np.linspace(-0.5, 0.5, ref.N_STATE)
     assert np.array_equal(g.markers(q), ref.markers(q))
     assert runtime.load(src) is g
-    with pytest.raises(Exception, match="standard model"):
+    with pytest.raises(Exception, match="packaged model name"):
         runtime.load(tmp_path / "nope.yaml")
 
 

@@ -136,7 +136,12 @@ def test_golf(takes):
     assert (mk(mod, X, "r_wrist")[:, 1] > mk(mod, X, "l_shoulder")[:, 1]).any()
     # both hands on one club
     grip = np.linalg.norm(mk(mod, X, "l_wrist") - mk(mod, X, "r_wrist"), axis=1)
-    assert grip.min() > 0.005 and grip.max() < 0.12
+    assert grip.min() > 0.04 and grip.max() < 0.12
+    pair = np.linalg.norm(X[:, :, None] - X[:, None], axis=-1) + np.eye(mod.N_MARKER)
+    assert pair.min() > 0.04                                           # no two markers coincide
+    lh, rh = (mk(mod, X, f"{s}_hand") - mk(mod, X, f"{s}_wrist") for s in "lr")
+    cos = np.einsum("ti,ti->t", lh, rh) / np.linalg.norm(lh, axis=1) / np.linalg.norm(rh, axis=1)
+    assert cos.min() > 0.98                                            # hands along one grip
     # lead arm nearly straight at the top and at impact, trail elbow folded at the top
     top = np.argmin(col(mod, Q, "l_shoulder_z")[: int(2.8 * 60)])
     assert col(mod, Q, "l_forearm_angle")[top] < 30 * DEG < 60 * DEG < col(mod, Q, "r_forearm_angle")[top]

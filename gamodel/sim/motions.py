@@ -24,7 +24,7 @@ drive stays 0. The seed varies subject-level amplitudes and timing by a few perc
   speed), follow-through and finish within 1.5 s, then a return to address; repeated. Shoulder
   turn, wrists and the arms' twist are keyframed (shape-preserving periodic interpolation);
   both hands hold one club: each arm's shoulder and elbow angles are then solved in closed
-  form so the wrists sit GRIP apart along the grip around the keyed wrists' midpoint.
+  form so the wrists sit as on a grip (GRIP) around the keyed wrists' midpoint.
 """
 
 from __future__ import annotations
@@ -328,7 +328,7 @@ def golf(module, fps: float = 60.0, duration: float = 20.0, seed: int = 0) -> np
     return st.Q
 
 
-GRIP = 0.07   # m between the wrists along the club grip
+GRIP = (0.08, 0.06)   # m: right wrist centre from the left one, along the grip and sideways
 
 
 def _soft_reach(v, reach: float):
@@ -342,19 +342,22 @@ def _soft_reach(v, reach: float):
 
 def _grip_targets(module, Q, centre=None):
     """Wrist targets {side: (T, 3)} holding one club: centred on ``centre`` (T, 3) (default:
-    the wrists' midpoint in Q), GRIP apart along the left-hand direction, pulled within each
-    arm's reach."""
+    the wrists' midpoint in Q), the right wrist GRIP[0] further along the grip (the left-hand
+    direction) and GRIP[1] towards the right shoulder, pulled within each arm's reach."""
     X = module.markers_batch(Q)
     m = {n: X[:, i] for i, n in enumerate(module.MARKER_NAMES)}
-    u = m["l_hand"] - m["l_wrist"]
-    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    unit = lambda v: v / np.linalg.norm(v, axis=1, keepdims=True)
+    u = unit(m["l_hand"] - m["l_wrist"])
+    side_dir = m["r_shoulder"] - m["l_shoulder"]
+    n = unit(side_dir - np.einsum("ti,ti->t", side_dir, u)[:, None] * u)
+    offset = GRIP[0] * u + GRIP[1] * n                         # left wrist -> right wrist
     centre = 0.5 * (m["l_wrist"] + m["r_wrist"]) if centre is None else centre
     out = {}
     for side, sign in (("l", -0.5), ("r", 0.5)):
         sh = m[f"{side}_shoulder"]
         reach = 0.995 * (np.linalg.norm(m[f"{side}_elbow"] - sh, axis=1)
-                        + np.linalg.norm(m[f"{side}_wrist"] - m[f"{side}_elbow"], axis=1)).min()
-        out[side] = sh + _soft_reach(centre + sign * GRIP * u - sh, reach)
+                         + np.linalg.norm(m[f"{side}_wrist"] - m[f"{side}_elbow"], axis=1)).min()
+        out[side] = sh + _soft_reach(centre + sign * offset - sh, reach)
     return out
 
 
@@ -363,23 +366,43 @@ def _wrap_near(x, ref):
     return ref + np.mod(x - ref + np.pi, 2 * np.pi) - np.pi
 
 
-def _shoulder_frame(module, Q, side: str):
-    """Frame of arm ``side``'s shoulder rod (T, 3, 3) (columns x, y, z) and the shoulder
-    (T, 3), probed through the model: the elbow at upper-arm angles (0, 0) lies along -z, at
-    (pi/2, 0) along -x (ball order yxz, rest direction -z)."""
+def _probe_frame(module, Q, base: str, tip: str, ay: str, ax: str):
+    """Frame (T, 3, 3) (columns x, y, z) in which a ball joint's y and x angles act, probed
+    through the model: with angles ``ay`` = ``ax`` = 0 the marker ``tip`` lies along -z from
+    marker ``base``, with ``ay`` = pi / 2 along -x (rest direction -z). Also returns the base
+    marker positions (T, 3) (the joint centre)."""
     names = list(module.MARKER_NAMES)
-    e, sh = names.index(f"{side}_elbow"), names.index(f"{side}_shoulder")
-    iy, ix = module.STATE_NAMES.index(f"{side}_upper_arm_y"), module.STATE_NAMES.index(f"{side}_upper_arm_x")
+    b, e = names.index(base), names.index(tip)
+    iy, ix = module.STATE_NAMES.index(ay), module.STATE_NAMES.index(ax)
     probe = np.array(Q, float)
     probe[:, [iy, ix]] = 0.0
     X0 = module.markers_batch(probe)
     probe[:, iy] = np.pi / 2
     X1 = module.markers_batch(probe)
-    z = X0[:, sh] - X0[:, e]
-    x = X1[:, sh] - X1[:, e]
+    z, x = X0[:, b] - X0[:, e], X1[:, b] - X1[:, e]
     z /= np.linalg.norm(z, axis=1, keepdims=True)
     x /= np.linalg.norm(x, axis=1, keepdims=True)
-    return np.stack([x, np.cross(z, x), z], axis=2), X0[:, sh]
+    return np.stack([x, np.cross(z, x), z], axis=2), X0[:, b]
+
+
+def _shoulder_frame(module, Q, side: str):
+    """Shoulder-rod frame of arm ``side`` (T, 3, 3) and the shoulder (T, 3) (ball order yxz)."""
+    return _probe_frame(module, Q, f"{side}_shoulder", f"{side}_elbow", f"{side}_upper_arm_y",
+                        f"{side}_upper_arm_x")
+
+
+def _point_hand(module, st: _State, side: str, direction) -> None:
+    """Wrist flexion (y) and deviation (x) of hand ``side`` (ball zyx, twist as keyed) so the
+    hand points along ``direction`` (T, 3), within LIMITS: with F the forearm frame after the
+    twist, F^T d = (-sin y cos x, sin x, -cos y cos x)."""
+    F, _ = _probe_frame(module, st.Q, f"{side}_wrist", f"{side}_hand", f"{side}_hand_y",
+                        f"{side}_hand_x")
+    w = np.einsum("tji,tj->ti", F, direction / np.linalg.norm(direction, axis=1, keepdims=True))
+    lim = np.asarray(module.LIMITS)
+    for name, value in ((f"{side}_hand_x", np.arcsin(np.clip(w[:, 1], -1, 1))),
+                        (f"{side}_hand_y", np.arctan2(-w[:, 0], -w[:, 2]))):
+        lo, hi = lim[st.index[name]]
+        st[name] = np.clip(value, lo, hi)
 
 
 def _reach(module, st: _State, side: str, target) -> None:
@@ -411,8 +434,9 @@ def _reach(module, st: _State, side: str, target) -> None:
 
 
 def _grip(module, st: _State, passes: int = 3) -> None:
-    """Both hands on the club: move each wrist to its grip target (see _grip_targets),
-    re-aiming a few times as the grip direction follows the solved left forearm."""
+    """Both hands on the club: move each wrist to its grip target (see _grip_targets) and
+    point the right hand along the grip (the left hand's direction), re-aiming a few times as
+    the grip direction follows the solved left forearm."""
     X = module.markers_batch(st.Q)
     names = list(module.MARKER_NAMES)
     centre = 0.5 * (X[:, names.index("l_wrist")] + X[:, names.index("r_wrist")])
@@ -420,6 +444,8 @@ def _grip(module, st: _State, passes: int = 3) -> None:
         targets = _grip_targets(module, st.Q, centre)
         for side in "lr":
             _reach(module, st, side, targets[side])
+        X = module.markers_batch(st.Q)
+        _point_hand(module, st, "r", X[:, names.index("l_hand")] - X[:, names.index("l_wrist")])
 
 
 MOTIONS = {

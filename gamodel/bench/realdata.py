@@ -164,14 +164,17 @@ def start_state(module, X: np.ndarray, p, fps: float):
 
 def track(module, case, p):
     """Run the tracker on a rendered case; returns (TrackResult, how it was started)."""
+    from gamodel.track.outputs import smooth
     from gamodel.track.pipeline import Tracker, TrackerConfig
-    tracker = Tracker(module, case.cams, case.fps, TrackerConfig(fit_lengths=False, pd0=0.95), p=p)
+    cfg = TrackerConfig(fit_lengths=False, pd0=0.95, keep_covariances=True)
+    tracker = Tracker(module, case.cams, case.fps, cfg, p=p)
     try:
         import gamodel.track.init  # noqa: F401  (the tracker's own start-up, when it exists)
-        return tracker.run(case.detections), "own initialiser"
+        res, how = tracker.run(case.detections), "own initialiser"
     except ImportError:
         init = start_state(module, case.markers_true, p, case.fps)
-        return tracker.run(case.detections, init_state=init), "labelled first frame"
+        res, how = tracker.run(case.detections, init_state=init), "labelled first frame"
+    return res, smooth(res, tracker.pm.F), how
 
 
 def assigned_rows(case, assign: np.ndarray):
@@ -191,20 +194,59 @@ def _row_offsets(res) -> np.ndarray:
     return np.concatenate([[0], np.cumsum(sizes.ravel())[:-1]]).reshape(T, M)
 
 
-def estimates_for(module, case, tr, p) -> dict:
-    """The three estimates of a run: model markers, tracker labels + DLT (model-filled), oracle."""
+def model_markers(module, tr, p) -> np.ndarray:
+    """(T, N, 3) model markers of a tracking result, NaN where the track was lost."""
     from gamodel.track.outputs import LOST
-    ok = tr.status != LOST
-    X_model = np.full(case.markers_true.shape, np.nan)
+    ok = (tr.status != LOST) & np.isfinite(tr.x[:, :module.N_STATE]).all(axis=1)
+    X = np.full((len(tr.x), module.N_MARKER, 3), np.nan)
     if ok.any():
-        X_model[ok] = module.markers_batch(tr.x[ok, :module.N_STATE], p)
-    f, c, uv, lab = assigned_rows(case, tr.assign)
-    dlt = oracle.oracle_markers(case.cams, f, c, uv, lab, case.n_frames, module.N_MARKER).xyz
-    hybrid = np.where(np.isfinite(dlt), dlt, X_model)
+        X[ok] = module.markers_batch(tr.x[ok, :module.N_STATE], p)
+    return X
+
+
+def estimates_for(module, case, tr, smoothed, p) -> dict:
+    """The estimates of a run: model markers (filter, RTS smoother), tracker labels + DLT
+    (model-filled where fewer than two cameras were assigned), and the oracle."""
+    X_model = model_markers(module, tr, p)
+    X_rts = model_markers(module, smoothed, p)
+    lab = gap_fill(case, X_rts, tr.assign)
+    res = case.result
+    dlt = oracle.oracle_markers(case.cams, res.frame, res.camera, res.uv, lab, case.n_frames,
+                                module.N_MARKER)
+    good = np.isfinite(dlt.xyz).all(axis=2) & (dlt.residual_px < MAX_DLT_RESIDUAL_PX)
+    hybrid = np.where(good[..., None], dlt.xyz, X_rts)
     res = case.result
     orc = oracle.oracle_markers(case.cams, res.frame, res.camera, res.uv, res.label,
                                 case.n_frames, module.N_MARKER).xyz
-    return {"track": X_model, "track+dlt": hybrid, "oracle": orc}
+    return {"track": X_model, "track+rts": X_rts, "track+dlt": hybrid, "oracle": orc}
+
+
+MAX_DLT_RESIDUAL_PX = 2.5  # RMS reprojection residual above which a triangulation is not trusted
+GAP_RADIUS_PX = 10.0       # how far from a marker's model projection a gap-filling detection may be
+
+
+def gap_fill(case, X_ref: np.ndarray, assign: np.ndarray, radius: float = GAP_RADIUS_PX):
+    """Per detection row, the tracker's marker label, plus for every marker the tracker assigned
+    in fewer than two cameras the nearest detection (not assigned to another marker) within
+    ``radius`` px of its projected model position X_ref (T, N, 3) in each camera. Uses no truth."""
+    _, _, _, lab = assigned_rows(case, assign)
+    offsets, res = _row_offsets(case.result), case.result
+    need = ((assign >= 0).sum(axis=1) < 2) & np.isfinite(X_ref).all(axis=2)  # (T, N)
+    t_idx, n_idx = np.nonzero(need)
+    for m, cam in enumerate(case.cams):
+        if not len(t_idx):
+            break
+        uv = cam.project(X_ref[t_idx, n_idx])
+        for t, n, pred in zip(t_idx.tolist(), n_idx.tolist(), uv):
+            dets, lo = res.detections[t][m], offsets[t, m]
+            free = lab[lo:lo + len(dets)] < 0
+            if not free.any() or assign[t, m, n] >= 0:
+                continue
+            d = np.where(free, np.linalg.norm(dets - pred, axis=1), np.inf)
+            k = int(np.argmin(d))
+            if d[k] < radius:
+                lab[lo + k] = n
+    return lab
 
 
 # ----------------------------------------------------------------------------- metrics
@@ -270,50 +312,6 @@ def format_table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
-# ----------------------------------------------------------------------------- plots
-
-def plot_run(run: Run, module, out_dir, markers=("LKNE", "LANK", "RTOE"), seconds: float = 3.0):
-    """Two small PNGs in out_dir: tracked vs real trajectories (z and x of ``markers`` over the
-    first ``seconds``) and the per-frame marker error (median and max over markers) of the run."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    case, T = run.case, int(seconds * run.case.fps)
-    t = np.arange(case.n_frames) / case.fps
-    fig, axes = plt.subplots(2, 1, figsize=(7.0, 4.6), sharex=True, dpi=90)
-    for k, name in enumerate(markers):
-        i = list(module.MARKER_NAMES).index(name)
-        for ax, c in zip(axes, (2, 0)):
-            ax.plot(t[:T], case.markers_true[:T, i, c], color=f"C{k}", lw=2.2, alpha=0.45,
-                    label=f"{name} real" if c == 2 else None)
-            ax.plot(t[:T], run.estimates["track"][:T, i, c], color=f"C{k}", lw=0.9, ls="--",
-                    label=f"{name} tracked" if c == 2 else None)
-    axes[0].set_ylabel("z (m)"), axes[1].set_ylabel("x (m)"), axes[1].set_xlabel("time (s)")
-    axes[0].legend(ncol=3, fontsize=7, loc="upper right")
-    axes[0].set_title(f"{run.trial.name}, {run.rig}: tracked (model) vs real markers", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(out_dir / f"realdata_{run.trial.name}_{run.rig}_traj.png")
-    plt.close(fig)
-    _plot_error(run, t, out_dir, plt)
-
-
-def _plot_error(run: Run, t, out_dir: Path, plt) -> None:
-    fig, ax = plt.subplots(figsize=(7.0, 2.4), dpi=90)
-    for k, (method, E) in enumerate(run.estimates.items()):
-        d = np.linalg.norm(E - run.case.markers_true, axis=2) * 1e3
-        with np.errstate(all="ignore"):
-            ax.plot(t, np.nanmedian(d, axis=1), color=f"C{k}", lw=1.0, label=f"{method} median")
-            ax.plot(t, np.nanmax(d, axis=1), color=f"C{k}", lw=0.6, alpha=0.5, ls=":")
-    ax.set_yscale("log"), ax.set_ylabel("error (mm)"), ax.set_xlabel("time (s)")
-    ax.legend(fontsize=7, ncol=3, loc="upper right")
-    ax.set_title(f"{run.trial.name}, {run.rig}: per-frame marker error (dotted: max)", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(out_dir / f"realdata_{run.trial.name}_{run.rig}_error.png")
-    plt.close(fig)
-
-
 # ----------------------------------------------------------------------------- driver
 
 def run_trial(trial: Trial, quick: bool = False, rigs=("ring3", "qualisys4"), log=print):
@@ -330,9 +328,9 @@ def run_trial(trial: Trial, quick: bool = False, rigs=("ring3", "qualisys4"), lo
     for rig in rigs:
         case = render_trial(trial, data, rig, frames)
         t0 = time.perf_counter()
-        tr, how = track(module, case, sub.p)
+        tr, smoothed, how = track(module, case, sub.p)
         fps = case.n_frames / (time.perf_counter() - t0)
-        run = Run(trial, rig, case, estimates_for(module, case, tr, sub.p), tr.assign,
+        run = Run(trial, rig, case, estimates_for(module, case, tr, smoothed, sub.p), tr.assign,
                   int((tr.status == 1).sum()), fps, how)
         runs.append(run)
     return runs, sub
@@ -351,6 +349,7 @@ def main(quick: bool = False, plots=None) -> int:
         for run in runs:
             rows += rows_for(run, module)
             if plots is not None and trial is TRIALS[0]:
+                from gamodel.bench.realdata_plots import plot_run
                 plot_run(run, module, plots)
             c = run.case.counts
             notes.append(f"{trial.name}/{run.rig}: {run.case.n_frames} frames, {len(run.case.cams)} "

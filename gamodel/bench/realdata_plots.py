@@ -1,0 +1,50 @@
+"""Plots of a real-data benchmark run (gamodel.bench.realdata): tracked vs real trajectories and
+the per-frame marker error, as small PNGs for docs/realdata.md."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+
+def plot_run(run, module, out_dir, markers=("LKNE", "LANK", "RTOE"), seconds: float = 3.0):
+    """Two small PNGs in out_dir: tracked vs real trajectories (z and x of ``markers`` over the
+    first ``seconds``) and the per-frame marker error (median and max over markers) of the run."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    case, T = run.case, int(seconds * run.case.fps)
+    t = np.arange(case.n_frames) / case.fps
+    fig, axes = plt.subplots(2, 1, figsize=(7.0, 4.6), sharex=True, dpi=90)
+    for k, name in enumerate(markers):
+        i = list(module.MARKER_NAMES).index(name)
+        for ax, c in zip(axes, (2, 0)):
+            ax.plot(t[:T], case.markers_true[:T, i, c], color=f"C{k}", lw=2.2, alpha=0.45,
+                    label=f"{name} real" if c == 2 else None)
+            ax.plot(t[:T], run.estimates["track"][:T, i, c], color=f"C{k}", lw=0.9, ls="--",
+                    label=f"{name} tracked" if c == 2 else None)
+    axes[0].set_ylabel("z (m)"), axes[1].set_ylabel("x (m)"), axes[1].set_xlabel("time (s)")
+    axes[0].legend(ncol=3, fontsize=7, loc="upper right")
+    axes[0].set_title(f"{run.trial.name}, {run.rig}: tracked (model) vs real markers", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out_dir / f"realdata_{run.trial.name}_{run.rig}_traj.png")
+    plt.close(fig)
+    _plot_error(run, t, out_dir, plt)
+
+
+def _plot_error(run, t, out_dir: Path, plt) -> None:
+    fig, ax = plt.subplots(figsize=(7.0, 2.4), dpi=90)
+    for k, (method, E) in enumerate(run.estimates.items()):
+        d = np.linalg.norm(E - run.case.markers_true, axis=2) * 1e3
+        with np.errstate(all="ignore"):
+            ax.plot(t, np.nanmedian(d, axis=1), color=f"C{k}", lw=1.0, label=f"{method} median")
+            ax.plot(t, np.nanmax(d, axis=1), color=f"C{k}", lw=0.6, alpha=0.5, ls=":")
+    ax.set_yscale("log"), ax.set_ylabel("error (mm)"), ax.set_xlabel("time (s)")
+    ax.legend(fontsize=7, ncol=3, loc="upper right")
+    ax.set_title(f"{run.trial.name}, {run.rig}: per-frame marker error (dotted: max)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out_dir / f"realdata_{run.trial.name}_{run.rig}_error.png")
+    plt.close(fig)

@@ -337,7 +337,7 @@ class Associator:
         labels = _link_markers(fp, N)
         fits = (1.0 + counts.max(axis=0)) ** M <= self.max_combinations
         fits &= self.tables
-        if fits.all() and labels.size == np.unique(labels).size:
+        if fits.all() and np.array_equal(labels, np.arange(N)):       # nothing coupled
             return np.arange(N), [], []
         groups: dict[int, list[int]] = {}
         for n in range(N):

@@ -20,7 +20,7 @@ FIGURES = {"stick_figure.png", "markers_xyz.png", "error.png", "coverage.png",
 @pytest.fixture(scope="module")
 def demo(tmp_path_factory):
     out = tmp_path_factory.mktemp("demo") / "demo_out"
-    assert main(["demo", "--duration", "1.5", "--out", str(out), "--quiet"]) == 0
+    assert main(["demo", "--duration", "1", "--out", str(out), "--quiet"]) == 0
     return out
 
 
@@ -28,7 +28,7 @@ def test_demo_writes_every_file(demo):
     assert {p.name for p in demo.iterdir()} == PROMISED
     assert {p.name for p in (demo / "figures").iterdir()} == FIGURES
     metrics = json.loads((demo / "metrics.json").read_text())
-    assert metrics["frames"] == 90
+    assert metrics["frames"] == 60
     assert metrics["rmse_mm"] < 20 and metrics["association_accuracy"] > 0.95
     report = json.loads((demo / "report.json").read_text())
     assert report["settings"]["motion"] == "walking" and report["settings"]["filter"] == "ekf"
@@ -43,7 +43,7 @@ def test_report_html_is_self_contained(demo):
 
 def test_report_deterministic_apart_from_figures(demo, tmp_path):
     out = tmp_path / "again"
-    assert main(["demo", "--duration", "1.5", "--out", str(out), "--quiet"]) == 0
+    assert main(["demo", "--duration", "1", "--out", str(out), "--quiet"]) == 0
     strip = lambda p: re.sub(r"base64,[A-Za-z0-9+/=]+", "", (p / "report.html").read_text())
     a, b = strip(demo), strip(out)
     a = re.sub(r"\d+ frames/s|frames per second</th><td>[^<]*|fps</th><td[^>]*>[^<]*|timings[^<]*</th><td[^>]*>[^<]*", "", a)

@@ -67,6 +67,20 @@ def test_stick_figure(data, tmp_path):
         stick_figure(data, tmp_path / "s2.png", n_poses=0)
 
 
+def test_stick_figure_window_and_film_strip(data, tmp_path):
+    from dataclasses import replace
+    from gamodel.plots import stick_figure
+    from gamodel.plots.stick import _pose_frames, _spread_step
+    frames = _pose_frames(data, 4, (0.5, 1.0))
+    assert len(frames) == 4 and data.times[frames].min() >= 0.5 and data.times[frames].max() <= 1.0
+    assert _spread_step(data, _pose_frames(data, 8)) == 0.0  # walking travels: no offsets
+    still = data.est - data.est[:, :1, :] + np.array([0.0, 0.0, 1.0])  # pinned in place
+    assert _spread_step(replace(data, est=still), _pose_frames(data, 8)) > 0
+    check_png(stick_figure(data, tmp_path / "w.png", window=(0.2, 0.9)))
+    with pytest.raises(InputError):
+        stick_figure(data, tmp_path / "w2.png", window=(1.0, 0.5))
+
+
 def test_stick_figure_from_markers_only(data, tmp_path):
     """Without state.csv the rods come from the markers."""
     from dataclasses import replace
@@ -176,7 +190,8 @@ def test_plot_command(run_dirs, tmp_path, capsys):
     names = sorted(p.name for p in out.iterdir())
     assert names == sorted(["stick_figure.png", "markers_xyz.png", "coverage.png", "error.png",
                             "detection_probability.png", "camera_cam_1.png", "camera_cam_2.png",
-                            "camera_cam_3.png"])
+                            "camera_cam_3.png", "report.html"])
+    assert (out / "report.html").read_text().count("data:image/png;base64,") == 8
     assert main(["plot", str(run), "--out", str(out), "--quiet"]) == 2  # exists, no --overwrite
     assert main(["plot", str(run), "--out", str(tmp_path / "f2"), "--frame", "9999"]) == 2
     assert "--frame" in capsys.readouterr().err

@@ -26,6 +26,9 @@ def add_parser(subparsers) -> None:
                    help="camera name or index for the per-camera and P_D figures (default: all / automatic)")
     p.add_argument("--frame", type=int, default=None, help="frame for the per-camera, P_D and sample figures")
     p.add_argument("--limb", default=None, help="limb for the particle histograms (default: the first)")
+    p.add_argument("--window", default=None, metavar="START:STOP",
+                   help="seconds shown by the stick figure (default: the whole run, or 2 s for a subject in place)")
+    p.add_argument("--no-report", action="store_true", help="do not write report.html beside the figures")
     p.add_argument("--quiet", action="store_true", help="print nothing on success")
     p.set_defaults(run=run)
 
@@ -36,15 +39,40 @@ def _camera(value):
     return int(value) if str(value).isdigit() else str(value)
 
 
+def _window(text):
+    if text is None:
+        return None
+    try:
+        a, b = (float(v) for v in str(text).split(":"))
+    except ValueError:
+        raise InputError(f"must be START:STOP in seconds such as 0:2.5 (got {text!r})", key="--window") from None
+    if not a < b:
+        raise InputError(f"START must be < STOP (got {text!r})", key="--window")
+    return a, b
+
+
+def write_html(folder: Path, data, paths, title: str) -> Path:
+    """report.html beside the figures: the run's settings, its metrics, every figure."""
+    from gamodel.plots import figure_title
+    from gamodel.report import headline, write_report
+    metrics = dict(data.metrics)
+    shown = (headline(metrics) | {"all": metrics}) if metrics else {}
+    figs = [(p, figure_title(p.name)) for p in paths]
+    return write_report(folder / "report.html", title, data.report.get("settings") or {}, shown, figs)
+
+
 def run(args) -> int:
     from gamodel import io
     from gamodel.plots import load_run, plot_run
+    window = _window(args.window)
     data = load_run(args.run_dir, args.truth)
     out = args.out or args.run_dir / "figures"
     if args.frame is not None and not 0 <= args.frame < data.T:
         raise InputError(f"must be a frame in 0..{data.T - 1} (got {args.frame})", key="--frame")
     with io.output_dir(out, overwrite=args.overwrite) as tmp:
-        paths = plot_run(data, tmp, _camera(args.camera), args.frame, args.limb)
+        paths = plot_run(data, tmp, _camera(args.camera), args.frame, args.limb, window)
+        if not args.no_report:
+            write_html(tmp, data, paths, f"gamodel run {args.run_dir.name}")
     if not args.quiet:
         print(f"wrote {len(paths)} figures to {out}: {', '.join(p.name for p in paths)}", file=sys.stderr)
     return 0

@@ -31,8 +31,8 @@ FIGURES = {
 }
 
 
-def _figure_jobs(data: RunData, camera, frame, limb):
-    jobs = [("stick_figure.png", lambda p: stick_figure(data, p)),
+def _figure_jobs(data: RunData, camera, frame, limb, window=None):
+    jobs = [("stick_figure.png", lambda p: stick_figure(data, p, window=window)),
             ("markers_xyz.png", lambda p: marker_trajectories(data, p)),
             ("coverage.png", lambda p: coverage_timeline(data, p))]
     if data.truth is not None:
@@ -50,14 +50,15 @@ def _figure_jobs(data: RunData, camera, frame, limb):
     return jobs
 
 
-def plot_run(data: RunData, out_dir, camera=None, frame=None, limb=None) -> list:
+def plot_run(data: RunData, out_dir, camera=None, frame=None, limb=None, window=None) -> list:
     """Draw every figure the run has the inputs for into ``out_dir`` (must exist); returns
     the written paths in a fixed order. ``camera`` (index or name), ``frame`` and ``limb``
-    choose what the per-camera, P_D and particle figures show (None = a sensible default)."""
+    choose what the per-camera, P_D and particle figures show, ``window`` (start, stop) s the
+    stick figure's times (None = a sensible default)."""
     out_dir = Path(out_dir)
     if not out_dir.is_dir():
         raise InputError("figure folder does not exist", file=str(out_dir))
-    return [fn(out_dir / name) for name, fn in _figure_jobs(data, camera, frame, limb)]
+    return [fn(out_dir / name) for name, fn in _figure_jobs(data, camera, frame, limb, window)]
 
 
 def figure_title(name: str) -> str:

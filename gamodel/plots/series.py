@@ -45,7 +45,9 @@ def marker_trajectories(data, path):
         axes[-1, c].set_xlabel("time (s)")
     fig.legend(*axes[0, 0].get_legend_handles_labels(), loc="upper right", ncol=4, frameon=False)
     fig.suptitle(f"{data.module.MODEL_NAME}: marker positions over time", x=0.02, ha="left")
-    fig.tight_layout(rect=(0, 0, 1, 0.975))
+    top = 1.0 - 0.75 / fig.get_figheight()
+    fig.subplots_adjust(left=0.08, right=0.99, top=top, bottom=0.45 / fig.get_figheight(),
+                        hspace=0.3, wspace=0.2)
     return save(fig, path)
 
 

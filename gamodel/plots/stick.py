@@ -50,38 +50,64 @@ def _equal_axes(ax, pts: np.ndarray, zoom: float = 1.05) -> None:
     ax.set_zlabel("z (m)")
 
 
-def _pose_frames(data, n_poses: int) -> np.ndarray:
+def _pose_frames(data, n_poses: int, window=None) -> np.ndarray:
     ok = np.isfinite(data.est).all(axis=(1, 2)) if data.est is not None else np.zeros(data.T, bool)
+    if window is not None:
+        t0, t1 = window
+        if not t0 < t1:
+            raise InputError(f"must be (start, stop) seconds with start < stop (got {window})", key="window")
+        ok &= (data.times >= t0) & (data.times <= t1)
     idx = np.flatnonzero(ok)
     if idx.size == 0:
-        raise InputError("the run has no tracked frame to draw")
+        raise InputError("the run has no tracked frame to draw" + (" in that window" if window else ""))
     return idx[np.unique(np.linspace(0, idx.size - 1, min(n_poses, idx.size)).round().astype(int))]
 
 
-def stick_figure(data, path, n_poses: int = 8, elev: float = 18.0, azim: float = -65.0):
-    """Tracked stick figure at ``n_poses`` regular times, grey to black; truth faint behind."""
+def _spread_step(data, frames) -> float:
+    """Offset (m, along x) between successive poses of a subject that stays in place (its mean
+    marker travels less than one pose's width), so the poses do not pile up; else 0."""
+    X = data.est[frames]
+    travel = np.ptp(np.nanmean(X, axis=1)[:, :2], axis=0).max()
+    width = float(np.nanmax(np.ptp(X[:, :, :2], axis=1)))
+    if len(frames) < 2 or travel > width:
+        return 0.0
+    return round(max(0.4, 1.1 * width), 1)
+
+
+def stick_figure(data, path, n_poses: int = 8, window=None, elev: float = 18.0, azim: float = -65.0):
+    """Tracked stick figure at ``n_poses`` regular times in ``window`` = (start, stop) s, grey to
+    black; truth faint behind. Default window: the whole run, or for a subject that stays in
+    place (golf, tap dance) its first 2 s, the poses set side by side along x (a film strip)."""
     if n_poses < 1:
         raise InputError(f"must be >= 1 (got {n_poses})", key="n_poses")
-    frames = _pose_frames(data, n_poses)
+    frames = _pose_frames(data, n_poses, window)
+    step = _spread_step(data, frames)
+    if step and window is None:  # in place: a film strip of the first 2 s
+        first = data.times[frames[0]]
+        frames = _pose_frames(data, n_poses, (first, first + 2.0))
+        step = _spread_step(data, frames) or step
     mod, colours = data.module, marker_colours(data.module.N_MARKER)
     fig = plt.figure(figsize=(10, 6))
     ax = fig.add_axes((0.0, 0.0, 0.80, 0.92), projection="3d")
     shades = plt.get_cmap("Greys")(np.linspace(0.35, 1.0, len(frames)))
     pts = []
-    for shade, k in zip(shades, frames):
+    for i, (shade, k) in enumerate(zip(shades, frames)):
+        shift = np.array([i * step, 0.0, 0.0])
         if data.truth is not None and np.isfinite(data.truth[k]).all():
             tr = (_rods(mod, data.truth_q[k], None) if data.truth_q is not None
                   else _marker_rods(mod, data.truth[k]))
-            _draw_pose(ax, tr, None, TRUTH_COLOUR, 4.0, 0.25, z=1)
+            _draw_pose(ax, tr + shift, None, TRUTH_COLOUR, 4.0, 0.25, z=1)
         rods = (_rods(mod, data.q[k], data.params) if data.q is not None and np.isfinite(data.q[k]).all()
                 else _marker_rods(mod, data.est[k]))
-        _draw_pose(ax, rods, data.est[k], shade, 2.0, 1.0, colours)
-        pts += [rods.reshape(-1, 3), data.est[k]]
+        _draw_pose(ax, rods + shift, data.est[k] + shift, shade, 2.0, 1.0, colours)
+        pts += [rods.reshape(-1, 3) + shift, data.est[k] + shift]
     _equal_axes(ax, np.concatenate(pts))
     ax.view_init(elev=elev, azim=azim)
     _pose_legend(fig, data, frames, shades)
-    fig.suptitle(f"{mod.MODEL_NAME}: tracked pose every {(frames[1] - frames[0]) / data.fps if len(frames) > 1 else 0:.2f} s "
-                 f"({frames[0] / data.fps:.2f}-{frames[-1] / data.fps:.2f} s), darker = later")
+    every = (frames[1] - frames[0]) / data.fps if len(frames) > 1 else 0.0
+    note = f"; poses set {step:g} m apart along x" if step else ""
+    fig.suptitle(f"{mod.MODEL_NAME}: tracked pose every {every:.2f} s ({frames[0] / data.fps:.2f}-"
+                 f"{frames[-1] / data.fps:.2f} s), darker = later{note}")
     return save(fig, path)
 
 

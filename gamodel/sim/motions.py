@@ -56,8 +56,9 @@ def periodic_curve(keys, scale: float = 1.0):
 def _frames(fps: float, duration: float) -> np.ndarray:
     """Frame times (T,) s, T = round(duration * fps); InputError for non-positive values."""
     from gamodel.errors import InputError
-    if not fps > 0 or not duration > 0:
-        raise InputError(f"fps and duration must be > 0 (got fps={fps}, duration={duration})")
+    if not fps > 0 or not duration > 0 or int(round(duration * fps)) < 1:
+        raise InputError(f"fps and duration must give at least one frame (got fps={fps}, "
+                         f"duration={duration})")
     return np.arange(int(round(duration * fps))) / float(fps)
 
 

@@ -13,8 +13,11 @@ nearest to the merged position (ties: the lower marker index); a merge of only f
 reflections stays a false alarm. Labels are marker indices, -1 for false alarms/reflections.
 
 Counts: ``true`` marker rows emitted, ``outside`` (behind / outside the image), ``occluded``,
-``dropped`` (missed with 1 - p_detect), ``false`` false-alarm and reflection rows emitted,
-``merged`` rows removed by merging (of which ``merged_markers`` were marker detections).
+``dropped`` (missed with 1 - p_detect, or pushed out of the image by the noise), ``false``
+false-alarm and reflection rows emitted, ``merged`` rows removed by merging (of which
+``merged_markers`` were marker detections); true + merged_markers + occluded + dropped +
+outside = frames x cameras x markers. Random draws use numpy's default_rng([seed, 0x5D]) in a
+fixed order, so a seed fixes the whole take.
 """
 
 from __future__ import annotations

@@ -366,15 +366,12 @@ class Associator:
     def _lone_lists(self, tot, tup):
         """Per-marker sorted top-n lists [(cost, j)] and the tuples (n, k, M) they index."""
         k = min(self.n_best, tot.shape[1])
-        if tot.shape[1] > k:
-            idx = np.argpartition(tot, k - 1, axis=1)[:, :k]
-            best = np.take_along_axis(tot, idx, axis=1)
-        else:
-            idx, best = np.broadcast_to(np.arange(k), tot.shape), tot
-        order = np.argsort(best, axis=1, kind="stable")
-        idx, best = np.take_along_axis(idx, order, 1), np.take_along_axis(best, order, 1)
-        lists = [[(t, j) for j, t in enumerate(b) if t < np.inf] for b in best.tolist()]
-        return lists, np.take_along_axis(tup, idx[:, :, None], axis=1)
+        r = np.arange(tot.shape[0])[:, None]
+        idx = np.argpartition(tot, k - 1, axis=1)[:, :k] if tot.shape[1] > k else \
+            np.broadcast_to(np.arange(k), tot.shape)
+        idx = idx[r, np.argsort(tot[r, idx], axis=1, kind="stable")]
+        lists = [[(t, j) for j, t in enumerate(b) if t < np.inf] for b in tot[r, idx].tolist()]
+        return lists, tup[r, idx]
 
     def _coupled_part(self, tot, tup, markers):
         """Sorted list [(cost, (markers, assign (M, n_b)))] of a coupled group from its tables."""

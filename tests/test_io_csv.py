@@ -129,22 +129,22 @@ def test_detections_speed_100k_rows(tmp_path):
     det = Detections.from_arrays(rng.integers(0, 6000, n), rng.integers(0, 3, n),
                                  rng.uniform(0, 1000, (n, 2)), CAMS)
     path = tmp_path / "big.csv"
-    t0 = time.perf_counter()
+    t0 = time.process_time()  # CPU time: robust to other jobs sharing the machine
     write_detections(path, det)
-    t1 = time.perf_counter()
+    t1 = time.process_time()
     back = read_detections(path, CAMS)
-    t2 = time.perf_counter()
+    t2 = time.process_time()
     assert len(back) == n
-    assert t1 - t0 < 2.0 and t2 - t1 < 2.5  # ~0.3 s and ~0.6 s on an idle 2-core machine
+    assert t1 - t0 < 1.0 and t2 - t1 < 1.2  # measured ~0.2 s and ~0.35 s CPU
 
 
 def test_huge_frame_get_is_fast():
     n = 10_000
     det = Detections.from_arrays(np.full(n, 7), np.zeros(n, int), np.random.default_rng(0).uniform(0, 9, (n, 2)), CAMS)
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     for _ in range(1000):
         assert det.get(7, 0).shape == (n, 2)
-    assert time.perf_counter() - t0 < 0.5
+    assert time.process_time() - t0 < 0.5
 
 
 def test_markers_round_trip_with_nan(tmp_path):

@@ -285,8 +285,10 @@ class Associator:
         (marker expected in the image); detections: list of M arrays (Q_m, 2) px;
         cams_packed (M, 21); image_sizes (M, 2) (width, height) px.
         Returns a list of :class:`JointHypothesis`, best first, probs summing to 1.
-        ``last_timings`` then holds seconds per stage: gate, independent (option tables and
-        their P_R), kbest (coupled blocks: Murty + combinations), merge, total.
+        ``last_timings`` then holds seconds per stage: gate (gating and costs), independent
+        (per-marker tuple tables, their P_R and the coupled groups), kbest (groups on the Murty
+        path: per-camera k-best + combinations), merge, combine (all after gating), total; and
+        the counts n_coupled, n_blocks (Murty-path groups).
         """
         t0 = time.perf_counter()
         valid = np.asarray(valid, dtype=bool)

@@ -53,14 +53,14 @@ def test_smooth_no_jumps(takes, name, bound, fps_tol):
     assert np.abs(fine[::2] - Q).max() < fps_tol    # tap_dance: floor lift filtered per frame
 
 
-@pytest.mark.parametrize("name", ["walking", "tap_dance"])
-def test_knees_and_feet(takes, name):
+@pytest.mark.parametrize("name,hover", [("walking", 0.01), ("tap_dance", 0.01)])
+def test_knees_and_feet(takes, name, hover):
     mod, Q = takes[name]
     for side in "lr":
         assert col(mod, Q, f"{side}_shank_angle").min() >= 0.0      # never hyperextends
     clear = M.floor_clearance(mod, Q)
     assert clear.min() > -1e-6                                      # never through the floor
-    assert clear.min(axis=1).max() < 0.05                           # some foot near it (tap: hops)
+    assert clear.min(axis=1).max() < hover                          # some foot always near it
     assert np.median(clear.min(axis=1)) < 0.01
 
 

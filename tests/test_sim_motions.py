@@ -179,3 +179,17 @@ def test_legs_do_not_pass_through_each_other(takes, name):
             i, j = names.index(f"l_{a}"), names.index(f"r_{b}")
             d, _, _ = segment_closest(J[:, ends[i, 0]], J[:, ends[i, 1]], J[:, ends[j, 0]], J[:, ends[j, 1]])
             assert (d > radii[i] + radii[j] - 0.01).all(), f"l_{a} goes through r_{b}"
+
+
+@pytest.mark.parametrize("name", sorted(M.MOTIONS))
+def test_every_seed_is_valid(name):
+    """Subject variation never breaks limits, the floor or marker separation."""
+    model_name, fn = M.MOTIONS[name]
+    mod = model.load(model_name)
+    for seed in range(1, 6):
+        Q = fn(mod, fps=30, duration=6.0, seed=seed)
+        assert ((Q >= mod.LIMITS[:, 0] - 1e-12) & (Q <= mod.LIMITS[:, 1] + 1e-12)).all()
+        if model_name == "two_legs":
+            assert M.floor_clearance(mod, Q).min() > -1e-6
+        X = mod.markers_batch(Q)
+        assert (np.linalg.norm(X[:, :, None] - X[:, None], axis=-1) + np.eye(mod.N_MARKER)).min() > 0.03

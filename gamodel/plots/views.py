@@ -18,17 +18,25 @@ def _tracked(data, k: int) -> bool:
 
 
 def predicted_state(data, k: int):
-    """(q, P, exact) for frame k: the EKF's own prediction and covariance (S, S) when the run
-    kept them (exact = True); otherwise frame k - 1 moved on by its rates (state.csv's ``_dot``
-    columns) with a diagonal covariance from its std (exact = False; the estimate of frame k
-    itself when frame k - 1 was not tracked)."""
+    """(q, P, kind) for frame k. kind "ekf": the EKF's own prediction and covariance (S, S)
+    (a run that kept them); otherwise frame k - 1 moved on by its rates (state.csv's ``_dot``
+    columns) with P the weighted covariance of its particles (kind "particles", a particle
+    filter run that kept its samples) or diagonal from its std (kind "diagonal"); the estimate
+    of frame k itself when frame k - 1 was not tracked."""
     if data.P_pred is not None and np.isfinite(data.P_pred[k]).all():
-        return data.q_pred[k], data.P_pred[k], True
+        return data.q_pred[k], data.P_pred[k], "ekf"
     j = k - 1 if k > 0 and _tracked(data, k - 1) else k
     rate = data.qdot[j] if data.qdot is not None and j < k else np.zeros(data.module.N_STATE)
     q = data.q[j] + np.nan_to_num(rate) / data.fps
+    if data.samples and j < len(data.samples):
+        X, w = (np.asarray(a, float) for a in data.samples[j])
+        return q, np.cov(X[:, :data.module.N_STATE], rowvar=False, aweights=w / w.sum()), "particles"
     std = data.q_std[j] if data.q_std is not None else np.zeros(data.module.N_STATE)
-    return q, np.diag(np.nan_to_num(std) ** 2), False
+    return q, np.diag(np.nan_to_num(std) ** 2), "diagonal"
+
+
+GATE_NOTE = {"ekf": "", "particles": " (from the particles' covariance)",
+             "diagonal": " (approx.: diagonal state covariance)"}
 
 
 def gate_ellipses(module, cam, q, P, p, gate_prob: float = GATE_PROB):
@@ -97,7 +105,7 @@ def _frame_inputs(data, camera, frame):
     return m, k
 
 
-def _draw_frame(ax, data, m, k, q, P, exact) -> None:
+def _draw_frame(ax, data, m, k, q, P, kind) -> None:
     from matplotlib.patches import Ellipse
     mod, cam, colours = data.module, data.cams[m], marker_colours(data.module.N_MARKER)
     uv, ell = gate_ellipses(mod, cam, q, P, data.params)
@@ -107,7 +115,7 @@ def _draw_frame(ax, data, m, k, q, P, exact) -> None:
     assign = data.assign[k, m] if data.assign is not None else np.full(mod.N_MARKER, -1)
     for n, name in enumerate(mod.MARKER_NAMES):
         ax.add_patch(Ellipse(uv[n], ell[n, 0], ell[n, 1], angle=ell[n, 2], facecolor="none",
-                             edgecolor=colours[n], lw=1.0, ls="-" if exact else "--", zorder=3))
+                             edgecolor=colours[n], lw=1.0, ls="--" if kind == "diagonal" else "-", zorder=3))
         ax.plot(*uv[n], "+", color=colours[n], ms=9, mew=1.5, zorder=4, label=name)
         if 0 <= assign[n] < len(dets):
             ax.plot(*np.c_[uv[n], dets[assign[n]]], color=colours[n], lw=1.6, zorder=4)
@@ -124,10 +132,10 @@ def camera_frame(data, path, camera=0, frame=None):
     from matplotlib.patches import Rectangle
     m, k = _frame_inputs(data, camera, frame)
     cam = data.cams[m]
-    q, P, exact = predicted_state(data, k)
+    q, P, kind = predicted_state(data, k)
     fig, (full, ax) = plt.subplots(1, 2, figsize=(13, 6.2), gridspec_kw={"width_ratios": [1, 1.15]})
-    uv, ell = _draw_frame(ax, data, m, k, q, P, exact)
-    _draw_frame(full, data, m, k, q, P, exact)
+    uv, ell = _draw_frame(ax, data, m, k, q, P, kind)
+    _draw_frame(full, data, m, k, q, P, kind)
     reach = np.abs(ell[:, :2]).max(axis=1, keepdims=True) / 2
     _image_axes(ax, cam, np.concatenate([uv - reach, uv + reach]))
     w, h = cam.size
@@ -139,7 +147,7 @@ def camera_frame(data, path, camera=0, frame=None):
     full.set_title(f"whole image {w} x {h} px (dotted: zoomed area)")
     full.set_xlabel("u (px)")
     full.set_ylabel("v (px)")
-    gate = f"{100 * GATE_PROB:.2f} % gate" + ("" if exact else " (approx.: diagonal state covariance)")
+    gate = f"{100 * GATE_PROB:.2f} % gate" + GATE_NOTE[kind]
     ax.set_title(f"zoom: + predicted marker, ellipse = {gate},\nline = chosen association", fontsize=9)
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
     fig.suptitle(f"{cam.name}, frame {k} (t = {k / data.fps:.2f} s): "

@@ -356,7 +356,9 @@ def main(quick: bool = False, plots=None) -> int:
                          f"cameras, {len(run.case.clutter)} clutter markers, started from "
                          f"{run.init}; detections {c['true']} true, {c['clutter']} clutter, "
                          f"{c['false_alarms']} false alarms, {c['occluded']} occluded, "
-                         f"{c['outside']} outside the image")
+                         f"{c['outside']} outside the image; placement rotate_z "
+                         f"{run.case.placement.rotate_z_deg:.1f} deg, shift "
+                         f"{np.round(run.case.placement.shift, 3).tolist()} m")
         per = ", ".join(f"{n} {e:.1f}" for n, e in zip(module.MARKER_NAMES, sub.per_marker))
         notes.append(f"{trial.name} subject fit RMS {sub.rms:.2f} mm; per marker (mm): {per}")
     print(format_table(rows))

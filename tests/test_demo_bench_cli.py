@@ -60,3 +60,25 @@ def test_markdown_table():
     md = format_markdown([{"suite": "a", "x": 1.23456, "note": "n"}, {"suite": "b", "y": None}])
     assert md.splitlines()[0] == "| suite | x | y | note |"
     assert md.splitlines()[2] == "| a | 1.23 | - | n |"
+
+
+def test_tracking_suite_adapter(monkeypatch, capsys):
+    """A suite exposing MOTIONS / METHODS / run_method / acceptance becomes table rows."""
+    seen = []
+    tr = types.ModuleType("gamodel.bench.tracking")
+    tr.MOTIONS = ("walking",)
+    tr.METHODS = (("EKF", {}, "full", False), ("NN+EKF", {}, "nn", False))
+    tr._initial_state = lambda case: (None, "auto")
+
+    def run_method(case, method, init):
+        seen.append((case.n_frames, method[0]))
+        return {"fps": 1500.0, "association_accuracy": 0.998, "rmse_mm": 2.5, "swaps": 0, "lost": 0}
+    tr.run_method = run_method
+    tr.acceptance = lambda results: [f"{m}: {sorted(r)}" for m, r in results.items()]
+    monkeypatch.setitem(sys.modules, "gamodel.bench.tracking", tr)
+    assert main(["bench", "--quick", "--only", "tracking"]) == 0
+    out = capsys.readouterr().out
+    assert seen == [(180, "EKF"), (180, "NN+EKF")]  # 3 s at 60 fps in quick mode
+    row = next(ln for ln in out.splitlines() if "NN+EKF" in ln and "walking" in ln)
+    assert "99.8" in row and "1500" in row and "2.5" in row
+    assert "walking: ['EKF', 'NN+EKF']" in out and "start-up: auto" in out

@@ -2,7 +2,8 @@
 
 Each suite ``gamodel.bench.<suite>`` gives its rows (dicts of column -> value) through, in this
 order of preference: ``rows(quick)``; ``main(quick)`` returning the rows (a list, or a dict
-with ``rows``); for the codegen suite, its ``generation_rows`` / ``speed_rows``. A suite whose
+with ``rows``); for the codegen suite its ``generation_rows`` / ``speed_rows``, for the tracking
+suite its ``run_method`` over ``MOTIONS`` x ``METHODS`` (then its acceptance lines). A suite whose
 ``main`` only prints is run with its output captured and shown under the table. The rows of all
 suites are printed as one table with the machine it ran on. --quick: short runs (< 1 minute).
 """
@@ -74,6 +75,34 @@ def codegen_rows(module, quick: bool) -> list:
     return out
 
 
+TRACK_COLUMNS = (("frames/s", "fps", 1.0), ("assoc %", "association_accuracy", 100.0),
+                 ("RMSE mm", "rmse_mm", 1.0), ("p95 mm", "p95_mm", 1.0), ("swaps", "swaps", None),
+                 ("swaps>2f", "swaps_over_2_frames", None), ("lost", "lost", None),
+                 ("pred us", "pred_us", 1.0), ("occl us", "occl_us", 1.0),
+                 ("assoc us", "assoc_us", 1.0), ("comb us", "comb_us", 1.0), ("upd us", "upd_us", 1.0))
+
+
+def _track_row(motion: str, label: str, r: dict) -> dict:
+    row = {"section": motion, "item": label}
+    for name, key, scale in TRACK_COLUMNS:
+        v = r.get(key)
+        row[name] = v if v is None or scale is None else float(v) * scale
+    return row
+
+
+def tracking_rows(module, quick: bool):
+    """(rows, acceptance text) from the tracking suite's MOTIONS x METHODS and run_method."""
+    from gamodel.sim.detections import simulate_case
+    results, rows, how = {}, [], "?"
+    for motion in module.MOTIONS:
+        case = simulate_case(motion, duration=3.0 if quick else 20.0, seed=0)
+        init, how = module._initial_state(case)
+        results[motion] = {m[0]: module.run_method(case, m, init) for m in module.METHODS}
+        rows += [_track_row(motion, label, r) for label, r in results[motion].items()]
+    text = "\n".join([f"start-up: {how} (initial state)", *module.acceptance(results)])
+    return rows, text
+
+
 def _suite_rows(module, suite: str, quick: bool):
     """(rows, captured text of a suite that only prints)."""
     import contextlib
@@ -82,6 +111,10 @@ def _suite_rows(module, suite: str, quick: bool):
         return rows_of(module.rows(quick=quick), suite), ""
     if suite == "codegen" and hasattr(module, "generation_rows") and hasattr(module, "speed_rows"):
         return rows_of(codegen_rows(module, quick), suite), ""
+    if suite == "tracking" and all(hasattr(module, a) for a in ("MOTIONS", "METHODS", "run_method",
+                                                                 "_initial_state", "acceptance")):
+        rows, text = tracking_rows(module, quick)
+        return rows_of(rows, suite), text
     buf = _io.StringIO()
     with contextlib.redirect_stdout(buf):
         result = module.main(quick=quick)

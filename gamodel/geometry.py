@@ -76,11 +76,11 @@ def occluded(cam_centres, markers, rod_a, rod_b, radii, exclude=None):
     cam_centres (M, 3), markers (N, 3), rod_a / rod_b (S, 3) metres, radii (S,) metres,
     exclude (N, S) bool (True: rod s is marker n's own and never hides it; None = nothing).
     Returns (M, N) bool. Marker n is hidden from camera m when some rod's capsule is in the
-    way in front of it: the sight segment passes within the rod's radius of the rod axis at a
-    point more than that radius in front of the marker ((1 - s) |X - C| > radius). So a rod
-    whose nearest approach is at or behind the marker never hides it, and neither does a rod
-    merely touching the marker (a skin marker beside a neighbouring limb, e.g. two hands on
-    one club), even when its capsule contains the marker.
+    way in front of it: the capsule (axis rod_a -> rod_b, radius r) meets the part of the
+    sight segment that lies more than r in front of the marker (camera -> X - r u, u the unit
+    viewing direction) and does not contain the marker itself. So a rod at or behind the
+    marker never hides it, and neither does a neighbouring limb touching the marker (a skin
+    marker inside another capsule, e.g. two hands on one club: the crude capsules overlap).
     """
     return occluded_batch(cam_centres, np.asarray(markers, float)[None],
                           np.asarray(rod_a, float)[None], np.asarray(rod_b, float)[None],
@@ -94,10 +94,13 @@ def occluded_batch(cam_centres, markers, rod_a, rod_b, radii, exclude=None):
     X = np.asarray(markers, float)[:, None, :, None, :]
     A = np.asarray(rod_a, float)[:, None, None, :, :]
     B = np.asarray(rod_b, float)[:, None, None, :, :]
-    d, s, _ = segment_closest(C, X, A, B)                      # (T, M, N, S)
     radii = np.asarray(radii, float)
-    ahead = (1.0 - s) * np.linalg.norm(X - C, axis=-1)           # m in front of the marker
-    hit = (d < radii) & (ahead > radii)
+    view = X - C                                                 # (T, M, N, 1, 3)
+    dist = np.linalg.norm(view, axis=-1, keepdims=True)
+    near = X - np.minimum(radii[:, None], dist) * view / np.maximum(dist, 1e-12)
+    d, _, _ = segment_closest(C, near, A, B)                     # (T, M, N, S)
+    inside, _, _ = segment_closest(X[:, :1], X[:, :1], A, B)     # (T, 1, N, S) marker to rod
+    hit = (d < radii) & (inside >= radii)
     if exclude is not None:
         hit &= ~np.asarray(exclude, bool)[None, None]
     return hit.any(axis=-1)

@@ -147,3 +147,14 @@ def test_rod_touching_the_marker_does_not_hide_it():
     cam, a, b, r = _rig()                                    # rod at x = 5, radius 0.05
     assert occluded(cam, np.array([[5.03, 0.0, 0.0]]), a, b, r).tolist() == [[False]]
     assert occluded(cam, np.array([[5.2, 0.0, 0.0]]), a, b, r).tolist() == [[True]]
+
+
+def test_rod_nearly_along_the_sight_line_hides():
+    """A rod lying almost along the line of sight, within its radius of it for a stretch in
+    front of the marker, hides it; its nearest approach is near the marker."""
+    cam = np.array([[0.0, 0, 0]])
+    a, b = np.array([[9.5, 0.03, 0.0]]), np.array([[9.9, 0.012, 0.0]])
+    assert occluded(cam, np.array([[10.0, 0, 0]]), a, b, np.array([0.05])).tolist() == [[True]]
+    # the same rod offset sideways beyond its radius along the whole stretch: visible
+    assert occluded(cam, np.array([[10.0, 0, 0]]), a + [0, 0.06, 0], b + [0, 0.06, 0],
+                    np.array([0.05])).tolist() == [[False]]

@@ -53,10 +53,6 @@ def rows_of(result, suite: str) -> list:
     return [{"suite": suite, **r} for r in rows]
 
 
-def _seconds(value) -> float | None:
-    return None if value is None else float(value)
-
-
 def codegen_rows(module, quick: bool) -> list:
     """Rows from the codegen suite's generation_rows / speed_rows (times in ms)."""
     out = []

@@ -8,7 +8,6 @@ metrics.json, figures/*.png and report.html (one self-contained page).
 
 from __future__ import annotations
 
-import sys
 import time
 from pathlib import Path
 

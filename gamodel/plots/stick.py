@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from gamodel.errors import InputError
-from gamodel.plots.style import TRUTH_COLOUR, marker_colours, need, plt, save
+from gamodel.plots.style import TRUTH_COLOUR, marker_colours, plt, save
 
 
 def _rods(module, q: np.ndarray, p) -> np.ndarray:

@@ -336,6 +336,18 @@ def run_trial(trial: Trial, quick: bool = False, rigs=("ring3", "qualisys4"), lo
     return runs, sub
 
 
+def rows(quick: bool = False) -> list[dict]:
+    """Every table row (dicts) of every trial and rig, for ``gamodel bench``; [] without data."""
+    if not (SHARED / "mocap").is_dir():
+        return []
+    out = []
+    for trial in TRIALS:
+        runs, _ = run_trial(trial, quick, log=lambda *_: None)
+        module = module_for(trial)
+        out += [row for run in runs for row in rows_for(run, module)]
+    return out
+
+
 def main(quick: bool = False, plots=None) -> int:
     """Print the real-data table (and the subject-fit residuals per marker) for every trial;
     with ``plots`` (a folder), also write the plots of the first trial's runs there."""

@@ -21,7 +21,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from gamodel.errors import InputError
-from gamodel.geometry import segment_closest
+from gamodel.geometry import occluded_batch
 
 Y_UP_TO_Z_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
 DEFAULT_CAPSULE_RADIUS = 0.05  # metres
@@ -144,21 +144,17 @@ def auto_ring(X: np.ndarray, n: int, fov_deg: float = 60.0, size=(1280, 1024)):
 
 def hidden_by_capsules(centres, P, A, B, radii, chunk: int = 400) -> np.ndarray:
     """(T, M, K) bool: point P[t, k] hidden from camera m by a capsule A[t, s] - B[t, s] of
-    radius radii[s]. A capsule never hides a point inside it (the markers on that limb), and a
-    capsule with a missing end (NaN) hides nothing. P (T, K, 3), A/B (T, S, 3), centres (M, 3)."""
+    radius radii[s] (gamodel.geometry.occluded_batch: a capsule never hides a point inside it,
+    so a limb's own markers are hidden only by the far side of it and by other limbs). A capsule
+    with a missing end (NaN) hides nothing. P (T, K, 3), A/B (T, S, 3), centres (M, 3)."""
     T, K = P.shape[:2]
     out = np.zeros((T, len(centres), K), bool)
     if A.shape[1] == 0:
         return out
-    r = np.asarray(radii, float)
-    C = np.asarray(centres, float)[None, :, None, None, :]
     with np.errstate(invalid="ignore"):
         for lo in range(0, T, chunk):
-            Pc, Ac, Bc = P[lo:lo + chunk], A[lo:lo + chunk], B[lo:lo + chunk]
-            own, _, _ = segment_closest(Pc[:, :, None], Pc[:, :, None], Ac[:, None], Bc[:, None])
-            d, s, _ = segment_closest(C, Pc[:, None, :, None], Ac[:, None, None], Bc[:, None, None])
-            hit = (d < r) & (s < 1.0 - 1e-9) & ~(own <= r)[:, None]
-            out[lo:lo + chunk] = hit.any(axis=-1)
+            sl = slice(lo, lo + chunk)
+            out[sl] = occluded_batch(centres, P[sl], A[sl], B[sl], radii)
     return out
 
 

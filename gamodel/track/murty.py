@@ -261,10 +261,11 @@ def _kbest_options(options: list[list[tuple[int, float]]], k: int):
     parts = [_component_kbest(options, rows, k) for rows in comps]
     out = []
     for total, idx in merge_sums(parts, k):
-        cols = np.empty(n, dtype=int)
+        cols = [0] * n
         for rows, part, i in zip(comps, parts, idx):
-            cols[rows] = part[i][1]
-        out.append((cols, float(total)))
+            for r, c in zip(rows, part[i][1]):
+                cols[r] = c
+        out.append((np.array(cols, dtype=int), float(total)))
     return out
 
 
@@ -313,6 +314,12 @@ def k_best(cost: np.ndarray, k: int) -> list[tuple[np.ndarray, float]]:
     if cost.shape[0] > cost.shape[1]:
         return [(_invert(a, cost.shape[0]), t) for a, t in k_best(cost.T, k)]
     finite = np.isfinite(cost)
+    if finite.sum() <= 6 * cost.shape[0]:  # sparse: row option lists (no matrix slicing)
+        r, c = np.nonzero(finite)
+        options = [[] for _ in range(cost.shape[0])]
+        for ri, ci, x in zip(r.tolist(), c.tolist(), cost[r, c].tolist()):
+            options[ri].append((ci, x))
+        return [(a, t) for a, t in _kbest_options(options, k)]
     if finite.all(axis=0).any():  # one column reaches every row: a single component
         if np.prod(finite.sum(axis=1), dtype=float) > VEC_ENUM_LIMIT:
             return [(s, t) for s, t in _murty_lazy(cost, k)]

@@ -53,7 +53,7 @@ def test_smooth_no_jumps(takes, name, bound, fps_tol):
     assert np.abs(fine[::2] - Q).max() < fps_tol    # tap_dance: floor lift filtered per frame
 
 
-@pytest.mark.parametrize("name,hover", [("walking", 0.01), ("tap_dance", 0.01)])
+@pytest.mark.parametrize("name,hover", [("walking", 0.02), ("tap_dance", 0.01)])
 def test_knees_and_feet(takes, name, hover):
     mod, Q = takes[name]
     for side in "lr":

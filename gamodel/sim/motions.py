@@ -15,9 +15,9 @@ drive stays 0. The seed varies subject-level amplitudes and timing by a few perc
   3-stride walkway (the models have no whole-body heading, so it cannot turn round): the gait
   phase is tied to the distance walked, so the return pass is the time-reversed gait (which
   backward walking closely resembles, Thorstensson 1986), and the reversals happen at rest in
-  double support. The height of the origin is set so the lowest foot point (heel ~ ankle -
-  0.10 m, sole ~ toe - 0.02 m) touches the floor z = 0 (a smooth minimum, so the feet are never
-  below the floor and at most a few mm above it), which yields the vertical bob.
+  double support. The height of the origin puts the lowest foot point (heel ~ ankle - 0.10 m,
+  sole ~ toe - 0.02 m) on the floor z = 0, smoothed over the cycle (``height_profile``) so
+  the feet are never below the floor and at most ~15 mm above it; that is the vertical bob.
 - ``tap_dance`` (two_legs): 3-4 Hz shuffles, toe and heel taps, alternating legs, the left leg
   crossing in front of the right, origin nearly still.
 - ``golf`` (two_arms): address, backswing (0.7 s), downswing (0.25 s, hands and wrists at high
@@ -165,6 +165,24 @@ def stride_profile(module, amp, twist, harmonics: int = 2, n: int = 720):
     return stride, XY
 
 
+def height_profile(module, amp, twist, harmonics: int = 6, n: int = 720):
+    """Origin height over a gait cycle: the height that puts the lowest foot contact point on
+    the floor, smoothed to ``harmonics`` harmonics (realistic vertical accelerations instead of
+    jolts at every change of contact) and raised just enough that no foot goes below the floor
+    (feet then hover at most ~1.5 mm per harmonic dropped, ~14 mm here). Returns Z(phase) m."""
+    st = _gait_pose(module, np.arange(n) / n, amp, twist)           # a_z = 0
+    need = -floor_clearance(module, st.Q).min(axis=1)
+    spec = np.fft.rfft(need) / n
+    spec[harmonics + 1:] = 0.0
+    shift = max(0.0, float((need - np.fft.irfft(spec * n, n)).max())) + 1e-4   # grid margin
+    k = np.arange(len(spec))
+
+    def Z(phase):
+        e = np.exp(2j * np.pi * k * np.asarray(phase, float)[..., None])
+        return (spec[0].real + 2.0 * (spec[1:] * e[..., 1:]).real.sum(-1)) + shift
+    return Z
+
+
 def walking(module, fps: float = 60.0, duration: float = 20.0, seed: int = 0) -> np.ndarray:
     """Walking back and forth along X (see the module docstring). Returns Q (T, N_STATE)."""
     t, rng = _frames(fps, duration), np.random.default_rng(seed)
@@ -178,7 +196,7 @@ def walking(module, fps: float = 60.0, duration: float = 20.0, seed: int = 0) ->
     xy = progress(phase_l) - progress(0.05)
     st["a_x"] = xy[:, 0] - 1.5 * stride
     st["a_y"] = xy[:, 1] - (progress(np.linspace(0, 1, 100))[:, 1]).mean()
-    _stand_on_floor(module, st)
+    st["a_z"] = height_profile(module, amp, twist)(phase_l)
     return st.Q
 
 

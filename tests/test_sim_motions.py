@@ -193,3 +193,11 @@ def test_every_seed_is_valid(name):
             assert M.floor_clearance(mod, Q).min() > -1e-6
         X = mod.markers_batch(Q)
         assert (np.linalg.norm(X[:, :, None] - X[:, None], axis=-1) + np.eye(mod.N_MARKER)).min() > 0.03
+
+
+@pytest.mark.parametrize("name", sorted(M.MOTIONS))
+def test_origin_accelerations_are_human(takes, name):
+    """The trunk origin never jolts (|a''| < 2 g; walking's vertical bob is smooth)."""
+    mod, Q = takes[name]
+    acc = np.linalg.norm(np.diff(Q[:, :3], 2, axis=0), axis=1) * 60.0 ** 2
+    assert acc.max() < 20.0

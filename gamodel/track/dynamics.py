@@ -16,7 +16,8 @@ wrt ``q`` is the first ``N_STATE`` columns of the one wrt ``x``.
 Default: constant velocity for the origin. On the simulator's walking case the subject moves
 ~1.3 m/s, i.e. ~22 mm per frame at 60 fps, which a random walk predicts as zero displacement; the
 constant-velocity origin predicts it and keeps the innovation covariances (the association gates)
-small (measured in gamodel.bench.tracking; see docs/tracking.md).
+small. Measured (20 s, EKF, full association): walking 97.96 % association accuracy and 72 mm
+RMSE with the random walk, 100.0 % and 2.75 mm with constant velocity (docs/tracking.md).
 """
 
 from __future__ import annotations
@@ -28,7 +29,11 @@ from scipy.linalg import block_diag
 
 ORIGIN_MODES = ("random_walk", "constant_velocity")
 DEFAULT_ORIGIN = "constant_velocity"
-DEFAULT_ORIGIN_ACCEL = 4.0  # m/s^2, origin acceleration std for the constant-velocity option
+# m/s^2, origin acceleration std (constant-velocity origin). Chosen on the simulator's 20 s takes
+# (association accuracy, EKF): walking 99.38 / 99.96 / 100.0 % and golf 99.94 / 98.68 / 99.99 %
+# for 4 / 15 / 40 m/s^2 (a random-walk origin: 97.96 % and 18.6 %). The simulated hip height has
+# kinks of up to 55 m/s^2 where the stance foot changes; 40 covers them without widening gates much.
+DEFAULT_ORIGIN_ACCEL = 40.0
 
 
 @dataclass(frozen=True)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 from scipy.linalg import cho_factor, cho_solve
+from scipy.linalg.lapack import dpotrf, dpotrs
 
 
 class EKF:
@@ -41,17 +42,25 @@ class EKF:
         if len(z) == 0:
             self.y, self.nis = np.zeros(0), 0.0
             return
-        nh = H.shape[1]
-        PHt = self.P[:, :nh] @ H.T  # (n, m)
-        R = _as_matrix(R, len(z))
-        S = H @ PHt[:nh] + R
-        cho = cho_factor(S, lower=True, check_finite=False)
-        K = cho_solve(cho, PHt.T, check_finite=False).T  # (n, m)
+        nh, m = H.shape[1], len(z)
         y = np.asarray(z, dtype=float) - h
+        PHt = self.P[:, :nh] @ H.T  # (n, m)
+        scalar = np.ndim(R) == 0
+        S = H @ PHt[:nh]
+        if scalar:
+            S[np.diag_indices(m)] += float(R)
+        else:
+            S += _as_matrix(R, m)
+        L, info = dpotrf(S, lower=1, clean=0)
+        if info != 0:
+            raise np.linalg.LinAlgError("innovation covariance S is not positive definite")
+        sol, _ = dpotrs(L, np.column_stack([PHt.T, y]), lower=1)
+        K = sol[:, :-1].T  # (n, m) = P H^T S^-1
         self.x = self.x + K @ y
-        self.P = _joseph(self.P, K, H, R, self._I)
+        KRKt = float(R) * (K @ K.T) if scalar else K @ _as_matrix(R, m) @ K.T
+        self.P = _joseph(self.P, K, H, KRKt, self._I)
         self.y, self.S, self.K = y, S, K
-        self.nis = float(y @ cho_solve(cho, y, check_finite=False))
+        self.nis = float(y @ sol[:, -1])
 
 
 def _as_matrix(R, m: int) -> np.ndarray:
@@ -62,12 +71,13 @@ def _as_matrix(R, m: int) -> np.ndarray:
     return np.diag(R) if R.ndim == 1 else R
 
 
-def _joseph(P: np.ndarray, K: np.ndarray, H: np.ndarray, R: np.ndarray,
+def _joseph(P: np.ndarray, K: np.ndarray, H: np.ndarray, KRKt: np.ndarray,
             I: np.ndarray) -> np.ndarray:
-    """Joseph form (I - K H) P (I - K H)^T + K R K^T, symmetrised; H may cover the first columns."""
+    """Joseph form (I - K H) P (I - K H)^T + K R K^T (given as KRKt), symmetrised; H may cover
+    only the first columns."""
     A = I.copy()
     A[:, : H.shape[1]] -= K @ H
-    P = A @ P @ A.T + K @ R @ K.T
+    P = A @ P @ A.T + KRKt
     return 0.5 * (P + P.T)
 
 

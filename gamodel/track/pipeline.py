@@ -73,9 +73,9 @@ def pair_nis(d: np.ndarray, S: np.ndarray) -> np.ndarray:
     return (c * d[:, 0] ** 2 - 2 * b * d[:, 0] * d[:, 1] + a * d[:, 1] ** 2) / det
 
 
-def mean_nis(assign, dets, uv, S) -> float:
-    """Mean per-pair normalised innovation of the chosen pairs (expected 2), 0 if none."""
-    _, z, pairs = frame_pairs(assign, dets)
+def mean_nis(z, pairs, uv, S) -> float:
+    """Mean per-pair normalised innovation of chosen pairs (K, 2) with detections z (2K,)
+    (expected 2), 0 if none."""
     if len(pairs) == 0:
         return 0.0
     m, n = pairs[:, 0], pairs[:, 1]
@@ -132,8 +132,8 @@ class EKFStage(_Stage):
     def update(self, hyps, dets, uv, S):
         """Update with the best hypothesis; returns (assign (M, N), mean pair NIS)."""
         assign = hyps[0].assign if hyps else np.full((self.M, self.N), -1)
-        rows, z, _ = frame_pairs(assign, dets)
-        nis = mean_nis(assign, dets, uv, S)
+        rows, z, pairs = frame_pairs(assign, dets)
+        nis = mean_nis(z, pairs, uv, S)
         self.ekf.update(z, self._y[rows], self._H[rows], self.r_var)
         self._enforce_limits()
         return assign, nis
@@ -184,13 +184,14 @@ class PFStage(_Stage):
 
     def update(self, hyps, dets, uv, S):
         """Mixture update over every hypothesis; returns (best assign (M, N), mean pair NIS)."""
-        fh = []
-        for h in hyps:
+        fh, nis = [], 0.0
+        for i, h in enumerate(hyps):
             rows, z, pairs = frame_pairs(h.assign, dets)
             fh.append(Hypothesis(rows, z, float(h.prob), float(self._log_area[pairs[:, 0]].sum())))
+            nis = mean_nis(z, pairs, uv, S) if i == 0 else nis
         self.pf.update(self._Y, fh, self.r_var, self._H)
         assign = hyps[0].assign if hyps else np.full((self.M, self.N), -1)
-        return assign, mean_nis(assign, dets, uv, S)
+        return assign, nis
 
     @property
     def x(self):

@@ -63,22 +63,25 @@ def triangulate_normalised(xy: np.ndarray, P: np.ndarray, weights: np.ndarray | 
     return X
 
 
-def triangulate_lsq(xy: np.ndarray, P: np.ndarray, weights: np.ndarray) -> np.ndarray:
+def triangulate_lsq(xy: np.ndarray, P: np.ndarray, weights: np.ndarray,
+                    check: bool = True) -> np.ndarray:
     """Fast inhomogeneous DLT: the same rows with ``X_h = (X, 1)``, solved in closed form.
 
     xy (U, K, 2) normalised points, P (K, 3, 4), weights (U, K) (0 = view unused). Minimises
     ``sum w^2 |A [X; 1]|^2`` through the 3x3 normal equations (one batched solve, a relative
     ridge of 1e-12 keeps degenerate sets finite), for the association's many small sets.
-    Sets with fewer than two views are NaN. Returns X (U, 3) metres.
+    Sets with fewer than two views are NaN (``check=False``: the caller guarantees two views).
+    Returns X (U, 3) metres.
     """
     w = np.asarray(weights, dtype=float)
     rows = _dlt_rows(np.asarray(xy, dtype=float), P[None]) * w[..., None, None]
     A = rows.reshape(rows.shape[0], -1, 4)
     At = A[..., :3].transpose(0, 2, 1)
     G = At @ A[..., :3]
-    G += (1e-12 * np.trace(G, axis1=1, axis2=2))[:, None, None] * np.eye(3)
+    G += (1e-12 * (G[:, 0, 0] + G[:, 1, 1] + G[:, 2, 2]))[:, None, None] * np.eye(3)
     X = -np.linalg.solve(G, At @ A[..., 3:4])[..., 0]
-    X[(w > 0).sum(axis=1) < 2] = np.nan
+    if check:
+        X[(w > 0).sum(axis=1) < 2] = np.nan
     return X
 
 

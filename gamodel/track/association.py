@@ -98,18 +98,23 @@ class _Frame:
         views = tuples >= 0
         out = np.zeros(tuples.shape[0])
         multi = views.sum(axis=1) >= 2
-        if not multi.any():
-            return out
-        cams = list(cams)
-        t, v = tuples[multi], views[multi]
-        xy = self.xy[np.where(v, t + self.offset[cams], 0)]            # (U, K, 2)
-        P = self.P[cams]
-        X = triangulate_lsq(xy, P, v.astype(float))
-        Xc = np.einsum("kij,uj->uki", P[:, :, :3], X) + P[:, :, 3]
-        e = (Xc[..., :2] / Xc[..., 2:3] - xy) * self.f[cams]
-        r2 = np.where(v, e[..., 0] ** 2 + e[..., 1] ** 2, 0.0).sum(axis=1)
-        out[multi] = -0.5 * np.where(np.isnan(r2), 1e12, r2) / sigma ** 2
+        if multi.any():
+            out[multi] = self.log_pr_multi(tuples[multi], views[multi], cams, sigma)
         return out
+
+    def log_pr_multi(self, t: np.ndarray, v: np.ndarray, cams, sigma: float) -> np.ndarray:
+        """ln P_R (U,) of tuples t (U, K) with views v (U, K) bool, at least two per tuple."""
+        cams = list(cams)
+        if cams == list(range(self.P.shape[0])):
+            P, off, f = self.P, self.offset, self.f
+        else:
+            P, off, f = self.P[cams], self.offset[cams], self.f[cams]
+        xy = self.xy[np.where(v, t + off, 0)]                            # (U, K, 2)
+        X = triangulate_lsq(xy, P, v, check=False)
+        Xc = (X @ P[:, :, :3].reshape(-1, 3).T).reshape(t.shape + (3,)) + P[:, :, 3]
+        e = (Xc[..., :2] / Xc[..., 2:3] - xy) * f
+        r2 = np.where(v, (e * e).sum(axis=2), 0.0).sum(axis=1)
+        return -0.5 * np.where(np.isnan(r2), 1e12, r2) / sigma ** 2
 
 
 def _link_markers(fp, N):
@@ -361,8 +366,9 @@ class Associator:
         tot, tup = _grid(cost, det)
         M = cost.shape[0]
         if self.use_pr and M > 1:
-            ok = np.isfinite(tot) & ((tup >= 0).sum(axis=2) >= 2)
-            tot[ok] -= frame.log_pr(tup[ok], range(M), self.pr_sigma_px)
+            views = tup >= 0
+            ok = (tot < np.inf) & (views.sum(axis=2) >= 2)
+            tot[ok] -= frame.log_pr_multi(tup[ok], views[ok], range(M), self.pr_sigma_px)
         return tot, tup
 
     def _lone_lists(self, tot, tup):

@@ -1,0 +1,457 @@
+"""Subject fitting: poses q_t per frame and shared subject parameters p by nonlinear least squares.
+
+Two data kinds, one machinery (``scipy.optimize.least_squares``, method ``trf``, with the generated
+closed-form Jacobians, joint limits as bounds, a sparse Jacobian when many frames share p):
+
+- :func:`fit_3d` fits labelled 3D marker trajectories ``X (T, N_MARKER, 3)`` (metres, NaN gaps),
+  using ``markers`` / ``markers_jacobian`` / ``params_jacobian``;
+- :func:`fit_2d` fits labelled 2D detections through the generated ``measure``; the pixel
+  Jacobian wrt p is ``H[:, a] @ params_jacobian``, because every marker moves rigidly with the
+  origin a (``d marker / d a = I``), so the origin columns of H are exactly ``d uv / d X``.
+
+Residuals are normalised by a noise scale (``sigma``: metres for 3D, pixels for 2D) so that a
+robust loss (``loss="soft_l1"``, ``f_scale`` in sigmas) and a weak prior on p (``prior_sigma``,
+metres) combine consistently. Results report the RMS residual per marker in mm (3D) or px (2D).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.optimize import least_squares
+
+from gamodel.errors import InputError
+
+_INSIDE = 1e-6  # keep x0 this far inside the bounds (least_squares needs lb < x0 < ub)
+
+
+@dataclass
+class FitResult:
+    """Outcome of a fit.
+
+    Q: (T, N_STATE) poses; p: (N_PARAM,) subject parameters; per_marker: (N_MARKER,) RMS residual
+    per marker in ``unit`` (NaN when never observed); rms: overall RMS in ``unit``;
+    residuals: (T, N_MARKER) 3D distance (mm) or 2D image distance RMS over cameras (px), NaN
+    where unobserved; unit: "mm" or "px"; cost: final least-squares cost (normalised units).
+    """
+
+    Q: np.ndarray
+    p: np.ndarray
+    per_marker: np.ndarray
+    rms: float
+    residuals: np.ndarray
+    unit: str
+    cost: float
+    success: bool
+    nfev: int
+    message: str
+
+
+# ----------------------------------------------------------------------------- bounds
+
+
+def state_bounds(module) -> tuple[np.ndarray, np.ndarray]:
+    """Joint limits (N_STATE,) lower and upper, radians (+-inf for the origin), never equal."""
+    lim = np.asarray(module.LIMITS, dtype=float)
+    lo, hi = lim[:, 0].copy(), lim[:, 1].copy()
+    same = hi - lo < 1e-9
+    lo[same] -= 1e-6
+    hi[same] += 1e-6
+    return lo, hi
+
+
+def param_bounds(module) -> tuple[np.ndarray, np.ndarray]:
+    """Plausible ranges (N_PARAM,) for subject parameters, metres.
+
+    Lengths stay within [0.4, 2.5] x their YAML value (and > 1 mm); offsets within +-0.3 m of it.
+    """
+    p0 = np.asarray(module.DEFAULT_PARAMS, dtype=float)
+    is_len = np.array([n.endswith(".length") for n in module.PARAM_NAMES], dtype=bool)
+    lo = np.where(is_len, np.maximum(0.4 * p0, 1e-3), p0 - 0.3)
+    hi = np.where(is_len, np.maximum(2.5 * p0, 2e-3), p0 + 0.3)
+    return lo, hi
+
+
+def clip_inside(x: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """x clipped strictly inside [lo, hi] (same shapes, broadcastable)."""
+    span = np.where(np.isfinite(hi - lo), hi - lo, 1.0)
+    eps = np.minimum(_INSIDE, 0.25 * span)
+    return np.clip(x, lo + eps, hi - eps)
+
+
+def neutral_pose(module) -> np.ndarray:
+    """A q (N_STATE,) with the origin at 0 and every angle at 0 (or the limit midpoint if 0 is
+    outside the limits), radians."""
+    lo, hi = state_bounds(module)
+    q = np.zeros(module.N_STATE)
+    out = (q < lo) | (q > hi)
+    q[out] = 0.5 * (lo[out] + hi[out])
+    return q
+
+
+def _default_p(module, p):
+    return np.asarray(module.DEFAULT_PARAMS if p is None else p, dtype=float).copy()
+
+
+# ----------------------------------------------------------------------------- small dense LM
+
+
+def _robust(r, loss, f_scale):
+    """(cost, IRLS weights (len(r),)) for residuals r under 'linear' or 'soft_l1' (scale f_scale)."""
+    if loss == "linear":
+        return 0.5 * float(r @ r), np.ones_like(r)
+    if loss != "soft_l1":
+        raise InputError(f"loss must be linear or soft_l1 (got {loss!r})")
+    z = (r / f_scale) ** 2
+    return float(f_scale ** 2 * np.sum(np.sqrt(1.0 + z) - 1.0)), 1.0 / np.sqrt(1.0 + z)
+
+
+def solve_lm(fun_jac, x0, lo, hi, loss: str = "linear", f_scale: float = 1.0,
+             max_iter: int = 30, tol: float = 1e-9):
+    """Projected Levenberg-Marquardt for small dense problems (no scipy call overhead).
+
+    fun_jac(x) -> (r (K,), J (K, n)); x0, lo, hi: (n,) with lo < hi (bounds by projection).
+    soft_l1 by iteratively reweighted least squares. Returns (x (n,), r (K,), cost).
+    """
+    x = clip_inside(np.asarray(x0, float), lo, hi)
+    r, J = fun_jac(x)
+    cost, w = _robust(r, loss, f_scale)
+    lam = 1e-3
+    for _ in range(max_iter):
+        A, g = J.T @ (w[:, None] * J), J.T @ (w * r)
+        d = np.diag(A).copy() + 1e-12
+        step_ok = False
+        for _ in range(8):
+            dx = np.linalg.solve(A + lam * np.diag(d), -g)
+            xn = np.clip(x + dx, lo, hi)
+            rn, Jn = fun_jac(xn)
+            cn, wn = _robust(rn, loss, f_scale)
+            if cn <= cost:
+                step_ok = True
+                break
+            lam *= 5.0
+        if not step_ok:
+            break
+        done = cost - cn <= tol * max(cost, 1e-30) or np.abs(xn - x).max() < 1e-10
+        x, r, J, cost, w, lam = xn, rn, Jn, cn, wn, max(lam / 3.0, 1e-9)
+        if done:
+            break
+    return x, r, cost
+
+
+# ----------------------------------------------------------------------------- 3D, one frame
+
+
+def fit_pose_3d(module, X: np.ndarray, q0: np.ndarray, p=None, loss: str = "linear",
+                f_scale: float = 0.02, max_iter: int = 30):
+    """Fit one pose to labelled 3D markers with p fixed.
+
+    X: (N_MARKER, 3) metres, NaN rows unobserved; q0: (N_STATE,) start. Returns (q (N_STATE,),
+    rms metres over the observed markers). Joint limits are bounds.
+    """
+    p = _default_p(module, p)
+    ok = np.all(np.isfinite(X), axis=1)
+    if ok.sum() < 2:
+        raise InputError(f"fit_pose_3d needs at least 2 observed markers (got {int(ok.sum())})")
+    lo, hi = state_bounds(module)
+    target = X[ok].ravel()
+
+    def fun_jac(q):
+        return (module.markers(q, p)[ok].ravel() - target,
+                module.markers_jacobian(q, p)[ok].reshape(-1, module.N_STATE))
+
+    q, r, _ = solve_lm(fun_jac, q0, lo, hi, loss, f_scale, max_iter)
+    return q, float(np.sqrt(np.mean((r ** 2).reshape(-1, 3).sum(1))))
+
+
+def align_origin(module, X: np.ndarray, q: np.ndarray, p=None) -> np.ndarray:
+    """q (N_STATE,) with its origin shifted so the model's observed markers' centroid matches
+    that of X (N_MARKER, 3) (NaN rows ignored)."""
+    ok = np.all(np.isfinite(X), axis=1)
+    q = np.array(q, dtype=float)
+    q[:3] += X[ok].mean(0) - module.markers(q, p)[ok].mean(0)
+    return q
+
+
+def random_poses(module, n: int, rng: np.random.Generator) -> np.ndarray:
+    """n poses (n, N_STATE) with angles uniform within the limits (+-pi where unlimited), origin 0."""
+    lo, hi = state_bounds(module)
+    lo = np.where(np.isfinite(lo), lo, -np.pi)
+    hi = np.where(np.isfinite(hi), hi, np.pi)
+    Q = rng.uniform(lo, hi, size=(n, module.N_STATE))
+    Q[:, :3] = 0.0
+    return Q
+
+
+def multistart_pose_3d(module, X: np.ndarray, p=None, n_random: int = 8, seed: int = 0,
+                       q_guess=None):
+    """Best of several starts (neutral pose, optional guess, random poses within limits), each
+    with its origin aligned to X. X: (N_MARKER, 3) metres. Returns (q (N_STATE,), rms metres)."""
+    rng = np.random.default_rng(seed)
+    starts = [neutral_pose(module)] + ([] if q_guess is None else [np.asarray(q_guess)])
+    starts += list(random_poses(module, n_random, rng))
+    best = (None, np.inf)
+    for q0 in starts:
+        q, rms = fit_pose_3d(module, X, align_origin(module, X, q0, p), p)
+        if rms < best[1]:
+            best = (q, rms)
+    return best
+
+
+def initial_poses_3d(module, X: np.ndarray, p=None, restart_rms: float = 0.03, seed: int = 0):
+    """Frame-by-frame pose estimates for X (T, N_MARKER, 3) metres with p fixed: a multi-start
+    fit on the first frame, then warm starts, restarting when the RMS exceeds ``restart_rms`` m.
+    Frames with fewer than 2 observed markers copy the previous pose. Returns Q (T, N_STATE)."""
+    Q = np.zeros((len(X), module.N_STATE))
+    prev = None
+    for t, Xt in enumerate(X):
+        if np.all(np.isfinite(Xt), axis=1).sum() < 2:
+            Q[t] = neutral_pose(module) if prev is None else prev
+            continue
+        q, rms = (np.inf, np.inf) if prev is None else fit_pose_3d(module, Xt, prev, p)
+        if rms > restart_rms:
+            q, rms = multistart_pose_3d(module, Xt, p, seed=seed + t, q_guess=prev)
+        Q[t] = prev = q
+    return Q
+
+
+# ----------------------------------------------------------------------------- shared machinery
+
+
+@dataclass
+class _LMResult:
+    x: np.ndarray
+    cost: float
+    nfev: int
+    success: bool
+    message: str
+
+
+
+class _Problem:
+    """Stacked unknowns z = (q_0 .. q_{T-1}, p) and their bounds; subclasses give residuals."""
+
+    def __init__(self, module, Q0, p0, fit_params, prior_sigma):
+        self.m, self.T, self.n = module, len(Q0), module.N_STATE
+        self.fit_params = bool(fit_params) and module.N_PARAM > 0
+        self.p_fixed = _default_p(module, p0)
+        self.p_prior = np.asarray(module.DEFAULT_PARAMS, dtype=float)
+        self.prior_w = 0.0 if prior_sigma is None else 1.0 / float(prior_sigma)
+        self.np = module.N_PARAM if self.fit_params else 0
+        self.z0 = np.concatenate([np.asarray(Q0, float).ravel(), self.p_fixed[: self.np]])
+
+    def split(self, z):
+        Q = z[: self.T * self.n].reshape(self.T, self.n)
+        return Q, (z[self.T * self.n:] if self.fit_params else self.p_fixed)
+
+    def bounds(self):
+        lo, hi = state_bounds(self.m)
+        plo, phi = param_bounds(self.m)
+        lo = np.concatenate([np.tile(lo, self.T), plo[: self.np]])
+        hi = np.concatenate([np.tile(hi, self.T), phi[: self.np]])
+        return lo, hi
+
+    def prior(self, p):
+        """Prior residuals (N_PARAM,) in sigmas, or (0,) without a prior."""
+        if not (self.fit_params and self.prior_w):
+            return np.zeros(0)
+        return self.prior_w * (p - self.p_prior)
+
+    def prior_block(self, n_cols):
+        """Sparse (n_prior, n_unknowns) Jacobian rows of the prior."""
+        if not (self.fit_params and self.prior_w):
+            return sp.csr_matrix((0, n_cols))
+        cols = self.T * self.n + np.arange(self.np)
+        return sp.csr_matrix((np.full(self.np, self.prior_w), (np.arange(self.np), cols)),
+                             shape=(self.np, n_cols))
+
+    def solve(self, loss, f_scale, max_nfev):
+        lo, hi = self.bounds()
+        z0 = clip_inside(self.z0, lo, hi)
+        return least_squares(self.fun, z0, jac=self.jac, bounds=(lo, hi), loss=loss,
+                             f_scale=f_scale, x_scale="jac", max_nfev=max_nfev, method="trf",
+                             tr_solver="lsmr", tr_options={"atol": 1e-12, "btol": 1e-12})
+
+    def solve_dense(self, loss, f_scale, max_iter):
+        """The same problem with :func:`solve_lm` (small windows). Returns an object with x,
+        cost, nfev, success and message like scipy's result."""
+        lo, hi = self.bounds()
+        x, r, cost = solve_lm(lambda z: (self.fun(z), self.jac(z).toarray()), self.z0, lo, hi,
+                              loss, f_scale, max_iter)
+        return _LMResult(x=x, cost=cost, nfev=max_iter, success=True, message="lm")
+
+
+def _block_jac(blocks_q, blocks_p, T, n, n_p):
+    """Sparse Jacobian from per-frame blocks: blocks_q[t] (r_t, n), blocks_p[t] (r_t, n_p)."""
+    rows, cols, vals, r0 = [], [], [], 0
+    for t, (Jq, Jp) in enumerate(zip(blocks_q, blocks_p)):
+        r = Jq.shape[0]
+        J = np.hstack([Jq, Jp]) if n_p else Jq
+        c = np.concatenate([t * n + np.arange(n), T * n + np.arange(n_p)])
+        rr, cc = np.meshgrid(r0 + np.arange(r), c, indexing="ij")
+        rows.append(rr.ravel()), cols.append(cc.ravel()), vals.append(J.ravel())
+        r0 += r
+    shape = (r0, T * n + n_p)
+    if not rows:
+        return sp.csr_matrix(shape)
+    return sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                         shape=shape)
+
+
+# ----------------------------------------------------------------------------- 3D, many frames
+
+
+class _Problem3D(_Problem):
+    def __init__(self, module, X, Q0, p0, fit_params, prior_sigma, sigma):
+        super().__init__(module, Q0, p0, fit_params, prior_sigma)
+        self.X, self.sigma = X, float(sigma)
+        self.ok = np.all(np.isfinite(X), axis=2)  # (T, N_MARKER)
+
+    def fun(self, z):
+        Q, p = self.split(z)
+        r = (self.m.markers_batch(Q, p) - self.X)[self.ok].ravel() / self.sigma
+        return np.concatenate([r, self.prior(p)])
+
+    def jac(self, z):
+        Q, p = self.split(z)
+        JQ = self.m.markers_jacobian_batch(Q, p) / self.sigma  # (T, N_MARKER, 3, n)
+        Jq = [J[ok].reshape(-1, self.n) for J, ok in zip(JQ, self.ok)]
+        Jp = [self.m.params_jacobian(q, p)[ok].reshape(-1, self.m.N_PARAM)[:, : self.np]
+              / self.sigma for q, ok in zip(Q, self.ok)]
+        J = _block_jac(Jq, Jp, self.T, self.n, self.np)
+        return sp.vstack([J, self.prior_block(J.shape[1])], format="csr")
+
+
+def fit_3d(module, X: np.ndarray, Q0=None, p0=None, fit_params: bool = True,
+           loss: str = "linear", f_scale: float = 3.0, sigma: float = 0.005,
+           prior_sigma: float | None = 0.1, max_nfev: int = 200,
+           solver: str = "scipy") -> FitResult:
+    """Fit poses and shared subject parameters to labelled 3D markers.
+
+    X: (T, N_MARKER, 3) metres, NaN where a marker is missing. Q0: (T, N_STATE) starting poses
+    (None: :func:`initial_poses_3d`). p0: (N_PARAM,) start (None: DEFAULT_PARAMS).
+    fit_params: estimate p (else keep p0). loss: "linear" or "soft_l1" etc. (scipy), with
+    f_scale in units of ``sigma`` (metres, the expected residual). prior_sigma: std (metres) of
+    a Gaussian prior pulling p toward the YAML values (None: no prior). solver: "scipy"
+    (least_squares, trf, sparse Jacobian with lsmr) or "lm" (:func:`solve_lm`, dense; fast for
+    a few frames).
+    """
+    X = _check_markers(module, X)
+    if Q0 is None:
+        Q0 = initial_poses_3d(module, X, p0)
+    prob = _Problem3D(module, X, np.asarray(Q0, float).reshape(len(X), -1), p0, fit_params,
+                      prior_sigma, sigma)
+    res = _run(prob, solver, loss, f_scale, max_nfev)
+    Q, p = prob.split(res.x)
+    d = np.linalg.norm(module.markers_batch(Q, p) - X, axis=2) * 1e3  # (T, N) mm
+    return _result(Q, p, d, "mm", res)
+
+
+def _run(prob, solver, loss, f_scale, max_nfev):
+    if solver == "scipy":
+        return prob.solve(loss, f_scale, max_nfev)
+    if solver == "lm":
+        return prob.solve_dense(loss, f_scale, max_nfev)
+    raise InputError(f"solver must be scipy or lm (got {solver!r})")
+
+
+def _check_markers(module, X):
+    X = np.asarray(X, dtype=float)
+    if X.ndim != 3 or X.shape[1:] != (module.N_MARKER, 3):
+        raise InputError(f"marker data must have shape (T, {module.N_MARKER}, 3) "
+                         f"(got {X.shape})")
+    if not np.all(np.isfinite(X), axis=2).any():
+        raise InputError("marker data has no observed marker in any frame")
+    return X
+
+
+def _result(Q, p, d, unit, res) -> FitResult:
+    """Summarise residual distances d (T, N_MARKER) (NaN unobserved) into a FitResult."""
+    with np.errstate(invalid="ignore"):
+        per = np.sqrt(np.nanmean(d ** 2, axis=0)) if np.isfinite(d).any() else np.full(d.shape[1], np.nan)
+    rms = float(np.sqrt(np.nanmean(d ** 2)))
+    return FitResult(Q=Q, p=np.array(p, float), per_marker=per, rms=rms, residuals=d, unit=unit,
+                     cost=float(res.cost), success=bool(res.success), nfev=int(res.nfev),
+                     message=str(res.message))
+
+
+# ----------------------------------------------------------------------------- 2D, many frames
+
+
+@dataclass
+class Observations:
+    """Labelled 2D detections of one frame: pairs (K, 2) int (camera index, marker index) and
+    uv (K, 2) pixels, row k the detection of marker pairs[k, 1] in camera pairs[k, 0]."""
+
+    pairs: np.ndarray
+    uv: np.ndarray
+
+
+class _Problem2D(_Problem):
+    def __init__(self, module, cams, obs, Q0, p0, fit_params, prior_sigma, sigma):
+        super().__init__(module, Q0, p0, fit_params, prior_sigma)
+        self.cams, self.obs, self.sigma = cams, obs, float(sigma)
+
+    def _measure(self, Q, p):
+        return [self.m.measure(q, self.cams, o.pairs, p) if len(o.pairs) else
+                (np.zeros(0), np.zeros((0, self.n))) for q, o in zip(Q, self.obs)]
+
+    def fun(self, z):
+        Q, p = self.split(z)
+        r = [(y - o.uv.ravel()) / self.sigma for (y, _), o in zip(self._measure(Q, p), self.obs)]
+        return np.concatenate(r + [self.prior(p)])
+
+    def jac(self, z):
+        Q, p = self.split(z)
+        meas = self._measure(Q, p)
+        Jq = [H / self.sigma for _, H in meas]
+        Jp = [self._pixel_params_jac(q, p, o, H) / self.sigma
+              for q, o, (_, H) in zip(Q, self.obs, meas)]
+        J = _block_jac(Jq, Jp, self.T, self.n, self.np)
+        return sp.vstack([J, self.prior_block(J.shape[1])], format="csr")
+
+    def _pixel_params_jac(self, q, p, o, H):
+        """d uv / d p (2K, np): origin columns of H (= d uv / d X) times d X / d p."""
+        if not self.np or not len(o.pairs):
+            return np.zeros((2 * len(o.pairs), self.np))
+        dXdp = self.m.params_jacobian(q, p)[o.pairs[:, 1]][:, :, : self.np]  # (K, 3, np)
+        dudX = H[:, :3].reshape(-1, 2, 3)  # (K, 2, 3)
+        return np.einsum("kij,kjp->kip", dudX, dXdp).reshape(-1, self.np)
+
+
+def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
+           loss: str = "linear", f_scale: float = 3.0, sigma: float | None = None,
+           prior_sigma: float | None = 0.1, max_nfev: int = 100,
+           solver: str = "scipy") -> FitResult:
+    """Fit poses (and shared p) to labelled 2D detections through the generated ``measure``.
+
+    cams: list of Camera or packed (M, 21). observations: sequence of T :class:`Observations`.
+    Q0: (T, N_STATE) starting poses; p0: (N_PARAM,) or None (DEFAULT_PARAMS). sigma: pixel noise
+    scale (None: the model's MEASUREMENT_NOISE_PX); f_scale in sigmas; prior_sigma in metres.
+    Residuals in the result are per-marker image distances in px (RMS over cameras).
+    solver: "scipy" or "lm" as in :func:`fit_3d`.
+    """
+    sigma = float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0) if sigma is None else sigma)
+    obs = [Observations(np.asarray(o.pairs, int).reshape(-1, 2), np.asarray(o.uv, float)
+                        .reshape(-1, 2)) for o in observations]
+    if sum(len(o.pairs) for o in obs) == 0:
+        raise InputError("fit_2d got no labelled detections")
+    Q0 = np.asarray(Q0, float).reshape(len(obs), module.N_STATE)
+    prob = _Problem2D(module, cams, obs, Q0, p0, fit_params, prior_sigma, sigma)
+    res = _run(prob, solver, loss, f_scale, max_nfev)
+    Q, p = prob.split(res.x)
+    return _result(Q, p, _pixel_residuals(module, prob, Q, p), "px", res)
+
+
+def _pixel_residuals(module, prob, Q, p) -> np.ndarray:
+    """(T, N_MARKER) RMS image distance over the cameras observing each marker, px."""
+    d2 = np.zeros((prob.T, module.N_MARKER))
+    cnt = np.zeros_like(d2)
+    for t, ((y, _), o) in enumerate(zip(prob._measure(Q, p), prob.obs)):
+        e = ((y.reshape(-1, 2) - o.uv) ** 2).sum(1)
+        np.add.at(d2[t], o.pairs[:, 1], e)
+        np.add.at(cnt[t], o.pairs[:, 1], 1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(cnt > 0, np.sqrt(d2 / np.maximum(cnt, 1)), np.nan)

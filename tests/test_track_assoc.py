@@ -270,3 +270,15 @@ def test_dense_clutter_camera_and_single_camera():
     one = Associator().associate(uv_pred[:1], S[:1], None, np.ones((1, 8), bool), dets[:1], cams[:1],
                                  np.array([SIZE]))
     assert np.array_equal(one[0].assign, truth[:1])
+
+
+@pytest.mark.parametrize("n_best", [1, 2, 5, 40])
+def test_n_best_lists_are_prefixes(n_best):
+    rng = np.random.default_rng(12)
+    cams = _rig()
+    dets, truth, uv_pred, S = _scene(rng, cams, _body(rng), miss_p=0.1, fa_rate=3.0, pred_sigma=0.01)
+    ref = _run(Associator(n_best=60), cams, dets, uv_pred, S)
+    got = _run(Associator(n_best=n_best), cams, dets, uv_pred, S)
+    assert len(got) == min(n_best, len(ref))
+    np.testing.assert_allclose([h.log_score for h in got], [h.log_score for h in ref[:len(got)]])
+    assert np.array_equal(got[0].assign, ref[0].assign)

@@ -315,7 +315,7 @@ class Associator:
             lone = markers[~in_group]
             table = self._lone_lists(tot[~in_group], tup[~in_group])
         else:
-            table = ([], None)
+            table = (np.zeros((0, 1)), None)
         t2 = time.perf_counter()
         if big:
             parts += self._blocks(fp, pair, miss, big, frame)
@@ -372,14 +372,13 @@ class Associator:
         return tot, tup
 
     def _lone_lists(self, tot, tup):
-        """Per-marker sorted top-n lists [(cost, j)] and the tuples (n, k, M) they index."""
+        """Per-marker sorted top-k costs (n, k) (inf padded) and the tuples (n, k, M)."""
         k = min(self.n_best, tot.shape[1])
         r = np.arange(tot.shape[0])[:, None]
         idx = np.argpartition(tot, k - 1, axis=1)[:, :k] if tot.shape[1] > k else \
             np.broadcast_to(np.arange(k), tot.shape)
         idx = idx[r, np.argsort(tot[r, idx], axis=1, kind="stable")]
-        lists = [[(t, j) for j, t in enumerate(b) if t < np.inf] for b in tot[r, idx].tolist()]
-        return lists, tup[r, idx]
+        return tot[r, idx], tup[r, idx]
 
     def _coupled_part(self, tot, tup, markers):
         """Sorted list [(cost, (markers, assign (M, n_b)))] of a coupled group from its tables."""
@@ -444,20 +443,38 @@ class Associator:
         return combos, scores
 
     def _assemble(self, single, table, block_parts, M, N):
-        """Merge the independent markers' and the blocks' sorted lists into the n best."""
-        lists, tup = table
-        ns = len(lists)
-        best = merge_sums(lists + block_parts, self.n_best)
+        """Merge the independent markers' and the blocks' sorted lists into the n best.
+
+        Independent markers are pruned vectorised first (the rule of ``merge_sums``: an entry
+        whose excess over its marker's best exceeds the (n-1)-th smallest excess of all lists
+        cannot appear), so most become constants and only a few lists enter the heap merge.
+        """
+        costs, tup = table
+        n = self.n_best
+        delta = costs[:, 1:] - costs[:, :1]
+        excess = np.concatenate([delta[delta < np.inf],
+                                 [e[0] - p[0][0] for p in block_parts for e in p[1:]]])
+        if n == 1:
+            thr = -np.inf
+        else:
+            thr = np.partition(excess, n - 2)[n - 2] if excess.size >= n - 1 else np.inf
+        active = np.flatnonzero((delta <= thr).any(axis=1)) if delta.shape[1] else np.zeros(0, int)
+        lists = [[(t, j) for j, t in enumerate(costs[i].tolist()) if t - costs[i, 0] <= thr]
+                 for i in active.tolist()]
+        const = float(costs[:, 0].sum() - costs[active, 0].sum())
+        best = merge_sums(lists + block_parts, n)
         if not best:
             return []
         idx = np.array([i for _, i in best], dtype=int).reshape(len(best), -1)   # (H, parts)
         out = np.full((len(best), M, N), -1, dtype=int)
-        if ns:
-            out[:, :, single] = tup[np.arange(ns), idx[:, :ns]].transpose(0, 2, 1)
+        if costs.shape[0]:
+            pick = np.zeros((len(best), costs.shape[0]), dtype=int)
+            pick[:, active] = idx[:, :active.size]
+            out[:, :, single] = tup[np.arange(costs.shape[0]), pick].transpose(0, 2, 1)
         for b, part in enumerate(block_parts):
             cols = part[0][1][0]
-            out[:, :, cols] = np.stack([part[i][1][1] for i in idx[:, ns + b].tolist()])
-        return _softmax_hypotheses(list(out), [t for t, _ in best])
+            out[:, :, cols] = np.stack([part[i][1][1] for i in idx[:, active.size + b].tolist()])
+        return _softmax_hypotheses(list(out), [t + const for t, _ in best])
 
 
 class NearestNeighbourAssociator:

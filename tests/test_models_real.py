@@ -14,7 +14,8 @@ SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data"
 needs_shared = pytest.mark.skipif(not (SHARED / "mocap").is_dir(), reason="../shared/data absent")
 REAL = {"hdm05_lower": ("mocap/HDM05_mm_01-02_03_locomotion.c3d", (3240, 3990, 75), "z", ()),
         "upper_limb": ("mocap/ezc3d_Vicon_upperlimb.c3d", (0, 580, 58), "z", ()),
-        "pig_lower": ("mocap/BTS_gait_walk.c3d", (360, 600, 12), "y", "bts")}
+        "pig_lower": ("mocap/BTS_gait_walk.c3d", (360, 600, 12), "y", "bts"),
+        "cluster_lower": ("mocap/c3dorg_Sample01_Eb015pi_walk.c3d", (0, 450, 45), "z", ())}
 
 
 @pytest.fixture(scope="module", params=sorted(REAL))

@@ -65,6 +65,9 @@ TRIALS = (
           "RASI-RKNE:0.06,RKNE-RSHB:0.045,RHEE-RMET:0.03,LASI-LKNE:0.06,LKNE-LSHB:0.045,"
           "LHEE-LMET:0.03", up="y", markers=tuple(BTS_LABELS.items()),
           notes="Y-up file; the window where the walkway's cameras saw the subject (gaps remain)"),
+    Trial("c3dorg_walk", "mocap/c3dorg_Sample01_Eb015pi_walk.c3d", "cluster_lower", (0, 450),
+          (0, 450, 15), "RTH1-RTH4:0.06,RSK1-RSK4:0.05,LTH1-LTH4:0.06,LSK1-LSK4:0.05",
+          notes="c3d.org Sample01: 4-marker clusters per segment, 50 Hz"),
     Trial("vicon_upper_limb", "mocap/ezc3d_Vicon_upperlimb.c3d", "upper_limb", (0, 580),
           (0, 580, 20), "ACRO_tip-EPICl:0.045,EPICl-STYLr:0.035,STYLr-INDEX:0.025,T1-T10:0.06",
           notes="seated reaching; subject fitted on every 20th frame of the same trial"),

@@ -125,6 +125,13 @@ class ParticleFilter:
         return (d * self.weights[:, None]).T @ d
 
     @property
+    def std(self) -> np.ndarray:
+        """Weighted standard deviation per state (n_x,)."""
+        w = self.weights
+        d = self.X - w @ self.X
+        return np.sqrt(w @ (d * d))
+
+    @property
     def x_map(self) -> np.ndarray:
         """Maximum a posteriori particle (the highest-weight one), (n_x,)."""
         return self.X[int(np.argmax(self.logw))].copy()

@@ -198,7 +198,7 @@ class PFStage(_Stage):
         return self.pf.x_map if self.estimate == "map" else self.pf.x
 
     P = property(lambda self: self.pf.P)
-    std = property(lambda self: np.sqrt(np.diag(self.pf.P)))
+    std = property(lambda self: self.pf.std)
     samples = property(lambda self: self.pf.samples if self.pf.keep_samples else None)
 
 
@@ -215,11 +215,11 @@ def _default_occlusion():
 
 
 def _default_initialiser():
+    """gamodel.track.init.initialise, or None where that module is unavailable."""
     try:
         from gamodel.track.init import initialise
     except ImportError:
-        raise InputError("automatic initialisation is not available here; give an initial "
-                         "state (--init-state)") from None
+        return None
     return initialise
 
 
@@ -295,6 +295,11 @@ class Tracker:
         """Call the initialiser on a window (list over frames of per-camera (Q, 2) arrays);
         return (frame offset, info) on success, None on InitFailed."""
         init = self._initialiser or _default_initialiser()
+        if init is None and refit:
+            raise InputError("automatic initialisation is not available here; give an initial "
+                             "state (--init-state)")
+        if init is None:  # re-initialisation impossible: stay lost
+            return None
         fit = self.cfg.fit_lengths and refit
         try:
             res = init(self.module, self.cams, frames_dets, self.fps, fit_lengths=fit)
@@ -383,7 +388,7 @@ class _Loop:
 
     def __init__(self, tracker: Tracker, get, T: int, rec: Recorder, need_init: bool, progress):
         self.tr, self.get, self.T, self.rec, self.progress = tracker, get, T, rec, progress
-        self.lost, self.next_try, self.first = need_init, 0, True
+        self.lost, self.next_try, self.first = need_init, 0, need_init
 
     def run(self) -> None:
         k = 0

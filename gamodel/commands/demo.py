@@ -102,7 +102,15 @@ def draw(folder: Path, case, tracker, result, metrics: dict, sett: dict) -> Path
     figs = [(p, plots.figure_title(p.name)) for p in paths]
     title = f"gamodel demo: {case.motion} ({case.model}), {len(case.cams)} cameras, {sett['filter'].upper()}"
     return report.write_report(folder / "report.html", title, sett, report.headline(metrics) | {"all": metrics},
-                               figs, notes=[_summary(case, metrics)])
+                               figs, notes=_notes(case, metrics, sett))
+
+
+def _notes(case, metrics: dict, sett: dict) -> list:
+    notes = [_summary(case, metrics)]
+    if sett.get("initialisation") != "automatic":
+        notes.append("This build has no automatic initialiser (gamodel.track.init): the tracker "
+                     "was started from the true first state.")
+    return notes
 
 
 def _summary(case, metrics: dict) -> str:

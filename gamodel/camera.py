@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from gamodel import projection
 from gamodel.errors import InputError
 
 if sys.version_info >= (3, 11):
@@ -95,10 +96,14 @@ class Camera:
         return -self.R.T @ self.tvec
 
     def packed(self) -> np.ndarray:
-        """Packed row (21,): fx, fy, cx, cy, k1, k2, p1, p2, k3, R (row-major), t."""
+        """Packed row (21,) (read-only): fx, fy, cx, cy, k1, k2, p1, p2, k3, R (row-major), t."""
+        return self._packed
+
+    @cached_property
+    def _packed(self) -> np.ndarray:
         K = self.K
-        return np.concatenate([[K[0, 0], K[1, 1], K[0, 2], K[1, 2]], self.dist,
-                               self.R.ravel(), self.tvec])
+        row = np.concatenate([[K[0, 0], K[1, 1], K[0, 2], K[1, 2]], self.dist, self.R.ravel(), self.tvec])
+        return _frozen(row, (PACKED_SIZE,))
 
     def to_camera(self, X) -> np.ndarray:
         """World points (N, 3) metres -> camera-frame points (N, 3) metres."""
@@ -106,22 +111,16 @@ class Camera:
 
     def project(self, X) -> np.ndarray:
         """World points (N, 3) metres -> pixels (N, 2) (no visibility check)."""
-        from gamodel.projection import project
-
-        return project(np.atleast_2d(np.asarray(X, dtype=float)), self.packed())
+        return projection.project(np.atleast_2d(np.asarray(X, dtype=float)), self.packed())
 
     def project_jacobian(self, X):
         """World points (N, 3) -> (uv (N, 2), d uv / d X (N, 2, 3) pixels per metre)."""
-        from gamodel.projection import project_jacobian
-
-        return project_jacobian(np.atleast_2d(np.asarray(X, dtype=float)), self.packed())
+        return projection.project_jacobian(np.atleast_2d(np.asarray(X, dtype=float)), self.packed())
 
     @cached_property
     def _max_radius(self) -> float:
         """Largest normalised radius sqrt(x^2 + y^2) that can be visible: 1.25 x the undistorted
         image border, capped where the radial distortion stops being monotonic (its fold)."""
-        from gamodel.projection import project, undistort
-
         r = np.linspace(0.0, 20.0, 4001)
         k1, k2, _, _, k3 = self.dist
         rd = r * (1.0 + r**2 * (k1 + r**2 * (k2 + r**2 * k3)))
@@ -131,9 +130,9 @@ class Camera:
         s = np.linspace(0.0, 1.0, 9)
         border = np.concatenate([np.c_[s * (w - 1), np.zeros(9)], np.c_[s * (w - 1), np.full(9, h - 1)],
                                  np.c_[np.zeros(9), s * (h - 1)], np.c_[np.full(9, w - 1), s * (h - 1)]])
-        xy = undistort(border, self.packed())
+        xy = projection.undistort(border, self.packed())
         world = (np.c_[xy, np.ones(len(xy))] - self.tvec) @ self.R  # X = R^T (X_c - t)
-        back = project(world, self.packed())
+        back = projection.project(world, self.packed())
         if not np.isfinite(xy).all() or np.abs(back - border).max() > 0.5:
             return float(fold)
         return float(min(fold, 1.25 * np.hypot(xy[:, 0], xy[:, 1]).max()))

@@ -301,8 +301,9 @@ class Tracker:
         if init is None:  # re-initialisation impossible: stay lost
             return None
         fit = self.cfg.fit_lengths and refit
+        extra = {} if self._initialiser else {"p": self.p}  # re-starts keep fitted lengths
         try:
-            res = init(self.module, self.cams, frames_dets, self.fps, fit_lengths=fit)
+            res = init(self.module, self.cams, frames_dets, self.fps, fit_lengths=fit, **extra)
         except _init_failed():
             return None
         if fit:
@@ -328,7 +329,10 @@ class Tracker:
         t1 = time.perf_counter()
         pd = self._detection_probability(X, J)
         t2 = time.perf_counter()
-        hyps = self.associator.associate(uv, S, pd, valid, dets, self.cams_packed, self.sizes)
+        if any(len(d) for d in dets):
+            hyps = self.associator.associate(uv, S, pd, valid, dets, self.cams_packed, self.sizes)
+        else:  # nothing detected anywhere: every marker missed, nothing to associate
+            hyps = []
         t3 = time.perf_counter()
         assign, nis = self.stage.update(hyps, dets, uv, S)
         t4 = time.perf_counter()
@@ -389,6 +393,7 @@ class _Loop:
     def __init__(self, tracker: Tracker, get, T: int, rec: Recorder, need_init: bool, progress):
         self.tr, self.get, self.T, self.rec, self.progress = tracker, get, T, rec, progress
         self.lost, self.next_try, self.first = need_init, 0, need_init
+        self.started = not need_init
 
     def run(self) -> None:
         k = 0
@@ -420,16 +425,20 @@ class _Loop:
             return k + 1
         W = min(self.tr.cfg.init_window, self.T - k)
         window = [self.get(j) for j in range(k, k + W)]
+        t0 = time.perf_counter()
         got = self.tr._try_initialise(window, refit=self.first)
+        tm = self.tr.timings
+        tm["initialisation"] = tm.get("initialisation", 0.0) + time.perf_counter() - t0
         if got is None:
             self.next_try = k + self.tr.cfg.retry_frames
             return k + 1
         offset, info = got
         start = k + offset
         self.rec.status[start] = REINIT
-        self.rec.reinit.append(start)
+        if self.started:  # the first start-up is not a re-initialisation
+            self.rec.reinit.append(start)
         self.rec.init_info.append({"frame": start, **info})
-        self.lost, self.first = False, False
+        self.lost, self.first, self.started = False, False, True
         return start
 
 

@@ -239,7 +239,7 @@ class RenderCase:
 def _point_slots(cams, X, hidden, s, rng, counts, n_marker):
     """Slots for every point (markers then clutter): uv (T, M, K, 2), valid (T, M, K)."""
     from gamodel.projection import project
-    from gamodel.sim.detections import FAR, _inside, _visible
+    from gamodel.sim.detections import FAR, inside_image as _inside, visible_mask as _visible
     with np.errstate(all="ignore"):
         uv = np.stack([project(X, c.packed()) for c in cams], axis=1)
     seen = _visible(cams, X).transpose(1, 0, 2)
@@ -262,7 +262,7 @@ def render_points(cams, X, n_marker: int, capsule_ends, radii, settings=None, se
     written unlabelled) with capsules ``capsule_ends`` (T, S, 2, 3) of ``radii`` (S,).
     Returns the simulator's SimResult (labels -1 for clutter and false alarms) with extra
     counts ``clutter`` and ``false_alarms``."""
-    from gamodel.sim.detections import SimSettings, _false_slots, _shuffle_and_pack, merge_close
+    from gamodel.sim.detections import SimSettings, false_alarm_slots as _false_slots, merge_close, shuffle_and_pack as _shuffle_and_pack
     s = settings or SimSettings()
     s.check()
     rng = np.random.default_rng([int(seed), 0x5E])

@@ -18,6 +18,10 @@ false-alarm and reflection rows emitted, ``merged`` rows removed by merging (of 
 ``merged_markers`` were marker detections); true + merged_markers + occluded + dropped +
 outside = frames x cameras x markers. Random draws use numpy's default_rng([seed, 0x5D]) in a
 fixed order, so a seed fixes the whole take.
+
+Building blocks reused by gamodel.render (recordings rendered into cameras): ``visible_mask``,
+``inside_image``, ``hidden_by_body``, ``false_alarm_slots``, ``merge_close``,
+``shuffle_and_pack`` and ``FAR`` (the pixel position of empty padding slots).
 """
 
 from __future__ import annotations
@@ -29,7 +33,7 @@ import numpy as np
 from gamodel.geometry import occluded_batch, own_rods
 from gamodel.projection import project
 
-FAR = 1e9  # pixel position of padding slots
+FAR = 1e9  # pixel position of padding (empty) slots in the (T, M, K, 2) slot arrays
 
 
 @dataclass(frozen=True)
@@ -72,14 +76,16 @@ class SimResult:
     counts: dict = field(default_factory=dict)
 
 
-def _visible(cams, X):
-    """(M, T, N) bool: in front and inside the image (Camera.visible), X (T, N, 3)."""
+def visible_mask(cams, X):
+    """Which points each camera sees before noise and occlusion: (M, T, N) bool, in front of
+    camera m and projecting inside its image (Camera.visible), for world points X (T, N, 3)."""
     flat = X.reshape(-1, 3)
     return np.stack([c.visible(flat).reshape(X.shape[:2]) for c in cams])
 
 
-def _inside(cams, uv):
-    """(M, ...) bool: pixel positions uv (M, ..., 2) inside each camera's image."""
+def inside_image(cams, uv):
+    """(M, ...) bool: pixel positions uv (M, ..., 2) (camera-major) inside each camera's image,
+    pixel centres from 0 to size - 1, so the border is at -0.5 and size - 0.5."""
     out = []
     for c, p in zip(cams, uv):
         w, h = c.size
@@ -105,11 +111,11 @@ def _marker_slots(module, cams, Q, X, s: SimSettings, rng, counts):
     packed = np.array([c.packed() for c in cams])
     with np.errstate(all="ignore"):
         uv = np.stack([project(X, p) for p in packed], axis=1)          # (T, M, N, 2)
-    seen = _visible(cams, X).transpose(1, 0, 2)                          # (T, M, N)
+    seen = visible_mask(cams, X).transpose(1, 0, 2)                     # (T, M, N)
     hidden = hidden_by_body(module, cams, Q, X) if s.occlusion else np.zeros_like(seen)
     detected = rng.random(seen.shape) < s.p_detect
     uv = uv + rng.normal(0.0, 1.0, uv.shape) * s.noise_px
-    inside = _inside(cams, uv.transpose(1, 0, 2, 3)).transpose(1, 0, 2)
+    inside = inside_image(cams, uv.transpose(1, 0, 2, 3)).transpose(1, 0, 2)
     counts["outside"] = int((~seen).sum())
     counts["occluded"] = int((seen & hidden).sum())
     counts["dropped"] = int((seen & ~hidden & ~(detected & inside)).sum())
@@ -117,8 +123,11 @@ def _marker_slots(module, cams, Q, X, s: SimSettings, rng, counts):
     return np.where(valid[..., None], uv, FAR), valid, np.arange(N)
 
 
-def _false_slots(cams, T: int, s: SimSettings, rng):
-    """False alarms (Poisson per frame and camera) and reflections as padded slots."""
+def false_alarm_slots(cams, T: int, s: SimSettings, rng):
+    """Clutter of T frames as padded slots: Poisson false alarms (mean s.false_alarms per frame
+    and camera, uniform over the image) then s.reflections persistent spots per camera (seen
+    with s.p_detect, jittered by s.noise_px). Returns uv (T, M, K, 2) (FAR where empty) and
+    valid (T, M, K)."""
     M = len(cams)
     n = rng.poisson(s.false_alarms, (T, M)) if s.false_alarms > 0 else np.zeros((T, M), int)
     K = int(n.max()) if n.size else 0
@@ -206,19 +215,20 @@ def simulate_detections(module, cams, Q, settings: SimSettings | None = None, se
     X = module.markers_batch(Q) if X is None else X
     T, counts = len(Q), {}
     uv_m, valid_m, lab_m = _marker_slots(module, cams, Q, X, s, rng, counts)
-    uv_f, valid_f = _false_slots(cams, T, s, rng)
+    uv_f, valid_f = false_alarm_slots(cams, T, s, rng)
     uv = np.concatenate([uv_m, uv_f], axis=2)
     valid = np.concatenate([valid_m, valid_f], axis=2)
     labels = np.concatenate([np.broadcast_to(lab_m, valid_m.shape),
                              np.full(valid_f.shape, -1)], axis=2).copy()
     labels[~valid] = -1
     counts["merged"], counts["merged_markers"] = merge_close(uv, valid, labels, s.merge_px)
-    return _shuffle_and_pack(uv, valid, labels, rng, counts)
+    return shuffle_and_pack(uv, valid, labels, rng, counts)
 
 
-def _shuffle_and_pack(uv, valid, labels, rng, counts) -> SimResult:
+def shuffle_and_pack(uv, valid, labels, rng, counts) -> SimResult:
     """Random order of the valid slots per frame and camera (uv (T, M, K, 2), valid and labels
-    (T, M, K)) -> SimResult with per-frame lists, flat rows and the true / false counts."""
+    (T, M, K), rng a numpy Generator) -> SimResult with per-frame lists, flat rows, and
+    ``counts`` (updated in place) given its ``true`` and ``false`` row counts."""
     keys = np.where(valid, rng.random(valid.shape), np.inf)
     order = np.argsort(keys, axis=-1, kind="stable")
     uv = np.take_along_axis(uv, order[..., None], axis=2)

@@ -49,6 +49,24 @@ class FitResult:
     message: str
 
 
+# ----------------------------------------------------------------------------- backend
+
+
+class FastBackend:
+    """A generated module whose functions come from its compiled backend ``module.c`` (when it
+    has one) and whose constants come from the module itself."""
+
+    _FUNCS = ("markers", "markers_jacobian", "params_jacobian", "markers_batch",
+              "markers_jacobian_batch", "measure", "measure_batch", "joints", "joints_batch")
+
+    def __init__(self, module):
+        self._module = getattr(module, "_module", module)
+        self._fast = getattr(self._module, "c", None) or self._module
+
+    def __getattr__(self, name):
+        return getattr(self._fast if name in self._FUNCS else self._module, name)
+
+
 # ----------------------------------------------------------------------------- bounds
 
 
@@ -108,34 +126,32 @@ def _robust(r, loss, f_scale):
     return float(f_scale ** 2 * np.sum(np.sqrt(1.0 + z) - 1.0)), 1.0 / np.sqrt(1.0 + z)
 
 
-def solve_lm(fun_jac, x0, lo, hi, loss: str = "linear", f_scale: float = 1.0,
+def solve_lm(fun, jac, x0, lo, hi, loss: str = "linear", f_scale: float = 1.0,
              max_iter: int = 30, tol: float = 1e-9):
     """Projected Levenberg-Marquardt for small dense problems (no scipy call overhead).
 
-    fun_jac(x) -> (r (K,), J (K, n)); x0, lo, hi: (n,) with lo < hi (bounds by projection).
-    soft_l1 by iteratively reweighted least squares. Returns (x (n,), r (K,), cost).
+    fun(x) -> r (K,); jac(x) -> J (K, n) dense; x0, lo, hi: (n,) with lo < hi (bounds by
+    projection). soft_l1 by iteratively reweighted least squares. Returns (x (n,), r (K,), cost).
     """
     x = clip_inside(np.asarray(x0, float), lo, hi)
-    r, J = fun_jac(x)
+    r = fun(x)
     cost, w = _robust(r, loss, f_scale)
     lam = 1e-3
     for _ in range(max_iter):
+        J = jac(x)
         A, g = J.T @ (w[:, None] * J), J.T @ (w * r)
         d = np.diag(A).copy() + 1e-12
-        step_ok = False
         for _ in range(8):
-            dx = np.linalg.solve(A + lam * np.diag(d), -g)
-            xn = np.clip(x + dx, lo, hi)
-            rn, Jn = fun_jac(xn)
+            xn = np.clip(x + np.linalg.solve(A + lam * np.diag(d), -g), lo, hi)
+            rn = fun(xn)
             cn, wn = _robust(rn, loss, f_scale)
             if cn <= cost:
-                step_ok = True
                 break
             lam *= 5.0
-        if not step_ok:
+        else:
             break
         done = cost - cn <= tol * max(cost, 1e-30) or np.abs(xn - x).max() < 1e-10
-        x, r, J, cost, w, lam = xn, rn, Jn, cn, wn, max(lam / 3.0, 1e-9)
+        x, r, cost, w, lam = xn, rn, cn, wn, max(lam / 3.0, 1e-9)
         if done:
             break
     return x, r, cost
@@ -158,11 +174,13 @@ def fit_pose_3d(module, X: np.ndarray, q0: np.ndarray, p=None, loss: str = "line
     lo, hi = state_bounds(module)
     target = X[ok].ravel()
 
-    def fun_jac(q):
-        return (module.markers(q, p)[ok].ravel() - target,
-                module.markers_jacobian(q, p)[ok].reshape(-1, module.N_STATE))
+    def fun(q):
+        return module.markers(q, p)[ok].ravel() - target
 
-    q, r, _ = solve_lm(fun_jac, q0, lo, hi, loss, f_scale, max_iter)
+    def jac(q):
+        return module.markers_jacobian(q, p)[ok].reshape(-1, module.N_STATE)
+
+    q, r, _ = solve_lm(fun, jac, q0, lo, hi, loss, f_scale, max_iter)
     return q, float(np.sqrt(np.mean((r ** 2).reshape(-1, 3).sum(1))))
 
 
@@ -233,14 +251,14 @@ class _LMResult:
 class _Problem:
     """Stacked unknowns z = (q_0 .. q_{T-1}, p) and their bounds; subclasses give residuals."""
 
-    def __init__(self, module, Q0, p0, fit_params, prior_sigma):
+    def __init__(self, module, Q0, p0, fit_params, prior_sigma, smooth_sigma=None):
         self.m, self.T, self.n = module, len(Q0), module.N_STATE
         self.fit_params = bool(fit_params) and module.N_PARAM > 0
         self.p_fixed = _default_p(module, p0)
         self.p_prior = np.asarray(module.DEFAULT_PARAMS, dtype=float)
-        self.prior_w = 0.0 if prior_sigma is None else 1.0 / float(prior_sigma)
         self.np = module.N_PARAM if self.fit_params else 0
         self.z0 = np.concatenate([np.asarray(Q0, float).ravel(), self.p_fixed[: self.np]])
+        self._linear_terms(prior_sigma, smooth_sigma)
 
     def split(self, z):
         Q = z[: self.T * self.n].reshape(self.T, self.n)
@@ -253,19 +271,24 @@ class _Problem:
         hi = np.concatenate([np.tile(hi, self.T), phi[: self.np]])
         return lo, hi
 
-    def prior(self, p):
-        """Prior residuals (N_PARAM,) in sigmas, or (0,) without a prior."""
-        if not (self.fit_params and self.prior_w):
-            return np.zeros(0)
-        return self.prior_w * (p - self.p_prior)
+    def _linear_terms(self, prior_sigma, smooth_sigma):
+        """Constant-Jacobian residuals C z - d: the prior on p and first differences of q."""
+        N, blocks, d = len(self.z0), [], []
+        if self.fit_params and prior_sigma:
+            cols = self.T * self.n + np.arange(self.np)
+            blocks.append(sp.csr_matrix((np.full(self.np, 1.0 / prior_sigma),
+                                         (np.arange(self.np), cols)), shape=(self.np, N)))
+            d.append(self.p_prior[: self.np] / prior_sigma)
+        if smooth_sigma and self.T > 1:
+            k = (self.T - 1) * self.n
+            D = sp.diags([-np.ones(k), np.ones(k)], [0, self.n], shape=(k, self.T * self.n))
+            blocks.append(sp.hstack([D, sp.csr_matrix((k, self.np))]) / smooth_sigma)
+            d.append(np.zeros(k))
+        self.C = sp.vstack(blocks, format="csr") if blocks else sp.csr_matrix((0, N))
+        self.d = np.concatenate(d) if d else np.zeros(0)
 
-    def prior_block(self, n_cols):
-        """Sparse (n_prior, n_unknowns) Jacobian rows of the prior."""
-        if not (self.fit_params and self.prior_w):
-            return sp.csr_matrix((0, n_cols))
-        cols = self.T * self.n + np.arange(self.np)
-        return sp.csr_matrix((np.full(self.np, self.prior_w), (np.arange(self.np), cols)),
-                             shape=(self.np, n_cols))
+    def extra(self, z):
+        return self.C @ z - self.d
 
     def solve(self, loss, f_scale, max_nfev):
         lo, hi = self.bounds()
@@ -278,26 +301,41 @@ class _Problem:
         """The same problem with :func:`solve_lm` (small windows). Returns an object with x,
         cost, nfev, success and message like scipy's result."""
         lo, hi = self.bounds()
-        x, r, cost = solve_lm(lambda z: (self.fun(z), self.jac(z).toarray()), self.z0, lo, hi,
+        x, r, cost = solve_lm(self.fun, lambda z: self.jac(z, dense=True), self.z0, lo, hi,
                               loss, f_scale, max_iter)
         return _LMResult(x=x, cost=cost, nfev=max_iter, success=True, message="lm")
 
 
-def _block_jac(blocks_q, blocks_p, T, n, n_p):
-    """Sparse Jacobian from per-frame blocks: blocks_q[t] (r_t, n), blocks_p[t] (r_t, n_p)."""
+def _block_jac(blocks_q, blocks_p, T, n, n_p, dense=False):
+    """Jacobian from per-frame blocks blocks_q[t] (r_t, n), blocks_p[t] (r_t, n_p): sparse CSR
+    (or a dense array) of shape (sum r_t, T n + n_p)."""
+    sizes = [J.shape[0] for J in blocks_q]
+    shape = (sum(sizes), T * n + n_p)
+    if dense:
+        out, r0 = np.zeros(shape), 0
+        for t, (Jq, Jp, r) in enumerate(zip(blocks_q, blocks_p, sizes)):
+            out[r0:r0 + r, t * n:(t + 1) * n] = Jq
+            out[r0:r0 + r, T * n:] = Jp
+            r0 += r
+        return out
     rows, cols, vals, r0 = [], [], [], 0
-    for t, (Jq, Jp) in enumerate(zip(blocks_q, blocks_p)):
-        r = Jq.shape[0]
+    for t, (Jq, Jp, r) in enumerate(zip(blocks_q, blocks_p, sizes)):
         J = np.hstack([Jq, Jp]) if n_p else Jq
         c = np.concatenate([t * n + np.arange(n), T * n + np.arange(n_p)])
-        rr, cc = np.meshgrid(r0 + np.arange(r), c, indexing="ij")
-        rows.append(rr.ravel()), cols.append(cc.ravel()), vals.append(J.ravel())
+        rows.append(np.repeat(r0 + np.arange(r), len(c))), cols.append(np.tile(c, r))
+        vals.append(J.ravel())
         r0 += r
-    shape = (r0, T * n + n_p)
     if not rows:
         return sp.csr_matrix(shape)
     return sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
                          shape=shape)
+
+
+def _stack(J, C, dense):
+    """Append the constant rows C (sparse) to J (sparse or dense)."""
+    if dense:
+        return np.vstack([J, C.toarray()])
+    return sp.vstack([J, C], format="csr")
 
 
 # ----------------------------------------------------------------------------- 3D, many frames
@@ -312,16 +350,16 @@ class _Problem3D(_Problem):
     def fun(self, z):
         Q, p = self.split(z)
         r = (self.m.markers_batch(Q, p) - self.X)[self.ok].ravel() / self.sigma
-        return np.concatenate([r, self.prior(p)])
+        return np.concatenate([r, self.extra(z)])
 
-    def jac(self, z):
+    def jac(self, z, dense=False):
         Q, p = self.split(z)
         JQ = self.m.markers_jacobian_batch(Q, p) / self.sigma  # (T, N_MARKER, 3, n)
         Jq = [J[ok].reshape(-1, self.n) for J, ok in zip(JQ, self.ok)]
         Jp = [self.m.params_jacobian(q, p)[ok].reshape(-1, self.m.N_PARAM)[:, : self.np]
               / self.sigma for q, ok in zip(Q, self.ok)]
-        J = _block_jac(Jq, Jp, self.T, self.n, self.np)
-        return sp.vstack([J, self.prior_block(J.shape[1])], format="csr")
+        J = _block_jac(Jq, Jp, self.T, self.n, self.np, dense)
+        return _stack(J, self.C, dense)
 
 
 def fit_3d(module, X: np.ndarray, Q0=None, p0=None, fit_params: bool = True,
@@ -390,8 +428,8 @@ class Observations:
 
 
 class _Problem2D(_Problem):
-    def __init__(self, module, cams, obs, Q0, p0, fit_params, prior_sigma, sigma):
-        super().__init__(module, Q0, p0, fit_params, prior_sigma)
+    def __init__(self, module, cams, obs, Q0, p0, fit_params, prior_sigma, sigma, smooth_sigma):
+        super().__init__(module, Q0, p0, fit_params, prior_sigma, smooth_sigma)
         self.cams, self.obs, self.sigma = cams, obs, float(sigma)
 
     def _measure(self, Q, p):
@@ -401,16 +439,16 @@ class _Problem2D(_Problem):
     def fun(self, z):
         Q, p = self.split(z)
         r = [(y - o.uv.ravel()) / self.sigma for (y, _), o in zip(self._measure(Q, p), self.obs)]
-        return np.concatenate(r + [self.prior(p)])
+        return np.concatenate(r + [self.extra(z)])
 
-    def jac(self, z):
+    def jac(self, z, dense=False):
         Q, p = self.split(z)
         meas = self._measure(Q, p)
         Jq = [H / self.sigma for _, H in meas]
         Jp = [self._pixel_params_jac(q, p, o, H) / self.sigma
               for q, o, (_, H) in zip(Q, self.obs, meas)]
-        J = _block_jac(Jq, Jp, self.T, self.n, self.np)
-        return sp.vstack([J, self.prior_block(J.shape[1])], format="csr")
+        J = _block_jac(Jq, Jp, self.T, self.n, self.np, dense)
+        return _stack(J, self.C, dense)
 
     def _pixel_params_jac(self, q, p, o, H):
         """d uv / d p (2K, np): origin columns of H (= d uv / d X) times d X / d p."""
@@ -424,14 +462,15 @@ class _Problem2D(_Problem):
 def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
            loss: str = "linear", f_scale: float = 3.0, sigma: float | None = None,
            prior_sigma: float | None = 0.1, max_nfev: int = 100,
-           solver: str = "scipy") -> FitResult:
+           solver: str = "scipy", smooth_sigma: float | None = None) -> FitResult:
     """Fit poses (and shared p) to labelled 2D detections through the generated ``measure``.
 
     cams: list of Camera or packed (M, 21). observations: sequence of T :class:`Observations`.
     Q0: (T, N_STATE) starting poses; p0: (N_PARAM,) or None (DEFAULT_PARAMS). sigma: pixel noise
     scale (None: the model's MEASUREMENT_NOISE_PX); f_scale in sigmas; prior_sigma in metres.
     Residuals in the result are per-marker image distances in px (RMS over cameras).
-    solver: "scipy" or "lm" as in :func:`fit_3d`.
+    solver: "scipy" or "lm" as in :func:`fit_3d`. smooth_sigma: std of q_t - q_{t-1} (metres or
+    radians per frame; None: off), a weak smoothness term that also fixes unobservable directions.
     """
     sigma = float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0) if sigma is None else sigma)
     obs = [Observations(np.asarray(o.pairs, int).reshape(-1, 2), np.asarray(o.uv, float)
@@ -439,7 +478,7 @@ def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
     if sum(len(o.pairs) for o in obs) == 0:
         raise InputError("fit_2d got no labelled detections")
     Q0 = np.asarray(Q0, float).reshape(len(obs), module.N_STATE)
-    prob = _Problem2D(module, cams, obs, Q0, p0, fit_params, prior_sigma, sigma)
+    prob = _Problem2D(module, cams, obs, Q0, p0, fit_params, prior_sigma, sigma, smooth_sigma)
     res = _run(prob, solver, loss, f_scale, max_nfev)
     Q, p = prob.split(res.x)
     return _result(Q, p, _pixel_residuals(module, prob, Q, p), "px", res)

@@ -1,0 +1,438 @@
+"""Automatic start-up from unlabeled detections: which bright point is which marker, and the pose.
+
+:func:`initialise` takes a short window of frames (per camera, unlabeled pixel detections with
+false alarms and misses) and returns the pose, velocity and subject parameters to start a filter:
+
+1. **3D candidates** (one frame): detections of every camera pair are matched by symmetric
+   epipolar distance, each match is triangulated, extended with the nearest detection in every
+   other camera, re-triangulated and kept when its reprojection residual is small; then a greedy
+   pass (most views first, then lowest residual) uses each detection at most once.
+2. **Labelling**: the model's kinematic structure bounds every marker pair's distance and
+   difference vector (sampled over poses within the joint limits, widened by a tolerance that
+   covers unknown subject lengths). A depth-first search over labellings (a point per marker, or
+   "missing") keeps only those whose every assigned pair respects those bounds -- the rods' lengths
+   decide which points can be neighbours, and the difference vectors give the up/down and left/right
+   cues the limits imply. The best labellings are fitted by least squares (3D, joint limits as
+   bounds); the one explaining most markers with the smallest residual wins.
+3. **Window refinement**: the pose is propagated through the window frame by frame (2D association
+   by gated assignment of predicted marker images, per-frame 2D fits), then all frames are fitted
+   together on the 2D detections with shared subject parameters (``fit_lengths``) and a robust loss
+   (:func:`gamodel.fit.fit_2d`). Velocities come from a polynomial fit over the window.
+
+Raises :class:`InitFailed` when the window holds no consistent body (the pipeline retries later).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from gamodel import fit
+from gamodel.projection import depth, project
+from gamodel.track.ekf import blas_threads
+from gamodel.triangulate import epipolar_distance, triangulate_batch
+
+_BIG = 1e9
+
+
+class InitFailed(RuntimeError):
+    """No consistent body in the window (too few 3D points, no labelling, or a poor fit)."""
+
+
+@dataclass
+class InitSettings:
+    """Thresholds (pixels, metres, relative). ``min_markers`` None: max(3, ceil(0.6 N_MARKER))."""
+
+    epipolar_px: float = 3.0        # pair match: symmetric epipolar distance
+    reproj_px: float = 3.0          # 3D candidate: max reprojection residual per view
+    extend_px: float = 4.0          # gate for adding a third (fourth, ...) view
+    length_tol: float = 0.25        # relative tolerance on kinematic distances (fit_lengths)
+    fixed_tol: float = 0.05         # the same with lengths fixed
+    abs_tol: float = 0.03           # metres added to every bound
+    fit3d_rms: float = 0.03         # metres: a labelled 3D fit must be this good
+    gate_px: float = 6.0            # 2D association gate after a fit
+    wide_gate_px: float = 25.0      # first association in a new frame
+    max_residual_px: float = 3.0    # final RMS reprojection residual (inliers)
+    min_markers: int | None = None
+    n_labellings: int = 6           # labellings fitted in 3D
+    n_starts: int = 3               # pose starts per labelling
+    samples: int = 3000             # poses sampled for the kinematic bounds
+    smooth: float = 0.05            # std of q_t - q_{t-1} in the window fit (m, rad per frame)
+    seed: int = 0
+
+
+@dataclass
+class InitResult:
+    """Start-up estimate. q, qdot: (N_STATE,) at window frame ``frame_offset`` (metres, radians,
+    per second); p: (N_PARAM,); residual_px: RMS reprojection residual over the window's
+    associated detections; labels: per camera (n_det,) marker index or -1 at ``frame_offset``;
+    Q: (F, N_STATE) fitted pose of every window frame; per_marker_px: (N_MARKER,)."""
+
+    q: np.ndarray
+    qdot: np.ndarray
+    p: np.ndarray
+    frame_offset: int
+    residual_px: float
+    labels: list
+    Q: np.ndarray = field(repr=False)
+    per_marker_px: np.ndarray = field(repr=False)
+
+
+# ----------------------------------------------------------------------------- 3D candidates
+
+
+def _pair_rows(cams, dets, epi_px) -> np.ndarray:
+    """Detection index rows (R, M) (-1 = view unused) of every epipolar-consistent camera pair."""
+    M, rows = len(cams), []
+    for a in range(M):
+        for b in range(a + 1, M):
+            if len(dets[a]) and len(dets[b]):
+                ia, ib = np.nonzero(epipolar_distance(dets[a], dets[b], cams[a], cams[b]) < epi_px)
+                r = np.full((len(ia), M), -1)
+                r[:, a], r[:, b] = ia, ib
+                rows.append(r)
+    return np.concatenate(rows) if rows else np.zeros((0, M), int)
+
+
+def _triangulate_rows(cams, dets, rows):
+    """Triangulate rows (R, M) of detection indices. Returns X (R, 3) m and residuals (R, M) px."""
+    uv = np.zeros(rows.shape + (2,))
+    for m in range(rows.shape[1]):
+        used = rows[:, m] >= 0
+        uv[used, m] = dets[m][rows[used, m]]
+    return triangulate_batch(uv, cams, rows >= 0)
+
+
+def _extend(cams, dets, rows, X, gate_px) -> np.ndarray:
+    """Add to each row, in every camera it lacks, the nearest detection within gate_px of X's image."""
+    rows = rows.copy()
+    for m in range(rows.shape[1]):
+        todo = (rows[:, m] < 0) & np.isfinite(X).all(1)
+        if not len(dets[m]) or not todo.any():
+            continue
+        d = np.linalg.norm(project(X[todo], cams[m])[:, None] - dets[m][None], axis=2)
+        near = d.argmin(1)
+        ok = (d[np.arange(len(near)), near] < gate_px) & (depth(X[todo], cams[m]) > 0)
+        rows[np.flatnonzero(todo)[ok], m] = near[ok]
+    return rows
+
+
+def candidate_points(cams, dets, s: InitSettings | None = None):
+    """3D points from one frame of unlabeled detections.
+
+    cams: packed (M, 21); dets: M arrays (n_m, 2) pixels. Returns X (P, 3) metres, views (P, M)
+    detection index per camera (-1 none) and rms (P,) reprojection residual in px; each detection
+    is used by at most one point, points with more views first.
+    """
+    s = s or InitSettings()
+    rows = _pair_rows(cams, dets, s.epipolar_px)
+    if not len(rows):
+        return np.zeros((0, 3)), np.zeros((0, len(cams)), int), np.zeros(0)
+    X, _ = _triangulate_rows(cams, dets, rows)
+    rows = np.unique(np.vstack([rows, _extend(cams, dets, rows, X, s.extend_px)]), axis=0)
+    X, res = _triangulate_rows(cams, dets, rows)
+    front = np.all([(depth(X, c) > 0) | (rows[:, m] < 0) for m, c in enumerate(cams)], axis=0)
+    worst = np.nanmax(np.where(rows >= 0, res, 0.0), axis=1)
+    keep = front & np.isfinite(X).all(1) & (worst < s.reproj_px)
+    rows, X, res = rows[keep], X[keep], res[keep]
+    rms = np.sqrt(np.nanmean(np.where(rows >= 0, res, np.nan) ** 2, axis=1))
+    return _greedy(rows, X, rms)
+
+
+def _greedy(rows, X, rms):
+    """Accept rows by (views desc, rms asc) while none of their detections is taken."""
+    order = np.lexsort((rms, -(rows >= 0).sum(1)))
+    taken = [set() for _ in range(rows.shape[1])]
+    keep = []
+    for i in order:
+        views = [(m, d) for m, d in enumerate(rows[i]) if d >= 0]
+        if all(d not in taken[m] for m, d in views):
+            keep.append(i)
+            for m, d in views:
+                taken[m].add(d)
+    keep = np.array(keep, int)
+    return X[keep], rows[keep], rms[keep]
+
+
+# ----------------------------------------------------------------------------- kinematic bounds
+
+
+@dataclass
+class PairBounds:
+    """Marker-pair bounds (N, N) on distance and (N, N, 3) on the difference X_j - X_i, metres."""
+
+    dmin: np.ndarray
+    dmax: np.ndarray
+    cmin: np.ndarray
+    cmax: np.ndarray
+
+
+_BOUNDS_CACHE: dict = {}
+
+
+def pair_bounds(module, p, rel: float, abs_tol: float, samples: int = 3000,
+                seed: int = 0) -> PairBounds:
+    """Bounds of every marker pair over poses sampled uniformly within the joint limits, with
+    parameters p (N_PARAM,), widened by ``rel`` x the largest distance plus ``abs_tol`` metres."""
+    key = (id(module), tuple(np.round(p, 6)), rel, abs_tol, samples, seed)
+    if key not in _BOUNDS_CACHE:
+        n = max(200, min(samples, int(2e7 // (module.N_MARKER ** 2 * 3))))
+        Q = fit.random_poses(module, n, np.random.default_rng(seed))
+        X = module.markers_batch(Q, p)
+        D = X[:, None, :, :] - X[:, :, None, :]  # (n, i, j, 3) = X_j - X_i
+        d = np.linalg.norm(D, axis=3)
+        pad = rel * d.max(0) + abs_tol
+        _BOUNDS_CACHE[key] = PairBounds(d.min(0) * (1 - rel) - abs_tol, d.max(0) + pad,
+                                        D.min(0) - pad[..., None], D.max(0) + pad[..., None])
+    return _BOUNDS_CACHE[key]
+
+
+def compatibility(b: PairBounds, X: np.ndarray) -> np.ndarray:
+    """ok (N, N, P, P): marker i at point a and marker j at point b respect the bounds."""
+    D = X[None, :, :] - X[:, None, :]  # (a, b, 3) = X_b - X_a
+    d = np.linalg.norm(D, axis=2)
+    ok = (d >= b.dmin[:, :, None, None]) & (d <= b.dmax[:, :, None, None])
+    lo, hi = b.cmin[:, :, None, None, :], b.cmax[:, :, None, None, :]
+    return ok & np.all((D >= lo) & (D <= hi), axis=4)
+
+
+def labellings(ok: np.ndarray, min_markers: int, keep: int, max_nodes: int = 200000) -> list:
+    """Depth-first search of assignments marker -> point (or -1) respecting ``ok`` pairwise.
+
+    ok (N, N, P, P) from :func:`compatibility`. Returns up to ``keep`` assignments (N,) int,
+    most assigned markers first (ties: search order), each with >= min_markers assigned.
+    """
+    N, P = ok.shape[0], ok.shape[2]
+    order = _search_order_from_ok(ok)
+    found, state = [], {"nodes": 0, "best": min_markers}
+    assign = np.full(N, -1)
+
+    def dfs(depth_, cand, n_assigned):
+        state["nodes"] += 1
+        if state["nodes"] > max_nodes or n_assigned + (N - depth_) < state["best"] - 1:
+            return
+        if depth_ == N:
+            if n_assigned >= min_markers:
+                found.append((n_assigned, assign.copy()))
+                state["best"] = max(state["best"], n_assigned)
+            return
+        i = order[depth_]
+        for a in np.flatnonzero(cand[i]):
+            assign[i] = a
+            nxt = cand & ok[i, :, a, :]
+            nxt[:, a] = False
+            dfs(depth_ + 1, nxt, n_assigned + 1)
+        assign[i] = -1
+        dfs(depth_ + 1, cand, n_assigned)
+
+    dfs(0, np.ones((N, P), bool), 0)
+    found.sort(key=lambda t: -t[0])
+    return [a for n, a in found if n >= state["best"] - 1][:keep]
+
+
+def _search_order_from_ok(ok):
+    """Most constrained marker first: fewest compatible point pairs with the others."""
+    score = ok.reshape(ok.shape[0], ok.shape[1], -1).mean(2).sum(1)
+    order = [int(np.argmin(score))]
+    while len(order) < ok.shape[0]:
+        rest = [i for i in range(ok.shape[0]) if i not in order]
+        tight = {i: ok[i, order].reshape(len(order), -1).mean(1).min() for i in rest}
+        order.append(min(rest, key=tight.get))
+    return order
+
+
+# ----------------------------------------------------------------------------- one frame, 3D
+
+
+def _marker_array(module, X_points, assign) -> np.ndarray:
+    """(N_MARKER, 3) metres: the labelled points, NaN for missing markers."""
+    Xm = np.full((module.N_MARKER, 3), np.nan)
+    Xm[assign >= 0] = X_points[assign[assign >= 0]]
+    return Xm
+
+
+def _fit_labelling(module, X_points, assign, p, s: InitSettings, rng):
+    """Best pose for one labelling with p fixed: 3D fits from the neutral pose, then random
+    starts within the limits until one fits well. Returns (q (N_STATE,), rms metres)."""
+    Xm = _marker_array(module, X_points, assign)
+    starts = [fit.neutral_pose(module)] + list(fit.random_poses(module, s.n_starts - 1, rng))
+    best = (None, np.inf)
+    for q0 in starts:
+        q, rms = fit.fit_pose_3d(module, Xm, fit.align_origin(module, Xm, q0, p), p)
+        if rms < best[1]:
+            best = (q, rms)
+        if rms < 0.3 * s.fit3d_rms:
+            break
+    return best
+
+
+def label_frame(module, X_points, p, fit_lengths, s: InitSettings):
+    """Label one frame's 3D points (P, 3) and fit its pose.
+
+    Returns (q (N_STATE,), p (N_PARAM,), assign (N_MARKER,) point index or -1, rms metres).
+    Raises InitFailed when no labelling with enough markers fits within ``fit3d_rms``.
+    """
+    need = _min_markers(module, s)
+    if len(X_points) < need:
+        raise InitFailed(f"only {len(X_points)} 3D points (need {need})")
+    rel = s.length_tol if fit_lengths else s.fixed_tol
+    ok = compatibility(pair_bounds(module, p, rel, s.abs_tol, s.samples, s.seed), X_points)
+    cands = labellings(ok, need, s.n_labellings)
+    if not cands:
+        raise InitFailed("no labelling of the 3D points fits the model's kinematics")
+    rng = np.random.default_rng(s.seed)
+    gate = s.fit3d_rms * (2.0 if fit_lengths else 1.0)
+    fits = [(_fit_labelling(module, X_points, a, p, s, rng), a) for a in cands]
+    good = [(int((a >= 0).sum()), -f[1], f[0], a) for f, a in fits if f[1] < gate]
+    if not good:
+        raise InitFailed(f"best labelled 3D fit has rms {min(f[1] for f, _ in fits) * 1e3:.0f} mm")
+    _, neg_rms, q, assign = max(good, key=lambda g: (g[0], g[1]))
+    if fit_lengths and module.N_PARAM:
+        r = fit.fit_3d(module, _marker_array(module, X_points, assign)[None], q[None], p, True,
+                       sigma=0.002, prior_sigma=0.05, solver="lm", max_nfev=30)
+        return r.Q[0], r.p, assign, r.rms * 1e-3
+    return q, p, assign, -neg_rms
+
+
+def _min_markers(module, s: InitSettings) -> int:
+    return s.min_markers or max(3, math.ceil(0.6 * module.N_MARKER))
+
+
+# ----------------------------------------------------------------------------- 2D, window
+
+
+def associate(module, cams, q, p, dets, gate_px: float):
+    """Gated optimal assignment of predicted marker images to detections in each camera.
+
+    cams packed (M, 21); q (N_STATE,); dets M arrays (n_m, 2). Returns (Observations, labels:
+    per camera (n_m,) marker index or -1).
+    """
+    X = module.markers(q, p)
+    pairs, uv, labels = [], [], []
+    for m, cam in enumerate(cams):
+        lab = np.full(len(dets[m]), -1)
+        if len(dets[m]):
+            d = np.linalg.norm(project(X, cam)[:, None] - dets[m][None], axis=2)
+            d[~(depth(X, cam) > 0)] = _BIG
+            r, c = linear_sum_assignment(np.where(d < gate_px, d, _BIG))
+            hit = d[r, c] < gate_px
+            lab[c[hit]] = r[hit]
+            pairs += [(m, k) for k in r[hit]]
+            uv.append(dets[m][c[hit]])
+        labels.append(lab)
+    uv = np.concatenate(uv) if uv else np.zeros((0, 2))
+    return fit.Observations(np.array(pairs, int).reshape(-1, 2), uv.reshape(-1, 2)), labels
+
+
+def _fit_frame(module, cams, q0, p, dets, s: InitSettings):
+    """Associate (wide gate), fit, re-associate (tight gate), fit: one frame, p fixed."""
+    q, lo, hi = q0, *fit.state_bounds(module)
+    sigma = float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0))
+    for gate in (s.wide_gate_px, s.gate_px):
+        obs, _ = associate(module, cams, q, p, dets, gate)
+        if len(obs.pairs) < 3:
+            return q0
+        target = obs.uv.ravel()
+        q = fit.solve_lm(lambda x: module.measure(x, cams, obs.pairs, p)[0] - target,
+                         lambda x: module.measure(x, cams, obs.pairs, p)[1], q, lo, hi,
+                         "soft_l1", 3.0 * sigma, max_iter=15)[0]
+    return q
+
+
+def _propagate(module, cams, window, r, q_r, p, s: InitSettings) -> np.ndarray:
+    """Poses (F, N_STATE) of every window frame, fitted outward from reference frame r."""
+    Q = np.zeros((len(window), module.N_STATE))
+    Q[r] = _fit_frame(module, cams, q_r, p, window[r], s)
+    for step in (1, -1):
+        prev, prev2 = Q[r], None
+        for t in range(r + step, len(window) if step > 0 else -1, step):
+            guess = prev if prev2 is None else prev + (prev - prev2)
+            Q[t] = _fit_frame(module, cams, guess, p, window[t], s)
+            prev, prev2 = Q[t], prev
+    return Q
+
+
+def _velocity(Q: np.ndarray, fps: float, t0: int) -> np.ndarray:
+    """d q / d t (N_STATE,) at frame t0 from a polynomial fit (degree <= 2) over Q (F, N_STATE)."""
+    F = len(Q)
+    if F < 2:
+        return np.zeros(Q.shape[1])
+    t = (np.arange(F) - t0) / fps
+    coef = np.polyfit(t, Q, min(2, F - 2) if F > 3 else 1)
+    return coef[-2]
+
+
+def _window_fit(module, cams, window, Q, p, fit_lengths, s: InitSettings):
+    """Joint 2D fit of all window frames (shared p when fit_lengths). Returns FitResult, obs."""
+    obs = [associate(module, cams, q, p, d, s.gate_px)[0] for q, d in zip(Q, window)]
+    res = fit.fit_2d(module, cams, obs, Q, p, fit_params=fit_lengths, loss="soft_l1",
+                     solver="lm", max_nfev=20, prior_sigma=0.05, smooth_sigma=s.smooth)
+    return res, obs
+
+
+def _inlier_rms(res: fit.FitResult, gate_px: float) -> float:
+    d = res.residuals[np.isfinite(res.residuals)]
+    d = d[d < gate_px]
+    return float(np.sqrt(np.mean(d ** 2))) if len(d) else np.inf
+
+
+# ----------------------------------------------------------------------------- entry point
+
+
+def _packed(cams) -> np.ndarray:
+    if isinstance(cams, np.ndarray):
+        return np.atleast_2d(cams).astype(float)
+    from gamodel.camera import pack_cameras
+    return pack_cameras(cams)
+
+
+def _reference_frames(cams, window, s: InitSettings):
+    """Window frames ordered by how many 3D points they give (most first), with those points."""
+    pts = [candidate_points(cams, [np.asarray(d, float).reshape(-1, 2) for d in f], s)
+           for f in window]
+    order = sorted(range(len(window)), key=lambda t: (-len(pts[t][0]), t))
+    return order, pts
+
+
+def initialise(module, cams, detections_window, fps: float, fit_lengths: bool = True,
+               p=None, settings: InitSettings | None = None, tries: int = 3) -> InitResult:
+    """Start-up without user input from a window of unlabeled detections.
+
+    module: generated model; cams: list of Camera or packed (M, 21); detections_window: F frames,
+    each M arrays (n_m, 2) pixels; fps: frames per second; fit_lengths: fit the subject
+    parameters (else keep p / DEFAULT_PARAMS). Tries the ``tries`` richest frames as reference.
+    Raises InitFailed when no consistent body is found.
+    """
+    s = settings or InitSettings()
+    cams, module = _packed(cams), fit.FastBackend(module)
+    window = [[np.asarray(d, float).reshape(-1, 2) for d in f] for f in detections_window]
+    if not window:
+        raise InitFailed("empty window")
+    p0 = np.asarray(module.DEFAULT_PARAMS if p is None else p, float)
+    with blas_threads(1):
+        order, pts = _reference_frames(cams, window, s)
+        errors = []
+        for r in order[:tries]:
+            try:
+                return _from_reference(module, cams, window, fps, r, pts[r][0], p0, fit_lengths, s)
+            except InitFailed as err:
+                errors.append(f"frame {r}: {err}")
+    raise InitFailed("; ".join(errors))
+
+
+def _from_reference(module, cams, window, fps, r, X_points, p0, fit_lengths, s):
+    q_r, p, assign, _ = label_frame(module, X_points, p0, fit_lengths, s)
+    Q = _propagate(module, cams, window, r, q_r, p, s)
+    res, obs = _window_fit(module, cams, window, Q, p, fit_lengths, s)
+    counts = [len(np.unique(o.pairs[:, 1])) if len(o.pairs) else 0 for o in obs]
+    rms = _inlier_rms(res, s.gate_px)
+    need = _min_markers(module, s)
+    if rms > s.max_residual_px or max(counts) < need:
+        raise InitFailed(f"window fit residual {rms:.2f} px with {max(counts)} markers seen")
+    t0 = next(t for t, c in enumerate(counts) if c >= need)
+    _, labels = associate(module, cams, res.Q[t0], res.p, window[t0], s.gate_px)
+    return InitResult(q=res.Q[t0], qdot=_velocity(res.Q, fps, t0), p=res.p, frame_offset=t0,
+                      residual_px=rms, labels=labels, Q=res.Q, per_marker_px=res.per_marker)

@@ -144,4 +144,29 @@ def test_interrupted_process_leaves_previous_run(tmp_path, sig):
     if sig == signal.SIGINT:
         assert leftovers == []  # KeyboardInterrupt cleans up
     else:
-        assert all(p.startswith(".run.tmp-") for p in leftovers)  # hidden, never the target
+        assert leftovers and all(p.startswith(f".run.tmp-{proc.pid}-") for p in leftovers)  # hidden
+        with output_dir(target, overwrite=True) as tmp:  # the next run removes the dead one's folder
+            (tmp / "new.csv").write_text("x")
+        assert _listing(tmp_path) == ["run"] and _listing(target) == ["new.csv"]
+
+
+def test_stale_folders_of_live_processes_are_kept(tmp_path):
+    live = tmp_path / f".run.tmp-{os.getppid()}-abc"
+    live.mkdir()
+    other = tmp_path / ".runner.tmp-999999999-abc"  # another target's folder
+    other.mkdir()
+    with output_dir(tmp_path / "run") as tmp:
+        (tmp / "x").write_text("1")
+    assert _listing(tmp_path) == [".run.tmp-%d-abc" % os.getppid(), ".runner.tmp-999999999-abc", "run"]
+
+
+def test_overwrite_without_renameat2(tmp_path, monkeypatch):
+    import gamodel.io.atomic as atomic
+
+    monkeypatch.setattr(atomic, "_exchange", lambda a, b: False)
+    target = tmp_path / "run"
+    target.mkdir()
+    (target / "old").write_text("keep")
+    with output_dir(target, overwrite=True) as tmp:
+        (tmp / "new").write_text("done")
+    assert _listing(target) == ["new"] and _listing(tmp_path) == ["run"]

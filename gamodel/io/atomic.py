@@ -7,6 +7,7 @@ import os
 import shutil
 import tempfile
 from contextlib import contextmanager, suppress
+from glob import escape as glob_escape
 from pathlib import Path
 
 from gamodel.errors import InputError
@@ -87,10 +88,34 @@ def _install(tmp: Path, target: Path, overwrite: bool) -> None:
     if _exchange(tmp, target):
         shutil.rmtree(tmp)  # tmp now holds the old run
         return
-    old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old-", dir=target.parent))
+    old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old-{os.getpid()}-", dir=target.parent))
     os.replace(target, old / "run")
-    os.replace(tmp, target)
-    shutil.rmtree(old)
+    try:
+        os.replace(tmp, target)
+    except BaseException:
+        os.replace(old / "run", target)  # put the previous run back
+        raise
+    finally:
+        shutil.rmtree(old, ignore_errors=True)
+
+
+def _pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:
+        return True  # exists, owned by someone else
+    return True
+
+
+def _remove_stale(target: Path) -> None:
+    """Remove hidden siblings left by runs of ``target`` whose process died (kill -9)."""
+    for kind in ("tmp", "old"):
+        for p in target.parent.glob(f".{glob_escape(target.name)}.{kind}-*-*"):
+            pid = p.name[len(target.name) + len(kind) + 3:].split("-", 1)[0]
+            if pid.isdigit() and int(pid) != os.getpid() and not _pid_alive(int(pid)):
+                shutil.rmtree(p, ignore_errors=True)
 
 
 @contextmanager
@@ -99,7 +124,8 @@ def output_dir(path, overwrite: bool = False):
 
     On success the folder is renamed into place (an existing run is replaced only with
     ``overwrite`` and only now); on any exception, KeyboardInterrupt included, the temporary
-    folder is removed and ``path`` is left as it was.
+    folder is removed and ``path`` is left as it was. The temporary name carries the process id,
+    so a later run removes what a killed one left (``.NAME.tmp-PID-XXXX``).
     """
     target = Path(path)
     if target.exists() and not target.is_dir():
@@ -108,7 +134,8 @@ def output_dir(path, overwrite: bool = False):
         raise InputError(f"output folder {target} exists; use --overwrite")
     try:
         target.parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.tmp-", dir=target.parent))
+        _remove_stale(target)
+        tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.tmp-{os.getpid()}-", dir=target.parent))
     except OSError as err:
         raise InputError(f"cannot create output folder ({err.strerror or err})", file=str(target)) from None
     try:

@@ -304,6 +304,18 @@ def write_trc(path, rec: Recording, up: str | None = None) -> None:
         fh.write("\n".join(head + lines) + "\n")
 
 
+# ----------------------------------------------------------------------------- markers.csv <-> Recording
+
+def from_markers(frames, names, xyz, fps: float, up: str = "z", source: str = "") -> Recording:
+    """markers.csv / truth.csv content (frames (T,) consecutive ints, names (N,), xyz (T, N, 3)
+    metres) -> Recording, e.g. to write tracker output as TRC or C3D."""
+    frames = np.asarray(frames, dtype=np.int64)
+    if frames.size and np.any(np.diff(frames) != 1):
+        raise InputError("frames must be consecutive to write a TRC/C3D recording", file=source or None)
+    first = int(frames[0]) if frames.size else 0
+    return Recording(tuple(names), np.asarray(xyz, dtype=float), float(fps), "m", first, up, source)
+
+
 # ----------------------------------------------------------------------------- by extension
 
 def read_recording(path, up: str | None = None) -> Recording:

@@ -230,3 +230,19 @@ def test_partial_nan_blanks_the_whole_point():
     rec = Recording(("a",), pts, 60.0)
     assert np.isnan(rec.points[1, 0]).all() and np.isfinite(rec.points[0, 0]).all()
     assert np.isfinite(pts[1, 0, 0])  # the caller's array is not modified
+
+
+def test_from_markers_to_trc(tmp_path):
+    from gamodel.io import read_markers, write_markers
+    from gamodel.recording import from_markers
+
+    xyz = np.random.default_rng(5).normal(size=(4, 2, 3))
+    write_markers(tmp_path / "markers.csv", [10, 11, 12, 13], ["hip", "knee"], xyz)
+    t = read_markers(tmp_path / "markers.csv")
+    rec = from_markers(t.frames, t.names, t.xyz, fps=60.0)
+    write_trc(tmp_path / "markers.trc", rec)
+    back = read_trc(tmp_path / "markers.trc")
+    assert back.first_frame == 10 and back.labels == ("hip", "knee") and back.up == "z"
+    np.testing.assert_allclose(back.points, xyz, atol=1e-9)
+    with pytest.raises(InputError, match="consecutive"):
+        from_markers([0, 2], ["a"], np.zeros((2, 1, 3)), 60.0)

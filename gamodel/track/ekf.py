@@ -5,6 +5,10 @@ Names as in the equations: x state (n,), P covariance (n, n), F transition (n, n
 its first columns, the rest being zero (the measurement depends on positions only) --, R
 measurement covariance (m, m), (m,) diagonal or a scalar variance, y innovation, S innovation
 covariance, K gain.
+
+Also here: ``Stage``/``EKFStage``, the EKF as the per-frame pipeline drives it (predicted pixel
+positions and 2x2 innovation covariances of every camera x marker pair, update with the chosen
+pairs, joint-limit projection), and ``blas_threads`` (one OpenBLAS thread for small matrices).
 """
 
 from __future__ import annotations
@@ -98,6 +102,112 @@ def rts_smooth(xs: np.ndarray, Ps: np.ndarray, x_preds: np.ndarray, P_preds: np.
         P = Ps[k] + C @ (Ps_s[k + 1] - P_preds[k + 1]) @ C.T
         Ps_s[k] = 0.5 * (P + P.T)
     return xs_s, Ps_s
+
+
+# ---------------------------------------------------------------------------- pipeline stage
+# What gamodel.track.pipeline.Tracker drives each frame: predicted image positions and 2x2
+# innovation covariances of every (camera, marker) pair, then the update with chosen pairs.
+
+def frame_pairs(assign: np.ndarray, dets: list):
+    """Chosen pairs of an assignment (M, N) (detection index or -1) with detections (list of M
+    (Q_m, 2) arrays): rows (2K,) into the camera-major all-pairs measurement vector, z (2K,)
+    pixels, pairs (K, 2) (camera, marker)."""
+    m, n = np.nonzero(assign >= 0)
+    if m.size == 0:
+        return np.zeros(0, dtype=np.intp), np.zeros(0), np.zeros((0, 2), dtype=np.intp)
+    sizes = np.fromiter((len(d) for d in dets), dtype=np.intp, count=len(dets))
+    offs = np.concatenate(([0], np.cumsum(sizes)[:-1]))
+    z = np.concatenate(dets)[offs[m] + assign[m, n]]
+    k = m * assign.shape[1] + n
+    rows = np.stack([2 * k, 2 * k + 1], axis=1).ravel()
+    return rows, z.ravel(), np.stack([m, n], axis=1)
+
+
+def pair_nis(d: np.ndarray, S: np.ndarray) -> np.ndarray:
+    """d^T S^-1 d for residuals d (K, 2) and 2x2 covariances S (K, 2, 2) -> (K,)."""
+    a, b, c = S[:, 0, 0], S[:, 0, 1], S[:, 1, 1]
+    det = a * c - b * b
+    return (c * d[:, 0] ** 2 - 2 * b * d[:, 0] * d[:, 1] + a * d[:, 1] ** 2) / det
+
+
+def mean_nis(z, pairs, uv, S) -> float:
+    """Mean per-pair normalised innovation of chosen pairs (K, 2) with detections z (2K,)
+    (expected 2), 0 if none."""
+    if len(pairs) == 0:
+        return 0.0
+    m, n = pairs[:, 0], pairs[:, 1]
+    return float(pair_nis(z.reshape(-1, 2) - uv[m, n], S[m, n]).mean())
+
+
+class Stage:
+    """What both filters share: cameras, visibility of the predicted markers, noise."""
+
+    margin_px = 20.0
+
+    def __init__(self, module, be, pm, cams, sizes):
+        self.module, self.be, self.pm, self.cams, self.sizes = module, be, pm, cams, sizes
+        self.M, self.N, self.nq = len(cams), module.N_MARKER, pm.n_q
+        self.r_var = float(module.MEASUREMENT_NOISE_PX) ** 2
+        self._R = cams[:, 9:18].reshape(-1, 3, 3)
+        self._t = cams[:, 18:21]
+        self._log_area = np.log(sizes[:, 0] * sizes[:, 1])
+
+    def visible(self, X: np.ndarray, uv: np.ndarray) -> np.ndarray:
+        """(M, N) bool: marker in front of camera and predicted inside the image (+ margin)."""
+        depth = np.einsum("mj,nj->mn", self._R[:, 2], X) + self._t[:, 2:3]
+        lo, hi = -self.margin_px, self.sizes[:, None, :] + self.margin_px
+        inside = ((uv > lo) & (uv < hi)).all(axis=-1)
+        return (depth > 1e-3) & inside
+
+    def _geometry(self, q, p):
+        return self.be.markers(q, p), self.be.joints(q, p)
+
+
+class EKFStage(Stage):
+    """EKF behind the pipeline: S_mn = H_mn P_qq H_mn^T + R from the generated Jacobian."""
+
+    def reset(self, x, P, p) -> None:
+        self.ekf = EKF(x, P, self.pm.F, self.pm.Q)
+        self.x_pred, self.P_pred = self.ekf.x, self.ekf.P
+
+    def predict(self) -> None:
+        self.ekf.predict()
+        self.x_pred, self.P_pred = self.ekf.x, self.ekf.P
+
+    def predicted(self, p):
+        """uv (M, N, 2), S (M, N, 2, 2), valid (M, N), markers (N, 3), joints (J, 3)."""
+        q = self.ekf.x[: self.nq]
+        self._y, self._H = self.be.measure(q, self.cams, None, p)
+        Hr = self._H.reshape(-1, 2, self.nq)
+        S = Hr @ self.ekf.P[: self.nq, : self.nq] @ Hr.transpose(0, 2, 1)
+        S[:, 0, 0] += self.r_var
+        S[:, 1, 1] += self.r_var
+        uv = self._y.reshape(self.M, self.N, 2)
+        X, J = self._geometry(q, p)
+        return uv, S.reshape(self.M, self.N, 2, 2), self.visible(X, uv), X, J
+
+    def update(self, hyps, dets, uv, S):
+        """Update with the best hypothesis; returns (assign (M, N), mean pair NIS)."""
+        assign = hyps[0].assign if hyps else np.full((self.M, self.N), -1)
+        rows, z, pairs = frame_pairs(assign, dets)
+        nis = mean_nis(z, pairs, uv, S)
+        self.ekf.update(z, self._y[rows], self._H[rows], self.r_var)
+        self._enforce_limits()
+        return assign, nis
+
+    def _enforce_limits(self) -> None:
+        """Project the estimate onto the joint limits (clip q, zero the velocity pushing out)."""
+        x, lim = self.ekf.x, self.module.LIMITS
+        q = x[: self.nq]
+        out = (q < lim[:, 0]) | (q > lim[:, 1])
+        if out.any():
+            x[: self.nq] = np.clip(q, lim[:, 0], lim[:, 1])
+            v = self.pm.vel_index[out]
+            x[v[v >= 0]] = 0.0
+
+    x = property(lambda self: self.ekf.x)
+    P = property(lambda self: self.ekf.P)
+    std = property(lambda self: np.sqrt(np.diag(self.ekf.P)))
 
 
 # ---------------------------------------------------------------------------- BLAS threads

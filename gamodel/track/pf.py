@@ -32,6 +32,7 @@ import numpy as np
 from scipy.linalg import cho_solve
 
 from gamodel.track.dynamics import ProcessModel
+from gamodel.track.ekf import Stage, frame_pairs, mean_nis
 
 PROPOSALS = ("linearised", "prior")
 LOG_2PI = np.log(2.0 * np.pi)
@@ -271,3 +272,54 @@ def _chol_psd(C: np.ndarray) -> np.ndarray:
     C = 0.5 * (C + C.T)
     jitter = 1e-12 * max(float(np.trace(C)) / len(C), 1e-300)
     return np.linalg.cholesky(C + jitter * np.eye(len(C)))
+
+
+# ---------------------------------------------------------------------------- pipeline stage
+
+class PFStage(Stage):
+    """Particle filter behind the pipeline: S_mn from the particles' spread (+ R, + H G W G^T H^T
+    for the linearised proposal); the likelihood mixes every returned hypothesis."""
+
+    def __init__(self, module, be, pm, cams, sizes, n_particles=500, rng=None,
+                 proposal="linearised", keep_samples=False, estimate="mean"):
+        super().__init__(module, be, pm, cams, sizes)
+        self.pf = ParticleFilter(pm, n_particles, limits=module.LIMITS, rng=rng,
+                                 proposal=proposal, keep_samples=keep_samples)
+        self.estimate = estimate
+
+    def reset(self, x, P, p) -> None:
+        self.pf.initialise(x, P)
+
+    def predict(self) -> None:
+        self.pf.predict()
+
+    def predicted(self, p):
+        """As EKFStage.predicted, from the particles."""
+        self._Y = self.be.measure_batch(self.pf.X[:, : self.nq], self.cams, None, p)
+        q = self.pf.x[: self.nq]
+        self._H = None
+        if self.pf.proposal == "linearised":
+            _, self._H = self.be.measure(q, self.cams, None, p)
+        mean, S = self.pf.measurement_moments(self._Y, self._H, self.r_var)
+        uv = mean.reshape(self.M, self.N, 2)
+        X, J = self._geometry(q, p)
+        return uv, S.reshape(self.M, self.N, 2, 2), self.visible(X, uv), X, J
+
+    def update(self, hyps, dets, uv, S):
+        """Mixture update over every hypothesis; returns (best assign (M, N), mean pair NIS)."""
+        fh, nis = [], 0.0
+        for i, h in enumerate(hyps):
+            rows, z, pairs = frame_pairs(h.assign, dets)
+            fh.append(Hypothesis(rows, z, float(h.prob), float(self._log_area[pairs[:, 0]].sum())))
+            nis = mean_nis(z, pairs, uv, S) if i == 0 else nis
+        self.pf.update(self._Y, fh, self.r_var, self._H)
+        assign = hyps[0].assign if hyps else np.full((self.M, self.N), -1)
+        return assign, nis
+
+    @property
+    def x(self):
+        return self.pf.x_map if self.estimate == "map" else self.pf.x
+
+    P = property(lambda self: self.pf.P)
+    std = property(lambda self: self.pf.std)
+    samples = property(lambda self: self.pf.samples if self.pf.keep_samples else None)

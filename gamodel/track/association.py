@@ -80,18 +80,24 @@ class _Frame:
     the P_R evaluation one vectorised pass.
     """
 
-    def __init__(self, detections, cams, fp, iterations: int = 4):
-        self.cams = np.asarray(cams, dtype=float)
-        self.P = normalised_projections(self.cams)                  # (M, 3, 4)
-        self.f = self.cams[:, 0:2]
+    def __init__(self, detections, rig, fp, iterations: int = 4):
+        self.cams, self.P, self.f, distorted = rig
         sizes = [len(d) for d in detections]
-        self.offset = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(int)
+        self.offset = np.zeros(len(sizes), dtype=int)
+        np.cumsum(sizes[:-1], out=self.offset[1:])
         uv = np.concatenate([np.asarray(d, dtype=float).reshape(-1, 2) for d in detections])
         cam_of = np.repeat(np.arange(len(sizes)), sizes)
         self.xy = (uv - self.cams[cam_of, 2:4]) / self.f[cam_of]     # exact without distortion
-        for m in np.flatnonzero(np.any(self.cams[:, 4:9] != 0, axis=1)).tolist():
+        for m in distorted:
             idx = self.offset[m] + np.unique(fp.cols[fp.cam == m])
             self.xy[idx] = undistort(uv[idx], self.cams[m], iterations)
+
+    @staticmethod
+    def rig(cams):
+        """Per-rig constants: (cams (M, 21), P (M, 3, 4), f (M, 2), distorted camera list)."""
+        cams = np.array(cams, dtype=float)
+        return (cams, normalised_projections(cams), cams[:, 0:2],
+                np.flatnonzero(np.any(cams[:, 4:9] != 0, axis=1)).tolist())
 
     def log_pr(self, tuples: np.ndarray, cams, sigma: float) -> np.ndarray:
         """ln P_R (U,) of detection tuples (U, K) (-1 = no view) seen by cameras ``cams`` (K,)."""
@@ -172,10 +178,9 @@ def _digits(J: int, M: int) -> np.ndarray:
 def _grid(cost, det):
     """All option combinations over cameras: totals (n, J^M) and detection tuples (n, J^M, M)."""
     M, n, J = cost.shape
-    dig = _digits(J, M)
-    tot = sum(cost[m][:, dig[m]] for m in range(M))
-    tup = np.stack([det[m][:, dig[m]] for m in range(M)], axis=2)
-    return tot, tup
+    cam = np.arange(M)[:, None]
+    dig = _digits(J, M)                                               # (M, J^M)
+    return cost[cam, :, dig].sum(axis=0).T, det[cam, :, dig].transpose(2, 1, 0)
 
 
 def _clash(picks, cand_tup):
@@ -302,7 +307,7 @@ class Associator:
                         self.gate_prob, valid)
         pair, miss = self._costs(fp, self._pd(pd, valid), image_sizes)
         t1 = time.perf_counter()
-        frame = _Frame(detections, cams_packed, fp)
+        frame = _Frame(detections, self._rig(cams_packed), fp)
         counts = np.bincount(fp.cam * N + fp.rows, minlength=M * N).reshape(M, N)
         markers, coupled, big = self._split(fp, counts, M, N)
         parts, lone = [], markers
@@ -326,6 +331,13 @@ class Associator:
                              "merge": t4 - t3, "combine": t4 - t1, "total": t4 - t0,
                              "n_coupled": len(coupled), "n_blocks": len(big)}
         return out
+
+    def _rig(self, cams):
+        """Camera constants, recomputed only when the cameras change."""
+        cached = getattr(self, "_rig_cache", None)
+        if cached is None or cached[0].shape != np.shape(cams) or not np.array_equal(cached[0], cams):
+            self._rig_cache = cached = _Frame.rig(cams)
+        return cached
 
     def _pd(self, pd, valid):
         pd = np.full(valid.shape, self.pd0) if pd is None else np.asarray(pd, dtype=float)
@@ -375,9 +387,11 @@ class Associator:
         """Per-marker sorted top-k costs (n, k) (inf padded) and the tuples (n, k, M)."""
         k = min(self.n_best, tot.shape[1])
         r = np.arange(tot.shape[0])[:, None]
-        idx = np.argpartition(tot, k - 1, axis=1)[:, :k] if tot.shape[1] > k else \
-            np.broadcast_to(np.arange(k), tot.shape)
-        idx = idx[r, np.argsort(tot[r, idx], axis=1, kind="stable")]
+        if tot.shape[1] > 4 * k:
+            idx = np.argpartition(tot, k - 1, axis=1)[:, :k]
+            idx = idx[r, np.argsort(tot[r, idx], axis=1, kind="stable")]
+        else:
+            idx = np.argsort(tot, axis=1, kind="stable")[:, :k]
         return tot[r, idx], tup[r, idx]
 
     def _coupled_part(self, tot, tup, markers):

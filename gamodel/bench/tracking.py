@@ -5,7 +5,8 @@ frame, self-occlusion on) for walking and tap_dance (two_legs) and golf (two_arm
 (``quick``: 3 s), runs in one process: the EKF with the paper's association, the EKF + RTS
 smoother, the particle filter (500) and the nearest-neighbour baseline with the same EKF, and
 prints one table: association accuracy, marker RMSE / median / p95 (mm), identity swaps, lost
-frames, frames per second and the per-stage time (us per frame). Then the acceptance checks of
+frames, frames per second and the per-stage time (us per frame); plus the EKF from the automatic
+start-up (lengths fitted) as ``EKF-auto``. Then the acceptance checks of
 issue 4. One core: OpenBLAS is limited to one thread while the filters run.
 """
 
@@ -23,22 +24,26 @@ from gamodel.track.outputs import LOST, marker_positions, smooth
 from gamodel.track.pipeline import Tracker, TrackerConfig
 
 MOTIONS = ("walking", "tap_dance", "golf")
-METHODS = (  # label, filter settings, associator, smooth
-    ("EKF", {"filter": "ekf"}, "full", False),
-    ("EKF+RTS", {"filter": "ekf", "keep_covariances": True}, "full", True),
-    ("PF(500)", {"filter": "pf", "n_particles": 500}, "full", False),
-    ("NN+EKF", {"filter": "ekf"}, "nn", False),
+METHODS = (  # label, filter settings, associator, smooth, start (truth | auto)
+    ("EKF", {"filter": "ekf"}, "full", False, "truth"),
+    ("EKF+RTS", {"filter": "ekf", "keep_covariances": True}, "full", True, "truth"),
+    ("PF(500)", {"filter": "pf", "n_particles": 500}, "full", False, "truth"),
+    ("NN+EKF", {"filter": "ekf"}, "nn", False, "truth"),
+    ("EKF-auto", {"filter": "ekf"}, "full", False, "auto"),
 )
 
 
-def _initial_state(case):
-    """Automatic initialisation when gamodel.track.init exists, else the true first state."""
-    try:
-        import gamodel.track.init  # noqa: F401
-    except ImportError:
-        Q = case.Q_true
-        return (Q[0], np.gradient(Q[:3], 1.0 / case.fps, axis=0)[0]), "truth"
-    return None, "auto"
+def _initial_state(case, start: str = "truth"):
+    """The true first state (q, q_dot) for "truth"; None (automatic start-up, lengths fitted)
+    for "auto" when gamodel.track.init exists (else the truth again)."""
+    if start == "auto":
+        try:
+            import gamodel.track.init  # noqa: F401
+            return None
+        except ImportError:
+            pass
+    Q = case.Q_true
+    return Q[0], (Q[1] - Q[0]) * case.fps
 
 
 def label_arrays(case, assign):
@@ -65,18 +70,19 @@ def score(case, res, seconds: float) -> dict:
     frames, cams, true_m, est_m = label_arrays(case, res.assign)
     row.update(evaluate.association_stats(true_m, est_m))
     row.update(evaluate.swap_stats(evaluate.swap_runs(frames, cams, true_m, est_m)))
-    T = len(res.frames)
+    T, tm = len(res.frames), res.timings
+    tracking = seconds - tm.get("initialisation", 0.0)  # start-up excluded from frames/s
     row.update(lost=int((res.status == LOST).sum()), reinit=len(res.reinit_frames),
-               fps=T / seconds)
-    tm = res.timings
+               fps=T / tracking)
     for key, name in (("prediction", "pred"), ("occlusion", "occl"), ("association", "assoc"),
                       ("assoc.combine", "comb"), ("update", "upd")):
         row[name + "_us"] = tm.get(key, 0.0) / T * 1e6
     return row
 
 
-def run_method(case, method, init) -> dict:
-    label, cfg, assoc, do_smooth = method
+def run_method(case, method) -> dict:
+    label, cfg, assoc, do_smooth, start = method
+    init = _initial_state(case, start)
     kind = association.Associator if assoc == "full" else association.NearestNeighbourAssociator
     tr = Tracker(case.module, case.cams, case.fps, TrackerConfig(**cfg), associator=kind())
     t0 = time.perf_counter()
@@ -133,13 +139,13 @@ def main(quick: bool = False) -> int:
     results = {}
     for motion in MOTIONS:
         case = simulate_case(motion, duration=duration, seed=0)
-        init, how = _initial_state(case)
         results[motion] = {}
         for method in METHODS:
-            r = run_method(case, method, init)
+            r = run_method(case, method)
             results[motion][method[0]] = r
             print(format_row(motion, method[0], r), flush=True)
-    print(f"start-up: {how} (initial state)")
+    print("start: the true first state and the model's lengths, except EKF-auto (automatic "
+          "start-up, lengths fitted); frames/s exclude the start-up")
     print("\n".join(acceptance(results)))
     return 0
 

@@ -407,9 +407,11 @@ def _check_markers(module, X):
 
 def _result(Q, p, d, unit, res) -> FitResult:
     """Summarise residual distances d (T, N_MARKER) (NaN unobserved) into a FitResult."""
-    with np.errstate(invalid="ignore"):
-        per = np.sqrt(np.nanmean(d ** 2, axis=0)) if np.isfinite(d).any() else np.full(d.shape[1], np.nan)
-    rms = float(np.sqrt(np.nanmean(d ** 2)))
+    seen = np.isfinite(d)
+    d2 = np.where(seen, d, 0.0) ** 2
+    with np.errstate(invalid="ignore", divide="ignore"):
+        per = np.sqrt(d2.sum(0) / seen.sum(0))
+    rms = float(np.sqrt(d2.sum() / max(seen.sum(), 1)))
     return FitResult(Q=Q, p=np.array(p, float), per_marker=per, rms=rms, residuals=d, unit=unit,
                      cost=float(res.cost), success=bool(res.success), nfev=int(res.nfev),
                      message=str(res.message))

@@ -49,15 +49,15 @@ class InitSettings:
     epipolar_px: float = 3.0        # pair match: symmetric epipolar distance
     reproj_px: float = 3.0          # 3D candidate: max reprojection residual per view
     extend_px: float = 4.0          # gate for adding a third (fourth, ...) view
-    length_tol: float = 0.25        # relative tolerance on kinematic distances (fit_lengths)
+    length_tol: float = 0.15        # relative tolerance on kinematic distances (fit_lengths)
     fixed_tol: float = 0.05         # the same with lengths fixed
-    abs_tol: float = 0.03           # metres added to every bound
-    fit3d_rms: float = 0.03         # metres: a labelled 3D fit must be this good
+    abs_tol: float = 0.02           # metres added to every bound
+    fit3d_rms: float = 0.02         # metres: a labelled 3D fit must be this good
     gate_px: float = 6.0            # 2D association gate after a fit
     wide_gate_px: float = 25.0      # first association in a new frame
     max_residual_px: float = 3.0    # final RMS reprojection residual (inliers)
     min_markers: int | None = None
-    n_labellings: int = 6           # labellings fitted in 3D
+    n_labellings: int = 12          # labellings fitted in 3D
     n_starts: int = 3               # pose starts per labelling
     samples: int = 3000             # poses sampled for the kinematic bounds
     smooth: float = 0.05            # std of q_t - q_{t-1} in the window fit (m, rad per frame)
@@ -162,12 +162,15 @@ def _greedy(rows, X, rms):
 
 @dataclass
 class PairBounds:
-    """Marker-pair bounds (N, N) on distance and (N, N, 3) on the difference X_j - X_i, metres."""
+    """Marker-pair bounds (N, N) on distance and (N, N, 3) on the difference X_j - X_i, metres
+    (padded by the tolerance), and the raw sampled distance range rmin, rmax (N, N)."""
 
     dmin: np.ndarray
     dmax: np.ndarray
     cmin: np.ndarray
     cmax: np.ndarray
+    rmin: np.ndarray
+    rmax: np.ndarray
 
 
 _BOUNDS_CACHE: dict = {}
@@ -186,7 +189,8 @@ def pair_bounds(module, p, rel: float, abs_tol: float, samples: int = 3000,
         d = np.linalg.norm(D, axis=3)
         pad = rel * d.max(0) + abs_tol
         _BOUNDS_CACHE[key] = PairBounds(d.min(0) * (1 - rel) - abs_tol, d.max(0) + pad,
-                                        D.min(0) - pad[..., None], D.max(0) + pad[..., None])
+                                        D.min(0) - pad[..., None], D.max(0) + pad[..., None],
+                                        d.min(0), d.max(0))
     return _BOUNDS_CACHE[key]
 
 
@@ -199,11 +203,12 @@ def compatibility(b: PairBounds, X: np.ndarray) -> np.ndarray:
     return ok & np.all((D >= lo) & (D <= hi), axis=4)
 
 
-def labellings(ok: np.ndarray, min_markers: int, keep: int, max_nodes: int = 200000) -> list:
+def labellings(ok: np.ndarray, min_markers: int, max_found: int = 5000,
+               max_nodes: int = 100000, slack: int = 2) -> np.ndarray:
     """Depth-first search of assignments marker -> point (or -1) respecting ``ok`` pairwise.
 
-    ok (N, N, P, P) from :func:`compatibility`. Returns up to ``keep`` assignments (N,) int,
-    most assigned markers first (ties: search order), each with >= min_markers assigned.
+    ok (N, N, P, P) from :func:`compatibility`. Returns assignments (S, N) int with at least
+    min_markers assigned and at most ``slack`` fewer than the best found.
     """
     N, P = ok.shape[0], ok.shape[2]
     order = _search_order_from_ok(ok)
@@ -212,10 +217,10 @@ def labellings(ok: np.ndarray, min_markers: int, keep: int, max_nodes: int = 200
 
     def dfs(depth_, cand, n_assigned):
         state["nodes"] += 1
-        if state["nodes"] > max_nodes or n_assigned + (N - depth_) < state["best"] - 1:
+        if state["nodes"] > max_nodes or n_assigned + (N - depth_) < state["best"] - slack:
             return
         if depth_ == N:
-            if n_assigned >= min_markers:
+            if n_assigned >= min_markers and len(found) < max_found:
                 found.append((n_assigned, assign.copy()))
                 state["best"] = max(state["best"], n_assigned)
             return
@@ -229,8 +234,19 @@ def labellings(ok: np.ndarray, min_markers: int, keep: int, max_nodes: int = 200
         dfs(depth_ + 1, cand, n_assigned)
 
     dfs(0, np.ones((N, P), bool), 0)
-    found.sort(key=lambda t: -t[0])
-    return [a for n, a in found if n >= state["best"] - 1][:keep]
+    out = [a for n, a in found if n >= state["best"] - slack]
+    return np.array(out, int).reshape(-1, N)
+
+
+def prescore(b: PairBounds, X: np.ndarray, S: np.ndarray, scale: float = 0.01) -> np.ndarray:
+    """Cheap ranking (S,) of assignments S (S, N) of points X (P, 3): the summed squared excess
+    of every assigned pair's distance beyond its raw sampled range, in units of ``scale`` m."""
+    d = np.linalg.norm(X[:, None] - X[None], axis=2)  # (P, P)
+    i, k = np.triu_indices(S.shape[1], 1)
+    a, c = S[:, i], S[:, k]
+    dd = d[np.maximum(a, 0), np.maximum(c, 0)]
+    excess = np.maximum(np.maximum(b.rmin[i, k] - dd, dd - b.rmax[i, k]), 0.0) / scale
+    return np.where((a >= 0) & (c >= 0), excess ** 2, 0.0).sum(1)
 
 
 def _search_order_from_ok(ok):
@@ -272,29 +288,45 @@ def _fit_labelling(module, X_points, assign, p, s: InitSettings, rng):
 def label_frame(module, X_points, p, fit_lengths, s: InitSettings):
     """Label one frame's 3D points (P, 3) and fit its pose.
 
-    Returns (q (N_STATE,), p (N_PARAM,), assign (N_MARKER,) point index or -1, rms metres).
+    Labellings allowed by the kinematic bounds are ranked by :func:`prescore` plus a penalty per
+    missing marker; the best ``n_labellings`` are fitted in 3D and scored by
+    ``sum(residual^2) / sigma^2 + 9 * missing`` (sigma 5 mm; a missing marker costs a 3-sigma
+    residual). Returns (q (N_STATE,), p (N_PARAM,), assign (N_MARKER,) point or -1, rms m).
     Raises InitFailed when no labelling with enough markers fits within ``fit3d_rms``.
     """
     need = _min_markers(module, s)
     if len(X_points) < need:
         raise InitFailed(f"only {len(X_points)} 3D points (need {need})")
     rel = s.length_tol if fit_lengths else s.fixed_tol
-    ok = compatibility(pair_bounds(module, p, rel, s.abs_tol, s.samples, s.seed), X_points)
-    cands = labellings(ok, need, s.n_labellings)
-    if not cands:
+    b = pair_bounds(module, p, rel, s.abs_tol, s.samples, s.seed)
+    S = labellings(compatibility(b, X_points), need)
+    if not len(S):
         raise InitFailed("no labelling of the 3D points fits the model's kinematics")
-    rng = np.random.default_rng(s.seed)
-    gate = s.fit3d_rms * (2.0 if fit_lengths else 1.0)
-    fits = [(_fit_labelling(module, X_points, a, p, s, rng), a) for a in cands]
-    good = [(int((a >= 0).sum()), -f[1], f[0], a) for f, a in fits if f[1] < gate]
-    if not good:
-        raise InitFailed(f"best labelled 3D fit has rms {min(f[1] for f, _ in fits) * 1e3:.0f} mm")
-    _, neg_rms, q, assign = max(good, key=lambda g: (g[0], g[1]))
-    if fit_lengths and module.N_PARAM:
-        r = fit.fit_3d(module, _marker_array(module, X_points, assign)[None], q[None], p, True,
-                       sigma=0.002, prior_sigma=0.05, solver="lm", max_nfev=30)
-        return r.Q[0], r.p, assign, r.rms * 1e-3
-    return q, p, assign, -neg_rms
+    missing = (S < 0).sum(1)
+    S = S[np.argsort(prescore(b, X_points, S) + 4.0 * missing, kind="stable")[: s.n_labellings]]
+    best = _best_labelling(module, X_points, S, p, fit_lengths, s)
+    if best is None:
+        raise InitFailed(f"no labelled 3D fit within {s.fit3d_rms * 1e3:.0f} mm")
+    return best
+
+
+def _best_labelling(module, X_points, S, p, fit_lengths, s):
+    """Fit each assignment of S (in order); return the best (q, p, assign, rms) or None."""
+    rng, best, best_cost = np.random.default_rng(s.seed), None, np.inf
+    for a in S:
+        n_miss = int((a < 0).sum())
+        if 9.0 * n_miss >= best_cost:
+            continue
+        q, rms = _fit_labelling(module, X_points, a, p, s, rng)
+        p_a = p
+        if fit_lengths and module.N_PARAM and rms < 3 * s.fit3d_rms:
+            r = fit.fit_3d(module, _marker_array(module, X_points, a)[None], q[None], p, True,
+                           sigma=0.002, prior_sigma=0.05, solver="lm", max_nfev=20)
+            q, p_a, rms = r.Q[0], r.p, r.rms * 1e-3
+        cost = (len(a) - n_miss) * (rms / 0.005) ** 2 + 9.0 * n_miss
+        if rms < s.fit3d_rms and cost < best_cost:
+            best, best_cost = (q, p_a, a, rms), cost
+    return best
 
 
 def _min_markers(module, s: InitSettings) -> int:

@@ -65,12 +65,17 @@ TRIALS = (
           "RASI-RKNE:0.06,RKNE-RSHB:0.045,RHEE-RMET:0.03,LASI-LKNE:0.06,LKNE-LSHB:0.045,"
           "LHEE-LMET:0.03", up="y", markers=tuple(BTS_LABELS.items()),
           notes="Y-up file; the window where the walkway's cameras saw the subject (gaps remain)"),
-    Trial("c3dorg_walk", "mocap/c3dorg_Sample01_Eb015pi_walk.c3d", "cluster_lower", (0, 450),
-          (0, 450, 15), "RTH1-RTH4:0.06,RSK1-RSK4:0.05,LTH1-LTH4:0.06,LSK1-LSK4:0.05",
-          notes="c3d.org Sample01: 4-marker clusters per segment, 50 Hz"),
     Trial("vicon_upper_limb", "mocap/ezc3d_Vicon_upperlimb.c3d", "upper_limb", (0, 580),
           (0, 580, 20), "ACRO_tip-EPICl:0.045,EPICl-STYLr:0.035,STYLr-INDEX:0.025,T1-T10:0.06",
           notes="seated reaching; subject fitted on every 20th frame of the same trial"),
+)
+
+# Not in the default table: 26 markers in tight 4-marker clusters make the association slow
+# (3-4 frames/s here) and fragile; run with main(extra=True) or bench/realdata.py --extra.
+EXTRA_TRIALS = (
+    Trial("c3dorg_walk", "mocap/c3dorg_Sample01_Eb015pi_walk.c3d", "cluster_lower", (0, 450),
+          (0, 450, 15), "RTH1-RTH4:0.06,RSK1-RSK4:0.05,LTH1-LTH4:0.06,LSK1-LSK4:0.05",
+          notes="c3d.org Sample01: 4-marker clusters per segment, 50 Hz"),
 )
 
 
@@ -351,14 +356,15 @@ def rows(quick: bool = False) -> list[dict]:
     return out
 
 
-def main(quick: bool = False, plots=None) -> int:
-    """Print the real-data table (and the subject-fit residuals per marker) for every trial;
-    with ``plots`` (a folder), also write the plots of the first trial's runs there."""
+def main(quick: bool = False, plots=None, extra: bool = False) -> int:
+    """Print the real-data table (and the subject-fit residuals per marker) for every trial
+    (``extra``: also EXTRA_TRIALS); with ``plots`` (a folder), also write the plots of the first
+    trial's runs there."""
     if not (SHARED / "mocap").is_dir():
         print(f"real data not found at {SHARED}; nothing to do")
         return 0
     rows, notes = [], []
-    for trial in TRIALS:
+    for trial in TRIALS + (EXTRA_TRIALS if extra else ()):
         runs, sub = run_trial(trial, quick)
         module = module_for(trial)
         for run in runs:
@@ -384,5 +390,5 @@ def main(quick: bool = False, plots=None) -> int:
 if __name__ == "__main__":
     import sys
     args = sys.argv[1:]
-    raise SystemExit(main(quick="--quick" in args,
+    raise SystemExit(main(quick="--quick" in args, extra="--extra" in args,
                           plots=args[args.index("--plots") + 1] if "--plots" in args else None))

@@ -1,6 +1,7 @@
 """Detection simulator: projection round trips, occlusion, clutter statistics, merging, determinism."""
 
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -200,7 +201,8 @@ def test_speed_10s_walking_3_cameras():
     assert case.n_frames == 600
 
 
-REAL_CALIB = "/work/shared/data/calib/pose2sim_demo_Calib_qualisys.toml"
+REAL_CALIB = str(Path(__file__).resolve().parents[2] / "shared" / "data" / "calib"
+                 / "pose2sim_demo_Calib_qualisys.toml")
 
 
 def test_real_calibration_detections_match_opencv():

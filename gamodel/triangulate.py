@@ -21,6 +21,7 @@ import numpy as np
 from gamodel.projection import project, split, undistort
 
 __all__ = ["camera_centres", "normalised_projections", "triangulate_normalised", "triangulate_lsq",
+           "TupleScorer",
            "triangulate", "triangulate_batch", "reprojection_residuals",
            "essential_matrix", "fundamental_matrix", "epipolar_distance"]
 
@@ -134,6 +135,63 @@ def triangulate(uv: np.ndarray, cams_packed: np.ndarray, iterations: int = 0):
         raise ValueError(f"triangulate needs uv of shape (K >= 2, 2) (got {uv.shape})")
     X, res = triangulate_batch(uv[None], cams_packed, iterations=iterations)
     return X[0], res[0]
+
+
+class TupleScorer:
+    """Multi-view consistency of detection tuples: the association's P_R term.
+
+    Holds one frame's detections (list of M (Q_m, 2) px), flattened, with their ideal
+    normalised coordinates; ``rig`` is :meth:`rig` of the packed cameras; ``needed`` (cam, det)
+    index arrays name the detections worth undistorting in distorted cameras (None = all).
+    A tuple (K,) gives a detection index per camera (-1 = none); its score is
+    ``-sum_k r_k^2 / (2 sigma^2)`` after triangulating its views (:func:`triangulate_lsq`).
+    Residuals are measured in ideal (undistorted) pixels ``f * (x_reprojected - x_detected)``,
+    which differ from distorted-pixel residuals only by the local distortion scale; that keeps
+    the P_R evaluation one vectorised pass.
+    """
+
+    def __init__(self, detections, rig, needed=None, iterations: int = 4):
+        self.cams, self.P, self.f, distorted = rig
+        sizes = [len(d) for d in detections]
+        self.offset = np.zeros(len(sizes), dtype=int)
+        np.cumsum(sizes[:-1], out=self.offset[1:])
+        uv = np.concatenate([np.asarray(d, dtype=float).reshape(-1, 2) for d in detections])
+        cam_of = np.repeat(np.arange(len(sizes)), sizes)
+        self.xy = (uv - self.cams[cam_of, 2:4]) / self.f[cam_of]     # exact without distortion
+        for m in distorted:
+            idx = np.arange(sizes[m]) if needed is None else np.unique(needed[1][needed[0] == m])
+            idx = self.offset[m] + idx
+            self.xy[idx] = undistort(uv[idx], self.cams[m], iterations)
+
+    @staticmethod
+    def rig(cams):
+        """Per-rig constants: (cams (M, 21), P (M, 3, 4), f (M, 2), distorted camera list)."""
+        cams = np.array(cams, dtype=float)
+        return (cams, normalised_projections(cams), cams[:, 0:2],
+                np.flatnonzero(np.any(cams[:, 4:9] != 0, axis=1)).tolist())
+
+    def log_pr(self, tuples: np.ndarray, cams, sigma: float) -> np.ndarray:
+        """ln P_R (U,) of detection tuples (U, K) (-1 = no view) seen by cameras ``cams`` (K,)."""
+        views = tuples >= 0
+        out = np.zeros(tuples.shape[0])
+        multi = views.sum(axis=1) >= 2
+        if multi.any():
+            out[multi] = self.log_pr_multi(tuples[multi], views[multi], cams, sigma)
+        return out
+
+    def log_pr_multi(self, t: np.ndarray, v: np.ndarray, cams, sigma: float) -> np.ndarray:
+        """ln P_R (U,) of tuples t (U, K) with views v (U, K) bool, at least two per tuple."""
+        cams = list(cams)
+        if cams == list(range(self.P.shape[0])):
+            P, off, f = self.P, self.offset, self.f
+        else:
+            P, off, f = self.P[cams], self.offset[cams], self.f[cams]
+        xy = self.xy[np.where(v, t + off, 0)]                            # (U, K, 2)
+        X = triangulate_lsq(xy, P, v, check=False)
+        Xc = (X @ P[:, :, :3].reshape(-1, 3).T).reshape(t.shape + (3,)) + P[:, :, 3]
+        e = (Xc[..., :2] / Xc[..., 2:3] - xy) * f
+        r2 = np.where(v, (e * e).sum(axis=2), 0.0).sum(axis=1)
+        return -0.5 * np.where(np.isnan(r2), 1e12, r2) / sigma ** 2
 
 
 def _skew(v: np.ndarray) -> np.ndarray:

@@ -132,3 +132,27 @@ def test_merge_sums_matches_enumeration(seed):
     assert len({idx for _, idx in got}) == len(got)
     for t, idx in got:
         assert np.isclose(sum(p[j][0] for p, j in zip(parts, idx)), t)
+
+
+@pytest.mark.parametrize("seed", range(15))
+def test_conflict_free_kbest_matches_brute_force(seed):
+    from gamodel.track.murty import conflict_free_kbest
+    rng = np.random.default_rng(900 + seed)
+    n, T, M = int(rng.integers(1, 4)), int(rng.integers(1, 6)), int(rng.integers(1, 4))
+    tup = rng.integers(-1, 3, size=(n, T, M))                    # detections 0..2 or miss
+    tot = rng.uniform(0, 10, size=(n, T))
+    tot[rng.random((n, T)) < 0.2] = np.inf
+    k = int(rng.integers(1, 12))
+    got_cost, got_picks = conflict_free_kbest(tot, tup, k)
+    ref = []
+    for combo in itertools.product(range(T), repeat=n):
+        picks = np.stack([tup[i, j] for i, j in enumerate(combo)], axis=1)   # (M, n)
+        ok = all(len(set(r[r >= 0].tolist())) == (r >= 0).sum() for r in picks)
+        total = sum(tot[i, j] for i, j in enumerate(combo))
+        if ok and np.isfinite(total):
+            ref.append(total)
+    ref = sorted(ref)[:k]
+    np.testing.assert_allclose(got_cost, ref)
+    for c, p in zip(got_cost, got_picks):
+        assert p.shape == (M, n)
+        assert all(len(set(r[r >= 0].tolist())) == (r >= 0).sum() for r in p)

@@ -156,3 +156,20 @@ def test_fast_inhomogeneous_dlt():
     noisy = xy + rng.normal(0, 1e-3, xy.shape)
     np.testing.assert_allclose(triangulate_lsq(noisy, P, w)[ok],
                                triangulate_normalised(noisy, P, w)[ok], atol=2e-3)
+
+
+def test_tuple_scorer_scores_consistency():
+    from gamodel.triangulate import TupleScorer
+    packed, cams = _distorted_rig(3)
+    rng = np.random.default_rng(7)
+    X = rng.uniform([-0.5, -0.5, 0.5], [0.5, 0.5, 1.5], size=(5, 3))
+    dets = [_cv_project(X, c) + rng.normal(0, 0.3, (5, 2)) for c in cams]
+    sc = TupleScorer(dets, TupleScorer.rig(packed))
+    true = np.array([[i, i, i] for i in range(5)] + [[0, 0, -1]])
+    wrong = np.array([[0, 1, 2], [1, 0, -1], [-1, 3, 4]])
+    lt, lw = sc.log_pr(true, range(3), 0.5), sc.log_pr(wrong, range(3), 0.5)
+    assert np.all(lt > -15) and np.all(lw < -100)
+    # equals the reprojection residuals of the same (inhomogeneous) triangulation
+    _, res = triangulate(np.array([dets[k][2] for k in range(3)]), packed, iterations=3)
+    assert np.isclose(lt[2], -0.5 * (res ** 2).sum() / 0.25, rtol=0.05, atol=0.1)
+    assert sc.log_pr(np.array([[1, -1, -1]]), range(3), 0.5)[0] == 0.0   # one view: no term

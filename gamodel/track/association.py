@@ -36,10 +36,9 @@ from math import comb, factorial, prod
 
 import numpy as np
 
-from gamodel.projection import undistort
 from gamodel.track.gating import gate_frame, gate_pairs
-from gamodel.track.murty import k_best_sparse, merge_sums
-from gamodel.triangulate import normalised_projections, triangulate_lsq
+from gamodel.track.murty import conflict_free_kbest, k_best_sparse, merge_sums
+from gamodel.triangulate import TupleScorer
 
 __all__ = ["JointHypothesis", "Associator", "NearestNeighbourAssociator", "count_combinations"]
 
@@ -70,57 +69,6 @@ def count_combinations(N: int, Q_list) -> int:
     for Q in Q_list:
         total *= sum(comb(N, k) * comb(int(Q), k) * factorial(k) for k in range(min(N, int(Q)) + 1))
     return total
-
-
-class _Frame:
-    """Detections of a frame, flattened, with their ideal normalised coordinates.
-
-    Residuals are measured in ideal (undistorted) pixels ``f * (x_reprojected - x_detected)``,
-    which differ from distorted-pixel residuals only by the local distortion scale; that keeps
-    the P_R evaluation one vectorised pass.
-    """
-
-    def __init__(self, detections, rig, fp, iterations: int = 4):
-        self.cams, self.P, self.f, distorted = rig
-        sizes = [len(d) for d in detections]
-        self.offset = np.zeros(len(sizes), dtype=int)
-        np.cumsum(sizes[:-1], out=self.offset[1:])
-        uv = np.concatenate([np.asarray(d, dtype=float).reshape(-1, 2) for d in detections])
-        cam_of = np.repeat(np.arange(len(sizes)), sizes)
-        self.xy = (uv - self.cams[cam_of, 2:4]) / self.f[cam_of]     # exact without distortion
-        for m in distorted:
-            idx = self.offset[m] + np.unique(fp.cols[fp.cam == m])
-            self.xy[idx] = undistort(uv[idx], self.cams[m], iterations)
-
-    @staticmethod
-    def rig(cams):
-        """Per-rig constants: (cams (M, 21), P (M, 3, 4), f (M, 2), distorted camera list)."""
-        cams = np.array(cams, dtype=float)
-        return (cams, normalised_projections(cams), cams[:, 0:2],
-                np.flatnonzero(np.any(cams[:, 4:9] != 0, axis=1)).tolist())
-
-    def log_pr(self, tuples: np.ndarray, cams, sigma: float) -> np.ndarray:
-        """ln P_R (U,) of detection tuples (U, K) (-1 = no view) seen by cameras ``cams`` (K,)."""
-        views = tuples >= 0
-        out = np.zeros(tuples.shape[0])
-        multi = views.sum(axis=1) >= 2
-        if multi.any():
-            out[multi] = self.log_pr_multi(tuples[multi], views[multi], cams, sigma)
-        return out
-
-    def log_pr_multi(self, t: np.ndarray, v: np.ndarray, cams, sigma: float) -> np.ndarray:
-        """ln P_R (U,) of tuples t (U, K) with views v (U, K) bool, at least two per tuple."""
-        cams = list(cams)
-        if cams == list(range(self.P.shape[0])):
-            P, off, f = self.P, self.offset, self.f
-        else:
-            P, off, f = self.P[cams], self.offset[cams], self.f[cams]
-        xy = self.xy[np.where(v, t + off, 0)]                            # (U, K, 2)
-        X = triangulate_lsq(xy, P, v, check=False)
-        Xc = (X @ P[:, :, :3].reshape(-1, 3).T).reshape(t.shape + (3,)) + P[:, :, 3]
-        e = (Xc[..., :2] / Xc[..., 2:3] - xy) * f
-        r2 = np.where(v, (e * e).sum(axis=2), 0.0).sum(axis=1)
-        return -0.5 * np.where(np.isnan(r2), 1e12, r2) / sigma ** 2
 
 
 def _link_markers(fp, N):
@@ -181,59 +129,6 @@ def _grid(cost, det):
     cam = np.arange(M)[:, None]
     dig = _digits(J, M)                                               # (M, J^M)
     return cost[cam, :, dig].sum(axis=0).T, det[cam, :, dig].transpose(2, 1, 0)
-
-
-def _clash(picks, cand_tup):
-    """(P, L) bool: candidate tuple l (L, M) reuses a detection of partial pick p (P, M, i)."""
-    same = (picks[:, None, :, :] == cand_tup[None, :, :, None]) & (cand_tup >= 0)[None, :, :, None]
-    return same.any(axis=(2, 3))
-
-
-def _greedy_total(tot, tup) -> float:
-    """Cost of a feasible pick (markers in turn take their cheapest conflict-free tuple)."""
-    taken = np.zeros((0, tup.shape[2]), dtype=tup.dtype)
-    total = 0.0
-    for t, u in zip(tot, tup):
-        bad = ((u[:, None, :] == taken[None]) & (u >= 0)[:, None, :]).any(axis=(1, 2))
-        j = int(np.argmin(np.where(bad, np.inf, t)))
-        taken = np.concatenate([taken, u[j][None]])
-        total += float(t[j])
-    return total
-
-
-def _coupled_kbest(tot, tup, k: int, gap: float, cap: int):
-    """The k cheapest conflict-free picks of one detection tuple per coupled marker, among those
-    within ``gap`` nats of the best pick (the best itself is always exact).
-
-    tot (n, T) tuple costs, tup (n, T, M) detection tuples (-1 = miss). A greedy feasible pick
-    bounds the best (UB); a tuple whose excess over its marker's minimum is above
-    ``UB + gap - sum of minima`` cannot take part, and partial picks whose cost plus the
-    remaining markers' minima exceeds ``UB + gap`` are dropped while the product is grown
-    marker by marker (partial picks giving one detection to two markers in a camera are
-    dropped too; at most ``cap`` partial picks are kept, lowest cost first: the same markers
-    remain for all, so this is best-bound order).
-    Returns (costs (k',), picks (k', M, n)) in increasing cost.
-    """
-    mins = tot.min(axis=1)
-    limit = _greedy_total(tot, tup) + gap
-    keep = [np.flatnonzero(t - m <= limit - mins.sum()) for t, m in zip(tot, mins)]
-    rest = (np.cumsum(mins[::-1])[::-1] - mins).tolist()                 # minima still to add
-    cost, picks = tot[0, keep[0]], tup[0, keep[0]][:, :, None]             # (P,), (P, M, 1)
-    for i in range(1, tot.shape[0]):
-        ci, ti = tot[i, keep[i]], tup[i, keep[i]]                          # (L,), (L, M)
-        cand = cost[:, None] + ci[None, :]
-        cand[_clash(picks, ti) | (cand + rest[i] > limit)] = np.inf
-        p, l = np.nonzero(cand < np.inf)
-        if p.size > cap:
-            sel = np.argpartition(cand[p, l], cap - 1)[:cap]
-            p, l = p[sel], l[sel]
-        cost = cand[p, l]
-        picks = np.concatenate([picks[p], ti[l][:, :, None]], axis=2)
-    if cost.size > k:
-        sel = np.argpartition(cost, k - 1)[:k]
-        cost, picks = cost[sel], picks[sel]
-    order = np.argsort(cost, kind="stable")
-    return cost[order], picks[order]
 
 
 def _top(combos, scores, n):
@@ -307,7 +202,7 @@ class Associator:
                         self.gate_prob, valid)
         pair, miss = self._costs(fp, self._pd(pd, valid), image_sizes)
         t1 = time.perf_counter()
-        frame = _Frame(detections, self._rig(cams_packed), fp)
+        frame = TupleScorer(detections, self._rig(cams_packed), (fp.cam, fp.cols))
         counts = np.bincount(fp.cam * N + fp.rows, minlength=M * N).reshape(M, N)
         markers, coupled, big = self._split(fp, counts, M, N)
         parts, lone = [], markers
@@ -336,7 +231,7 @@ class Associator:
         """Camera constants, recomputed only when the cameras change."""
         cached = getattr(self, "_rig_cache", None)
         if cached is None or cached[0].shape != np.shape(cams) or not np.array_equal(cached[0], cams):
-            self._rig_cache = cached = _Frame.rig(cams)
+            self._rig_cache = cached = TupleScorer.rig(cams)
         return cached
 
     def _pd(self, pd, valid):
@@ -396,7 +291,8 @@ class Associator:
 
     def _coupled_part(self, tot, tup, markers):
         """Sorted list [(cost, (markers, assign (M, n_b)))] of a coupled group from its tables."""
-        cost, picks = _coupled_kbest(tot, tup, self.n_best, self.prune_gap, self.max_combinations)
+        cost, picks = conflict_free_kbest(tot, tup, self.n_best, self.prune_gap,
+                                          self.max_combinations)
         return [(t, (markers, a)) for t, a in zip(cost.tolist(), picks)]
 
     # -- coupled markers: per-camera Murty k-best, then combinations ----------------------------

@@ -24,6 +24,7 @@ Raises :class:`InitFailed` when the window holds no consistent body (the pipelin
 
 from __future__ import annotations
 
+import heapq
 import math
 from dataclasses import dataclass, field
 
@@ -203,50 +204,52 @@ def compatibility(b: PairBounds, X: np.ndarray) -> np.ndarray:
     return ok & np.all((D >= lo) & (D <= hi), axis=4)
 
 
-def labellings(ok: np.ndarray, min_markers: int, max_found: int = 5000,
-               max_nodes: int = 100000, slack: int = 2) -> np.ndarray:
-    """Depth-first search of assignments marker -> point (or -1) respecting ``ok`` pairwise.
+def excess_cost(b: PairBounds, X: np.ndarray, scale: float = 0.01) -> np.ndarray:
+    """E (N, N, P, P): squared excess (in units of ``scale`` m) of the distance between points
+    a and c beyond the raw sampled range of marker pair (i, k); 0 inside the range."""
+    d = np.linalg.norm(X[:, None] - X[None], axis=2)[None, None]
+    lo, hi = b.rmin[:, :, None, None], b.rmax[:, :, None, None]
+    return (np.maximum(np.maximum(lo - d, d - hi), 0.0) / scale) ** 2
 
-    ok (N, N, P, P) from :func:`compatibility`. Returns assignments (S, N) int with at least
-    min_markers assigned and at most ``slack`` fewer than the best found.
+
+def labellings(ok: np.ndarray, E: np.ndarray, min_markers: int, keep: int,
+               miss_cost: float = 4.0, max_nodes: int = 100000) -> np.ndarray:
+    """Branch and bound over assignments marker -> point (or -1): the ``keep`` cheapest.
+
+    ok (N, N, P, P) pairwise feasibility (:func:`compatibility`); E (N, N, P, P) pairwise cost
+    (:func:`excess_cost`). The cost of an assignment is the sum of E over its assigned pairs
+    plus ``miss_cost`` per missing marker; every pair must be feasible and at least min_markers
+    assigned. Returns (S, N) int, cheapest first.
     """
     N, P = ok.shape[0], ok.shape[2]
     order = _search_order_from_ok(ok)
-    found, state = [], {"nodes": 0, "best": min_markers}
+    heap, nodes = [], [0]  # max-heap by cost: (-cost, tiebreak, assignment)
     assign = np.full(N, -1)
 
-    def dfs(depth_, cand, n_assigned):
-        state["nodes"] += 1
-        if state["nodes"] > max_nodes or n_assigned + (N - depth_) < state["best"] - slack:
+    def dfs(depth_, cand, acc, cost, n_assigned):
+        nodes[0] += 1
+        full = len(heap) >= keep
+        if nodes[0] > max_nodes or (full and cost >= -heap[0][0]) or \
+                n_assigned + N - depth_ < min_markers:
             return
         if depth_ == N:
-            if n_assigned >= min_markers and len(found) < max_found:
-                found.append((n_assigned, assign.copy()))
-                state["best"] = max(state["best"], n_assigned)
+            heapq.heappush(heap, (-cost, nodes[0], assign.copy()))
+            if len(heap) > keep:
+                heapq.heappop(heap)
             return
         i = order[depth_]
-        for a in np.flatnonzero(cand[i]):
+        options = np.flatnonzero(cand[i])
+        for a in options[np.argsort(acc[i, options], kind="stable")]:
             assign[i] = a
             nxt = cand & ok[i, :, a, :]
             nxt[:, a] = False
-            dfs(depth_ + 1, nxt, n_assigned + 1)
+            dfs(depth_ + 1, nxt, acc + E[i, :, a, :], cost + acc[i, a], n_assigned + 1)
         assign[i] = -1
-        dfs(depth_ + 1, cand, n_assigned)
+        dfs(depth_ + 1, cand, acc, cost + miss_cost, n_assigned)
 
-    dfs(0, np.ones((N, P), bool), 0)
-    out = [a for n, a in found if n >= state["best"] - slack]
+    dfs(0, np.ones((N, P), bool), np.zeros((N, P)), 0.0, 0)
+    out = [a for _, _, a in sorted(heap, key=lambda h: (-h[0], h[1]))]
     return np.array(out, int).reshape(-1, N)
-
-
-def prescore(b: PairBounds, X: np.ndarray, S: np.ndarray, scale: float = 0.01) -> np.ndarray:
-    """Cheap ranking (S,) of assignments S (S, N) of points X (P, 3): the summed squared excess
-    of every assigned pair's distance beyond its raw sampled range, in units of ``scale`` m."""
-    d = np.linalg.norm(X[:, None] - X[None], axis=2)  # (P, P)
-    i, k = np.triu_indices(S.shape[1], 1)
-    a, c = S[:, i], S[:, k]
-    dd = d[np.maximum(a, 0), np.maximum(c, 0)]
-    excess = np.maximum(np.maximum(b.rmin[i, k] - dd, dd - b.rmax[i, k]), 0.0) / scale
-    return np.where((a >= 0) & (c >= 0), excess ** 2, 0.0).sum(1)
 
 
 def _search_order_from_ok(ok):
@@ -288,8 +291,9 @@ def _fit_labelling(module, X_points, assign, p, s: InitSettings, rng):
 def label_frame(module, X_points, p, fit_lengths, s: InitSettings):
     """Label one frame's 3D points (P, 3) and fit its pose.
 
-    Labellings allowed by the kinematic bounds are ranked by :func:`prescore` plus a penalty per
-    missing marker; the best ``n_labellings`` are fitted in 3D and scored by
+    Labellings allowed by the kinematic bounds are ranked by branch and bound on the summed
+    distance excess beyond the sampled ranges plus a penalty per missing marker
+    (:func:`labellings`); the best ``n_labellings`` are fitted in 3D and scored by
     ``sum(residual^2) / sigma^2 + 9 * missing`` (sigma 5 mm; a missing marker costs a 3-sigma
     residual). Returns (q (N_STATE,), p (N_PARAM,), assign (N_MARKER,) point or -1, rms m).
     Raises InitFailed when no labelling with enough markers fits within ``fit3d_rms``.
@@ -299,11 +303,9 @@ def label_frame(module, X_points, p, fit_lengths, s: InitSettings):
         raise InitFailed(f"only {len(X_points)} 3D points (need {need})")
     rel = s.length_tol if fit_lengths else s.fixed_tol
     b = pair_bounds(module, p, rel, s.abs_tol, s.samples, s.seed)
-    S = labellings(compatibility(b, X_points), need)
+    S = labellings(compatibility(b, X_points), excess_cost(b, X_points), need, s.n_labellings)
     if not len(S):
         raise InitFailed("no labelling of the 3D points fits the model's kinematics")
-    missing = (S < 0).sum(1)
-    S = S[np.argsort(prescore(b, X_points, S) + 4.0 * missing, kind="stable")[: s.n_labellings]]
     best = _best_labelling(module, X_points, S, p, fit_lengths, s)
     if best is None:
         raise InitFailed(f"no labelled 3D fit within {s.fit3d_rms * 1e3:.0f} mm")

@@ -129,7 +129,10 @@ class _StillSubject:
 def test_long_run_keeps_P_symmetric_positive_definite():
     case = simulate_case("tap_dance", duration=0.2, seed=2)
     mod, cams = case.module, case.cams
-    tr = Tracker(mod, cams, case.fps, TrackerConfig(),
+    def no_occlusion(centres, markers, rod_a, rod_b, radii, exclude, pd0):
+        return np.full((len(centres), len(markers)), pd0)
+
+    tr = Tracker(mod, cams, case.fps, TrackerConfig(), occlusion=no_occlusion,
                  associator=association.NearestNeighbourAssociator())
     y_true, _ = mod.measure(case.Q_true[0], cams)
     dets = _StillSubject(y_true.reshape(len(cams), mod.N_MARKER, 2), [c.size for c in cams], 10000)

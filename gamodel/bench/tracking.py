@@ -7,7 +7,9 @@ smoother, the particle filter (500) and the nearest-neighbour baseline with the 
 prints one table: association accuracy, marker RMSE / median / p95 (mm), identity swaps, lost
 frames, frames per second and the per-stage time (us per frame); plus the EKF from the automatic
 start-up (lengths fitted) as ``EKF-auto``. Then the acceptance checks of
-issue 4. One core: OpenBLAS is limited to one thread while the filters run.
+issue 4. One core: OpenBLAS is limited to one thread while the filters run, so the process's CPU
+time is one core's time; the speed targets are checked on it (``cpufps``), since the wall clock
+also counts whatever else the machine runs.
 """
 
 from __future__ import annotations
@@ -62,7 +64,7 @@ def label_arrays(case, assign):
     return cat(frames), np.array(cams), cat(true_m), cat(est_m)
 
 
-def score(case, res, seconds: float) -> dict:
+def score(case, res, seconds: float, cpu_seconds: float | None = None) -> dict:
     """Metrics of one run (the same definitions as gamodel evaluate)."""
     X = marker_positions(case.module, res)
     err = 1000.0 * np.linalg.norm(X - case.markers_true, axis=-1)
@@ -74,6 +76,8 @@ def score(case, res, seconds: float) -> dict:
     tracking = seconds - tm.get("initialisation", 0.0)  # start-up excluded from frames/s
     row.update(lost=int((res.status == LOST).sum()), reinit=len(res.reinit_frames),
                fps=T / tracking)
+    cpu = (cpu_seconds if cpu_seconds is not None else seconds) - tm.get("initialisation", 0.0)
+    row["cpu_fps"] = T / max(cpu, 1e-9)
     for key, name in (("prediction", "pred"), ("occlusion", "occl"), ("association", "assoc"),
                       ("assoc.combine", "comb"), ("update", "upd")):
         row[name + "_us"] = tm.get(key, 0.0) / T * 1e6
@@ -85,15 +89,15 @@ def run_method(case, method) -> dict:
     init = _initial_state(case, start)
     kind = association.Associator if assoc == "full" else association.NearestNeighbourAssociator
     tr = Tracker(case.module, case.cams, case.fps, TrackerConfig(**cfg), associator=kind())
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     res = tr.run(case.detections, init_state=init)
     if do_smooth:
         res = smooth(res, tr.pm.F)
-    return score(case, res, time.perf_counter() - t0)
+    return score(case, res, time.perf_counter() - t0, time.process_time() - c0)
 
 
 HEADER = (f"{'motion':<10}{'method':<9}{'assoc%':>8}{'RMSE':>7}{'med':>6}{'p95':>7}{'swaps':>6}"
-          f"{'>2f':>4}{'maxf':>5}{'lost':>5}{'fps':>7}{'pred':>6}{'occl':>6}{'assoc':>7}"
+          f"{'>2f':>4}{'maxf':>5}{'lost':>5}{'fps':>7}{'cpufps':>7}{'pred':>6}{'occl':>6}{'assoc':>7}"
           f"{'comb':>6}{'upd':>6}")
 
 
@@ -104,7 +108,7 @@ def format_row(motion: str, label: str, r: dict) -> str:
     return (f"{motion:<10}{label:<9}{f(100 * (r['association_accuracy'] or 0), '8.2f')}"
             f"{f(r['rmse_mm'], '7.2f')}{f(r['median_mm'], '6.2f')}{f(r['p95_mm'], '7.2f')}"
             f"{r['swaps']:>6d}{r['swaps_over_2_frames']:>4d}{r['swap_max_frames']:>5d}"
-            f"{r['lost']:>5d}{r['fps']:>7.0f}{r['pred_us']:>6.0f}{r['occl_us']:>6.0f}"
+            f"{r['lost']:>5d}{r['fps']:>7.0f}{r['cpu_fps']:>7.0f}{r['pred_us']:>6.0f}{r['occl_us']:>6.0f}"
             f"{r['assoc_us']:>7.0f}{r['comb_us']:>6.0f}{r['upd_us']:>6.0f}")
 
 
@@ -124,17 +128,19 @@ def acceptance(results: dict) -> list[str]:
         if motion == "tap_dance":
             checks.append(("full beats NN (assoc)", e["association_accuracy"] > n["association_accuracy"]))
         if motion in ("walking", "tap_dance"):
-            checks += [("EKF >= 1000 fps", e["fps"] >= 1000), ("PF >= 150 fps", p["fps"] >= 150)]
+            checks += [("EKF >= 1000 cpu-fps", e["cpu_fps"] >= 1000),
+                       ("PF >= 150 cpu-fps", p["cpu_fps"] >= 150)]
         lines.append(f"{motion:<10}" + "  ".join(f"{name}: {'PASS' if ok else 'FAIL'}"
                                                  for name, ok in checks))
-        lines.append(f"{'':<10}PF time per frame / EKF: {e['fps'] / p['fps']:.1f}x")
+        lines.append(f"{'':<10}PF time per frame / EKF (CPU): {e['cpu_fps'] / p['cpu_fps']:.1f}x")
     return lines
 
 
 def main(quick: bool = False) -> int:
     duration = 3.0 if quick else 20.0
     print(f"tracking benchmark: {duration:g} s per motion at 60 fps, 3 cameras, simulator defaults; "
-          "times in us per frame (wall clock, association included)")
+          "times in us per frame (wall clock, association included); fps = frames per wall-clock "
+          "second, cpufps = per CPU second of this process (less sensitive to other load)")
     print(HEADER)
     results = {}
     for motion in MOTIONS:

@@ -186,6 +186,31 @@ def sympy_lambdify(g, cams):
     return lambda x: f(x)
 
 
+SYMPY_BUDGET = 240.0  # seconds allowed for building the sympy reference (Matrix.jacobian + lambdify)
+
+
+def _sympy_row(budget: float) -> tuple:
+    """Build and time the sympy.lambdify reference in a child process with a time budget."""
+    import subprocess
+    import sys
+    cmd = [sys.executable, "-m", "gamodel.bench.codegen", "--sympy-child"]
+    try:
+        res = subprocess.run(cmd, capture_output=True, text=True, timeout=budget, check=True)
+    except subprocess.TimeoutExpired:
+        return ("sympy.lambdify (unsimplified)", None, f"Matrix.jacobian + lambdify did not finish in {budget:.0f} s")
+    seconds, err, build = res.stdout.split()
+    return ("sympy.lambdify (unsimplified)", float(seconds), f"build {float(build):.0f} s, max |H - ours| {float(err):.1e}")
+
+
+def _sympy_child() -> None:
+    g, cams, q, _ = workload()
+    start = time.perf_counter()
+    f = sympy_lambdify(g, cams)
+    build = time.perf_counter() - start
+    err = np.abs(np.asarray(f(q)[1], dtype=float) - g.c.measure(q, cams)[1]).max()
+    print(timeit(lambda: f(q), 3, 3), err, build)
+
+
 def jax_function(g, cams):
     """jax.jit(jacfwd) of the same model, or None when jax is not installed."""
     try:
@@ -227,9 +252,7 @@ def speed_rows(quick: bool) -> tuple[list, list, dict]:
     if quick:
         single.append(("sympy.lambdify (unsimplified)", None, "skipped in quick mode"))
     else:
-        f_sp = sympy_lambdify(g, cams)
-        single.append(("sympy.lambdify (unsimplified)", timeit(lambda: f_sp(q), 3, 3),
-                       f"max |H - ours| {np.abs(np.asarray(f_sp(q)[1], dtype=float) - ref_H).max():.1e}"))
+        single.append(_sympy_row(SYMPY_BUDGET))
     batch.append(("sympy.lambdify", None, "not vectorisable (constant entries)"))
     return single, batch, ops
 
@@ -291,4 +314,7 @@ def main(quick: bool = False) -> int:
 
 if __name__ == "__main__":
     import sys
+    if "--sympy-child" in sys.argv[1:]:
+        _sympy_child()
+        raise SystemExit(0)
     raise SystemExit(main(quick="--quick" in sys.argv[1:]))

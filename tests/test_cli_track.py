@@ -39,10 +39,11 @@ def test_track_then_evaluate(take, tmp_path, capsys):
     assert m["rmse_mm"] < 5.0 and m["association_accuracy"] > 0.99 and m["coverage"] == 1.0
 
 
-def test_pf_same_seed_is_byte_identical(take, tmp_path):
+@pytest.mark.parametrize("filt", ["pf", "ekf"])
+def test_same_seed_is_byte_identical(take, tmp_path, filt):
     runs = [tmp_path / "a", tmp_path / "b"]
     for r in runs:
-        assert _track(take, r, "--filter", "pf", "--particles", "100", "--seed", "9") == 0
+        assert _track(take, r, "--filter", filt, "--particles", "100", "--seed", "9") == 0
     for name in ("markers.csv", "state.csv", "associations.csv"):
         assert (runs[0] / name).read_bytes() == (runs[1] / name).read_bytes()
 
@@ -76,3 +77,18 @@ def test_missing_file_and_existing_output(take, tmp_path, capsys):
 def test_evaluate_missing_folder(tmp_path, capsys):
     assert main(["evaluate", "--truth", str(tmp_path / "no"), "--est", str(tmp_path)]) == 2
     assert "no" in capsys.readouterr().err
+
+
+def test_automatic_start_up_fits_lengths(take, tmp_path):
+    pytest.importorskip("gamodel.track.init")
+    out = tmp_path / "auto"
+    assert main(["track", "--model", "two_legs", "--calib", str(take / "calib.toml"),
+                 "--detections", str(take / "detections.csv"), "--fps", "60", "--out", str(out),
+                 "--quiet"]) == 0
+    rep = json.loads((out / "report.json").read_text())
+    assert rep["initialisations"] and rep["initialisations"][0]["frame"] < 10
+    assert rep["reinitialised_frames"] == []
+    assert abs(rep["params"]["l_thigh.length"] - 0.45) < 0.02  # the simulated subject's length
+    assert main(["evaluate", "--truth", str(take), "--est", str(out), "--quiet"]) == 0
+    m = json.loads((out / "metrics.json").read_text())
+    assert m["rmse_mm"] < 6.0 and m["coverage"] > 0.85

@@ -52,7 +52,7 @@ class EKF:
         scalar = np.ndim(R) == 0
         S = H @ PHt[:nh]
         if scalar:
-            S[np.diag_indices(m)] += float(R)
+            S.flat[:: m + 1] += float(R)
         else:
             S += _as_matrix(R, m)
         L, info = dpotrf(S, lower=1, clean=0)
@@ -189,11 +189,12 @@ class EKFStage(Stage):
     def update(self, hyps, dets, uv, S):
         """Update with the best hypothesis; returns (assign (M, N), mean pair NIS)."""
         assign = hyps[0].assign if hyps else np.full((self.M, self.N), -1)
-        rows, z, pairs = frame_pairs(assign, dets)
-        nis = mean_nis(z, pairs, uv, S)
+        rows, z, _ = frame_pairs(assign, dets)
         self.ekf.update(z, self._y[rows], self._H[rows], self.r_var)
         self._enforce_limits()
-        return assign, nis
+        # y^T S^-1 y of the whole update per pair (2 expected), as mean_nis but with the
+        # cross-pair correlations of S
+        return assign, 2.0 * self.ekf.nis / len(z) if len(z) else 0.0
 
     def _enforce_limits(self) -> None:
         """Project the estimate onto the joint limits (clip q, zero the velocity pushing out)."""

@@ -116,6 +116,12 @@ def acceptance(results: dict) -> list[str]:
     """Issue 4's targets, one line each, PASS or FAIL."""
     lines = []
     for motion, rows in results.items():
+        if any(r is None for r in rows.values()):
+            failed = [k for k, r in rows.items() if r is None]
+            lines.append(f"{motion:<10}FAIL: {', '.join(failed)} crashed")
+            rows = {k: r for k, r in rows.items() if r is not None}
+        if not {"EKF", "EKF+RTS", "PF(500)", "NN+EKF"} <= set(rows):
+            continue
         e, s, p, n = rows["EKF"], rows["EKF+RTS"], rows["PF(500)"], rows["NN+EKF"]
         checks = [
             ("EKF assoc >= 99.5 %", e["association_accuracy"] >= 0.995),
@@ -147,7 +153,12 @@ def main(quick: bool = False) -> int:
         case = simulate_case(motion, duration=duration, seed=0)
         results[motion] = {}
         for method in METHODS:
-            r = run_method(case, method)
+            try:
+                r = run_method(case, method)
+            except Exception as err:  # a crash is a result too: report it, run the rest
+                print(f"{motion:<10}{method[0]:<9}FAILED: {type(err).__name__}: {err}", flush=True)
+                results[motion][method[0]] = None
+                continue
             results[motion][method[0]] = r
             print(format_row(motion, method[0], r), flush=True)
     print("start: the true first state and the model's lengths, except EKF-auto (automatic "

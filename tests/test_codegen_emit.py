@@ -111,7 +111,7 @@ def test_dual_numbers_follow_the_chain_rule():
 
 def test_one_sin_and_one_cos_per_angle():
     model = load_model("full_body")
-    text = emit.emit(model, backends=("python",))["full_body.py"]
+    text = (ROOT / "generated" / "full_body.py").read_text()  # current: see the --check test
     body = text[text.index("def _markers_jacobian_0"):text.index("def _markers_jacobian_1")]
     for k in range(3, len(model.state_names)):
         assert body.count(f"cos(q[{k}])") <= 1 and body.count(f"sin(q[{k}])") <= 1

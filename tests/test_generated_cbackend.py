@@ -81,3 +81,21 @@ def test_c_outputs_are_fresh_arrays(mod):
     assert np.array_equal(y1, keep[0]) and np.array_equal(H1, keep[1])
     packed[0, 0] *= 2  # same array object, changed in place: the C side must see the change
     assert not np.array_equal(mod.c.measure(q[0], packed)[0], y1)
+
+
+def test_without_a_compiler_c_is_the_python_backend_with_one_warning(tmp_path):
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+    code = ("import warnings, numpy as np; import generated.leg as g\n"
+            "with warnings.catch_warnings(record=True) as w:\n"
+            "    warnings.simplefilter('always'); c = g.c; c2 = g.c\n"
+            "print(c.name, len(w), c is c2); print(w[0].message)\n"
+            "print(np.array_equal(c.markers(np.zeros(g.N_STATE)), g.markers(np.zeros(g.N_STATE))))")
+    env = {**os.environ, "GAMODEL_CACHE": str(tmp_path), "CC": str(tmp_path / "no-such-cc")}
+    res = subprocess.run([sys.executable, "-c", code], cwd=Path(__file__).resolve().parents[1], env=env,
+                         capture_output=True, text=True, check=True)
+    lines = res.stdout.splitlines()
+    assert lines[0] == "python 1 True" and lines[2] == "True"
+    assert lines[1].startswith("gamodel: C backend unavailable, using Python (")

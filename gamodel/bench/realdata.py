@@ -91,6 +91,7 @@ class Run:
     lost: int = 0
     fps: float = float("nan")
     init: str = ""
+    show_oracle: bool = True  # the oracle does not depend on the start: one row per rig
 
 
 # ----------------------------------------------------------------------------- data and subject
@@ -170,18 +171,28 @@ def start_state(module, X: np.ndarray, p, fps: float):
     return q0, (q1 - q0) * fps
 
 
-def track(module, case, p):
-    """Run the tracker on a rendered case; returns (TrackResult, how it was started)."""
+STARTS = ("own", "given")  # the tracker's own initialiser; the pose of the labelled first frame
+
+
+def track(module, case, p, start: str = "own"):
+    """Run the tracker on a rendered case, started by its own initialiser (``"own"``, when
+    gamodel.track.init exists) or from the pose fitted to the first two frames' labelled
+    markers (``"given"``). Returns (result, RTS-smoothed result, how it was started)."""
     from gamodel.track.outputs import smooth
     from gamodel.track.pipeline import Tracker, TrackerConfig
     cfg = TrackerConfig(fit_lengths=False, pd0=0.95, keep_covariances=True)
     tracker = Tracker(module, case.cams, case.fps, cfg, p=p)
     try:
-        import gamodel.track.init  # noqa: F401  (the tracker's own start-up, when it exists)
-        res, how = tracker.run(case.detections), "own initialiser"
+        if start == "own":
+            import gamodel.track.init  # noqa: F401
+            return _finish(tracker, tracker.run(case.detections), "own", smooth)
     except ImportError:
-        init = start_state(module, case.markers_true, p, case.fps)
-        res, how = tracker.run(case.detections, init_state=init), "labelled first frame"
+        pass
+    init = start_state(module, case.markers_true, p, case.fps)
+    return _finish(tracker, tracker.run(case.detections, init_state=init), "given", smooth)
+
+
+def _finish(tracker, res, how, smooth):
     return res, smooth(res, tracker.pm.F), how
 
 
@@ -292,7 +303,10 @@ def rows_for(run: Run, module) -> list[dict]:
     n_sw, n_long, right = swaps(run.case, run.assign, module.MARKER_NAMES)
     rows = []
     for method, E in run.estimates.items():
-        row = {"trial": run.trial.name, "rig": run.rig, "method": method,
+        if method == "oracle" and not run.show_oracle:
+            continue
+        row = {"trial": run.trial.name, "rig": run.rig, "start": "-" if method == "oracle" else
+               run.init, "method": method,
                **error_stats(E, truth, orc_ok), "swaps": "-", "sustained": "-", "lost": "-",
                "fps": "-", "assoc": "-"}
         if method != "oracle":
@@ -302,28 +316,12 @@ def rows_for(run: Run, module) -> list[dict]:
     return rows
 
 
-COLUMNS = (("trial", "{:<17}"), ("rig", "{:<9}"), ("method", "{:<10}"), ("rmse", "{:>7.2f}"),
-           ("rmse_common", "{:>10.2f}"), ("median", "{:>7.2f}"), ("p95", "{:>7.2f}"),
-           ("coverage", "{:>8.4f}"), ("assoc", "{:>7}"), ("swaps", "{:>6}"), ("sustained", "{:>10}"),
-           ("lost", "{:>5}"), ("fps", "{:>5}"))
-HEADER = ("trial", "rig", "method", "RMSE", "RMSE@orc", "median", "p95", "coverage", "assoc", "swaps",
-          "sust.swap", "lost", "fps")
-
-
-def format_table(rows: list[dict]) -> str:
-    """One text table (mm; coverage as a fraction of the real markers present)."""
-    widths = [len(fmt.format(rows[0][k])) if rows else 8 for k, fmt in COLUMNS]
-    head = " ".join(h.rjust(w) if i > 2 else h.ljust(w) for i, (h, w) in enumerate(zip(HEADER, widths)))
-    lines = [head, "-" * len(head)]
-    for r in rows:
-        lines.append(" ".join(fmt.format(r[k]) for k, fmt in COLUMNS))
-    return "\n".join(lines)
-
-
 # ----------------------------------------------------------------------------- driver
 
-def run_trial(trial: Trial, quick: bool = False, rigs=("ring3", "qualisys4"), log=print):
-    """Fit the subject, then render + track + compare in each rig. Returns (runs, fit result)."""
+def run_trial(trial: Trial, quick: bool = False, rigs=("ring3", "qualisys4"), log=print,
+              starts=STARTS):
+    """Fit the subject, then render + track + compare in each rig and for each way of starting
+    the tracker. Returns (runs, fit result)."""
     module = module_for(trial)
     data = load_trial(trial)
     X_all = labelled(data[0], data[1], data[4])
@@ -335,12 +333,13 @@ def run_trial(trial: Trial, quick: bool = False, rigs=("ring3", "qualisys4"), lo
     runs = []
     for rig in rigs:
         case = render_trial(trial, data, rig, frames)
-        t0 = time.perf_counter()
-        tr, smoothed, how = track(module, case, sub.p)
-        fps = case.n_frames / (time.perf_counter() - t0)
-        run = Run(trial, rig, case, estimates_for(module, case, tr, smoothed, sub.p), tr.assign,
-                  int((tr.status == 1).sum()), fps, how)
-        runs.append(run)
+        for start in starts:
+            t0 = time.perf_counter()
+            tr, smoothed, how = track(module, case, sub.p, start)
+            fps = case.n_frames / (time.perf_counter() - t0)
+            runs.append(Run(trial, rig, case, estimates_for(module, case, tr, smoothed, sub.p),
+                            tr.assign, int((tr.status == 1).sum()), fps, how,
+                            start == starts[-1]))
     return runs, sub
 
 
@@ -369,8 +368,8 @@ def main(quick: bool = False, plots=None, extra: bool = False) -> int:
         module = module_for(trial)
         for run in runs:
             rows += rows_for(run, module)
-            if plots is not None and trial is TRIALS[0]:
-                from gamodel.bench.realdata_plots import plot_run
+            if plots is not None and trial is TRIALS[0] and run.init == "given":
+                from gamodel.bench.realdata_report import plot_run
                 plot_run(run, module, plots)
             c = run.case.counts
             notes.append(f"{trial.name}/{run.rig}: {run.case.n_frames} frames, {len(run.case.cams)} "
@@ -382,6 +381,7 @@ def main(quick: bool = False, plots=None, extra: bool = False) -> int:
                          f"{np.round(run.case.placement.shift, 3).tolist()} m")
         per = ", ".join(f"{n} {e:.1f}" for n, e in zip(module.MARKER_NAMES, sub.per_marker))
         notes.append(f"{trial.name} subject fit RMS {sub.rms:.2f} mm; per marker (mm): {per}")
+    from gamodel.bench.realdata_report import format_table
     print(format_table(rows))
     print("\n".join(notes))
     return 0

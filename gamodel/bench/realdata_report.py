@@ -1,5 +1,5 @@
-"""Plots of a real-data benchmark run (gamodel.bench.realdata): tracked vs real trajectories and
-the per-frame marker error, as small PNGs for docs/realdata.md."""
+"""Reporting of the real-data benchmark (gamodel.bench.realdata): the text table, and plots of a
+run (tracked vs real trajectories, per-frame marker error) as small PNGs for docs/realdata.md."""
 
 from __future__ import annotations
 
@@ -48,3 +48,21 @@ def _plot_error(run, t, out_dir: Path, plt) -> None:
     fig.tight_layout()
     fig.savefig(out_dir / f"realdata_{run.trial.name}_{run.rig}_error.png")
     plt.close(fig)
+
+
+COLUMNS = (("trial", "{:<17}"), ("rig", "{:<9}"), ("start", "{:<5}"), ("method", "{:<10}"), ("rmse", "{:>7.2f}"),
+           ("rmse_common", "{:>10.2f}"), ("median", "{:>7.2f}"), ("p95", "{:>7.2f}"),
+           ("coverage", "{:>8.4f}"), ("assoc", "{:>7}"), ("swaps", "{:>6}"), ("sustained", "{:>10}"),
+           ("lost", "{:>5}"), ("fps", "{:>5}"))
+HEADER = ("trial", "rig", "start", "method", "RMSE", "RMSE@orc", "median", "p95", "coverage", "assoc", "swaps",
+          "sust.swap", "lost", "fps")
+
+
+def format_table(rows: list[dict]) -> str:
+    """One text table (mm; coverage as a fraction of the real markers present)."""
+    widths = [len(fmt.format(rows[0][k])) if rows else 8 for k, fmt in COLUMNS]
+    head = " ".join(h.rjust(w) if i > 3 else h.ljust(w) for i, (h, w) in enumerate(zip(HEADER, widths)))
+    lines = [head, "-" * len(head)]
+    for r in rows:
+        lines.append(" ".join(fmt.format(r[k]) for k, fmt in COLUMNS))
+    return "\n".join(lines)

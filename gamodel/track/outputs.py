@@ -89,17 +89,18 @@ def segments(status: np.ndarray) -> list[tuple[int, int]]:
 
 def smooth(result: TrackResult, F: np.ndarray) -> TrackResult:
     """RTS-smoothed copy of an EKF result (needs ``keep_covariances``), run per segment."""
-    from gamodel.track.ekf import rts_smooth
+    from gamodel.track.ekf import blas_threads, rts_smooth
 
     cov = result.covariances
     if cov is None:
         raise ValueError("smoothing needs a run with keep_covariances=True")
     x, std = result.x.copy(), result.std.copy()
-    for lo, hi in segments(result.status):
-        xs, Ps = rts_smooth(result.x[lo:hi], cov["P"][lo:hi], cov["x_pred"][lo:hi],
-                            cov["P_pred"][lo:hi], F)
-        x[lo:hi] = xs
-        std[lo:hi] = np.sqrt(np.maximum(np.diagonal(Ps, axis1=1, axis2=2), 0.0))
+    with blas_threads(1):  # small matrices (see ekf.blas_threads)
+        for lo, hi in segments(result.status):
+            xs, Ps = rts_smooth(result.x[lo:hi], cov["P"][lo:hi], cov["x_pred"][lo:hi],
+                                cov["P_pred"][lo:hi], F)
+            x[lo:hi] = xs
+            std[lo:hi] = np.sqrt(np.maximum(np.diagonal(Ps, axis1=1, axis2=2), 0.0))
     return TrackResult(result.frames, x, std, result.assign, result.status, result.nis,
                        result.p, result.reinit_frames, result.timings, result.init_info,
                        None, result.samples)

@@ -22,8 +22,9 @@ import numpy as np
 
 from gamodel.errors import InputError
 from gamodel.geometry import occluded_batch
+from gamodel.recording import Z_TO_Y
 
-Y_UP_TO_Z_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
+Y_UP_TO_Z_UP = Z_TO_Y.T  # the inverse of gamodel.recording's z-up -> y-up rotation
 DEFAULT_CAPSULE_RADIUS = 0.05  # metres
 
 

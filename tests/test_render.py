@@ -95,6 +95,9 @@ def test_write_render_writes_every_file_like_simulate(tmp_path):
 def test_y_up_recording_is_turned_z_up_and_placed():
     X = np.array([[1.0, 2.0, 3.0]])
     assert np.allclose(render.to_world(X, "y"), [[1.0, -3.0, 2.0]])
+    from gamodel.recording import Recording, convert_up
+    rec = convert_up(Recording(("a",), X[None], 100.0, up="y"), "z")
+    assert np.allclose(rec.points[0], render.to_world(X, "y"))
     placed = render.to_world(X, "z", render.Placement(90.0, (1.0, 0.0, 0.5)))
     assert np.allclose(placed, [[1.0 - 2.0, 1.0, 3.5]])
 

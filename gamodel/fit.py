@@ -220,7 +220,7 @@ def random_poses(module, n: int, rng: np.random.Generator) -> np.ndarray:
     return Q
 
 
-def multistart_pose_3d(module, X: np.ndarray, p=None, n_random: int = 8, seed: int = 0,
+def multistart_pose_3d(module, X: np.ndarray, p=None, n_random: int = 24, seed: int = 0,
                        q_guess=None):
     """Best of several starts (neutral pose, optional guess, random poses within limits), each
     with its origin aligned to X. X: (N_MARKER, 3) metres. Returns (q (N_STATE,), rms metres)."""
@@ -239,6 +239,7 @@ def initial_poses_3d(module, X: np.ndarray, p=None, restart_rms: float = 0.03, s
     """Frame-by-frame pose estimates for X (T, N_MARKER, 3) metres with p fixed: a multi-start
     fit on the first frame, then warm starts, restarting when the RMS exceeds ``restart_rms`` m.
     Frames with fewer than 2 observed markers copy the previous pose. Returns Q (T, N_STATE)."""
+    module = FastBackend(module)
     Q = np.zeros((len(X), module.N_STATE))
     prev = None
     for t, Xt in enumerate(X):
@@ -395,6 +396,7 @@ def fit_3d(module, X: np.ndarray, Q0=None, p0=None, fit_params: bool = True,
     (:func:`solve_lm` on the sparse normal equations; ~15x faster here) or "scipy"
     (``least_squares``, trf, sparse Jacobian with lsmr).
     """
+    module = FastBackend(module)
     X = _check_markers(module, X)
     if Q0 is None:
         Q0 = initial_poses_3d(module, X, p0)
@@ -493,6 +495,7 @@ def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
     solver: "scipy" or "lm" as in :func:`fit_3d`. smooth_sigma: std of q_t - q_{t-1} (metres or
     radians per frame; None: off), a weak smoothness term that also fixes unobservable directions.
     """
+    module = FastBackend(module)
     sigma = float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0) if sigma is None else sigma)
     obs = [Observations(np.asarray(o.pairs, int).reshape(-1, 2), np.asarray(o.uv, float)
                         .reshape(-1, 2)) for o in observations]

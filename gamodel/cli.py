@@ -12,7 +12,8 @@ import sys
 
 from gamodel.errors import GamodelError
 
-COMMANDS = ("generate", "simulate", "track", "evaluate", "render", "plot", "demo", "bench")
+COMMANDS = ("generate", "simulate", "track", "evaluate", "render", "plot", "demo", "bench",
+            "fit-model")
 
 
 class _Parser(argparse.ArgumentParser):

@@ -1,0 +1,138 @@
+"""``gamodel fit-model``: fit a model's subject parameters (lengths, marker offsets) to labelled 3D
+marker data (C3D or TRC) and write the fitted model as a new YAML file.
+
+Every parameter marked ``estimate: true`` is fitted, with per-frame poses, by nonlinear least
+squares on the generated Jacobians (gamodel.fit.fit_3d; robust soft-L1 loss by default, joint
+limits as bounds). Residuals are printed per marker. See docs/fitting.md.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+
+from gamodel.errors import InputError
+
+
+def add_parser(subparsers) -> None:
+    p = subparsers.add_parser("fit-model", help="fit subject lengths and offsets to labelled 3D data",
+                              description=__doc__.splitlines()[0])
+    p.add_argument("--model", required=True, help="standard model name or model .yaml")
+    p.add_argument("--c3d", type=Path, required=True, metavar="RECORDING",
+                   help="labelled recording (.c3d or .trc)")
+    p.add_argument("--frames", default=None, help="frame range A:B of the recording (default all)")
+    p.add_argument("--map", default="", metavar="MODEL_MARKER=LABEL,...",
+                   help="recording label of a model marker when the names differ")
+    p.add_argument("--up", choices=("z", "y"), default=None,
+                   help="the recording's up axis (default: what the file says, else z); "
+                        "y-up data is turned Z-up like the models")
+    p.add_argument("--max-frames", type=int, default=60,
+                   help="frames used, spread evenly over the range (default 60)")
+    p.add_argument("--loss", choices=("soft_l1", "linear"), default="soft_l1",
+                   help="least-squares loss (default soft_l1: robust to marker outliers)")
+    p.add_argument("--out", type=Path, required=True, help="fitted model .yaml to write")
+    p.add_argument("--overwrite", action="store_true", help="replace an existing --out file")
+    p.add_argument("--quiet", action="store_true", help="do not print the residual tables")
+    p.set_defaults(run=run)
+
+
+def parse_frames(text: str | None, n: int) -> tuple[int, int]:
+    """'A:B' (either side optional, B exclusive) -> (a, b) within 0..n; InputError otherwise."""
+    if not text:
+        return 0, n
+    parts = text.split(":")
+    try:
+        if len(parts) != 2:
+            raise ValueError
+        a = int(parts[0]) if parts[0].strip() else 0
+        b = int(parts[1]) if parts[1].strip() else n
+    except ValueError:
+        raise InputError(f"must be A:B with integer frames (got {text!r})", key="--frames") from None
+    if not 0 <= a < b <= n:
+        raise InputError(f"must lie within 0:{n} with A < B (got {text!r})", key="--frames")
+    return a, b
+
+
+def parse_map(text: str, marker_names) -> dict:
+    """'M1=L1,M2=L2' -> {model marker: recording label}; unknown model markers are an error."""
+    out = {}
+    for item in filter(None, (s.strip() for s in text.split(","))):
+        name, sep, label = item.partition("=")
+        if not sep or not name.strip() or not label.strip():
+            raise InputError(f"entries must be MODEL_MARKER=LABEL (got {item!r})", key="--map")
+        if name.strip() not in marker_names:
+            raise InputError(f"{name.strip()!r} is not a marker of the model "
+                             f"({', '.join(marker_names)})", key="--map")
+        out[name.strip()] = label.strip()
+    return out
+
+
+def pick_frames(X: np.ndarray, max_frames: int, min_fraction: float = 0.6) -> np.ndarray:
+    """Indices of up to ``max_frames`` frames of X (T, N, 3), evenly spread over those with at
+    least ``min_fraction`` of the markers observed."""
+    seen = np.all(np.isfinite(X), axis=2).mean(1)
+    good = np.flatnonzero(seen >= min_fraction)
+    if not len(good):
+        raise InputError(f"no frame has {min_fraction:.0%} of the model's markers observed",
+                         key="--frames")
+    if len(good) <= max_frames:
+        return good
+    return good[np.unique(np.linspace(0, len(good) - 1, max_frames).round().astype(int))]
+
+
+def _load(args):
+    """(Model, generated module, labelled points (T, N, 3) m Z-up, used frame indices, a)."""
+    from gamodel import model as loader
+    from gamodel import render
+    from gamodel.spec import load_model, standard_model_path
+    spec = load_model(args.model)
+    packaged = not Path(args.model).is_file() and args.model not in loader.STANDARD_MODELS
+    module = loader.load(standard_model_path(args.model) if packaged else args.model)
+    labels, points, _, up = render.load_recording(args.c3d, args.up)
+    mapping = parse_map(args.map, spec.marker_names)
+    cols = [render.resolve_label(labels, mapping.get(n, n)) for n in spec.marker_names]
+    a, b = parse_frames(args.frames, len(points))
+    X = render.to_world(points[a:b][:, cols], up)
+    if args.max_frames < 1:
+        raise InputError(f"must be >= 1 (got {args.max_frames})", key="--max-frames")
+    return spec, module, X, pick_frames(X, args.max_frames), a
+
+
+def run(args) -> int:
+    from gamodel import fit
+    from gamodel.io import atomic_write
+    from gamodel.spec import dump_model, parse_model, with_params
+
+    if args.out.exists() and not args.overwrite:
+        raise InputError("exists (use --overwrite to replace it)", file=str(args.out))
+    spec, module, X, used, a = _load(args)
+    res = fit.fit_3d(module, X[used], loss=args.loss)
+    fitted = with_params(spec, dict(zip(module.PARAM_NAMES, res.p)))
+    note = f"Subject fit to {args.c3d.name} frames {a + used[0]}..{a + used[-1]}"
+    fitted = dataclasses.replace(fitted, description=f"{spec.description} {note}.".strip())
+    text = dump_model(fitted)
+    parse_model(text.encode(), str(args.out))  # what we write must load back
+    with atomic_write(args.out) as fh:
+        fh.write(text)
+    if not args.quiet:
+        print(format_report(module, spec, res, X[used], a + used))
+        print(f"wrote {args.out}")
+    return 0
+
+
+def format_report(module, spec, res, X: np.ndarray, frames: np.ndarray) -> str:
+    """Per-marker residual table (mm) and the fitted parameters against the YAML values."""
+    seen = np.all(np.isfinite(X), axis=2)
+    lines = [f"fitted {module.N_PARAM} parameters and {len(frames)} poses "
+             f"(frames {frames[0]}..{frames[-1]}); RMS residual {res.rms:.1f} mm",
+             f"{'marker':<16}{'frames':>7}{'rms mm':>9}{'max mm':>9}"]
+    for k, name in enumerate(module.MARKER_NAMES):
+        d = res.residuals[:, k][seen[:, k]]
+        mx = f"{d.max():9.1f}" if len(d) else f"{'-':>9}"
+        lines.append(f"{name:<16}{int(seen[:, k].sum()):>7}{res.per_marker[k]:>9.1f}{mx}")
+    lines.append(f"{'parameter':<24}{'yaml':>9}{'fitted':>9}{'change mm':>11}")
+    for name, old, new in zip(module.PARAM_NAMES, module.DEFAULT_PARAMS, res.p):
+        lines.append(f"{name:<24}{old:>9.4f}{new:>9.4f}{(new - old) * 1e3:>11.1f}")
+    return "\n".join(lines)

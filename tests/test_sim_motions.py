@@ -41,7 +41,7 @@ def test_shape_limits_and_determinism(takes, name):
     assert np.allclose(np.ptp(other, axis=0)[moving], np.ptp(Q, axis=0)[moving], rtol=0.3)
 
 
-@pytest.mark.parametrize("name,bound,fps_tol", [("walking", 150.0, 1e-6), ("tap_dance", 800.0, 0.1),
+@pytest.mark.parametrize("name,bound,fps_tol", [("walking", 150.0, 1e-6), ("tap_dance", 800.0, 1e-9),
                                                 ("golf", 400.0, 1e-9)])
 def test_smooth_no_jumps(takes, name, bound, fps_tol):
     """Angular accelerations (finite differences at 60 fps) stay bounded: no jumps anywhere."""
@@ -50,7 +50,7 @@ def test_smooth_no_jumps(takes, name, bound, fps_tol):
     assert acc.max() < bound
     # and the trajectory sampled at 120 fps agrees with the 60 fps one at shared instants
     fine = M.MOTIONS[name][1](mod, fps=120, duration=20.0, seed=0)
-    assert np.abs(fine[::2] - Q).max() < fps_tol    # tap_dance: floor lift filtered per frame
+    assert np.abs(fine[::2] - Q).max() < fps_tol
 
 
 @pytest.mark.parametrize("name,hover", [("walking", 0.02), ("tap_dance", 0.01)])
@@ -109,21 +109,70 @@ def test_walking_cycle_time(takes):
     assert 1.0 < np.median(gaps) < 1.25
 
 
-def test_tap_dance(takes):
+def test_tap_dance_ranges(takes):
+    """Origin nearly still; ankle taps at several Hz; toes at several m/s."""
     mod, Q = takes["tap_dance"]
     X = mod.markers_batch(Q)
     assert np.ptp(Q[:, :2], axis=0).max() < 0.1                       # origin nearly still
-    la, ra = mk(mod, X, "l_ankle"), mk(mod, X, "r_ankle")
-    crossing = (la[:, 1] < ra[:, 1]) & (la[:, 0] > ra[:, 0] + 0.05)
-    bars = np.arange(len(Q)) // (4 * 60)                               # left crosses in front,
-    assert all(crossing[bars == b].sum() >= 5 for b in range(5))      # in every 4 s bar
     f = np.fft.rfftfreq(len(Q), 1 / 60)
     for side in "lr":
         foot = col(mod, Q, f"{side}_foot_angle")
         spec = np.abs(np.fft.rfft(foot - foot.mean()))
-        assert f[f > 1.0][spec[f > 1.0].argmax()] > 1.5                # taps at several Hz
-    speed = np.linalg.norm(np.diff(mk(mod, X, "l_toe"), axis=0), axis=1) * 60
-    assert speed.max() > 3.0
+        assert 4.0 < f[f > 1.0][spec[f > 1.0].argmax()] < 8.0           # taps at 4-8 Hz
+        assert np.ptp(foot) > 30 * DEG and np.ptp(col(mod, Q, f"{side}_thigh_y")) > 30 * DEG
+        speed = np.linalg.norm(np.diff(mk(mod, X, f"{side}_toe"), axis=0), axis=1) * 60
+        assert 3.0 < np.percentile(speed, 90) and speed.max() < 12.0    # several m/s
+
+
+def test_tap_dance_fast_but_finite_jerk(takes):
+    """Ankle accelerations of hundreds of rad/s^2, yet C2: the largest third difference hardly
+    grows from 120 to 240 fps (a jump in acceleration would double it)."""
+    mod, Q = takes["tap_dance"]
+    acc = np.abs(np.diff(Q, 2, axis=0)) * 60.0 ** 2
+    assert acc[:, mod.STATE_NAMES.index("l_foot_angle")].max() > 150.0
+    jerk = [np.abs(np.diff(M.tap_dance(mod, fps=r, duration=8.0), 3, axis=0)).max() * r ** 3
+            for r in (120, 240)]
+    assert jerk[1] < 1.25 * jerk[0]
+
+
+def test_tap_dance_legs_cross(takes):
+    """Each leg crosses in front of the other (ankle beyond the other's, ahead of it) and
+    brushes past the standing ankle within 15 cm at speed, in every 4 s bar."""
+    mod, Q = takes["tap_dance"]
+    X = mod.markers_batch(Q)
+    la, ra = mk(mod, X, "l_ankle"), mk(mod, X, "r_ankle")
+    bars = np.arange(len(Q)) // (4 * 60)
+    left_front = (la[:, 1] < ra[:, 1]) & (la[:, 0] > ra[:, 0] + 0.1)
+    right_front = (ra[:, 1] > la[:, 1]) & (ra[:, 0] > la[:, 0] + 0.1)
+    gap = np.linalg.norm(la - ra, axis=1)[1:]
+    fast = np.maximum(*(np.linalg.norm(np.diff(a, axis=0), axis=1) * 60 for a in (la, ra))) > 1.5
+    for b in range(5):
+        assert left_front[bars == b].sum() >= 10 and right_front[bars == b].sum() >= 10
+        assert (gap[(bars[1:] == b) & fast] < 0.15).any()
+
+
+def test_tap_dance_markers_pass_close_in_the_images(takes):
+    """In the default rig a left and a right marker come within 15 px of each other while both
+    are visible, and many times a marker hidden by the other leg lies within 3 px of a visible
+    marker's image (where a nearest-neighbour association goes wrong; the gentle dance before
+    had 5 such frames in 20 s, this one ~40)."""
+    from gamodel.sim.detections import hidden_by_body, visible_mask
+    mod, Q = takes["tap_dance"]
+    X = mod.markers_batch(Q)
+    cams, _ = default_rig("tap_dance", 3)
+    hidden = hidden_by_body(mod, cams, Q, X)                             # (T, M, N)
+    seen = visible_mask(cams, X).transpose(1, 0, 2) & ~hidden
+    side = np.array([n[0] for n in mod.MARKER_NAMES])
+    other = side[:, None] != side[None, :]
+    closest, near_hidden = np.inf, 0
+    for m, cam in enumerate(cams):
+        uv = cam.project(X.reshape(-1, 3)).reshape(X.shape[0], -1, 2)
+        d = np.linalg.norm(uv[:, :, None] - uv[:, None], axis=-1)        # (T, N, N)
+        both = seen[:, m, :, None] & seen[:, m, None, :] & other
+        closest = min(closest, d[both].min())
+        near_hidden += int((hidden[:, m, :, None] & seen[:, m, None, :] & other & (d < 3)).sum())
+    assert closest < 15.0
+    assert near_hidden > 25
 
 
 def test_golf(takes):

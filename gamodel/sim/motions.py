@@ -18,13 +18,12 @@ drive stays 0. The seed varies subject-level amplitudes and timing by a few perc
   double support. The height of the origin puts the lowest foot point (heel ~ ankle - 0.10 m,
   sole ~ toe - 0.02 m) on the floor z = 0, smoothed over the cycle (``height_profile``) so
   the feet are never below the floor and at most ~15 mm above it; that is the vertical bob.
-- ``tap_dance`` (two_legs): 3-4 Hz shuffles, toe and heel taps, alternating legs, the left leg
-  crossing in front of the right, origin nearly still.
-- ``golf`` (two_arms): address, backswing (0.7 s), downswing (0.25 s, hands and wrists at high
-  speed), follow-through and finish within 1.5 s, then a return to address; repeated. Shoulder
-  turn, wrists and the arms' twist are keyframed (shape-preserving periodic interpolation);
-  both hands hold one club: each arm's shoulder and elbow angles are then solved in closed
-  form so the wrists sit as on a grip (GRIP) around the keyed wrists' midpoint.
+- ``tap_dance`` (two_legs, gamodel.sim.tap_dance): shuffles, back brushes past the standing
+  ankle, crossed shuffles in front of the standing foot and flaps at ~4.5-6 Hz, legs
+  alternating every 2 s, toe speeds of several m/s, origin nearly still.
+- ``golf`` (two_arms, gamodel.sim.golf): address, backswing (0.7 s), downswing (0.25 s, hands
+  and wrists at high speed), follow-through and finish within 1.5 s, then a return to address;
+  repeated, both hands on one club (see that module).
 """
 
 from __future__ import annotations

@@ -148,3 +148,11 @@ def test_long_run_keeps_P_symmetric_positive_definite():
     assert np.isfinite(res.x).all() and not (res.status == LOST).any()
     err = np.linalg.norm(mod.markers(tr.stage.x[: mod.N_STATE]) - case.markers_true[0], axis=-1)
     assert err.max() < 0.01
+
+
+def test_random_walk_origin_state_layout():
+    case = simulate_case("tap_dance", duration=1.0, seed=1)
+    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig(origin="random_walk"))
+    res = tr.run(case.detections, init_state=_start(case))
+    assert res.x.shape == (len(case.Q_true), 2 * case.module.N_STATE - 3)
+    assert np.sqrt(np.mean(_errors_mm(case, res) ** 2)) < 5.0

@@ -129,11 +129,14 @@ def state_columns(module, pm) -> tuple[list[str], np.ndarray]:
 
 def association_rows(result: TrackResult, detections, cam_names, marker_names):
     """Every detection of every frame with the marker the chosen hypothesis gave it ('' = false
-    alarm): (frame (K,), camera names, det_index (K,), marker names)."""
+    alarm): (frame (K,), camera names, det_index (K,), marker names). ``detections`` is a
+    gamodel.io.Detections (vectorised) or a list over frames of lists over cameras of arrays."""
+    if hasattr(detections, "frame") and hasattr(detections, "camera"):
+        return _rows_vectorised(result, detections, cam_names, marker_names)
     frames, cams, dets, marks = [], [], [], []
     T, M, _ = result.assign.shape
     for k in range(T):
-        per = detections.per_camera(k) if hasattr(detections, "per_camera") else detections[k]
+        per = detections[k]
         for m in range(M):
             label = [""] * len(per[m])
             for n, d in enumerate(result.assign[k, m].tolist()):
@@ -144,6 +147,23 @@ def association_rows(result: TrackResult, detections, cam_names, marker_names):
             dets += range(len(label))
             marks += label
     return np.array(frames, dtype=np.int64), cams, np.array(dets, dtype=np.int64), marks
+
+
+def _rows_vectorised(result, det, cam_names, marker_names):
+    """association_rows for a Detections table (rows sorted by frame, then camera)."""
+    T, M, N = result.assign.shape
+    frame, cam = np.asarray(det.frame), np.asarray(det.camera)
+    keep = frame < T
+    frame, cam = frame[keep], cam[keep]
+    key = frame * M + cam
+    first = np.searchsorted(key, np.arange(T * M))  # first row of every (frame, camera)
+    det_index = np.arange(len(key)) - first[key]
+    label = np.full(len(key), N, dtype=np.int64)
+    k, m, n = np.nonzero(result.assign >= 0)
+    label[first[k * M + m] + result.assign[k, m, n]] = n
+    names = np.array(list(marker_names) + [""], dtype=object)
+    cams = np.array(list(cam_names), dtype=object)[cam]
+    return frame.astype(np.int64), cams.tolist(), det_index, names[label].tolist()
 
 
 def write_run(folder, module, pm, result: TrackResult, detections, cam_names,

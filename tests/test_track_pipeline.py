@@ -156,3 +156,28 @@ def test_random_walk_origin_state_layout():
     res = tr.run(case.detections, init_state=_start(case))
     assert res.x.shape == (len(case.Q_true), 2 * case.module.N_STATE - 3)
     assert np.sqrt(np.mean(_errors_mm(case, res) ** 2)) < 5.0
+
+
+def test_association_rows_table_and_lists_agree(walk):
+    from gamodel import io
+    from gamodel.track.outputs import TrackResult, association_rows
+
+    fr, cam, uv = [], [], []
+    for k, per in enumerate(walk.detections[:20]):
+        for m, d in enumerate(per):
+            fr += [k] * len(d)
+            cam += [m] * len(d)
+            uv.append(d)
+    det = io.Detections.from_arrays(fr, cam, np.vstack(uv), [c.name for c in walk.cams], 20)
+    rng = np.random.default_rng(0)
+    assign = np.full((20, len(walk.cams), 8), -1)
+    for k in range(20):
+        for m in range(len(walk.cams)):
+            perm = rng.permutation(len(det.get(k, m)))[:8]
+            assign[k, m, : len(perm)] = perm
+    res = TrackResult(np.arange(20), None, None, assign, None, None, None)
+    names = list(walk.module.MARKER_NAMES)
+    a = association_rows(res, det, det.cameras, names)
+    b = association_rows(res, [det.per_camera(k) for k in range(20)], det.cameras, names)
+    assert all(np.array_equal(np.asarray(x), np.asarray(y)) for x, y in zip(a, b))
+    assert sum(1 for n in a[3] if n) == int((assign >= 0).sum())

@@ -92,13 +92,12 @@ def test_loss_is_detected_and_reinitialised(walk):
     calls = []
 
     def initialiser(module, cams, window, fps, fit_lengths=True):
-        start = len(calls) and 70  # the fake initialiser sees the truth, like a perfect one
-        calls.append(len(window))
+        calls.append(len(window))  # a fake initialiser that sees the truth, like a perfect one
         if all(len(d) == 0 for d in window[0]):
             raise InitFailedHere("no detections")
         k = next(i for i in range(len(dets)) if dets[i] is window[0])
-        return SimpleNamespace(q=walk.Q_true[k], qdot=np.zeros(len(walk.Q_true[k])), p=module.DEFAULT_PARAMS,
-                               frame_offset=0, residual_px=0.3, labels=None)
+        return SimpleNamespace(q=walk.Q_true[k], qdot=np.zeros(len(walk.Q_true[k])),
+                               p=module.DEFAULT_PARAMS, frame_offset=0, residual_px=0.3, labels=None)
 
     cfg = TrackerConfig(loss_frames=8, retry_frames=3)
     tr = Tracker(walk.module, walk.cams, walk.fps, cfg, initialiser=initialiser)

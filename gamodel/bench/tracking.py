@@ -40,7 +40,8 @@ def _initial_state(case, start: str = "truth"):
     for "auto" when gamodel.track.init exists (else the truth again)."""
     if start == "auto":
         try:
-            import gamodel.track.init  # noqa: F401
+            import gamodel.track.init  # noqa: F401 (only whether it exists)
+
             return None
         except ImportError:
             pass

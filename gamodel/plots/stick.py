@@ -63,6 +63,19 @@ def _pose_frames(data, n_poses: int, window=None) -> np.ndarray:
     return idx[np.unique(np.linspace(0, idx.size - 1, min(n_poses, idx.size)).round().astype(int))]
 
 
+def _draw_truth(ax, data, k: int, shift) -> list:
+    """Faint truth of frame k: rods from the true state, else the true markers as dots."""
+    if data.truth is None or not np.isfinite(data.truth[k]).any():
+        return []
+    X = data.truth[k][np.isfinite(data.truth[k]).all(axis=1)] + shift
+    if data.truth_q is not None and np.isfinite(data.truth_q[k]).all():
+        rods = _rods(data.module, data.truth_q[k], None) + shift
+        _draw_pose(ax, rods, None, TRUTH_COLOUR, 4.0, 0.25, z=1)
+        return [rods.reshape(-1, 3), X]
+    ax.scatter(*X.T, s=40, color=TRUTH_COLOUR, alpha=0.3, depthshade=False, zorder=1)
+    return [X]
+
+
 def _spread_step(data, frames) -> float:
     """Offset (m, along x) between successive poses of a subject that stays in place (its mean
     marker travels less than one pose's width), so the poses do not pile up; else 0."""
@@ -88,15 +101,12 @@ def stick_figure(data, path, n_poses: int = 8, window=None, elev: float = 18.0, 
         step = _spread_step(data, frames) or step
     mod, colours = data.module, marker_colours(data.module.N_MARKER)
     fig = plt.figure(figsize=(10, 6))
-    ax = fig.add_axes((0.0, 0.0, 0.80, 0.92), projection="3d")
+    ax = fig.add_axes((0.0, 0.04, 0.80, 0.88), projection="3d")
     shades = plt.get_cmap("Greys")(np.linspace(0.35, 1.0, len(frames)))
     pts = []
     for i, (shade, k) in enumerate(zip(shades, frames)):
         shift = np.array([i * step, 0.0, 0.0])
-        if data.truth is not None and np.isfinite(data.truth[k]).all():
-            tr = (_rods(mod, data.truth_q[k], None) if data.truth_q is not None
-                  else _marker_rods(mod, data.truth[k]))
-            _draw_pose(ax, tr + shift, None, TRUTH_COLOUR, 4.0, 0.25, z=1)
+        pts += _draw_truth(ax, data, k, shift)
         rods = (_rods(mod, data.q[k], data.params) if data.q is not None and np.isfinite(data.q[k]).all()
                 else _marker_rods(mod, data.est[k]))
         _draw_pose(ax, rods + shift, data.est[k] + shift, shade, 2.0, 1.0, colours)

@@ -162,7 +162,7 @@ def _mark_truth(ax, data, m, k, dets, assign, colours) -> None:
     if data.truth_label is not None:
         labels = np.asarray(data.truth_label[k][m])
         fa = np.flatnonzero(labels < 0)
-        fa_label = "false alarm (truth)"
+        fa_label = "false alarm / clutter (truth)"
     else:
         labels, fa = None, np.array([i for i in range(len(dets)) if i not in used], dtype=int)
         fa_label = "not associated (false alarm)"

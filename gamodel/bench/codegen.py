@@ -285,8 +285,10 @@ def _fmt_s(s) -> str:
 
 
 def table(gen_rows, single, batch, ops) -> str:
+    import os
+    load = ", ".join(f"{x:.1f}" for x in os.getloadavg()) if hasattr(os, "getloadavg") else "n/a"
     out = ["gamodel codegen benchmark: two_legs, 3 cameras with distortion, y (48,) + H (48 x 17); "
-           f"batch {BATCH} states; medians over repeats",
+           f"batch {BATCH} states; medians over repeats; load average {load} on {os.cpu_count()} cpus",
            f"{'section':<18} {'item':<32} {'value':>12} {'x best':>8}  note", "-" * 110]
     for name, gen, comp, opline in gen_rows:
         out.append(f"{'generation':<18} {name:<32} {_fmt_s(gen):>12} {'':>8}  C ops: {opline}")

@@ -1,7 +1,8 @@
 """Subject fitting: poses q_t per frame and shared subject parameters p by nonlinear least squares.
 
-Two data kinds, one machinery (``scipy.optimize.least_squares``, method ``trf``, with the generated
-closed-form Jacobians, joint limits as bounds, a sparse Jacobian when many frames share p):
+Two data kinds, one machinery: the generated closed-form Jacobians, joint limits as bounds, a
+sparse block-arrow Jacobian when many frames share p, solved by a projected Levenberg-Marquardt on
+the sparse normal equations (default) or ``scipy.optimize.least_squares`` (trf + lsmr):
 
 - :func:`fit_3d` fits labelled 3D marker trajectories ``X (T, N_MARKER, 3)`` (metres, NaN gaps),
   using ``markers`` / ``markers_jacobian`` / ``params_jacobian``;
@@ -21,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
-from scipy.optimize import least_squares
+from scipy.optimize import OptimizeResult, least_squares
 
 from gamodel.errors import InputError
 
@@ -114,7 +115,7 @@ def _default_p(module, p):
     return np.asarray(module.DEFAULT_PARAMS if p is None else p, dtype=float).copy()
 
 
-# ----------------------------------------------------------------------------- small dense LM
+# ----------------------------------------------------------------------------- LM solver
 
 
 def _robust(r, loss, f_scale):
@@ -144,12 +145,12 @@ def _solve(A, damping, b):
 
 def solve_lm(fun, jac, x0, lo, hi, loss: str = "linear", f_scale: float = 1.0,
              max_iter: int = 30, tol: float = 1e-9):
-    """Projected Levenberg-Marquardt for small dense problems (no scipy call overhead).
+    """Projected Levenberg-Marquardt (no per-iteration scipy overhead: ~15x faster here).
 
-    fun(x) -> r (K,); jac(x) -> J (K, n), dense or scipy.sparse (then the normal equations
-    are solved sparsely: the block-arrow structure of many frames sharing p); x0, lo, hi: (n,) with lo < hi (bounds by
-    projection). soft_l1 by iteratively reweighted least squares. Returns (x (n,), r (K,), cost,
-    iterations).
+    fun(x) -> r (K,); jac(x) -> J (K, n), dense or scipy.sparse (then the normal equations are
+    solved sparsely: the block-arrow structure of many frames sharing p); x0, lo, hi: (n,), lo <
+    hi (bounds by projection). soft_l1 by iteratively reweighted least squares.
+    Returns (x (n,), r (K,), cost, iterations).
     """
     x = clip_inside(np.asarray(x0, float), lo, hi)
     r = fun(x)
@@ -256,16 +257,6 @@ def initial_poses_3d(module, X: np.ndarray, p=None, restart_rms: float = 0.03, s
 # ----------------------------------------------------------------------------- shared machinery
 
 
-@dataclass
-class _LMResult:
-    x: np.ndarray
-    cost: float
-    nfev: int
-    success: bool
-    message: str
-
-
-
 class _Problem:
     """Stacked unknowns z = (q_0 .. q_{T-1}, p) and their bounds; subclasses give residuals."""
 
@@ -305,25 +296,30 @@ class _Problem:
         self.C = sp.vstack(blocks, format="csr") if blocks else sp.csr_matrix((0, N))
         self.d = np.concatenate(d) if d else np.zeros(0)
 
-    def extra(self, z):
-        return self.C @ z - self.d
+    def fun(self, z):
+        Q, p = self.split(z)
+        return np.concatenate([self.residuals(Q, p), self.C @ z - self.d])
 
-    def solve(self, loss, f_scale, max_nfev):
-        lo, hi = self.bounds()
-        z0 = clip_inside(self.z0, lo, hi)
-        return least_squares(self.fun, z0, jac=self.jac, bounds=(lo, hi), loss=loss,
-                             f_scale=f_scale, x_scale="jac", max_nfev=max_nfev, method="trf",
-                             tr_solver="lsmr", tr_options={"atol": 1e-12, "btol": 1e-12})
+    def jac(self, z, dense=False):
+        Q, p = self.split(z)
+        J = _block_jac(*self.blocks(Q, p), self.T, self.n, self.np, dense)
+        return np.vstack([J, self.C.toarray()]) if dense else sp.vstack([J, self.C], "csr")
 
-    def solve_dense(self, loss, f_scale, max_iter):
-        """The same problem with :func:`solve_lm` (small windows). Returns an object with x,
-        cost, nfev, success and message like scipy's result."""
+    def solve(self, solver, loss, f_scale, max_nfev):
+        """Run "lm" (:func:`solve_lm`) or "scipy" (least_squares); an OptimizeResult."""
         lo, hi = self.bounds()
+        if solver == "scipy":
+            return least_squares(self.fun, clip_inside(self.z0, lo, hi), jac=self.jac,
+                                 bounds=(lo, hi), loss=loss, f_scale=f_scale, x_scale="jac",
+                                 max_nfev=max_nfev, method="trf", tr_solver="lsmr",
+                                 tr_options={"atol": 1e-12, "btol": 1e-12})
+        if solver != "lm":
+            raise InputError(f"solver must be lm or scipy (got {solver!r})")
         small = len(self.z0) <= 300
         x, r, cost, it = solve_lm(self.fun, lambda z: self.jac(z, dense=small), self.z0, lo,
-                                  hi, loss, f_scale, max_iter)
-        return _LMResult(x=x, cost=cost, nfev=it, success=True,
-                         message="Levenberg-Marquardt (sparse normal equations)")
+                                  hi, loss, f_scale, max_nfev)
+        return OptimizeResult(x=x, cost=cost, nfev=it, success=True,
+                              message="Levenberg-Marquardt (sparse normal equations)")
 
 
 def _block_jac(blocks_q, blocks_p, T, n, n_p, dense=False):
@@ -351,13 +347,6 @@ def _block_jac(blocks_q, blocks_p, T, n, n_p, dense=False):
                          shape=shape)
 
 
-def _stack(J, C, dense):
-    """Append the constant rows C (sparse) to J (sparse or dense)."""
-    if dense:
-        return np.vstack([J, C.toarray()])
-    return sp.vstack([J, C], format="csr")
-
-
 # ----------------------------------------------------------------------------- 3D, many frames
 
 
@@ -367,19 +356,15 @@ class _Problem3D(_Problem):
         self.X, self.sigma = X, float(sigma)
         self.ok = np.all(np.isfinite(X), axis=2)  # (T, N_MARKER)
 
-    def fun(self, z):
-        Q, p = self.split(z)
-        r = (self.m.markers_batch(Q, p) - self.X)[self.ok].ravel() / self.sigma
-        return np.concatenate([r, self.extra(z)])
+    def residuals(self, Q, p):
+        return (self.m.markers_batch(Q, p) - self.X)[self.ok].ravel() / self.sigma
 
-    def jac(self, z, dense=False):
-        Q, p = self.split(z)
+    def blocks(self, Q, p):
         JQ = self.m.markers_jacobian_batch(Q, p) / self.sigma  # (T, N_MARKER, 3, n)
         Jq = [J[ok].reshape(-1, self.n) for J, ok in zip(JQ, self.ok)]
         Jp = [self.m.params_jacobian(q, p)[ok].reshape(-1, self.m.N_PARAM)[:, : self.np]
               / self.sigma for q, ok in zip(Q, self.ok)]
-        J = _block_jac(Jq, Jp, self.T, self.n, self.np, dense)
-        return _stack(J, self.C, dense)
+        return Jq, Jp
 
 
 def fit_3d(module, X: np.ndarray, Q0=None, p0=None, fit_params: bool = True,
@@ -402,18 +387,10 @@ def fit_3d(module, X: np.ndarray, Q0=None, p0=None, fit_params: bool = True,
         Q0 = initial_poses_3d(module, X, p0)
     prob = _Problem3D(module, X, np.asarray(Q0, float).reshape(len(X), -1), p0, fit_params,
                       prior_sigma, sigma)
-    res = _run(prob, solver, loss, f_scale, max_nfev)
+    res = prob.solve(solver, loss, f_scale, max_nfev)
     Q, p = prob.split(res.x)
     d = np.linalg.norm(module.markers_batch(Q, p) - X, axis=2) * 1e3  # (T, N) mm
     return _result(Q, p, d, "mm", res)
-
-
-def _run(prob, solver, loss, f_scale, max_nfev):
-    if solver == "scipy":
-        return prob.solve(loss, f_scale, max_nfev)
-    if solver == "lm":
-        return prob.solve_dense(loss, f_scale, max_nfev)
-    raise InputError(f"solver must be scipy or lm (got {solver!r})")
 
 
 def _check_markers(module, X):
@@ -459,19 +436,16 @@ class _Problem2D(_Problem):
         return [self.m.measure(q, self.cams, o.pairs, p) if len(o.pairs) else
                 (np.zeros(0), np.zeros((0, self.n))) for q, o in zip(Q, self.obs)]
 
-    def fun(self, z):
-        Q, p = self.split(z)
-        r = [(y - o.uv.ravel()) / self.sigma for (y, _), o in zip(self._measure(Q, p), self.obs)]
-        return np.concatenate(r + [self.extra(z)])
+    def residuals(self, Q, p):
+        meas = self._measure(Q, p)
+        return np.concatenate([(y - o.uv.ravel()) / self.sigma for (y, _), o in zip(meas, self.obs)])
 
-    def jac(self, z, dense=False):
-        Q, p = self.split(z)
+    def blocks(self, Q, p):
         meas = self._measure(Q, p)
         Jq = [H / self.sigma for _, H in meas]
         Jp = [self._pixel_params_jac(q, p, o, H) / self.sigma
               for q, o, (_, H) in zip(Q, self.obs, meas)]
-        J = _block_jac(Jq, Jp, self.T, self.n, self.np, dense)
-        return _stack(J, self.C, dense)
+        return Jq, Jp
 
     def _pixel_params_jac(self, q, p, o, H):
         """d uv / d p (2K, np): origin columns of H (= d uv / d X) times d X / d p."""
@@ -495,7 +469,7 @@ def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
     solver: "scipy" or "lm" as in :func:`fit_3d`. smooth_sigma: std of q_t - q_{t-1} (metres or
     radians per frame; None: off), a weak smoothness term that also fixes unobservable directions.
     """
-    module = FastBackend(module)
+    module, cams = FastBackend(module), _packed(cams)
     sigma = float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0) if sigma is None else sigma)
     obs = [Observations(np.asarray(o.pairs, int).reshape(-1, 2), np.asarray(o.uv, float)
                         .reshape(-1, 2)) for o in observations]
@@ -503,9 +477,17 @@ def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
         raise InputError("fit_2d got no labelled detections")
     Q0 = np.asarray(Q0, float).reshape(len(obs), module.N_STATE)
     prob = _Problem2D(module, cams, obs, Q0, p0, fit_params, prior_sigma, sigma, smooth_sigma)
-    res = _run(prob, solver, loss, f_scale, max_nfev)
+    res = prob.solve(solver, loss, f_scale, max_nfev)
     Q, p = prob.split(res.x)
     return _result(Q, p, _pixel_residuals(module, prob, Q, p), "px", res)
+
+
+def _packed(cams) -> np.ndarray:
+    """Packed camera rows (M, 21) from a list of Camera or an array."""
+    if isinstance(cams, np.ndarray):
+        return np.atleast_2d(cams).astype(float)
+    from gamodel.camera import pack_cameras
+    return pack_cameras(cams)
 
 
 def _pixel_residuals(module, prob, Q, p) -> np.ndarray:

@@ -62,6 +62,7 @@ class InitSettings:
     n_starts: int = 3               # pose starts per labelling
     samples: int = 3000             # poses sampled for the kinematic bounds
     smooth: float = 0.05            # std of q_t - q_{t-1} in the window fit (m, rad per frame)
+    prior_sigma: float = 0.02       # m: prior on p toward the YAML values (unobservable parts)
     seed: int = 0
 
 
@@ -323,7 +324,7 @@ def _best_labelling(module, X_points, S, p, fit_lengths, s):
         p_a = p
         if fit_lengths and module.N_PARAM and rms < 3 * s.fit3d_rms:
             r = fit.fit_3d(module, _marker_array(module, X_points, a)[None], q[None], p, True,
-                           sigma=0.002, prior_sigma=0.05, solver="lm", max_nfev=20)
+                           sigma=0.002, prior_sigma=s.prior_sigma, solver="lm", max_nfev=20)
             q, p_a, rms = r.Q[0], r.p, r.rms * 1e-3
         cost = (len(a) - n_miss) * (rms / 0.005) ** 2 + 9.0 * n_miss
         if rms < s.fit3d_rms and cost < best_cost:
@@ -403,7 +404,7 @@ def _window_fit(module, cams, window, Q, p, fit_lengths, s: InitSettings):
     """Joint 2D fit of all window frames (shared p when fit_lengths). Returns FitResult, obs."""
     obs = [associate(module, cams, q, p, d, s.gate_px)[0] for q, d in zip(Q, window)]
     res = fit.fit_2d(module, cams, obs, Q, p, fit_params=fit_lengths, loss="soft_l1",
-                     solver="lm", max_nfev=20, prior_sigma=0.05, smooth_sigma=s.smooth)
+                     solver="lm", max_nfev=20, prior_sigma=s.prior_sigma, smooth_sigma=s.smooth)
     return res, obs
 
 

@@ -41,7 +41,8 @@ def render_reference() -> str:
                 sub.format_usage().strip(), "```", "", "| argument | default | meaning |", "|---|---|---|"]
         for flag, a in arguments(sub):
             optional_positional = not a.option_strings and a.nargs in ("*", "?")
-            default = "optional" if optional_positional else "required" if a.required else ("-" if a.default in (None, False) else f"`{a.default}`")
+            default = "optional" if optional_positional else "required" if a.required else (
+                "-" if a.default in (None, False, "") else f"`{a.default}`")
             choices = f" (one of {', '.join(map(str, a.choices))})" if a.choices else ""
             out.append(f"| `{flag}` | {default} | {(a.help or '').replace('|', '/')}{choices} |")
         out.append("")
@@ -79,7 +80,7 @@ def test_defaults_in_tables_match_parser():
     for name, sub in subparsers().items():
         for flag, a in arguments(sub):
             row = re.search(rf"^\| `{re.escape(flag)}` \| ([^|]*) \|", docs.get(name, ""), flags=re.M)
-            if row and a.default not in (None, False) and not a.required:
+            if row and a.default not in (None, False, "") and not a.required:
                 if f"`{a.default}`" != row.group(1).strip():
                     wrong.append((name, flag, row.group(1).strip(), a.default))
     assert not wrong, f"docs/cli.md defaults differ from the parser: {wrong}"

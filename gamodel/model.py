@@ -387,11 +387,11 @@ class CBackend(Backend):
             q = _state(q, self.n)
         pp = self._pd if p is None else self._ptr(self._params(p))
         if pairs is None:
-            out = np.empty(self._all_size * ncam)
-            y = out[:2 * self.m * ncam]
-            self.lib.gam_measure_all(self._buf("double[]", q), pp, cptr, ncam, self._buf("double[]", out),
-                                     self._buf("double[]", out[len(y):]))
-            return y, out[len(y):].reshape(-1, self.n)
+            k2 = 2 * self.m * ncam
+            out = np.empty(self._all_size * ncam)  # y then H in one buffer: one allocation, one pointer
+            ptr = self._buf("double[]", out)
+            self.lib.gam_measure_all(self._buf("double[]", q), pp, cptr, ncam, ptr, ptr + k2)
+            return out[:k2], out[k2:].reshape(k2, self.n)
         pairs = pair_array(ncam, self.m, pairs)
         y, H = np.empty(2 * len(pairs)), np.empty((2 * len(pairs), self.n))
         if len(pairs):

@@ -27,6 +27,9 @@ MODELS = ("leg", "two_legs", "two_arms", "full_body")
 BATCH = 500
 
 
+BEST: dict = {}  # id of the last timed closure -> fastest repeat (a hint of unloaded speed)
+
+
 def timeit(fn, calls: int, repeats: int) -> float:
     """Median seconds per call of ``fn()`` over ``repeats`` loops of ``calls`` calls."""
     fn()
@@ -36,7 +39,15 @@ def timeit(fn, calls: int, repeats: int) -> float:
         for _ in range(calls):
             fn()
         runs.append((time.perf_counter() - t) / calls)
+    BEST["last"] = min(runs)
     return statistics.median(runs)
+
+
+def timed(label: str, fn, calls: int, repeats: int, note: str = "") -> tuple:
+    """A table row (label, median s, note with the fastest repeat)."""
+    median = timeit(fn, calls, repeats)
+    best = f"fastest repeat {_fmt_s(BEST['last'])}"
+    return label, median, f"{best}; {note}" if note else best
 
 
 def workload(n: int = BATCH):
@@ -237,17 +248,17 @@ def speed_rows(quick: bool) -> tuple[list, list, dict]:
     g, cams, q, Q = workload()
     reps, calls = (3, 300) if quick else (7, 3000)
     ref_y, ref_H = g.c.measure(q, cams)
-    single = [("ours C (cffi)", timeit(lambda: g.c.measure(q, cams), calls, reps), ""),
-              ("ours numpy", timeit(lambda: g.measure(q, cams), max(calls // 30, 10), reps), "")]
-    batch = [("ours C", timeit(lambda: g.c.measure_jacobian_batch(Q, cams), 10, reps), ""),
-             ("ours numpy", timeit(lambda: g.measure_jacobian_batch(Q, cams), 3, reps), "")]
+    single = [timed("ours C (cffi)", lambda: g.c.measure(q, cams), calls, reps),
+              timed("ours numpy", lambda: g.measure(q, cams), max(calls // 30, 10), reps)]
+    batch = [timed("ours C", lambda: g.c.measure_jacobian_batch(Q, cams), 10, reps),
+             timed("ours numpy", lambda: g.measure_jacobian_batch(Q, cams), 3, reps)]
     f = casadi_function()
     ops = {"ours": int(g.c and _measure_ops()), "casadi": casadi_ops(f)}
     cs, cb = casadi_callers(g, cams, casadi_c(f))
     note = f"max |H - ours| {np.abs(cs(q)[1] - ref_H).max():.1e}"
-    single.append(("CasADi C (cffi, cse)", timeit(lambda: cs(q), calls, reps), note))
-    batch.append(("CasADi C (map serial)", timeit(lambda: cb(Q), 10, reps),
-                  f"max |H - ours| {np.abs(cb(Q)[1] - g.c.measure_jacobian_batch(Q, cams)[1]).max():.1e}"))
+    single.append(timed("CasADi C (cffi, cse)", lambda: cs(q), calls, reps, note))
+    batch.append(timed("CasADi C (map serial)", lambda: cb(Q), 10, reps,
+                       f"max |H - ours| {np.abs(cb(Q)[1] - g.c.measure_jacobian_batch(Q, cams)[1]).max():.1e}"))
     _add_jax(single, batch, g, cams, q, Q, reps, ref_H)
     if quick:
         single.append(("sympy.lambdify (unsimplified)", None, "skipped in quick mode"))

@@ -75,6 +75,8 @@ def triangulate_lsq(xy: np.ndarray, P: np.ndarray, weights: np.ndarray,
     Returns X (U, 3) metres.
     """
     w = np.asarray(weights, dtype=float)
+    if w.shape[0] == 0:
+        return np.zeros((0, 3))
     rows = _dlt_rows(np.asarray(xy, dtype=float), P[None]) * w[..., None, None]
     A = rows.reshape(rows.shape[0], -1, 4)
     At = A[..., :3].transpose(0, 2, 1)

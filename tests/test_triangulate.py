@@ -173,3 +173,10 @@ def test_tuple_scorer_scores_consistency():
     _, res = triangulate(np.array([dets[k][2] for k in range(3)]), packed, iterations=3)
     assert np.isclose(lt[2], -0.5 * (res ** 2).sum() / 0.25, rtol=0.05, atol=0.1)
     assert sc.log_pr(np.array([[1, -1, -1]]), range(3), 0.5)[0] == 0.0   # one view: no term
+
+
+def test_triangulate_lsq_empty_batch():
+    from gamodel.triangulate import triangulate_lsq
+
+    X = triangulate_lsq(np.zeros((0, 3, 2)), np.zeros((3, 3, 4)), np.zeros((0, 3)))
+    assert X.shape == (0, 3)

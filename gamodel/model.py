@@ -206,8 +206,13 @@ class Backend:
         X = self.markers_batch(Q, p)
         Y = np.empty((len(X), len(pairs), 2))
         for c in np.unique(pairs[:, 0]):
-            sel = pairs[:, 0] == c
-            Y[:, sel] = projection.project(X[:, pairs[sel, 1]], cams[c])
+            rows = np.flatnonzero(pairs[:, 0] == c)
+            idx = pairs[rows, 1]
+            uv = projection.project(X if np.array_equal(idx, np.arange(self.m)) else X[:, idx], cams[c])
+            if rows[-1] - rows[0] == len(rows) - 1:
+                Y[:, rows[0]:rows[-1] + 1] = uv
+            else:
+                Y[:, rows] = uv
         return Y.reshape(len(X), -1)
 
 
@@ -219,18 +224,18 @@ class Backend:
         out = self._run_batch("markers_jacobian", Q, self._params(p), 3 * self.m * (1 + self.n))
         X = out[:, :3 * self.m].reshape(len(Q), self.m, 3)
         J = out[:, 3 * self.m:].reshape(len(Q), self.m, 3, self.n)
-        groups = [np.flatnonzero(pairs[:, 0] == c) for c in np.unique(pairs[:, 0])]
-        Ys, Hs = [], []
-        for rows in groups:
+        Y, H = np.empty((len(Q), len(pairs), 2)), np.empty((len(Q), len(pairs), 2, self.n))
+        for c in np.unique(pairs[:, 0]):
+            rows = np.flatnonzero(pairs[:, 0] == c)
             idx = pairs[rows, 1]
-            uv, D = projection.project_jacobian(X[:, idx].reshape(-1, 3), cams[pairs[rows[0], 0]])
-            Ys.append(uv.reshape(len(Q), -1, 2))
-            Hs.append(D.reshape(len(Q), -1, 2, 3) @ J[:, idx])
-        Y, H = np.concatenate(Ys, axis=1), np.concatenate(Hs, axis=1)
-        order = np.concatenate(groups)
-        if not np.array_equal(order, np.arange(len(order))):  # pairs not camera-major: restore their order
-            inverse = np.argsort(order)
-            Y, H = Y[:, inverse], H[:, inverse]
+            Xc, Jc = (X, J) if np.array_equal(idx, np.arange(self.m)) else (X[:, idx], J[:, idx])
+            uv, D = projection.project_jacobian(Xc.reshape(-1, 3), cams[c])
+            D = D.reshape(len(Q), -1, 2, 3)
+            if rows[-1] - rows[0] == len(rows) - 1:  # contiguous rows (camera-major): write in place
+                Y[:, rows[0]:rows[-1] + 1] = uv.reshape(len(Q), -1, 2)
+                np.matmul(D, Jc, out=H[:, rows[0]:rows[-1] + 1])
+            else:
+                Y[:, rows], H[:, rows] = uv.reshape(len(Q), -1, 2), D @ Jc
         return Y.reshape(len(Q), -1), H.reshape(len(Q), -1, self.n)
 
 

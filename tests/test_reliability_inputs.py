@@ -195,3 +195,23 @@ def test_existing_output_needs_overwrite(tmp_path, capsys, take):
     assert cli.main(["simulate", "walking", "--duration", "0.2", "--seed", "3", "--out", str(out),
                      "--overwrite"]) == 0
     assert {p.name: p.read_bytes() for p in out.iterdir()} != before
+
+
+def test_simulate_rejects_a_camera_that_sees_nothing(tmp_path, capsys, take):
+    import dataclasses
+
+    import numpy as np
+    from scipy.spatial.transform import Rotation
+
+    from gamodel.camera import load_calibration, save_calibration
+
+    cams = load_calibration(take / "calib.toml")
+    turn = Rotation.from_euler("y", 180, degrees=True)  # camera 2 now faces away from the subject
+    R = turn.as_matrix() @ cams[1].R
+    cams[1] = dataclasses.replace(cams[1], rvec=Rotation.from_matrix(R).as_rotvec(),
+                                  tvec=turn.as_matrix() @ np.asarray(cams[1].tvec))
+    calib = tmp_path / "calib.toml"
+    save_calibration(calib, cams)
+    out = tmp_path / "sim"
+    code, err = run(capsys, "simulate", "walking", "--duration", "0.5", "--calib", calib, "--out", out)
+    assert_clean_failure(code, err, out, "calib.toml", "cam_2", "sees none")

@@ -60,15 +60,18 @@ def _check_args(args) -> None:
 
 def case_from_args(args):
     """Build the SimCase the arguments describe."""
-    from gamodel.camera import load_calibration
+    from gamodel.camera import load_calibration, require_visible
     from gamodel.sim.detections import simulate_case
     _check_args(args)
     cams = load_calibration(args.calib) if args.calib is not None else args.cameras
-    return simulate_case(args.motion, cameras=cams, duration=args.duration or 20.0, fps=args.fps,
+    case = simulate_case(args.motion, cameras=cams, duration=args.duration or 20.0, fps=args.fps,
                          seed=args.seed, frames=args.frames, radius=args.radius, height=args.height,
                          noise_px=args.noise, p_detect=args.pd, false_alarms=args.false_alarms,
                          reflections=args.reflections, merge_px=args.merge_px,
                          occlusion=not args.no_occlusion)
+    if args.calib is not None:  # a user's rig: every camera must see some of the motion
+        require_visible(case.cams, case.markers_true[::10], file=str(args.calib))
+    return case
 
 
 def case_json(case, args=None, seconds: float | None = None) -> dict:

@@ -143,14 +143,30 @@ def _solve(A, damping, b):
     return np.linalg.solve(A + np.diag(damping), b)
 
 
+def arrow_solve(A, damping, b, T: int, n: int) -> np.ndarray:
+    """Solve (A + diag(damping)) x = b for a block-arrow A (T diagonal n x n pose blocks, then
+    the shared parameters) by the Schur complement on the parameters (as in bundle adjustment)."""
+    A = (A.toarray() if sp.issparse(A) else np.array(A)) + np.diag(damping)
+    k = T * n
+    idx = np.arange(T)[:, None] * n + np.arange(n)
+    B = A[idx[:, :, None], idx[:, None, :]]                     # (T, n, n)
+    E = A[:k, k:].reshape(T, n, -1)                             # (T, n, np)
+    rhs = np.concatenate([E, b[:k].reshape(T, n, 1)], axis=2)
+    sol = np.linalg.solve(B, rhs)                               # B^-1 [E, b_q]
+    S = A[k:, k:] - np.einsum("tij,tik->jk", E, sol[:, :, :-1])
+    xp = np.linalg.solve(S, b[k:] - np.einsum("tij,ti->j", E, sol[:, :, -1]))
+    return np.concatenate([(sol[:, :, -1] - sol[:, :, :-1] @ xp).ravel(), xp])
+
+
 def solve_lm(fun, jac, x0, lo, hi, loss: str = "linear", f_scale: float = 1.0,
-             max_iter: int = 30, tol: float = 1e-9):
+             max_iter: int = 30, tol: float = 1e-9, linsolve=None):
     """Projected Levenberg-Marquardt (no per-iteration scipy overhead: ~15x faster here).
 
     fun(x) -> r (K,); jac(x) -> J (K, n), dense or scipy.sparse (then the normal equations are
     solved sparsely: the block-arrow structure of many frames sharing p); x0, lo, hi: (n,), lo <
-    hi (bounds by projection). soft_l1 by iteratively reweighted least squares.
-    Returns (x (n,), r (K,), cost, iterations).
+    hi (bounds by projection). soft_l1 by iteratively reweighted least squares. linsolve(A,
+    damping, b) replaces the default damped normal-equation solve. Returns (x (n,), r (K,),
+    cost, iterations).
     """
     x = clip_inside(np.asarray(x0, float), lo, hi)
     r = fun(x)
@@ -160,7 +176,7 @@ def solve_lm(fun, jac, x0, lo, hi, loss: str = "linear", f_scale: float = 1.0,
         A, g = _normal(jac(x), w, r)
         d = A.diagonal() + 1e-12
         for _ in range(8):
-            xn = np.clip(x + _solve(A, lam * d, -g), lo, hi)
+            xn = np.clip(x + (linsolve or _solve)(A, lam * d, -g), lo, hi)
             rn = fun(xn)
             cn, wn = _robust(rn, loss, f_scale)
             if cn <= cost:
@@ -238,19 +254,20 @@ def multistart_pose_3d(module, X: np.ndarray, p=None, n_random: int = 24, seed: 
 
 def initial_poses_3d(module, X: np.ndarray, p=None, restart_rms: float = 0.03, seed: int = 0):
     """Frame-by-frame pose estimates for X (T, N_MARKER, 3) metres with p fixed: a multi-start
-    fit on the first frame, then warm starts, restarting when the RMS exceeds ``restart_rms`` m.
+    fit on the first frame, then warm starts, restarting when the RMS exceeds both ``restart_rms``
+    m and 1.5 x the previous frame's.
     Frames with fewer than 2 observed markers copy the previous pose. Returns Q (T, N_STATE)."""
     module = FastBackend(module)
     Q = np.zeros((len(X), module.N_STATE))
-    prev = None
+    prev, prev_rms = None, np.inf
     for t, Xt in enumerate(X):
         if np.all(np.isfinite(Xt), axis=1).sum() < 2:
             Q[t] = neutral_pose(module) if prev is None else prev
             continue
         q, rms = (np.inf, np.inf) if prev is None else fit_pose_3d(module, Xt, prev, p)
-        if rms > restart_rms:
+        if prev is None or rms > max(restart_rms, 1.5 * prev_rms):  # lost, not just off-YAML
             q, rms = multistart_pose_3d(module, Xt, p, seed=seed + t, q_guess=prev)
-        Q[t] = prev = q
+        Q[t], prev, prev_rms = q, q, rms
     return Q
 
 
@@ -283,6 +300,7 @@ class _Problem:
     def _linear_terms(self, prior_sigma, smooth_sigma):
         """Constant-Jacobian residuals C z - d: the prior on p and first differences of q."""
         N, blocks, d = len(self.z0), [], []
+        self.smooth = bool(smooth_sigma and self.T > 1)
         if self.fit_params and prior_sigma:
             cols = self.T * self.n + np.arange(self.np)
             blocks.append(sp.csr_matrix((np.full(self.np, 1.0 / prior_sigma),
@@ -315,9 +333,10 @@ class _Problem:
                                  tr_options={"atol": 1e-12, "btol": 1e-12})
         if solver != "lm":
             raise InputError(f"solver must be lm or scipy (got {solver!r})")
-        small = len(self.z0) <= 300
+        small, arrow = len(self.z0) <= 300, self.np and not self.smooth
+        lin = (lambda A, d, b: arrow_solve(A, d, b, self.T, self.n)) if arrow and not small else None
         x, r, cost, it = solve_lm(self.fun, lambda z: self.jac(z, dense=small), self.z0, lo,
-                                  hi, loss, f_scale, max_nfev)
+                                  hi, loss, f_scale, max_nfev, linsolve=lin)
         return OptimizeResult(x=x, cost=cost, nfev=it, success=True,
                               message="Levenberg-Marquardt (sparse normal equations)")
 

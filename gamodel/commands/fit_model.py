@@ -1,5 +1,6 @@
-"""``gamodel fit-model``: fit a model's subject parameters (lengths, marker offsets) to labelled 3D
-marker data (C3D or TRC) and write the fitted model as a new YAML file.
+"""``gamodel fit-model``: fit subject lengths and marker offsets to labelled 3D data, write a YAML.
+
+Reads labelled marker trajectories (C3D or TRC) and writes the fitted model as a new YAML file.
 
 Every parameter marked ``estimate: true`` is fitted, with per-frame poses, by nonlinear least
 squares on the generated Jacobians (gamodel.fit.fit_3d; robust soft-L1 loss by default, joint

@@ -77,7 +77,8 @@ def score(case, res, seconds: float, cpu_seconds: float | None = None) -> dict:
     tracking = seconds - tm.get("initialisation", 0.0)  # start-up excluded from frames/s
     row.update(lost=int((res.status == LOST).sum()), reinit=len(res.reinit_frames),
                fps=T / tracking)
-    cpu = (cpu_seconds if cpu_seconds is not None else seconds) - tm.get("initialisation", 0.0)
+    cpu = (seconds - tm.get("initialisation", 0.0) if cpu_seconds is None
+           else cpu_seconds - tm.get("initialisation_cpu", 0.0))
     row["cpu_fps"] = T / max(cpu, 1e-9)
     for key, name in (("prediction", "pred"), ("occlusion", "occl"), ("association", "assoc"),
                       ("assoc.combine", "comb"), ("update", "upd")):

@@ -189,7 +189,8 @@ def run_report(module, result: TrackResult, settings: dict) -> dict:
     """report.json content: settings, fitted parameters, re-initialisations, timings."""
     T = len(result.frames)
     tm = {k: v for k, v in result.timings.items() if not k.startswith("assoc.n_")}
-    per_frame = {k: v / max(T, 1) * 1e6 for k, v in tm.items() if k != "frames_per_second"}
+    per_frame = {k: v / max(T, 1) * 1e6 for k, v in tm.items()
+                 if k != "frames_per_second" and not k.startswith("initialisation")}
     return {
         "model": module.MODEL_NAME, "settings": settings, "frames": T,
         "params": dict(zip(module.PARAM_NAMES, result.p.tolist())),

@@ -272,10 +272,11 @@ class _Loop:
             return k + 1
         W = min(self.tr.cfg.init_window, self.T - k)
         window = [self.get(j) for j in range(k, k + W)]
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         got = self.tr._try_initialise(window, refit=self.first)
         tm = self.tr.timings
         tm["initialisation"] = tm.get("initialisation", 0.0) + time.perf_counter() - t0
+        tm["initialisation_cpu"] = tm.get("initialisation_cpu", 0.0) + time.process_time() - c0
         if got is None:
             self.next_try = k + self.tr.cfg.retry_frames
             return k + 1

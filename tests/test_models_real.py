@@ -63,3 +63,22 @@ def _pairs(name, mapping, mod):
         from gamodel.bench.realdata import BTS_LABELS
         return [(n, BTS_LABELS[n]) for n in mod.MARKER_NAMES]
     return [(n, n) for n in mod.MARKER_NAMES]
+
+
+@needs_shared
+def test_fit_model_command_fits_each_real_model(generated, tmp_path, capsys):
+    import re
+
+    from gamodel.cli import main
+    name, mod = generated
+    path, (a, b, _), _, mapping = REAL[name]
+    extra = []
+    if mapping == "bts":
+        extra = ["--map", ",".join(f"{n}={lab}" for n, lab in _pairs(name, mapping, mod))]
+    out = tmp_path / "subject.yaml"
+    rc = main(["fit-model", "--model", name, "--c3d", str(SHARED / path), "--frames", f"{a}:{b}",
+               "--max-frames", "20", "--out", str(out), *extra])
+    text = capsys.readouterr()
+    rms = float(re.search(r"RMS residual ([0-9.]+) mm", text.out + text.err).group(1))
+    assert rc == 0 and rms < 8.0
+    assert load_model(out).marker_names == mod.MARKER_NAMES

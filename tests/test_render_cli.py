@@ -70,3 +70,18 @@ def test_render_real_c3d_into_the_real_rig(tmp_path):
     doc = io.read_json(out / "case.json")
     assert doc["frames"] == 50 and len(doc["cameras"]) == 4 and doc["world"]["shift"] == [-1.2, 0, 0]
     assert doc["counts"]["true"] > 0.8 * 50 * 4 * len(doc["markers"])
+
+
+@needs_shared
+def test_render_with_a_model_and_a_label_map(tmp_path):
+    from gamodel.bench.realdata import BTS_LABELS
+    out = tmp_path / "bts"
+    mapping = ",".join(f"{k}={v}" for k, v in BTS_LABELS.items())
+    rc = main(["render", str(SHARED / "mocap/BTS_gait_walk.c3d"), "--markers", "pig_lower",
+               "--map", mapping, "--ring", "3", "--frames", "400:420", "--out", str(out), "--quiet"])
+    assert rc == 0
+    doc = io.read_json(out / "case.json")
+    assert doc["recording_labels"]["RKNE"] == "r knee 1" and doc["world"]["y_up_to_z_up"] is True
+    truth = io.read_markers(out / "truth.csv")
+    assert np.nanmean(truth.xyz[:, truth.names.index("SACR"), 2]) > 0.8  # sacrum high once Z up
+

@@ -19,6 +19,9 @@ def add_parser(subparsers) -> None:
     p.add_argument("--markers", required=True,
                    help="tracked markers: LABEL or NAME=LABEL, comma-separated, or a model (name or "
                         ".yaml) whose marker names are the labels")
+    p.add_argument("--map", default="", metavar="MODEL_MARKER=LABEL,...",
+                   help="with a model in --markers: recording label of a model marker whose "
+                        "name differs (as in gamodel fit-model)")
     rig = p.add_mutually_exclusive_group(required=True)
     rig.add_argument("--calib", type=Path, help="calibration TOML")
     rig.add_argument("--ring", type=int, help="this many cameras on a ring fitted to the subject")
@@ -44,12 +47,18 @@ def add_parser(subparsers) -> None:
     p.set_defaults(run=run)
 
 
-def marker_pairs(text: str) -> list[tuple[str, str]]:
-    """--markers: a model (its marker names are the labels) or the label list."""
+def marker_pairs(text: str, map_text: str = "") -> list[tuple[str, str]]:
+    """--markers: a model (its marker names are the labels, except those --map renames) or the
+    label list."""
     from gamodel import render
+    from gamodel.commands.fit_model import parse_map
     from gamodel.spec import available_models, load_model
     if text in available_models() or text.endswith((".yaml", ".yml")):
-        return [(n, n) for n in load_model(text).marker_names]
+        names = load_model(text).marker_names
+        mapping = parse_map(map_text, names)
+        return [(n, mapping.get(n, n)) for n in names]
+    if map_text.strip():
+        raise InputError("needs a model in --markers (a label list names labels itself)", key="--map")
     return render.parse_markers(text)
 
 
@@ -75,7 +84,8 @@ def case_from_args(args):
                            reflections=args.reflections, merge_px=args.merge_px,
                            occlusion=not args.no_occlusion)
     cams = load_calibration(args.calib) if args.calib is not None else None
-    return render.render(labels, points, fps, marker_pairs(args.markers), cams=cams, ring=args.ring,
+    return render.render(labels, points, fps, marker_pairs(args.markers, args.map), cams=cams,
+                         ring=args.ring,
                          clutter=clutter, capsules=render.parse_capsules(args.capsules),
                          settings=settings, seed=args.seed,
                          frames=render.parse_frames(args.frames, len(points)), up=up,

@@ -136,6 +136,20 @@ def _normal(J, w, r):
     return J.T @ (w[:, None] * J), J.T @ (w * r)
 
 
+def _fix_active(A, g, x, lo, hi):
+    """Freeze variables held at a bound by a gradient pushing outward (their step becomes 0):
+    (A, g) -> (F A F + (I - F), F g) with F the diagonal of free variables."""
+    span = 1e-9 * np.maximum(1.0, np.abs(x))
+    held = ((x <= lo + span) & (g > 0)) | ((x >= hi - span) & (g < 0))
+    if not held.any():
+        return A, g
+    f = (~held).astype(float)
+    if sp.issparse(A):
+        F = sp.diags(f)
+        return (F @ A @ F + sp.diags(1.0 - f)).tocsc(), f * g
+    return A * f[:, None] * f[None, :] + np.diag(1.0 - f), f * g
+
+
 def _solve(A, damping, b):
     """Solve (A + diag(damping)) x = b, A dense or sparse (n, n)."""
     if sp.issparse(A):
@@ -159,7 +173,7 @@ def arrow_solve(A, damping, b, T: int, n: int) -> np.ndarray:
 
 
 def solve_lm(fun, jac, x0, lo, hi, loss: str = "linear", f_scale: float = 1.0,
-             max_iter: int = 30, tol: float = 1e-9, linsolve=None):
+             max_iter: int = 30, tol: float = 1e-8, linsolve=None):
     """Projected Levenberg-Marquardt (no per-iteration scipy overhead: ~15x faster here).
 
     fun(x) -> r (K,); jac(x) -> J (K, n), dense or scipy.sparse (then the normal equations are
@@ -173,7 +187,7 @@ def solve_lm(fun, jac, x0, lo, hi, loss: str = "linear", f_scale: float = 1.0,
     cost, w = _robust(r, loss, f_scale)
     lam, it = 1e-3, 0
     for it in range(1, max_iter + 1):
-        A, g = _normal(jac(x), w, r)
+        A, g = _fix_active(*_normal(jac(x), w, r), x, lo, hi)
         d = A.diagonal() + 1e-12
         for _ in range(8):
             xn = np.clip(x + (linsolve or _solve)(A, lam * d, -g), lo, hi)

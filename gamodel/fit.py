@@ -502,7 +502,7 @@ def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
     solver: "scipy" or "lm" as in :func:`fit_3d`. smooth_sigma: std of q_t - q_{t-1} (metres or
     radians per frame; None: off), a weak smoothness term that also fixes unobservable directions.
     """
-    module, cams = FastBackend(module), _packed(cams)
+    module, cams = FastBackend(module), as_packed(cams)
     sigma = float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0) if sigma is None else sigma)
     obs = [Observations(np.asarray(o.pairs, int).reshape(-1, 2), np.asarray(o.uv, float)
                         .reshape(-1, 2)) for o in observations]
@@ -515,7 +515,7 @@ def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
     return _result(Q, p, _pixel_residuals(module, prob, Q, p), "px", res)
 
 
-def _packed(cams) -> np.ndarray:
+def as_packed(cams) -> np.ndarray:
     """Packed camera rows (M, 21) from a list of Camera or an array."""
     if isinstance(cams, np.ndarray):
         return np.atleast_2d(cams).astype(float)

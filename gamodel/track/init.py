@@ -417,13 +417,6 @@ def _inlier_rms(res: fit.FitResult, gate_px: float) -> float:
 # ----------------------------------------------------------------------------- entry point
 
 
-def _packed(cams) -> np.ndarray:
-    if isinstance(cams, np.ndarray):
-        return np.atleast_2d(cams).astype(float)
-    from gamodel.camera import pack_cameras
-    return pack_cameras(cams)
-
-
 def _reference_frames(cams, window, s: InitSettings):
     """Window frames ordered by how many 3D points they give (most first), with those points."""
     pts = [candidate_points(cams, [np.asarray(d, float).reshape(-1, 2) for d in f], s)
@@ -442,7 +435,7 @@ def initialise(module, cams, detections_window, fps: float, fit_lengths: bool = 
     Raises InitFailed when no consistent body is found.
     """
     s = settings or InitSettings()
-    cams, module = _packed(cams), fit.FastBackend(module)
+    cams, module = fit.as_packed(cams), fit.FastBackend(module)
     window = [[np.asarray(d, float).reshape(-1, 2) for d in f] for f in detections_window]
     if not window:
         raise InitFailed("empty window")

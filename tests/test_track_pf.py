@@ -47,7 +47,7 @@ def test_linear_toy_tracks_the_kalman_filter(proposal):
         np.testing.assert_allclose(np.sqrt(np.diag(pf.P)), sd, rtol=0.25)
 
 
-def test_limits_enforced_with_velocity_zeroed():
+def test_limits_enforced_by_reflection():
     _, pm, H = _toy()
     limits = np.array([[-np.inf, np.inf]] * 3 + [[0.0, 2.0], [-0.5, 0.5]])
     pf = ParticleFilter(pm, 300, limits=limits, rng=np.random.default_rng(0), proposal="prior")
@@ -57,9 +57,9 @@ def test_limits_enforced_with_velocity_zeroed():
         pf.predict()
         q = pf.X[:, : pm.n_q]
         assert q[:, 3].min() >= 0.0 and q[:, 4].max() <= 0.5
-    at_stop = pf.X[:, 3] == 0.0
-    assert at_stop.any()
-    assert np.all(pf.X[at_stop, pm.vel_index[3]] == 0.0)
+    v = pf.X[:, pm.vel_index[3]]
+    assert (v > 0).mean() > 0.9  # bounced off the stop: moving back into the range
+    assert len(np.unique(pf.X[:, 3])) == pf.n  # spread kept, nothing piled on the limit
 
 
 def test_mixture_prefers_the_hypothesis_that_fits():

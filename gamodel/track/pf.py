@@ -20,7 +20,8 @@ Two proposals:
       weight_i *= sum_h pi_h A^(m_h/2) N(e_ih; 0, H_w W H_w^T + sigma^2 I)   (Woodbury form)
 
   which pulls every particle towards the measurements, so 500 particles suffice for ~30 states.
-Joint limits (LIMITS) are enforced after every move by clipping the angle and zeroing its velocity.
+Joint limits (LIMITS) are enforced after every move by reflecting the angle at the limit and
+reversing its velocity.
 Systematic resampling when the effective sample size drops below ``resample_threshold * P``.
 """
 
@@ -237,7 +238,8 @@ class ParticleFilter:
             self.logw = np.full(self.n, -np.log(self.n))
 
     def _enforce_limits(self) -> None:
-        """Clip angles to LIMITS and zero the velocity of every clipped coordinate."""
+        """Keep angles within LIMITS by reflecting at the limit (the velocity reverses), which
+        keeps the cloud spread (clipping piled particles on the limit and froze them there)."""
         if self.limits is None:
             return
         q = self.X[:, : self.pm.n_q]
@@ -245,10 +247,11 @@ class ParticleFilter:
         out = (q < lo) | (q > hi)
         if not out.any():
             return
-        np.clip(q, lo, hi, out=q)
+        q[...] = np.where(q < lo, 2 * lo - q, np.where(q > hi, 2 * hi - q, q))
+        np.clip(q, lo, hi, out=q)  # a reflection past the other limit
         has = self.pm.vel_index >= 0
         V = self.X[:, self.pm.vel_index[has]]
-        V[out[:, has]] = 0.0
+        V[out[:, has]] *= -1.0
         self.X[:, self.pm.vel_index[has]] = V
 
 

@@ -388,15 +388,18 @@ class CBackend(Backend):
         if cameras is not self._cams[0]:
             self._set_cameras(cameras)
         _, cptr, ncam, _ = self._cams
-        if not (type(q) is np.ndarray and q.dtype == _F64 and q.shape == self._qshape and q.flags.c_contiguous):
+        if not (type(q) is np.ndarray and q.dtype is _F64 and q.shape == self._qshape):
             q = _state(q, self.n)
         pp = self._pd if p is None else self._ptr(self._params(p))
         if pairs is None:
             k2 = 2 * self.m * ncam
-            out = np.empty(self._all_size * ncam)  # y then H in one buffer: one allocation, one pointer
-            ptr = self._buf("double[]", out)
-            self.lib.gam_measure_all(self._buf("double[]", q), pp, cptr, ncam, ptr, ptr + k2)
-            return out[:k2], out[k2:].reshape(k2, self.n)
+            y, H = np.empty(k2), np.empty((k2, self.n))
+            try:
+                qp = self._buf("double[]", q)
+            except (ValueError, BufferError, TypeError):  # not contiguous: copy once
+                qp = self._buf("double[]", _state(q, self.n).copy())
+            self.lib.gam_measure_all(qp, pp, cptr, ncam, self._buf("double[]", y), self._buf("double[]", H))
+            return y, H
         pairs = pair_array(ncam, self.m, pairs)
         y, H = np.empty(2 * len(pairs)), np.empty((2 * len(pairs), self.n))
         if len(pairs):

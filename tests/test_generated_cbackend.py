@@ -99,3 +99,14 @@ def test_without_a_compiler_c_is_the_python_backend_with_one_warning(tmp_path):
     lines = res.stdout.splitlines()
     assert lines[0] == "python 1 True" and lines[2] == "True"
     assert lines[1].startswith("gamodel: C backend unavailable, using Python (")
+
+
+def test_c_measure_accepts_lists_and_strided_states(mod):
+    q = states(mod, 1)[0]
+    packed = cams()
+    y, H = mod.c.measure(q, packed)
+    strided = np.repeat(q, 2)[::2]
+    assert not strided.flags.c_contiguous
+    for other in (list(q), strided):
+        yo, Ho = mod.c.measure(other, packed)
+        assert np.array_equal(yo, y) and np.array_equal(Ho, H)

@@ -49,8 +49,22 @@ def load(name_or_path):
         raise ModelError(f"must be a packaged model name, a generated .py "
                          f"or a model .yaml (got {text!r})", file=text)
     if path.suffix in (".yaml", ".yml"):
+        committed = _committed_for(path)
+        if committed is not None:
+            return committed
         path = _generate_cached(path)
     return _import_file(path)
+
+
+def _committed_for(yaml_path: Path):
+    """The committed generated module whose source has the same sha256 as ``yaml_path``, if any."""
+    digest = hashlib.sha256(yaml_path.read_bytes()).hexdigest()
+    for name in STANDARD_MODELS:
+        if yaml_path.stem == name:
+            module = importlib.import_module(f"generated.{name}")
+            if module.SOURCE_SHA256 == digest:
+                return module
+    return None
 
 
 def _import_file(path: Path):

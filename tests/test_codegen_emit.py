@@ -169,3 +169,9 @@ def test_oblique_model_generates_correct_code(tmp_path):
     h = 1e-6
     fd = np.stack([(g.markers(q + h * e, p) - g.markers(q - h * e, p)) / (2 * h) for e in np.eye(g.N_STATE)], -1)
     assert np.abs(fd - g.markers_jacobian(q, p)).max() < 1e-7
+
+
+def test_load_of_a_standard_yaml_path_uses_the_committed_module():
+    from gamodel import model as runtime
+    from gamodel.spec import standard_model_path
+    assert runtime.load(standard_model_path("two_legs")) is importlib.import_module("generated.two_legs")

@@ -347,7 +347,7 @@ def c_backend(info: dict, c_path: Path):
             raise CompileUnavailable(f"{Path(c_path).name} was not generated (use --backend python,c)")
         module = build_c(Path(c_path).read_text(encoding="utf-8"))
         return CBackend(info, module.ffi, module.lib)
-    except CompileUnavailable as err:
+    except (CompileUnavailable, OSError) as err:  # no compiler, or an unwritable cache
         if str(c_path) not in _WARNED:
             _WARNED.add(str(c_path))
             warnings.warn(f"gamodel: C backend unavailable, using Python ({err})", RuntimeWarning, stacklevel=3)

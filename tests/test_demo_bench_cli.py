@@ -68,11 +68,12 @@ def test_tracking_suite_adapter(monkeypatch, capsys):
     tr = types.ModuleType("gamodel.bench.tracking")
     tr.MOTIONS = ("walking",)
     tr.METHODS = (("EKF", {}, "full", False), ("NN+EKF", {}, "nn", False))
-    tr._initial_state = lambda case: (None, "auto")
 
-    def run_method(case, method, init):
+    def run_method(case, method):
         seen.append((case.n_frames, method[0]))
-        return {"fps": 1500.0, "association_accuracy": 0.998, "rmse_mm": 2.5, "swaps": 0, "lost": 0}
+        if method[0] == "NN+EKF":
+            return {"fps": 1500.0, "association_accuracy": 0.998, "rmse_mm": 2.5, "swaps": 0, "lost": 0}
+        raise RuntimeError("filter diverged")
     tr.run_method = run_method
     tr.acceptance = lambda results: [f"{m}: {sorted(r)}" for m, r in results.items()]
     monkeypatch.setitem(sys.modules, "gamodel.bench.tracking", tr)
@@ -81,4 +82,6 @@ def test_tracking_suite_adapter(monkeypatch, capsys):
     assert seen == [(180, "EKF"), (180, "NN+EKF")]  # 3 s at 60 fps in quick mode
     row = next(ln for ln in out.splitlines() if "NN+EKF" in ln and "walking" in ln)
     assert "99.8" in row and "1500" in row and "2.5" in row
-    assert "walking: ['EKF', 'NN+EKF']" in out and "start-up: auto" in out
+    assert "walking: ['EKF', 'NN+EKF']" in out
+    failed = next(ln for ln in out.splitlines() if "walking" in ln and "FAILED" in ln)
+    assert "RuntimeError: filter diverged" in failed

@@ -71,32 +71,49 @@ def codegen_rows(module, quick: bool) -> list:
     return out
 
 
-TRACK_COLUMNS = (("frames/s", "fps", 1.0), ("assoc %", "association_accuracy", 100.0),
-                 ("RMSE mm", "rmse_mm", 1.0), ("p95 mm", "p95_mm", 1.0), ("swaps", "swaps", None),
+TRACK_COLUMNS = (("frames/s", "fps", 1.0), ("cpu frames/s", "cpu_fps", 1.0),
+                 ("assoc %", "association_accuracy", 100.0), ("RMSE mm", "rmse_mm", 1.0),
+                 ("p95 mm", "p95_mm", 1.0), ("swaps", "swaps", None),
                  ("swaps>2f", "swaps_over_2_frames", None), ("lost", "lost", None),
                  ("pred us", "pred_us", 1.0), ("occl us", "occl_us", 1.0),
                  ("assoc us", "assoc_us", 1.0), ("comb us", "comb_us", 1.0), ("upd us", "upd_us", 1.0))
 
 
-def _track_row(motion: str, label: str, r: dict) -> dict:
+def _track_row(motion: str, label: str, r: dict | None, error: str = "") -> dict:
     row = {"section": motion, "item": label}
     for name, key, scale in TRACK_COLUMNS:
-        v = r.get(key)
+        v = None if r is None else r.get(key)
         row[name] = v if v is None or scale is None else float(v) * scale
+    if error:
+        row["note"] = f"FAILED: {error}"
     return row
+
+
+def _run_method(module, case, method):
+    """The suite's run_method(case, method[, init]) -> (result dict or None, error text)."""
+    import inspect
+    try:
+        if len(inspect.signature(module.run_method).parameters) >= 3:
+            init = module._initial_state(case)
+            return module.run_method(case, method, init[0] if isinstance(init[1], str) else init), ""
+        return module.run_method(case, method), ""
+    except Exception as err:  # a crashing method is a result too: report it, run the rest
+        return None, f"{type(err).__name__}: {err}"[:120]
 
 
 def tracking_rows(module, quick: bool):
     """(rows, acceptance text) from the tracking suite's MOTIONS x METHODS and run_method."""
     from gamodel.sim.detections import simulate_case
-    results, rows, how = {}, [], "?"
+    results, rows = {}, []
     for motion in module.MOTIONS:
         case = simulate_case(motion, duration=3.0 if quick else 20.0, seed=0)
-        init, how = module._initial_state(case)
-        results[motion] = {m[0]: module.run_method(case, m, init) for m in module.METHODS}
-        rows += [_track_row(motion, label, r) for label, r in results[motion].items()]
-    text = "\n".join([f"start-up: {how} (initial state)", *module.acceptance(results)])
-    return rows, text
+        results[motion] = {}
+        for method in module.METHODS:
+            r, error = _run_method(module, case, method)
+            results[motion][method[0]] = r
+            rows.append(_track_row(motion, method[0], r, error))
+            print(f"bench tracking: {motion} {method[0]} done", file=sys.stderr, flush=True)
+    return rows, "\n".join(module.acceptance(results))
 
 
 def _suite_rows(module, suite: str, quick: bool):
@@ -108,7 +125,7 @@ def _suite_rows(module, suite: str, quick: bool):
     if suite == "codegen" and hasattr(module, "generation_rows") and hasattr(module, "speed_rows"):
         return rows_of(codegen_rows(module, quick), suite), ""
     if suite == "tracking" and all(hasattr(module, a) for a in ("MOTIONS", "METHODS", "run_method",
-                                                                 "_initial_state", "acceptance")):
+                                                                 "acceptance")):
         rows, text = tracking_rows(module, quick)
         return rows_of(rows, suite), text
     buf = _io.StringIO()

@@ -408,6 +408,19 @@ def _window_fit(module, cams, window, Q, p, fit_lengths, s: InitSettings):
     return res, obs
 
 
+def _start_frame(module, Q, p, enough) -> int:
+    """First window frame with enough markers whose fitted markers agree with the neighbouring
+    frames' (midpoint, or linear extrapolation at the ends): a frame deviating by more than
+    3 x the median deviation + 1 cm holds a local swap (e.g. two markers a few cm apart)."""
+    X = module.markers_batch(Q, p)
+    ok = enough.copy()
+    if len(X) >= 3:
+        pred = np.concatenate([2 * X[1:2] - X[2:3], 0.5 * (X[:-2] + X[2:]), 2 * X[-2:-1] - X[-3:-2]])
+        dev = np.linalg.norm(X - pred, axis=2).max(1)
+        ok &= dev <= 3 * np.median(dev) + 0.01
+    return int(np.flatnonzero(ok)[0]) if ok.any() else int(np.flatnonzero(enough)[0])
+
+
 def _inlier_rms(res: fit.FitResult, gate_px: float) -> float:
     d = res.residuals[np.isfinite(res.residuals)]
     d = d[d < gate_px]
@@ -460,7 +473,7 @@ def _from_reference(module, cams, window, fps, r, X_points, p0, fit_lengths, s):
     need = _min_markers(module, s)
     if rms > s.max_residual_px or max(counts) < need:
         raise InitFailed(f"window fit residual {rms:.2f} px with {max(counts)} markers seen")
-    t0 = next(t for t, c in enumerate(counts) if c >= need)
+    t0 = _start_frame(module, res.Q, res.p, np.array(counts) >= need)
     _, labels = associate(module, cams, res.Q[t0], res.p, window[t0], s.gate_px)
     return InitResult(q=res.Q[t0], qdot=_velocity(res.Q, fps, t0), p=res.p, frame_offset=t0,
                       residual_px=rms, labels=labels, Q=res.Q, per_marker_px=res.per_marker)

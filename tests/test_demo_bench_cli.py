@@ -59,7 +59,7 @@ def test_markdown_table():
     from gamodel.commands.bench import format_markdown
     md = format_markdown([{"suite": "a", "x": 1.23456, "note": "n"}, {"suite": "b", "y": None}])
     assert md.splitlines()[0] == "| suite | x | y | note |"
-    assert md.splitlines()[2] == "| a | 1.23 | - | n |"
+    assert md.splitlines()[2] == "| a | 1.235 | - | n |"
 
 
 def test_tracking_suite_adapter(monkeypatch, capsys):

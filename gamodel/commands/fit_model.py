@@ -33,6 +33,9 @@ def add_parser(subparsers) -> None:
                    help="frames used, spread evenly over the range (default 60)")
     p.add_argument("--loss", choices=("soft_l1", "linear"), default="soft_l1",
                    help="least-squares loss (default soft_l1: robust to marker outliers)")
+    p.add_argument("--prior", type=float, default=0.03,
+                   help="std (m) of a prior toward the YAML values; only poorly observed "
+                        "parameters feel it (default 0.03)")
     p.add_argument("--out", type=Path, required=True, help="fitted model .yaml to write")
     p.add_argument("--overwrite", action="store_true", help="replace an existing --out file")
     p.add_argument("--quiet", action="store_true", help="do not print the residual tables")
@@ -109,7 +112,9 @@ def run(args) -> int:
     if args.out.exists() and not args.overwrite:
         raise InputError("exists (use --overwrite to replace it)", file=str(args.out))
     spec, module, X, used, a = _load(args)
-    res = fit.fit_3d(module, X[used], loss=args.loss)
+    if not args.prior > 0:
+        raise InputError(f"must be > 0 metres (got {args.prior})", key="--prior")
+    res = fit.fit_3d(module, X[used], loss=args.loss, prior_sigma=args.prior)
     fitted = with_params(spec, dict(zip(module.PARAM_NAMES, res.p)))
     note = f"Subject fit to {args.c3d.name} frames {a + used[0]}..{a + used[-1]}"
     fitted = dataclasses.replace(fitted, description=f"{spec.description} {note}.".strip())

@@ -151,3 +151,15 @@ def test_bad_shapes_raise_input_error(legs):
         fit.fit_3d(legs, np.full((2, legs.N_MARKER, 3), np.nan))
     with pytest.raises(InputError, match="solver"):
         fit.fit_3d(legs, np.zeros((1, legs.N_MARKER, 3)), solver="magic")
+
+
+def test_arrow_solve_matches_dense_solve():
+    rng = np.random.default_rng(8)
+    T, n, k = 5, 4, 3
+    J = np.zeros((T * 6, T * n + k))
+    for t in range(T):  # each frame's rows see its own pose block and the shared parameters
+        J[t * 6:(t + 1) * 6, t * n:(t + 1) * n] = rng.normal(size=(6, n))
+        J[t * 6:(t + 1) * 6, T * n:] = rng.normal(size=(6, k))
+    A, b, damp = J.T @ J, rng.normal(size=T * n + k), rng.uniform(0.1, 1.0, T * n + k)
+    x = fit.arrow_solve(A, damp, b, T, n)
+    assert np.allclose(x, np.linalg.solve(A + np.diag(damp), b), atol=1e-10)

@@ -111,10 +111,6 @@ def neutral_pose(module) -> np.ndarray:
     return q
 
 
-def _default_p(module, p):
-    return np.asarray(module.DEFAULT_PARAMS if p is None else p, dtype=float).copy()
-
-
 # ----------------------------------------------------------------------------- LM solver
 
 
@@ -215,7 +211,7 @@ def fit_pose_3d(module, X: np.ndarray, q0: np.ndarray, p=None, loss: str = "line
     X: (N_MARKER, 3) metres, NaN rows unobserved; q0: (N_STATE,) start. Returns (q (N_STATE,),
     rms metres over the observed markers). Joint limits are bounds.
     """
-    p = _default_p(module, p)
+    p = np.asarray(module.DEFAULT_PARAMS if p is None else p, dtype=float)
     ok = np.all(np.isfinite(X), axis=1)
     if ok.sum() < 2:
         raise InputError(f"fit_pose_3d needs at least 2 observed markers (got {int(ok.sum())})")
@@ -294,7 +290,7 @@ class _Problem:
     def __init__(self, module, Q0, p0, fit_params, prior_sigma, smooth_sigma=None):
         self.m, self.T, self.n = module, len(Q0), module.N_STATE
         self.fit_params = bool(fit_params) and module.N_PARAM > 0
-        self.p_fixed = _default_p(module, p0)
+        self.p_fixed = np.array(module.DEFAULT_PARAMS if p0 is None else p0, dtype=float)
         self.p_prior = np.asarray(module.DEFAULT_PARAMS, dtype=float)
         self.np = module.N_PARAM if self.fit_params else 0
         self.z0 = np.concatenate([np.asarray(Q0, float).ravel(), self.p_fixed[: self.np]])
@@ -360,13 +356,6 @@ def _block_jac(blocks_q, blocks_p, T, n, n_p, dense=False):
     (or a dense array) of shape (sum r_t, T n + n_p)."""
     sizes = [J.shape[0] for J in blocks_q]
     shape = (sum(sizes), T * n + n_p)
-    if dense:
-        out, r0 = np.zeros(shape), 0
-        for t, (Jq, Jp, r) in enumerate(zip(blocks_q, blocks_p, sizes)):
-            out[r0:r0 + r, t * n:(t + 1) * n] = Jq
-            out[r0:r0 + r, T * n:] = Jp
-            r0 += r
-        return out
     rows, cols, vals, r0 = [], [], [], 0
     for t, (Jq, Jp, r) in enumerate(zip(blocks_q, blocks_p, sizes)):
         J = np.hstack([Jq, Jp]) if n_p else Jq
@@ -374,10 +363,9 @@ def _block_jac(blocks_q, blocks_p, T, n, n_p, dense=False):
         rows.append(np.repeat(r0 + np.arange(r), len(c))), cols.append(np.tile(c, r))
         vals.append(J.ravel())
         r0 += r
-    if not rows:
-        return sp.csr_matrix(shape)
-    return sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
-                         shape=shape)
+    J = sp.csr_matrix(shape) if not rows else sp.csr_matrix(
+        (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=shape)
+    return J.toarray() if dense else J
 
 
 # ----------------------------------------------------------------------------- 3D, many frames

@@ -182,7 +182,8 @@ def pair_bounds(module, p, rel: float, abs_tol: float, samples: int = 3000,
                 seed: int = 0) -> PairBounds:
     """Bounds of every marker pair over poses sampled uniformly within the joint limits, with
     parameters p (N_PARAM,), widened by ``rel`` x the largest distance plus ``abs_tol`` metres."""
-    key = (id(module), tuple(np.round(p, 6)), rel, abs_tol, samples, seed)
+    key = (getattr(module, "MODEL_NAME", ""), getattr(module, "SOURCE_SHA256", ""),
+           module.N_MARKER, tuple(np.round(p, 6)), rel, abs_tol, samples, seed)
     if key not in _BOUNDS_CACHE:
         n = max(200, min(samples, int(2e7 // (module.N_MARKER ** 2 * 3))))
         Q = fit.random_poses(module, n, np.random.default_rng(seed))

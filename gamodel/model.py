@@ -372,7 +372,8 @@ class CBackend(Backend):
         self._pd = self._ptr(self.default_p)
         self._cams = (None, None, 0, None)
         self._qshape = (self.n,)
-        self._all_size = 2 * self.m * (1 + self.n)
+        self._ysize = 2 * self.m  # rows of y per camera
+        self._measure_all = lib.gam_measure_all
 
     def _ptr(self, arr, kind: str = "double[]"):
         return self._buf(kind, arr) if arr.size else self.ffi.NULL
@@ -399,20 +400,22 @@ class CBackend(Backend):
         return self._cams[3], self._cams[1]
 
     def measure(self, q, cameras, pairs=None, p=None):
-        if cameras is not self._cams[0]:
+        cams = self._cams
+        if cameras is not cams[0]:
             self._set_cameras(cameras)
-        _, cptr, ncam, _ = self._cams
+            cams = self._cams
+        _, cptr, ncam, _ = cams
         if not (type(q) is np.ndarray and q.dtype is _F64 and q.shape == self._qshape):
             q = _state(q, self.n)
         pp = self._pd if p is None else self._ptr(self._params(p))
-        if pairs is None:
-            k2 = 2 * self.m * ncam
-            y, H = np.empty(k2), np.empty((k2, self.n))
+        if pairs is None:  # the lean path: every camera x every marker
+            buf = self._buf
+            y, H = np.empty(self._ysize * ncam), np.empty((self._ysize * ncam, self.n))
             try:
-                qp = self._buf("double[]", q)
+                qp = buf("double[]", q)
             except (ValueError, BufferError, TypeError):  # not contiguous: copy once
-                qp = self._buf("double[]", _state(q, self.n).copy())
-            self.lib.gam_measure_all(qp, pp, cptr, ncam, self._buf("double[]", y), self._buf("double[]", H))
+                qp = buf("double[]", _state(q, self.n).copy())
+            self._measure_all(qp, pp, cptr, ncam, buf("double[]", y), buf("double[]", H))
             return y, H
         pairs = pair_array(ncam, self.m, pairs)
         y, H = np.empty(2 * len(pairs)), np.empty((2 * len(pairs), self.n))

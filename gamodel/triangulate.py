@@ -165,6 +165,16 @@ class TupleScorer:
             idx = self.offset[m] + idx
             self.xy[idx] = undistort(uv[idx], self.cams[m], iterations)
 
+    @classmethod
+    def from_points(cls, xy: np.ndarray, rig) -> "TupleScorer":
+        """A scorer over given ideal normalised points xy (M, P, 2) (P per camera, finite), e.g.
+        one candidate per (camera, marker): tuple entries then index the P points."""
+        self = cls.__new__(cls)
+        self.cams, self.P, self.f, _ = rig
+        self.offset = np.arange(xy.shape[0]) * xy.shape[1]
+        self.xy = xy.reshape(-1, 2)
+        return self
+
     @staticmethod
     def rig(cams):
         """Per-rig constants: (cams (M, 21), P (M, 3, 4), f (M, 2), distorted camera list)."""

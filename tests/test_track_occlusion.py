@@ -68,3 +68,38 @@ def test_consistent_with_hard_occlusion_on_random_scenes():
         if not exclude[n, s_] and u[i] < 1:
             factors.append(1 - np.exp(-dist.min() ** 2 / (2 * radii[s_] ** 2)))
     assert np.isclose(pd[m, n], 0.95 * np.prod(factors), atol=2e-3)
+
+
+def _general(cams, markers, a, b, radii, exclude, pd0):
+    """P_D from gamodel.geometry.sight_rod_closest (the branch-free general geometry)."""
+    from gamodel.geometry import sight_rod_closest
+
+    d, s, _ = sight_rod_closest(cams, markers, a, b)
+    factor = -np.expm1(-(d * d) / (2.0 * radii ** 2))
+    counts = (s < 1.0 - 1e-9) & ~exclude[None]
+    return pd0 * np.where(counts, factor, 1.0).prod(axis=-1)
+
+
+def test_fast_closest_points_equal_the_general_geometry():
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        cams = rng.uniform(-4, 4, size=(3, 3)) + [0, 0, 2]
+        markers = rng.uniform(-0.5, 0.5, size=(8, 3)) + [0, 0, 1]
+        a = rng.uniform(-0.6, 0.6, size=(8, 3)) + [0, 0, 1]
+        b = a + rng.normal(0, 0.3, size=(8, 3))
+        radii = rng.uniform(0.03, 0.08, size=8)
+        exclude = rng.random((8, 8)) < 0.2
+        got = detection_probability(cams, markers, a, b, radii, exclude, 0.9)
+        np.testing.assert_allclose(got, _general(cams, markers, a, b, radii, exclude, 0.9),
+                                   rtol=0, atol=1e-12)
+
+
+def test_degenerate_rods_and_parallel_sights_use_the_general_geometry():
+    cams = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 3.0]])
+    markers = np.array([[5.0, 0.0, 0.0], [5.0, 0.1, 1.0]])
+    a = np.array([[2.0, 0.0, 0.03], [2.0, -1.0, 0.0], [1.0, 0.02, 0.0]])
+    b = np.array([[2.0, 0.0, 0.03], [2.0, 1.0, 0.0], [3.0, 0.02, 0.0]])  # point rod, parallel rod
+    radii, exclude = np.array([0.05, 0.05, 0.05]), np.zeros((2, 3), bool)
+    got = detection_probability(cams, markers, a, b, radii, exclude, 0.95)
+    np.testing.assert_allclose(got, _general(cams, markers, a, b, radii, exclude, 0.95), atol=1e-12)
+    assert got[0, 0] < 0.95 * 0.5

@@ -36,7 +36,8 @@ from math import comb, factorial, prod
 
 import numpy as np
 
-from gamodel.track.gating import gate_frame, gate_pairs
+from gamodel.track import assoc_fast
+from gamodel.track.gating import dense_grid, gate_frame, gate_pairs
 from gamodel.track.murty import conflict_free_kbest, k_best_sparse, merge_sums
 from gamodel.triangulate import TupleScorer
 
@@ -169,17 +170,18 @@ class Associator:
     (per block, and per independent marker) and the beam size above it; prune_gap: joint
     hypotheses of a coupled group (and per-camera hypotheses on the Murty path) costing more
     than the best + prune_gap nats are not kept (odds below e^-prune_gap; the best is exact);
-    tables=False sends every group through the Murty path (the paper's algorithm, for comparison).
+    tables=False sends every group through the Murty path (the paper's algorithm, for comparison);
+    fast=False skips the fast path for uncoupled frames (``assoc_fast``; identical results).
     """
 
     def __init__(self, B: int = 8, n_best: int = 5, gate_prob: float = 0.9999, pd0: float = 0.95,
                  false_alarm_rate: float = 1.0, use_pr: bool = True, pr_sigma_px: float = 1.0,
                  max_combinations: int = 4096, beam_width: int = 256, prune_gap: float = 10.0,
-                 tables: bool = True):
+                 tables: bool = True, fast: bool = True):
         self.B, self.n_best, self.gate_prob, self.pd0 = int(B), int(n_best), gate_prob, pd0
         self.false_alarm_rate, self.use_pr, self.pr_sigma_px = false_alarm_rate, use_pr, pr_sigma_px
         self.max_combinations, self.beam_width = int(max_combinations), int(beam_width)
-        self.prune_gap, self.tables = float(prune_gap), bool(tables)
+        self.prune_gap, self.tables, self.fast = float(prune_gap), bool(tables), bool(fast)
         self.last_timings: dict = {}
 
     def associate(self, uv_pred, S, pd, valid, detections, cams_packed, image_sizes):
@@ -198,8 +200,20 @@ class Associator:
         t0 = time.perf_counter()
         valid = np.asarray(valid, dtype=bool)
         M, N = valid.shape
-        fp = gate_pairs(np.asarray(uv_pred, float), np.asarray(S, float), detections,
-                        self.gate_prob, valid)
+        uv_pred, S = np.asarray(uv_pred, float), np.asarray(S, float)
+        grid = dense_grid(uv_pred, S, detections, self.gate_prob, valid)
+        if self.fast and self.tables and grid is not None and \
+                assoc_fast.applies(grid, M, self.max_combinations):
+            t1 = time.perf_counter()
+            out = assoc_fast.associate(self, grid, pd, valid, cams_packed, image_sizes)
+            if out is not None:
+                t2 = time.perf_counter()
+                self.last_timings = {"gate": t1 - t0, "independent": t2 - t1, "kbest": 0.0,
+                                     "merge": 0.0, "combine": t2 - t1, "total": t2 - t0,
+                                     "n_coupled": 0, "n_blocks": 0}
+                return out
+        fp = grid.pairs() if grid is not None else gate_pairs(uv_pred, S, detections,
+                                                              self.gate_prob, valid)
         pair, miss = self._costs(fp, self._pd(pd, valid), image_sizes)
         t1 = time.perf_counter()
         frame = TupleScorer(detections, self._rig(cams_packed), (fp.cam, fp.cols))

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = ["gate_threshold", "inverse_2x2", "Gated", "FramePairs", "gate", "gate_frame", "gate_pairs",
-           "DENSE_LIMIT"]
+           "dense_grid", "DenseGrid", "DENSE_LIMIT"]
 
 DENSE_LIMIT = 256  # detections per camera above which the sorted-strip pre-filter is used
 
@@ -128,49 +128,74 @@ def gate_pairs(uv_pred: np.ndarray, S: np.ndarray, detections: list, gate_prob: 
 
     uv_pred (M, N, 2) px, S (M, N, 2, 2) px^2, detections: list of M arrays (Q_m, 2) px,
     valid (M, N) bool or None. When no camera has more than ``DENSE_LIMIT`` detections all
-    cameras are gated together on one padded (M, N, Q_max) grid; otherwise camera by camera,
-    large ones by sorted strips. Returns :class:`FramePairs`.
+    cameras are gated together on one padded (M, N, Q_max) grid (:func:`dense_grid`);
+    otherwise camera by camera, large ones by sorted strips. Returns :class:`FramePairs`.
     """
+    grid = dense_grid(uv_pred, S, detections, gate_prob, valid)
+    if grid is not None:
+        return grid.pairs()
     M, N = uv_pred.shape[:2]
     valid = np.ones((M, N), dtype=bool) if valid is None else np.asarray(valid, dtype=bool)
-    a, b, d = S[..., 0, 0], S[..., 0, 1], S[..., 1, 1]
-    det = np.where(valid, a * d - b * b, 1.0)
-    inv = (d / det, -b / det, a / det)                      # (M, N) each: S^-1 entries 00, 01, 11
-    logdet = np.where(valid, np.log(det), np.nan)
+    inv, logdet = _inverse_entries(S, valid)
     gamma = gate_threshold(gate_prob)
-    sizes = [len(x) for x in detections]
-    if max(sizes, default=0) <= DENSE_LIMIT:
-        return FramePairs(*_dense_frame(uv_pred, inv, detections, valid, gamma), logdet)
     parts = []
     for m in range(M):
         dets = np.asarray(detections[m], dtype=float).reshape(-1, 2)
         idx = np.flatnonzero(valid[m])
         inv_m = np.stack([np.stack([inv[0][m, idx], inv[1][m, idx]], -1),
                           np.stack([inv[1][m, idx], inv[2][m, idx]], -1)], -2)
-        fn = _dense if sizes[m] <= DENSE_LIMIT else _strips
-        r, c, d2 = fn(uv_pred[m, idx], inv_m, dets, gamma) if fn is _dense else \
-            fn(uv_pred[m, idx], S[m, idx], inv_m, dets, gamma)
+        if len(dets) <= DENSE_LIMIT:
+            r, c, d2 = _dense(uv_pred[m, idx], inv_m, dets, gamma)
+        else:
+            r, c, d2 = _strips(uv_pred[m, idx], S[m, idx], inv_m, dets, gamma)
         parts.append((np.full(r.size, m), idx[r], c, d2))
     cam, rows, cols, d2 = (np.concatenate(x) for x in zip(*parts))
     return FramePairs(cam, rows, cols, d2, logdet)
 
 
-def _dense_frame(uv, inv, dets, valid, gamma):
-    """Padded dense gating of M cameras: uv (M, N, 2), inv 3 x (M, N), dets list of M (Q_m, 2).
+def _inverse_entries(S, valid):
+    """S^-1 entries 00, 01, 11 (3 x (M, N)) and ln det S (M, N) (NaN where not valid)."""
+    a, b, d = S[..., 0, 0], S[..., 0, 1], S[..., 1, 1]
+    det = np.where(valid, a * d - b * b, 1.0)
+    return (d / det, -b / det, a / det), np.where(valid, np.log(det), np.nan)
 
-    Returns flat (cam, rows, cols, d2) sorted by (camera, marker, detection).
+
+@dataclass
+class DenseGrid:
+    """Every (camera, marker, detection) of a frame on a padded grid (Q = Q_max detections).
+
+    d2 (M, N, Q) squared Mahalanobis distances (NaN on padding), inside (M, N, Q) bool gated
+    (and valid), logdet (M, N) ``ln det S`` (NaN where not valid), pad (M, Q, 2) px the
+    detections (NaN padding).
     """
-    M = len(dets)
-    qmax = max([len(x) for x in dets], default=0)
-    if qmax == 0:
-        e = np.zeros(0, dtype=int)
-        return e, e, e, np.zeros(0)
+    d2: np.ndarray
+    inside: np.ndarray
+    logdet: np.ndarray
+    pad: np.ndarray
+
+    def pairs(self) -> FramePairs:
+        """The gated pairs, flat and sorted by (camera, marker, detection)."""
+        cam, rows, cols = np.nonzero(self.inside)
+        return FramePairs(cam, rows, cols, self.d2[cam, rows, cols], self.logdet)
+
+
+def dense_grid(uv_pred: np.ndarray, S: np.ndarray, detections: list, gate_prob: float = 0.9999,
+               valid: np.ndarray | None = None) -> DenseGrid | None:
+    """Gate a whole frame on one padded grid; None when a camera has more than ``DENSE_LIMIT``
+    detections. Arguments as :func:`gate_pairs`."""
+    M, N = uv_pred.shape[:2]
+    qmax = max([len(x) for x in detections], default=0)
+    if qmax > DENSE_LIMIT:
+        return None
+    valid = np.ones((M, N), dtype=bool) if valid is None else np.asarray(valid, dtype=bool)
+    inv, logdet = _inverse_entries(S, valid)
     pad = np.full((M, qmax, 2), np.nan)
-    for m, x in enumerate(dets):
+    for m, x in enumerate(detections):
         if len(x):
             pad[m, :len(x)] = x
-    du = pad[:, None, :, 0] - uv[:, :, None, 0]
-    dv = pad[:, None, :, 1] - uv[:, :, None, 1]
+    du = pad[:, None, :, 0] - uv_pred[:, :, None, 0]
+    dv = pad[:, None, :, 1] - uv_pred[:, :, None, 1]
     d2 = (inv[0][..., None] * du + 2.0 * inv[1][..., None] * dv) * du + inv[2][..., None] * dv * dv
-    cam, rows, cols = np.nonzero((d2 <= gamma) & valid[:, :, None])
-    return cam, rows, cols, d2[cam, rows, cols]
+    inside = d2 <= gate_threshold(gate_prob)
+    inside &= valid[:, :, None]
+    return DenseGrid(d2, inside, logdet, pad)

@@ -33,6 +33,8 @@ from gamodel.geometry import sight_rod_closest
 
 __all__ = ["detection_probability"]
 
+_EPS = 1e-12  # as gamodel.geometry: below this a squared length counts as zero
+
 
 def detection_probability(cam_centres: np.ndarray, markers: np.ndarray, rod_a: np.ndarray,
                           rod_b: np.ndarray, radii: np.ndarray, exclude: np.ndarray | None = None,
@@ -46,10 +48,45 @@ def detection_probability(cam_centres: np.ndarray, markers: np.ndarray, rod_a: n
     radii = np.asarray(radii, dtype=float)
     if radii.size == 0:
         return np.full((np.shape(cam_centres)[0], np.shape(markers)[0]), float(pd0))
-    d, s, _ = sight_rod_closest(cam_centres, markers, rod_a, rod_b)      # (M, N, S)
-    sigma2 = 2.0 * np.maximum(radii, 1e-9) ** 2
-    factor = -np.expm1(-(d * d) / sigma2)
+    got = _closest_fast(cam_centres, markers, rod_a, rod_b)
+    if got is None:  # a degenerate sight line or rod: the general (branch-free) geometry
+        d, s, _ = sight_rod_closest(cam_centres, markers, rod_a, rod_b)      # (M, N, S)
+        dd = d * d
+    else:
+        dd, s = got
+    factor = -np.expm1(dd / (-2.0 * np.maximum(radii, 1e-9) ** 2))
     counts = s < 1.0 - 1e-9
     if exclude is not None:
-        counts &= ~np.asarray(exclude, dtype=bool)[None]
-    return pd0 * np.where(counts, factor, 1.0).prod(axis=-1)
+        counts &= ~np.asarray(exclude, dtype=bool)
+    factor[~counts] = 1.0
+    return pd0 * factor.prod(axis=-1)
+
+
+def _closest_fast(cam_centres, markers, rod_a, rod_b):
+    """Squared distances and sight fractions (M, N, S) of :func:`gamodel.geometry.
+    sight_rod_closest` (Ericson's segment-segment closest points, the same expressions) in a
+    few whole-array operations, or None when some sight line or rod has (near) zero length or
+    a sight line is parallel to a rod (the general code handles those)."""
+    C = np.asarray(cam_centres, dtype=float)
+    A = np.asarray(rod_a, dtype=float)
+    d1 = np.asarray(markers, dtype=float)[None] - C[:, None]             # (M, N, 3) sights
+    d2 = np.asarray(rod_b, dtype=float) - A                              # (S, 3) rods
+    r = C[:, None] - A[None]                                             # (M, S, 3)
+    a = np.einsum("mnk,mnk->mn", d1, d1)[..., None]                      # (M, N, 1)
+    e = np.einsum("sk,sk->s", d2, d2)                                    # (S,)
+    b = d1 @ d2.T                                                        # (M, N, S)
+    c = d1 @ r.transpose(0, 2, 1)                                        # (M, N, S)
+    f = np.einsum("msk,sk->ms", r, d2)[:, None]                          # (M, 1, S)
+    ae = a * e
+    denom = ae - b * b
+    if min(a.min(), e.min(), ae.min()) <= _EPS or (denom <= 1e-12 * ae).any():
+        return None
+    s = np.minimum(np.maximum((b * f - c * e) / denom, 0.0), 1.0)
+    t = (b * s + f) / e
+    s_lo = np.minimum(np.maximum(-c / a, 0.0), 1.0)                      # t clamped to 0
+    s_hi = np.minimum(np.maximum((b - c) / a, 0.0), 1.0)                 # t clamped to 1
+    s = np.where(t < 0.0, s_lo, np.where(t > 1.0, s_hi, s))
+    t = np.minimum(np.maximum(t, 0.0), 1.0)
+    gap = s[..., None] * d1[:, :, None] - t[..., None] * d2
+    gap += r[:, None]
+    return np.einsum("mnsk,mnsk->mns", gap, gap), s

@@ -1,0 +1,118 @@
+"""The association's fast path for the common frame (gamodel.track.association.Associator).
+
+Applies when, in every camera, no marker gates more than one detection and no detection is
+gated by more than one marker: then nothing is coupled, every marker's options per camera are
+"miss" or its one candidate, and the joint n best are the n smallest sums of independent
+per-marker lists. This computes exactly what the general path computes for such a frame
+(per-marker tuple tables with the same arithmetic, the same P_R triangulation, the same
+sorting; the n-best merge enumerates the few entries that can appear instead of running a
+heap), in a fixed few dozen numpy calls on (M, N) arrays instead of flat pair lists.
+Tested against the general path (``Associator(fast=False)``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gamodel.projection import undistort
+from gamodel.triangulate import TupleScorer
+
+_LOG2PI = float(np.log(2.0 * np.pi))
+MAX_ENUM = 4096  # joint hypotheses enumerated in the merge; above: the general path
+_BITS: dict = {}
+
+
+def applies(grid, M: int, max_combinations: int) -> bool:
+    """Whether the frame on this :class:`gamodel.track.gating.DenseGrid` takes the fast path."""
+    ins = grid.inside
+    if ins.shape[2] == 0 or ins.shape[1] == 0 or 2 ** M > max_combinations:
+        return False
+    return ins.sum(axis=2).max() <= 1 and ins.sum(axis=1).max() <= 1
+
+
+def _bits(M: int):
+    """Tuple digits: (dig (M, 2^M) int, bits (2^M, M) bool, views (2^M,) int), tuple c giving
+    camera m its candidate when bit m is set (camera 0 most significant, as np.indices)."""
+    if M not in _BITS:
+        dig = np.indices((2,) * M).reshape(M, -1)
+        _BITS[M] = (dig, dig.T.astype(bool), dig.sum(axis=0))
+    return _BITS[M]
+
+
+def associate(assoc, grid, pd, valid, cams_packed, image_sizes):
+    """The n best joint hypotheses (as ``Associator.associate``) or None when the merge would
+    need the general machinery (fewer finite alternatives than n - 1, or too many ties)."""
+    M, N = valid.shape
+    ins = grid.inside
+    has = ins.any(axis=2)                                                 # (M, N)
+    det = np.where(has, ins.argmax(axis=2), -1)
+    sel = np.maximum(det, 0)[..., None]
+    d2 = np.take_along_axis(grid.d2, sel, 2)[..., 0]
+    pd = assoc._pd(pd, valid)
+    area = np.prod(np.asarray(image_sizes, dtype=float), axis=1)
+    log_fa = np.log(max(assoc.false_alarm_rate, 1e-12) / area)
+    ll = -0.5 * d2 - _LOG2PI - 0.5 * grid.logdet
+    pair = np.where(has, -(np.log(np.where(has, pd, 1.0)) + ll - log_fa[:, None]), np.inf)
+    cost = np.stack([-np.log1p(-pd), pair], axis=-1)                      # (M, N, 2)
+    dig, bits, views = _bits(M)
+    tot = cost[np.arange(M)[:, None], :, dig].sum(axis=0)                 # (2^M, N)
+    if assoc.use_pr and M > 1:
+        _add_pr(assoc, tot, grid, det, has, views, bits, cams_packed)
+    return _merge(tot.T, bits, det, assoc.n_best)
+
+
+def _add_pr(assoc, tot, grid, det, has, views, bits, cams_packed):
+    """tot (2^M, N) -= ln P_R of every finite tuple with >= 2 views (in place)."""
+    ok = (tot < np.inf) & (views >= 2)[:, None]
+    tc, nc = np.nonzero(ok)
+    if tc.size == 0:
+        return
+    M = det.shape[0]
+    rig = assoc._rig(cams_packed)
+    cams, f = rig[0], rig[2]
+    uv = grid.pad[np.arange(M)[:, None], np.maximum(det, 0)]             # (M, N, 2)
+    xy = (uv - cams[:, None, 2:4]) / f[:, None]
+    for m in rig[3]:                                                      # distorted cameras
+        xy[m, has[m]] = undistort(uv[m, has[m]], cams[m], 4)
+    xy[~has] = 0.0
+    v = bits[tc]
+    t = np.broadcast_to(nc[:, None], v.shape)
+    scorer = TupleScorer.from_points(xy, rig)
+    tot[tc, nc] -= scorer.log_pr_multi(t, v, range(M), assoc.pr_sigma_px)
+
+
+def _merge(tot, bits, det, n):
+    """n best sums of independent per-marker lists tot (N, T): hypotheses or None."""
+    N, T = tot.shape
+    k = min(n, T)
+    r = np.arange(N)[:, None]
+    if T > 4 * k:  # as Associator._lone_lists
+        idx = np.argpartition(tot, k - 1, axis=1)[:, :k]
+        idx = idx[r, np.argsort(tot[r, idx], axis=1, kind="stable")]
+    else:
+        idx = np.argsort(tot, axis=1, kind="stable")[:, :k]
+    cs = tot[r, idx]                                                      # (N, k) sorted
+    if n == 1:
+        active, combos = np.zeros(0, dtype=int), np.zeros((1, 0), dtype=int)
+    else:
+        delta = cs[:, 1:] - cs[:, :1]
+        fin = delta[delta < np.inf]
+        if fin.size < n - 1:
+            return None
+        thr = np.partition(fin, n - 2)[n - 2]
+        cnt = (delta <= thr).sum(axis=1)
+        active = np.flatnonzero(cnt)
+        sizes = cnt[active] + 1
+        if np.prod(sizes, dtype=float) > MAX_ENUM:
+            return None
+        combos = np.indices(sizes).reshape(active.size, -1).T             # lexicographic
+    const = float(cs[:, 0].sum() - cs[active, 0].sum())
+    totals = cs[active, combos].sum(axis=1) + const
+    order = np.argsort(totals, kind="stable")[:n]
+    pick = np.zeros((order.size, N), dtype=int)
+    pick[:, active] = combos[order]
+    chosen = bits[idx[np.arange(N), pick]]                                # (H, N, M)
+    assign = np.where(chosen.transpose(0, 2, 1), det[None], -1)
+    from gamodel.track.association import _softmax_hypotheses
+
+    return _softmax_hypotheses(list(assign), totals[order])

@@ -20,13 +20,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
-import scipy.sparse.linalg as spla
-from scipy.optimize import OptimizeResult, least_squares
 
 from gamodel.errors import InputError
-
-_INSIDE = 1e-6  # keep x0 this far inside the bounds (least_squares needs lb < x0 < ub)
+from gamodel.lsq import (Problem2D, Problem3D, solve_lm, state_bounds, union_directions,
+                         unobservable_directions)
 
 
 @dataclass
@@ -69,38 +66,6 @@ class FastBackend:
         return getattr(self._fast if name in self._FUNCS else self._module, name)
 
 
-# ----------------------------------------------------------------------------- bounds
-
-
-def state_bounds(module) -> tuple[np.ndarray, np.ndarray]:
-    """Joint limits (N_STATE,) lower and upper, radians (+-inf for the origin), never equal."""
-    lim = np.asarray(module.LIMITS, dtype=float)
-    lo, hi = lim[:, 0].copy(), lim[:, 1].copy()
-    same = hi - lo < 1e-9
-    lo[same] -= 1e-6
-    hi[same] += 1e-6
-    return lo, hi
-
-
-def param_bounds(module) -> tuple[np.ndarray, np.ndarray]:
-    """Plausible ranges (N_PARAM,) for subject parameters, metres.
-
-    Lengths stay within [0.4, 2.5] x their YAML value (and > 1 mm); offsets within +-0.3 m of it.
-    """
-    p0 = np.asarray(module.DEFAULT_PARAMS, dtype=float)
-    is_len = np.array([n.endswith(".length") for n in module.PARAM_NAMES], dtype=bool)
-    lo = np.where(is_len, np.maximum(0.4 * p0, 1e-3), p0 - 0.3)
-    hi = np.where(is_len, np.maximum(2.5 * p0, 2e-3), p0 + 0.3)
-    return lo, hi
-
-
-def clip_inside(x: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """x clipped strictly inside [lo, hi] (same shapes, broadcastable)."""
-    span = np.where(np.isfinite(hi - lo), hi - lo, 1.0)
-    eps = np.minimum(_INSIDE, 0.25 * span)
-    return np.clip(x, lo + eps, hi - eps)
-
-
 def neutral_pose(module) -> np.ndarray:
     """A q (N_STATE,) with the origin at 0 and every angle at 0 (or the limit midpoint if 0 is
     outside the limits), radians."""
@@ -109,96 +74,6 @@ def neutral_pose(module) -> np.ndarray:
     out = (q < lo) | (q > hi)
     q[out] = 0.5 * (lo[out] + hi[out])
     return q
-
-
-# ----------------------------------------------------------------------------- LM solver
-
-
-def _robust(r, loss, f_scale):
-    """(cost, IRLS weights (len(r),)) for residuals r under 'linear' or 'soft_l1' (scale f_scale)."""
-    if loss == "linear":
-        return 0.5 * float(r @ r), np.ones_like(r)
-    if loss != "soft_l1":
-        raise InputError(f"loss must be linear or soft_l1 (got {loss!r})")
-    z = (r / f_scale) ** 2
-    return float(f_scale ** 2 * np.sum(np.sqrt(1.0 + z) - 1.0)), 1.0 / np.sqrt(1.0 + z)
-
-
-def _normal(J, w, r):
-    """Gauss-Newton normal equations (J^T W J, J^T W r) for dense or sparse J (K, n)."""
-    if sp.issparse(J):
-        WJ = sp.diags(w) @ J
-        return (J.T @ WJ).tocsc(), J.T @ (w * r)
-    return J.T @ (w[:, None] * J), J.T @ (w * r)
-
-
-def _fix_active(A, g, x, lo, hi):
-    """Freeze variables held at a bound by a gradient pushing outward (their step becomes 0):
-    (A, g) -> (F A F + (I - F), F g) with F the diagonal of free variables."""
-    span = 1e-9 * np.maximum(1.0, np.abs(x))
-    held = ((x <= lo + span) & (g > 0)) | ((x >= hi - span) & (g < 0))
-    if not held.any():
-        return A, g
-    f = (~held).astype(float)
-    if sp.issparse(A):
-        F = sp.diags(f)
-        return (F @ A @ F + sp.diags(1.0 - f)).tocsc(), f * g
-    return A * f[:, None] * f[None, :] + np.diag(1.0 - f), f * g
-
-
-def _solve(A, damping, b):
-    """Solve (A + diag(damping)) x = b, A dense or sparse (n, n)."""
-    if sp.issparse(A):
-        return spla.spsolve((A + sp.diags(damping)).tocsc(), b)
-    return np.linalg.solve(A + np.diag(damping), b)
-
-
-def arrow_solve(A, damping, b, T: int, n: int) -> np.ndarray:
-    """Solve (A + diag(damping)) x = b for a block-arrow A (T diagonal n x n pose blocks, then
-    the shared parameters) by the Schur complement on the parameters (as in bundle adjustment)."""
-    A = (A.toarray() if sp.issparse(A) else np.array(A)) + np.diag(damping)
-    k = T * n
-    idx = np.arange(T)[:, None] * n + np.arange(n)
-    B = A[idx[:, :, None], idx[:, None, :]]                     # (T, n, n)
-    E = A[:k, k:].reshape(T, n, -1)                             # (T, n, np)
-    rhs = np.concatenate([E, b[:k].reshape(T, n, 1)], axis=2)
-    sol = np.linalg.solve(B, rhs)                               # B^-1 [E, b_q]
-    S = A[k:, k:] - np.einsum("tij,tik->jk", E, sol[:, :, :-1])
-    xp = np.linalg.solve(S, b[k:] - np.einsum("tij,ti->j", E, sol[:, :, -1]))
-    return np.concatenate([(sol[:, :, -1] - sol[:, :, :-1] @ xp).ravel(), xp])
-
-
-def solve_lm(fun, jac, x0, lo, hi, loss: str = "linear", f_scale: float = 1.0,
-             max_iter: int = 30, tol: float = 1e-8, linsolve=None):
-    """Projected Levenberg-Marquardt (no per-iteration scipy overhead: ~15x faster here).
-
-    fun(x) -> r (K,); jac(x) -> J (K, n), dense or scipy.sparse (then the normal equations are
-    solved sparsely: the block-arrow structure of many frames sharing p); x0, lo, hi: (n,), lo <
-    hi (bounds by projection). soft_l1 by iteratively reweighted least squares. linsolve(A,
-    damping, b) replaces the default damped normal-equation solve. Returns (x (n,), r (K,),
-    cost, iterations).
-    """
-    x = clip_inside(np.asarray(x0, float), lo, hi)
-    r = fun(x)
-    cost, w = _robust(r, loss, f_scale)
-    lam, it = 1e-3, 0
-    for it in range(1, max_iter + 1):
-        A, g = _fix_active(*_normal(jac(x), w, r), x, lo, hi)
-        d = A.diagonal() + 1e-12
-        for _ in range(8):
-            xn = np.clip(x + (linsolve or _solve)(A, lam * d, -g), lo, hi)
-            rn = fun(xn)
-            cn, wn = _robust(rn, loss, f_scale)
-            if cn <= cost:
-                break
-            lam *= 5.0
-        else:
-            break
-        done = cost - cn <= tol * max(cost, 1e-30) or np.abs(xn - x).max() < 1e-10
-        x, r, cost, w, lam = xn, rn, cn, wn, max(lam / 3.0, 1e-9)
-        if done:
-            break
-    return x, r, cost, it
 
 
 # ----------------------------------------------------------------------------- 3D, one frame
@@ -281,117 +156,55 @@ def initial_poses_3d(module, X: np.ndarray, p=None, restart_rms: float = 0.03, s
     return Q
 
 
-# ----------------------------------------------------------------------------- shared machinery
+# ----------------------------------------------------------------------------- observability
 
 
-class _Problem:
-    """Stacked unknowns z = (q_0 .. q_{T-1}, p) and their bounds; subclasses give residuals."""
-
-    def __init__(self, module, Q0, p0, fit_params, prior_sigma, smooth_sigma=None):
-        self.m, self.T, self.n = module, len(Q0), module.N_STATE
-        self.fit_params = bool(fit_params) and module.N_PARAM > 0
-        self.p_fixed = np.array(module.DEFAULT_PARAMS if p0 is None else p0, dtype=float)
-        self.p_prior = np.asarray(module.DEFAULT_PARAMS, dtype=float)
-        self.np = module.N_PARAM if self.fit_params else 0
-        self.z0 = np.concatenate([np.asarray(Q0, float).ravel(), self.p_fixed[: self.np]])
-        self._linear_terms(prior_sigma, smooth_sigma)
-
-    def split(self, z):
-        Q = z[: self.T * self.n].reshape(self.T, self.n)
-        return Q, (z[self.T * self.n:] if self.fit_params else self.p_fixed)
-
-    def bounds(self):
-        lo, hi = state_bounds(self.m)
-        plo, phi = param_bounds(self.m)
-        lo = np.concatenate([np.tile(lo, self.T), plo[: self.np]])
-        hi = np.concatenate([np.tile(hi, self.T), phi[: self.np]])
-        return lo, hi
-
-    def _linear_terms(self, prior_sigma, smooth_sigma):
-        """Constant-Jacobian residuals C z - d: the prior on p and first differences of q."""
-        N, blocks, d = len(self.z0), [], []
-        self.smooth = bool(smooth_sigma and self.T > 1)
-        if self.fit_params and prior_sigma:
-            cols = self.T * self.n + np.arange(self.np)
-            blocks.append(sp.csr_matrix((np.full(self.np, 1.0 / prior_sigma),
-                                         (np.arange(self.np), cols)), shape=(self.np, N)))
-            d.append(self.p_prior[: self.np] / prior_sigma)
-        if smooth_sigma and self.T > 1:
-            k = (self.T - 1) * self.n
-            D = sp.diags([-np.ones(k), np.ones(k)], [0, self.n], shape=(k, self.T * self.n))
-            blocks.append(sp.hstack([D, sp.csr_matrix((k, self.np))]) / smooth_sigma)
-            d.append(np.zeros(k))
-        self.C = sp.vstack(blocks, format="csr") if blocks else sp.csr_matrix((0, N))
-        self.d = np.concatenate(d) if d else np.zeros(0)
-
-    def fun(self, z):
-        Q, p = self.split(z)
-        return np.concatenate([self.residuals(Q, p), self.C @ z - self.d])
-
-    def jac(self, z, dense=False):
-        Q, p = self.split(z)
-        J = _block_jac(*self.blocks(Q, p), self.T, self.n, self.np, dense)
-        return np.vstack([J, self.C.toarray()]) if dense else sp.vstack([J, self.C], "csr")
-
-    def solve(self, solver, loss, f_scale, max_nfev):
-        """Run "lm" (:func:`solve_lm`) or "scipy" (least_squares); an OptimizeResult."""
-        lo, hi = self.bounds()
-        if solver == "scipy":
-            return least_squares(self.fun, clip_inside(self.z0, lo, hi), jac=self.jac,
-                                 bounds=(lo, hi), loss=loss, f_scale=f_scale, x_scale="jac",
-                                 max_nfev=max_nfev, method="trf", tr_solver="lsmr",
-                                 tr_options={"atol": 1e-12, "btol": 1e-12})
-        if solver != "lm":
-            raise InputError(f"solver must be lm or scipy (got {solver!r})")
-        small, arrow = len(self.z0) <= 300, self.np and not self.smooth
-        lin = (lambda A, d, b: arrow_solve(A, d, b, self.T, self.n)) if arrow and not small else None
-        x, r, cost, it = solve_lm(self.fun, lambda z: self.jac(z, dense=small), self.z0, lo,
-                                  hi, loss, f_scale, max_nfev, linsolve=lin)
-        return OptimizeResult(x=x, cost=cost, nfev=it, success=True,
-                              message="Levenberg-Marquardt (sparse normal equations)")
+_HOLD_CACHE: dict = {}
 
 
-def _block_jac(blocks_q, blocks_p, T, n, n_p, dense=False):
-    """Jacobian from per-frame blocks blocks_q[t] (r_t, n), blocks_p[t] (r_t, n_p): sparse CSR
-    (or a dense array) of shape (sum r_t, T n + n_p)."""
-    sizes = [J.shape[0] for J in blocks_q]
-    shape = (sum(sizes), T * n + n_p)
-    rows, cols, vals, r0 = [], [], [], 0
-    for t, (Jq, Jp, r) in enumerate(zip(blocks_q, blocks_p, sizes)):
-        J = np.hstack([Jq, Jp]) if n_p else Jq
-        c = np.concatenate([t * n + np.arange(n), T * n + np.arange(n_p)])
-        rows.append(np.repeat(r0 + np.arange(r), len(c))), cols.append(np.tile(c, r))
-        vals.append(J.ravel())
-        r0 += r
-    J = sp.csr_matrix(shape) if not rows else sp.csr_matrix(
-        (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=shape)
-    return J.toarray() if dense else J
+def unobservable_params(module, n_poses: int = 12, seed: int = 0) -> np.ndarray:
+    """Parameter directions (N_PARAM, k), orthonormal, that the markers never determine: the null
+    space of the Schur complement on p (:func:`gamodel.lsq.unobservable_directions`) over
+    ``n_poses`` poses sampled within the joint limits, every marker seen, every pose free.
+
+    A property of the model, not of a recording (cached per model). Example: in ``two_arms`` and
+    ``two_legs`` no marker sits on the origin a, so a can slide between the two shoulder (hip)
+    markers while both rods from a change length: those two lengths are returned, and a fit
+    holds them at their YAML values instead of letting them wander with the origin.
+    """
+    key = (getattr(module, "MODEL_NAME", ""), getattr(module, "SOURCE_SHA256", ""),
+           module.N_PARAM, tuple(np.round(module.DEFAULT_PARAMS, 9)), n_poses, seed)
+    if key not in _HOLD_CACHE:
+        p = np.asarray(module.DEFAULT_PARAMS, float)
+        Q = random_poses(module, n_poses, np.random.default_rng(seed))
+        Q[:, 2] = 1.0
+        n = module.N_STATE
+        blocks_q = [module.markers_jacobian(q, p).reshape(-1, n) for q in Q]
+        blocks_p = [module.params_jacobian(q, p).reshape(-1, module.N_PARAM) for q in Q]
+        _HOLD_CACHE[key] = (unobservable_directions(blocks_q, blocks_p) if module.N_PARAM
+                            else np.zeros((0, 0)))
+    return _HOLD_CACHE[key]
+
+
+def _apply_hold(module, prob, hold) -> None:
+    """hold: "auto" (the model's :func:`unobservable_params` plus the directions this problem's
+    data does not see at its start), None/False (nothing held) or an (N_PARAM, k) basis."""
+    if not prob.np or hold is None or hold is False:
+        return
+    if isinstance(hold, str):
+        if hold != "auto":
+            raise InputError(f"hold must be 'auto', None or an array (got {hold!r})")
+        hold = union_directions(unobservable_params(module), prob.unobservable())
+    prob.hold(hold)
 
 
 # ----------------------------------------------------------------------------- 3D, many frames
 
 
-class _Problem3D(_Problem):
-    def __init__(self, module, X, Q0, p0, fit_params, prior_sigma, sigma):
-        super().__init__(module, Q0, p0, fit_params, prior_sigma)
-        self.X, self.sigma = X, float(sigma)
-        self.ok = np.all(np.isfinite(X), axis=2)  # (T, N_MARKER)
-
-    def residuals(self, Q, p):
-        return (self.m.markers_batch(Q, p) - self.X)[self.ok].ravel() / self.sigma
-
-    def blocks(self, Q, p):
-        JQ = self.m.markers_jacobian_batch(Q, p) / self.sigma  # (T, N_MARKER, 3, n)
-        Jq = [J[ok].reshape(-1, self.n) for J, ok in zip(JQ, self.ok)]
-        Jp = [self.m.params_jacobian(q, p)[ok].reshape(-1, self.m.N_PARAM)[:, : self.np]
-              / self.sigma for q, ok in zip(Q, self.ok)]
-        return Jq, Jp
-
-
 def fit_3d(module, X: np.ndarray, Q0=None, p0=None, fit_params: bool = True,
            loss: str = "linear", f_scale: float = 3.0, sigma: float = 0.005,
            prior_sigma: float | None = 0.1, max_nfev: int = 100,
-           solver: str = "lm") -> FitResult:
+           solver: str = "lm", hold="auto") -> FitResult:
     """Fit poses and shared subject parameters to labelled 3D markers.
 
     X: (T, N_MARKER, 3) metres, NaN where a marker is missing. Q0: (T, N_STATE) starting poses
@@ -400,14 +213,17 @@ def fit_3d(module, X: np.ndarray, Q0=None, p0=None, fit_params: bool = True,
     f_scale in units of ``sigma`` (metres, the expected residual). prior_sigma: std (metres) of
     a Gaussian prior pulling p toward the YAML values (None: no prior). solver: "lm"
     (:func:`solve_lm` on the sparse normal equations; ~15x faster here) or "scipy"
-    (``least_squares``, trf, sparse Jacobian with lsmr).
+    (``least_squares``, trf, sparse Jacobian with lsmr). hold: parameter directions kept at
+    their YAML values ("auto": those the markers or this data cannot determine, see
+    :func:`unobservable_params`; None: none; or an (N_PARAM, k) orthonormal basis).
     """
     module = FastBackend(module)
     X = _check_markers(module, X)
     if Q0 is None:
         Q0 = initial_poses_3d(module, X, p0)
-    prob = _Problem3D(module, X, np.asarray(Q0, float).reshape(len(X), -1), p0, fit_params,
+    prob = Problem3D(module, X, np.asarray(Q0, float).reshape(len(X), -1), p0, fit_params,
                       prior_sigma, sigma)
+    _apply_hold(module, prob, hold)
     res = prob.solve(solver, loss, f_scale, max_nfev)
     Q, p = prob.split(res.x)
     d = np.linalg.norm(module.markers_batch(Q, p) - X, axis=2) * 1e3  # (T, N) mm
@@ -448,39 +264,10 @@ class Observations:
     uv: np.ndarray
 
 
-class _Problem2D(_Problem):
-    def __init__(self, module, cams, obs, Q0, p0, fit_params, prior_sigma, sigma, smooth_sigma):
-        super().__init__(module, Q0, p0, fit_params, prior_sigma, smooth_sigma)
-        self.cams, self.obs, self.sigma = cams, obs, float(sigma)
-
-    def _measure(self, Q, p):
-        return [self.m.measure(q, self.cams, o.pairs, p) if len(o.pairs) else
-                (np.zeros(0), np.zeros((0, self.n))) for q, o in zip(Q, self.obs)]
-
-    def residuals(self, Q, p):
-        meas = self._measure(Q, p)
-        return np.concatenate([(y - o.uv.ravel()) / self.sigma for (y, _), o in zip(meas, self.obs)])
-
-    def blocks(self, Q, p):
-        meas = self._measure(Q, p)
-        Jq = [H / self.sigma for _, H in meas]
-        Jp = [self._pixel_params_jac(q, p, o, H) / self.sigma
-              for q, o, (_, H) in zip(Q, self.obs, meas)]
-        return Jq, Jp
-
-    def _pixel_params_jac(self, q, p, o, H):
-        """d uv / d p (2K, np): origin columns of H (= d uv / d X) times d X / d p."""
-        if not self.np or not len(o.pairs):
-            return np.zeros((2 * len(o.pairs), self.np))
-        dXdp = self.m.params_jacobian(q, p)[o.pairs[:, 1]][:, :, : self.np]  # (K, 3, np)
-        dudX = H[:, :3].reshape(-1, 2, 3)  # (K, 2, 3)
-        return np.einsum("kij,kjp->kip", dudX, dXdp).reshape(-1, self.np)
-
-
 def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
            loss: str = "linear", f_scale: float = 3.0, sigma: float | None = None,
            prior_sigma: float | None = 0.1, max_nfev: int = 100,
-           solver: str = "lm", smooth_sigma: float | None = None) -> FitResult:
+           solver: str = "lm", smooth_sigma: float | None = None, hold="auto") -> FitResult:
     """Fit poses (and shared p) to labelled 2D detections through the generated ``measure``.
 
     cams: list of Camera or packed (M, 21). observations: sequence of T :class:`Observations`.
@@ -489,6 +276,7 @@ def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
     Residuals in the result are per-marker image distances in px (RMS over cameras).
     solver: "scipy" or "lm" as in :func:`fit_3d`. smooth_sigma: std of q_t - q_{t-1} (metres or
     radians per frame; None: off), a weak smoothness term that also fixes unobservable directions.
+    hold: as in :func:`fit_3d`.
     """
     module, cams = FastBackend(module), as_packed(cams)
     sigma = float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0) if sigma is None else sigma)
@@ -497,7 +285,8 @@ def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
     if sum(len(o.pairs) for o in obs) == 0:
         raise InputError("fit_2d got no labelled detections")
     Q0 = np.asarray(Q0, float).reshape(len(obs), module.N_STATE)
-    prob = _Problem2D(module, cams, obs, Q0, p0, fit_params, prior_sigma, sigma, smooth_sigma)
+    prob = Problem2D(module, cams, obs, Q0, p0, fit_params, prior_sigma, sigma, smooth_sigma)
+    _apply_hold(module, prob, hold)
     res = prob.solve(solver, loss, f_scale, max_nfev)
     Q, p = prob.split(res.x)
     return _result(Q, p, _pixel_residuals(module, prob, Q, p), "px", res)

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import gamodel.model as gm
-from gamodel import fit
+from gamodel import fit, lsq
 from gamodel.camera import pack_cameras, ring_rig
 from gamodel.errors import InputError
 from gamodel.projection import project
@@ -57,7 +57,7 @@ def test_fit_3d_respects_joint_limits(legs):
     rng = np.random.default_rng(2)
     Q = _poses(legs, 4, rng, spread=1.0)
     res = fit.fit_3d(legs, _data(legs, Q, legs.DEFAULT_PARAMS, rng, gaps=0.0))
-    lo, hi = fit.state_bounds(legs)
+    lo, hi = lsq.state_bounds(legs)
     assert np.all(res.Q >= lo - 1e-9) and np.all(res.Q <= hi + 1e-9)
 
 
@@ -133,7 +133,7 @@ def test_pixel_params_jacobian_matches_finite_differences(legs):
     cams = pack_cameras(ring_rig(3, 3.5, 2.2, (0.0, 0.0, 0.5)))
     Q = _poses(legs, 1, rng)
     obs = _observations(legs, cams, Q, legs.DEFAULT_PARAMS, rng)
-    prob = fit._Problem2D(legs, cams, obs, Q, None, True, None, 0.5, None)
+    prob = lsq.Problem2D(legs, cams, obs, Q, None, True, None, 0.5, None)
     z = prob.z0.copy()
     J = prob.jac(z, dense=True)
     h = 1e-6
@@ -161,5 +161,5 @@ def test_arrow_solve_matches_dense_solve():
         J[t * 6:(t + 1) * 6, t * n:(t + 1) * n] = rng.normal(size=(6, n))
         J[t * 6:(t + 1) * 6, T * n:] = rng.normal(size=(6, k))
     A, b, damp = J.T @ J, rng.normal(size=T * n + k), rng.uniform(0.1, 1.0, T * n + k)
-    x = fit.arrow_solve(A, damp, b, T, n)
+    x = lsq.arrow_solve(A, damp, b, T, n)
     assert np.allclose(x, np.linalg.solve(A + np.diag(damp), b), atol=1e-10)

@@ -10,7 +10,7 @@ from gamodel import fit
 from gamodel.camera import pack_cameras
 from gamodel.sim.detections import SimSettings, default_rig, simulate_case, simulate_detections
 from gamodel.sim.motions import walking
-from gamodel.track import init
+from gamodel.track import init, labelling
 
 W = 8  # frames in the start-up window
 
@@ -108,8 +108,8 @@ def test_labelling_search_respects_kinematic_bounds():
     X = m.markers(fit.neutral_pose(m) + np.r_[0, 0, 0.95, np.zeros(m.N_STATE - 3)])
     perm = np.random.default_rng(0).permutation(m.N_MARKER)
     pts = np.vstack([X[perm], [[3.0, 3.0, 3.0]]])  # shuffled markers plus one far ghost
-    b = init.pair_bounds(m, m.DEFAULT_PARAMS, 0.05, 0.02)
-    S = init.labellings(init.compatibility(b, pts), init.excess_cost(b, pts), 5, keep=5)
+    b = labelling.pair_bounds(m, m.DEFAULT_PARAMS, 0.05, 0.02)
+    S = labelling.labellings(labelling.compatibility(b, pts), labelling.excess_cost(b, pts), 5, keep=5)
     truth = np.argsort(perm)  # marker k is at point truth[k]
     assert np.array_equal(S[0], truth)
     assert not np.any(S == m.N_MARKER)  # the ghost is never a marker

@@ -12,7 +12,7 @@ false alarms and misses) and returns the pose, velocity and subject parameters t
    covers unknown subject lengths). A depth-first search over labellings (a point per marker, or
    "missing") keeps only those whose every assigned pair respects those bounds -- the rods' lengths
    decide which points can be neighbours, and the difference vectors give the up/down and left/right
-   cues the limits imply. The best labellings are fitted by least squares (3D, joint limits as
+   cues the limits imply (:mod:`gamodel.track.labelling`). The best labellings are fitted by least squares (3D, joint limits as
    bounds); the one explaining most markers with the smallest residual wins.
 3. **Window refinement**: the pose is propagated through the window frame by frame (2D association
    by gated assignment of predicted marker images, per-frame 2D fits), then all frames are fitted
@@ -24,15 +24,15 @@ Raises :class:`InitFailed` when the window holds no consistent body (the pipelin
 
 from __future__ import annotations
 
-import heapq
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from gamodel import fit
+from gamodel import fit, lsq
 from gamodel.projection import depth, project
+from gamodel.track import labelling
 from gamodel.track.ekf import blas_threads
 from gamodel.triangulate import epipolar_distance, triangulate_batch
 
@@ -159,135 +159,7 @@ def _greedy(rows, X, rms):
     return X[keep], rows[keep], rms[keep]
 
 
-# ----------------------------------------------------------------------------- kinematic bounds
-
-
-@dataclass
-class PairBounds:
-    """Marker-pair bounds (N, N) on distance and (N, N, 3) on the difference X_j - X_i, metres
-    (padded by the tolerance), and the raw sampled distance range rmin, rmax (N, N)."""
-
-    dmin: np.ndarray
-    dmax: np.ndarray
-    cmin: np.ndarray
-    cmax: np.ndarray
-    rmin: np.ndarray
-    rmax: np.ndarray
-
-
-_BOUNDS_CACHE: dict = {}
-
-
-def pair_bounds(module, p, rel: float, abs_tol: float, samples: int = 3000,
-                seed: int = 0) -> PairBounds:
-    """Bounds of every marker pair over poses sampled uniformly within the joint limits, with
-    parameters p (N_PARAM,), widened by ``rel`` x the largest distance plus ``abs_tol`` metres."""
-    key = (getattr(module, "MODEL_NAME", ""), getattr(module, "SOURCE_SHA256", ""),
-           module.N_MARKER, tuple(np.round(p, 6)), rel, abs_tol, samples, seed)
-    if key not in _BOUNDS_CACHE:
-        n = max(200, min(samples, int(2e7 // (module.N_MARKER ** 2 * 3))))
-        Q = fit.random_poses(module, n, np.random.default_rng(seed))
-        X = module.markers_batch(Q, p)
-        D = X[:, None, :, :] - X[:, :, None, :]  # (n, i, j, 3) = X_j - X_i
-        d = np.linalg.norm(D, axis=3)
-        pad = rel * d.max(0) + abs_tol
-        _BOUNDS_CACHE[key] = PairBounds(d.min(0) * (1 - rel) - abs_tol, d.max(0) + pad,
-                                        D.min(0) - pad[..., None], D.max(0) + pad[..., None],
-                                        d.min(0), d.max(0))
-    return _BOUNDS_CACHE[key]
-
-
-def compatibility(b: PairBounds, X: np.ndarray) -> np.ndarray:
-    """ok (N, N, P, P): marker i at point a and marker j at point b respect the bounds."""
-    D = X[None, :, :] - X[:, None, :]  # (a, b, 3) = X_b - X_a
-    d = np.linalg.norm(D, axis=2)
-    ok = (d >= b.dmin[:, :, None, None]) & (d <= b.dmax[:, :, None, None])
-    lo, hi = b.cmin[:, :, None, None, :], b.cmax[:, :, None, None, :]
-    return ok & np.all((D >= lo) & (D <= hi), axis=4)
-
-
-def excess_cost(b: PairBounds, X: np.ndarray, scale: float = 0.01) -> np.ndarray:
-    """E (N, N, P, P): squared excess (in units of ``scale`` m) of the distance between points
-    a and c beyond the raw sampled range of marker pair (i, k); 0 inside the range."""
-    d = np.linalg.norm(X[:, None] - X[None], axis=2)[None, None]
-    lo, hi = b.rmin[:, :, None, None], b.rmax[:, :, None, None]
-    return (np.maximum(np.maximum(lo - d, d - hi), 0.0) / scale) ** 2
-
-
-def labellings(ok: np.ndarray, E: np.ndarray, min_markers: int, keep: int,
-               miss_cost: float = 4.0, max_nodes: int = 100000) -> np.ndarray:
-    """Branch and bound over assignments marker -> point (or -1): the ``keep`` cheapest.
-
-    ok (N, N, P, P) pairwise feasibility (:func:`compatibility`); E (N, N, P, P) pairwise cost
-    (:func:`excess_cost`). The cost of an assignment is the sum of E over its assigned pairs
-    plus ``miss_cost`` per missing marker; every pair must be feasible and at least min_markers
-    assigned. Returns (S, N) int, cheapest first.
-    """
-    N, P = ok.shape[0], ok.shape[2]
-    order = _search_order_from_ok(ok)
-    heap, nodes = [], [0]  # max-heap by cost: (-cost, tiebreak, assignment)
-    assign = np.full(N, -1)
-
-    def dfs(depth_, cand, acc, cost, n_assigned):
-        nodes[0] += 1
-        full = len(heap) >= keep
-        if nodes[0] > max_nodes or (full and cost >= -heap[0][0]) or \
-                n_assigned + N - depth_ < min_markers:
-            return
-        if depth_ == N:
-            heapq.heappush(heap, (-cost, nodes[0], assign.copy()))
-            if len(heap) > keep:
-                heapq.heappop(heap)
-            return
-        i = order[depth_]
-        options = np.flatnonzero(cand[i])
-        for a in options[np.argsort(acc[i, options], kind="stable")]:
-            assign[i] = a
-            nxt = cand & ok[i, :, a, :]
-            nxt[:, a] = False
-            dfs(depth_ + 1, nxt, acc + E[i, :, a, :], cost + acc[i, a], n_assigned + 1)
-        assign[i] = -1
-        dfs(depth_ + 1, cand, acc, cost + miss_cost, n_assigned)
-
-    dfs(0, np.ones((N, P), bool), np.zeros((N, P)), 0.0, 0)
-    out = [a for _, _, a in sorted(heap, key=lambda h: (-h[0], h[1]))]
-    return np.array(out, int).reshape(-1, N)
-
-
-def _search_order_from_ok(ok):
-    """Most constrained marker first: fewest compatible point pairs with the others."""
-    score = ok.reshape(ok.shape[0], ok.shape[1], -1).mean(2).sum(1)
-    order = [int(np.argmin(score))]
-    while len(order) < ok.shape[0]:
-        rest = [i for i in range(ok.shape[0]) if i not in order]
-        tight = {i: ok[i, order].reshape(len(order), -1).mean(1).min() for i in rest}
-        order.append(min(rest, key=tight.get))
-    return order
-
-
 # ----------------------------------------------------------------------------- one frame, 3D
-
-
-def _marker_array(module, X_points, assign) -> np.ndarray:
-    """(N_MARKER, 3) metres: the labelled points, NaN for missing markers."""
-    Xm = np.full((module.N_MARKER, 3), np.nan)
-    Xm[assign >= 0] = X_points[assign[assign >= 0]]
-    return Xm
-
-
-def _fit_labelling(module, X_points, assign, p, s: InitSettings, rng):
-    """Best pose for one labelling with p fixed: 3D fits from the neutral pose, then random
-    starts within the limits until one fits well. Returns (q (N_STATE,), rms metres)."""
-    Xm = _marker_array(module, X_points, assign)
-    starts = [fit.neutral_pose(module)] + list(fit.random_poses(module, s.n_starts - 1, rng))
-    best = (None, np.inf)
-    for q0 in starts:
-        q, rms = fit.fit_pose_3d(module, Xm, fit.align_origin(module, Xm, q0, p), p)
-        if rms < best[1]:
-            best = (q, rms)
-        if rms < 0.3 * s.fit3d_rms:
-            break
-    return best
 
 
 def label_frame(module, X_points, p, fit_lengths, s: InitSettings):
@@ -304,8 +176,9 @@ def label_frame(module, X_points, p, fit_lengths, s: InitSettings):
     if len(X_points) < need:
         raise InitFailed(f"only {len(X_points)} 3D points (need {need})")
     rel = s.length_tol if fit_lengths else s.fixed_tol
-    b = pair_bounds(module, p, rel, s.abs_tol, s.samples, s.seed)
-    S = labellings(compatibility(b, X_points), excess_cost(b, X_points), need, s.n_labellings)
+    b = labelling.pair_bounds(module, p, rel, s.abs_tol, s.samples, s.seed)
+    S = labelling.labellings(labelling.compatibility(b, X_points),
+                               labelling.excess_cost(b, X_points), need, s.n_labellings)
     if not len(S):
         raise InitFailed("no labelling of the 3D points fits the model's kinematics")
     best = _best_labelling(module, X_points, S, p, fit_lengths, s)
@@ -321,11 +194,12 @@ def _best_labelling(module, X_points, S, p, fit_lengths, s):
         n_miss = int((a < 0).sum())
         if 9.0 * n_miss >= best_cost:
             continue
-        q, rms = _fit_labelling(module, X_points, a, p, s, rng)
+        q, rms = labelling.fit_labelling(module, X_points, a, p, s, rng)
         p_a = p
         if fit_lengths and module.N_PARAM and rms < 3 * s.fit3d_rms:
-            r = fit.fit_3d(module, _marker_array(module, X_points, a)[None], q[None], p, True,
-                           sigma=0.002, prior_sigma=s.prior_sigma, solver="lm", max_nfev=20)
+            Xm = labelling.marker_array(module, X_points, a)[None]
+            r = fit.fit_3d(module, Xm, q[None], p, True, sigma=0.002, prior_sigma=s.prior_sigma,
+                           solver="lm", max_nfev=20)
             q, p_a, rms = r.Q[0], r.p, r.rms * 1e-3
         cost = (len(a) - n_miss) * (rms / 0.005) ** 2 + 9.0 * n_miss
         if rms < s.fit3d_rms and cost < best_cost:
@@ -365,14 +239,14 @@ def associate(module, cams, q, p, dets, gate_px: float):
 
 def _fit_frame(module, cams, q0, p, dets, s: InitSettings):
     """Associate (wide gate), fit, re-associate (tight gate), fit: one frame, p fixed."""
-    q, lo, hi = q0, *fit.state_bounds(module)
+    q, lo, hi = q0, *lsq.state_bounds(module)
     sigma = float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0))
     for gate in (s.wide_gate_px, s.gate_px):
         obs, _ = associate(module, cams, q, p, dets, gate)
         if len(obs.pairs) < 3:
             return q0
         target = obs.uv.ravel()
-        q = fit.solve_lm(lambda x: module.measure(x, cams, obs.pairs, p)[0] - target,
+        q = lsq.solve_lm(lambda x: module.measure(x, cams, obs.pairs, p)[0] - target,
                          lambda x: module.measure(x, cams, obs.pairs, p)[1], q, lo, hi,
                          "soft_l1", 3.0 * sigma, max_iter=15)[0]
     return q

@@ -1,0 +1,28 @@
+"""Automatic start-up on golf (two_arms): no marker on the origin, so the shoulder rods' split is
+unobservable; the start-up must hold it at YAML and the tracker must then follow the swing."""
+
+import numpy as np
+
+from gamodel.sim.detections import simulate_case
+from gamodel.track.init import initialise
+from gamodel.track.outputs import marker_positions
+from gamodel.track.pipeline import Tracker, TrackerConfig
+
+
+def test_golf_start_up_holds_shoulder_rods_and_origin():
+    case = simulate_case("golf", frames=10, seed=0)
+    m = case.module
+    res = initialise(m, case.cams, case.detections, case.fps, fit_lengths=True)
+    sh = [m.PARAM_NAMES.index("l_shoulder.length"), m.PARAM_NAMES.index("r_shoulder.length")]
+    # before: both rods ~9 mm long and the origin 57 mm forward of the shoulder line
+    assert np.abs(res.p[sh] - m.DEFAULT_PARAMS[sh]).max() < 5e-4
+    assert np.linalg.norm(res.q[:3] - case.Q_true[res.frame_offset, :3]) < 0.03
+
+
+def test_auto_started_golf_tracks_the_swing():
+    case = simulate_case("golf", duration=3.0, seed=0)
+    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig(fit_lengths=True))
+    res = tr.run(case.detections)
+    err = np.linalg.norm(marker_positions(case.module, res) - case.markers_true, axis=-1)
+    assert np.isfinite(err).all()
+    assert np.sqrt(np.mean(err ** 2)) * 1e3 < 5.0  # mm; before the fix 180 mm (lost in the downswing)

@@ -267,7 +267,8 @@ class Observations:
 def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
            loss: str = "linear", f_scale: float = 3.0, sigma: float | None = None,
            prior_sigma: float | None = 0.1, max_nfev: int = 100,
-           solver: str = "lm", smooth_sigma: float | None = None, hold="auto") -> FitResult:
+           solver: str = "lm", smooth_sigma: float | None = None, hold="auto",
+           pose_sigma: float | None = None) -> FitResult:
     """Fit poses (and shared p) to labelled 2D detections through the generated ``measure``.
 
     cams: list of Camera or packed (M, 21). observations: sequence of T :class:`Observations`.
@@ -276,7 +277,8 @@ def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
     Residuals in the result are per-marker image distances in px (RMS over cameras).
     solver: "scipy" or "lm" as in :func:`fit_3d`. smooth_sigma: std of q_t - q_{t-1} (metres or
     radians per frame; None: off), a weak smoothness term that also fixes unobservable directions.
-    hold: as in :func:`fit_3d`.
+    hold: as in :func:`fit_3d`. pose_sigma: std (radians; None: off) of a weak prior pulling
+    every angle toward the neutral pose, which picks the pose in directions the data leaves free.
     """
     module, cams = FastBackend(module), as_packed(cams)
     sigma = float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0) if sigma is None else sigma)
@@ -287,6 +289,8 @@ def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
     Q0 = np.asarray(Q0, float).reshape(len(obs), module.N_STATE)
     prob = Problem2D(module, cams, obs, Q0, p0, fit_params, prior_sigma, sigma, smooth_sigma)
     _apply_hold(module, prob, hold)
+    if pose_sigma:
+        prob.pose_prior(neutral_pose(module), pose_sigma)
     res = prob.solve(solver, loss, f_scale, max_nfev)
     Q, p = prob.split(res.x)
     return _result(Q, p, _pixel_residuals(module, prob, Q, p), "px", res)

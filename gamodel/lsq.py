@@ -213,6 +213,17 @@ class Problem:
         self.d = np.concatenate([self.d, V.T @ self.p_prior[: self.np] / HOLD_SIGMA])
         self.held = V
 
+    def pose_prior(self, q_ref, sigma: float) -> None:
+        """A weak prior ``(q_t - q_ref) / sigma`` on every frame's joint angles (not the origin):
+        it decides the directions of q the data leaves free (e.g. a hand's twist about a rod
+        whose marker sits on its axis), choosing the pose closest to q_ref (N_STATE,)."""
+        k = self.n - 3
+        idx = (np.arange(self.T)[:, None] * self.n + 3 + np.arange(k)).ravel()
+        rows = sp.csr_matrix((np.full(len(idx), 1.0 / sigma), (np.arange(len(idx)), idx)),
+                             shape=(len(idx), len(self.z0)))
+        self.C = sp.vstack([self.C, rows], format="csr")
+        self.d = np.concatenate([self.d, np.tile(np.asarray(q_ref, float)[3:], self.T) / sigma])
+
     def fun(self, z):
         Q, p = self.split(z)
         return np.concatenate([self.residuals(Q, p), self.C @ z - self.d])

@@ -17,6 +17,10 @@ def test_golf_start_up_holds_shoulder_rods_and_origin():
     # before: both rods ~9 mm long and the origin 57 mm forward of the shoulder line
     assert np.abs(res.p[sh] - m.DEFAULT_PARAMS[sh]).max() < 5e-4
     assert np.linalg.norm(res.q[:3] - case.Q_true[res.frame_offset, :3]) < 0.03
+    # the hands' first angle (about the forearm axis, on which the hand marker sits) is free in
+    # the data; the window fit's weak pose prior picks the neutral value (before: 11 and -23 deg)
+    twist = [m.STATE_NAMES.index("l_hand_z"), m.STATE_NAMES.index("r_hand_z")]
+    assert np.degrees(np.abs(res.q[twist] - case.Q_true[res.frame_offset, twist])).max() < 5.0
 
 
 def test_auto_started_golf_tracks_the_swing():

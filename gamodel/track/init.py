@@ -62,7 +62,8 @@ class InitSettings:
     n_starts: int = 3               # pose starts per labelling
     samples: int = 3000             # poses sampled for the kinematic bounds
     smooth: float = 0.05            # std of q_t - q_{t-1} in the window fit (m, rad per frame)
-    prior_sigma: float = 0.02       # m: prior on p toward the YAML values (unobservable parts)
+    prior_sigma: float = 0.02       # m: prior on p toward the YAML values (weakly seen parts)
+    pose_sigma: float | None = 1.0  # rad: prior on the angles toward neutral (free directions)
     seed: int = 0
 
 
@@ -279,7 +280,8 @@ def _window_fit(module, cams, window, Q, p, fit_lengths, s: InitSettings):
     """Joint 2D fit of all window frames (shared p when fit_lengths). Returns FitResult, obs."""
     obs = [associate(module, cams, q, p, d, s.gate_px)[0] for q, d in zip(Q, window)]
     res = fit.fit_2d(module, cams, obs, Q, p, fit_params=fit_lengths, loss="soft_l1",
-                     solver="lm", max_nfev=20, prior_sigma=s.prior_sigma, smooth_sigma=s.smooth)
+                     solver="lm", max_nfev=20, prior_sigma=s.prior_sigma, smooth_sigma=s.smooth,
+                     pose_sigma=s.pose_sigma)
     return res, obs
 
 

@@ -81,7 +81,7 @@ def triangulate_lsq(xy: np.ndarray, P: np.ndarray, weights: np.ndarray,
     A = rows.reshape(rows.shape[0], -1, 4)
     At = A[..., :3].transpose(0, 2, 1)
     G = At @ A[..., :3]
-    G += (1e-12 * (G[:, 0, 0] + G[:, 1, 1] + G[:, 2, 2]))[:, None, None] * np.eye(3)
+    G.reshape(-1, 9)[:, ::4] += 1e-12 * np.einsum("uii->u", G)[:, None]  # relative ridge
     X = -np.linalg.solve(G, At @ A[..., 3:4])[..., 0]
     if check:
         X[(w > 0).sum(axis=1) < 2] = np.nan

@@ -12,6 +12,8 @@ Tested against the general path (``Associator(fast=False)``).
 
 from __future__ import annotations
 
+from math import prod
+
 import numpy as np
 
 from gamodel.projection import undistort
@@ -39,6 +41,20 @@ def _bits(M: int):
     return _BITS[M]
 
 
+_COMBOS: dict = {}
+
+
+def _combos(sizes: tuple):
+    """Index tuples (C, len(sizes)) in lexicographic order (as np.indices), None above MAX_ENUM."""
+    if sizes not in _COMBOS:
+        if prod(sizes) > MAX_ENUM:
+            return None
+        if len(_COMBOS) > 512:
+            _COMBOS.clear()
+        _COMBOS[sizes] = np.indices(sizes).reshape(len(sizes), -1).T
+    return _COMBOS[sizes]
+
+
 def associate(assoc, grid, pd, valid, cams_packed, image_sizes):
     """The n best joint hypotheses (as ``Associator.associate``) or None when the merge would
     need the general machinery (fewer finite alternatives than n - 1, or too many ties)."""
@@ -46,8 +62,7 @@ def associate(assoc, grid, pd, valid, cams_packed, image_sizes):
     ins = grid.inside
     has = ins.any(axis=2)                                                 # (M, N)
     det = np.where(has, ins.argmax(axis=2), -1)
-    sel = np.maximum(det, 0)[..., None]
-    d2 = np.take_along_axis(grid.d2, sel, 2)[..., 0]
+    d2 = np.where(ins, grid.d2, 0.0).sum(axis=2)                         # the one gated d1^2
     pd = assoc._pd(pd, valid)
     area = np.prod(np.asarray(image_sizes, dtype=float), axis=1)
     log_fa = np.log(max(assoc.false_alarm_rate, 1e-12) / area)
@@ -76,7 +91,7 @@ def _add_pr(assoc, tot, grid, det, has, views, bits, cams_packed):
         xy[m, has[m]] = undistort(uv[m, has[m]], cams[m], 4)
     xy[~has] = 0.0
     v = bits[tc]
-    t = np.broadcast_to(nc[:, None], v.shape)
+    t = np.repeat(nc[:, None], M, axis=1)
     scorer = TupleScorer.from_points(xy, rig)
     tot[tc, nc] -= scorer.log_pr_multi(t, v, range(M), assoc.pr_sigma_px)
 
@@ -102,10 +117,9 @@ def _merge(tot, bits, det, n):
         thr = np.partition(fin, n - 2)[n - 2]
         cnt = (delta <= thr).sum(axis=1)
         active = np.flatnonzero(cnt)
-        sizes = cnt[active] + 1
-        if np.prod(sizes, dtype=float) > MAX_ENUM:
+        combos = _combos(tuple((cnt[active] + 1).tolist()))
+        if combos is None:
             return None
-        combos = np.indices(sizes).reshape(active.size, -1).T             # lexicographic
     const = float(cs[:, 0].sum() - cs[active, 0].sum())
     totals = cs[active, combos].sum(axis=1) + const
     order = np.argsort(totals, kind="stable")[:n]
@@ -115,4 +129,4 @@ def _merge(tot, bits, det, n):
     assign = np.where(chosen.transpose(0, 2, 1), det[None], -1)
     from gamodel.track.association import _softmax_hypotheses
 
-    return _softmax_hypotheses(list(assign), totals[order])
+    return _softmax_hypotheses(list(assign), totals[order].tolist())

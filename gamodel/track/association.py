@@ -30,6 +30,7 @@ docs/tracking_association.md):
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass
 from math import comb, factorial, prod
@@ -153,10 +154,13 @@ def _unique_keys(keys: np.ndarray, space: int):
 
 def _softmax_hypotheses(assigns, costs):
     """JointHypothesis list from assigns [(M, N)] and costs (n,) in increasing cost."""
-    ls = -np.asarray(costs, dtype=float)
-    w = np.exp(ls - ls.max()) if ls.size else ls
-    w = w / w.sum() if ls.size else w
-    return [JointHypothesis(a, float(s), float(p)) for a, s, p in zip(assigns, ls.tolist(), w.tolist())]
+    ls = [-float(c) for c in costs]
+    if not ls:
+        return []
+    top = max(ls)
+    w = [math.exp(x - top) for x in ls]
+    total = sum(w)
+    return [JointHypothesis(a, s, p / total) for a, s, p in zip(assigns, ls, w)]
 
 
 class Associator:

@@ -46,9 +46,10 @@ class EKF:
         if len(z) == 0:
             self.y, self.nis = np.zeros(0), 0.0
             return
-        nh, m = H.shape[1], len(z)
+        nh, m, n = H.shape[1], len(z), self.x.size
         y = np.asarray(z, dtype=float) - h
-        PHt = self.P[:, :nh] @ H.T  # (n, m)
+        buf = np.empty((n + 1, m))  # rows: (P H^T)^T then y; buf.T is the Fortran RHS of potrs
+        PHt = np.matmul(self.P[:, :nh], H.T, out=buf[:n])  # (n, m)
         scalar = np.ndim(R) == 0
         S = H @ PHt[:nh]
         if scalar:
@@ -58,13 +59,14 @@ class EKF:
         L, info = dpotrf(S, lower=1, clean=0)
         if info != 0:
             raise np.linalg.LinAlgError("innovation covariance S is not positive definite")
-        sol, _ = dpotrs(L, np.column_stack([PHt.T, y]), lower=1)
-        K = sol[:, :-1].T  # (n, m) = P H^T S^-1
+        buf[n] = y
+        sol, _ = dpotrs(L, buf.T, lower=1, overwrite_b=1)
+        K = sol[:, :n].T  # (n, m) = P H^T S^-1
         self.x = self.x + K @ y
         KRKt = float(R) * (K @ K.T) if scalar else K @ _as_matrix(R, m) @ K.T
         self.P = _joseph(self.P, K, H, KRKt, self._I)
         self.y, self.S, self.K = y, S, K
-        self.nis = float(y @ sol[:, -1])
+        self.nis = float(y @ sol[:, n])
 
 
 def _as_matrix(R, m: int) -> np.ndarray:
@@ -112,15 +114,24 @@ def frame_pairs(assign: np.ndarray, dets: list):
     """Chosen pairs of an assignment (M, N) (detection index or -1) with detections (list of M
     (Q_m, 2) arrays): rows (2K,) into the camera-major all-pairs measurement vector, z (2K,)
     pixels, pairs (K, 2) (camera, marker)."""
-    m, n = np.nonzero(assign >= 0)
-    if m.size == 0:
+    k, z = chosen_pairs(assign, dets)
+    if k.size == 0:
         return np.zeros(0, dtype=np.intp), np.zeros(0), np.zeros((0, 2), dtype=np.intp)
-    sizes = np.fromiter((len(d) for d in dets), dtype=np.intp, count=len(dets))
-    offs = np.concatenate(([0], np.cumsum(sizes)[:-1]))
-    z = np.concatenate(dets)[offs[m] + assign[m, n]]
-    k = m * assign.shape[1] + n
+    N = assign.shape[1]
     rows = np.stack([2 * k, 2 * k + 1], axis=1).ravel()
-    return rows, z.ravel(), np.stack([m, n], axis=1)
+    return rows, z, np.stack([k // N, k % N], axis=1)
+
+
+def chosen_pairs(assign: np.ndarray, dets: list):
+    """Chosen pairs of an assignment (M, N) as camera-major pair indices k = m N + n (K,) and
+    their detections z (2K,) pixels (u, v interleaved)."""
+    flat = assign.ravel()
+    k = np.flatnonzero(flat >= 0)
+    if k.size == 0:
+        return k, np.zeros(0)
+    offs = np.cumsum([0] + [len(d) for d in dets[:-1]])
+    z = np.concatenate(dets)[offs[k // assign.shape[1]] + flat[k]]
+    return k, z.ravel()
 
 
 def pair_nis(d: np.ndarray, S: np.ndarray) -> np.ndarray:
@@ -189,8 +200,9 @@ class EKFStage(Stage):
     def update(self, hyps, dets, uv, S):
         """Update with the best hypothesis; returns (assign (M, N), mean pair NIS)."""
         assign = hyps[0].assign if hyps else np.full((self.M, self.N), -1)
-        rows, z, _ = frame_pairs(assign, dets)
-        self.ekf.update(z, self._y[rows], self._H[rows], self.r_var)
+        k, z = chosen_pairs(assign, dets)
+        self.ekf.update(z, self._y.reshape(-1, 2)[k].ravel(),
+                        self._H.reshape(-1, 2, self.nq)[k].reshape(-1, self.nq), self.r_var)
         self._enforce_limits()
         # y^T S^-1 y of the whole update per pair (2 expected), as mean_nis but with the
         # cross-pair correlations of S

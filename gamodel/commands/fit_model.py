@@ -141,4 +141,16 @@ def format_report(module, spec, res, X: np.ndarray, frames: np.ndarray) -> str:
     lines.append(f"{'parameter':<24}{'yaml':>9}{'fitted':>9}{'change mm':>11}")
     for name, old, new in zip(module.PARAM_NAMES, module.DEFAULT_PARAMS, res.p):
         lines.append(f"{name:<24}{old:>9.4f}{new:>9.4f}{(new - old) * 1e3:>11.1f}")
+    lines.append(_held_line(module))
     return "\n".join(lines)
+
+
+def _held_line(module) -> str:
+    """Which parameter directions were held at their YAML values (gamodel.fit.unobservable_params)."""
+    from gamodel import fit
+    V = fit.unobservable_params(module)
+    if not V.shape[1]:
+        return "every parameter is observable from the markers"
+    main = sorted({module.PARAM_NAMES[int(np.argmax(np.abs(v)))] for v in V.T})
+    return (f"held at the YAML values: {V.shape[1]} parameter direction(s) the markers cannot "
+            f"determine (mainly {', '.join(main)})")

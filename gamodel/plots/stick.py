@@ -87,10 +87,23 @@ def _spread_step(data, frames) -> float:
     return round(max(0.4, 1.1 * width), 1)
 
 
-def stick_figure(data, path, n_poses: int = 8, window=None, elev: float = 18.0, azim: float = -65.0):
+def _travel_azimuth(data, frames) -> float:
+    """View azimuth (deg) that shows the main horizontal direction of travel left to right."""
+    c = np.nanmean(data.est[frames], axis=1)[:, :2]
+    c = c[np.isfinite(c).all(axis=1)] - np.nanmean(c, axis=0)
+    if len(c) < 2 or not np.abs(c).max() > 1e-6:
+        return -65.0
+    d = np.linalg.svd(c, full_matrices=False)[2][0]
+    theta = np.degrees(np.arctan2(d[1], d[0]))
+    theta = theta - 180.0 if theta > 90.0 else theta + 180.0 if theta < -90.0 else theta
+    return float(theta - 65.0)
+
+
+def stick_figure(data, path, n_poses: int = 8, window=None, elev: float = 18.0, azim=None):
     """Tracked stick figure at ``n_poses`` regular times in ``window`` = (start, stop) s, grey to
     black; truth faint behind. Default window: the whole run, or for a subject that stays in
-    place (golf, tap dance) its first 2 s, the poses set side by side along x (a film strip)."""
+    place (golf, tap dance) its first 2 s, the poses set side by side along x (a film strip).
+    ``azim`` (deg): view azimuth; default: the direction of travel runs left to right."""
     if n_poses < 1:
         raise InputError(f"must be >= 1 (got {n_poses})", key="n_poses")
     frames = _pose_frames(data, n_poses, window)
@@ -112,6 +125,8 @@ def stick_figure(data, path, n_poses: int = 8, window=None, elev: float = 18.0, 
         _draw_pose(ax, rods + shift, data.est[k] + shift, shade, 2.0, 1.0, colours)
         pts += [rods.reshape(-1, 3) + shift, data.est[k] + shift]
     _equal_axes(ax, np.concatenate(pts))
+    if azim is None:
+        azim = -65.0 if step else _travel_azimuth(data, frames)
     ax.view_init(elev=elev, azim=azim)
     _pose_legend(fig, data, frames, shades)
     every = (frames[1] - frames[0]) / data.fps if len(frames) > 1 else 0.0

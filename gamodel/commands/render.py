@@ -9,6 +9,7 @@ import sys
 import time
 from pathlib import Path
 
+from gamodel.commands.flags import add_detection_flags
 from gamodel.errors import InputError
 
 
@@ -35,15 +36,7 @@ def add_parser(subparsers) -> None:
                    "(default: what the file says, else z); y-up is turned Z-up")
     p.add_argument("--rotate-z", type=float, default=0.0, help="then rotate about Z, degrees")
     p.add_argument("--shift", default="0,0,0", help="then shift X,Y,Z metres (default 0,0,0; write --shift=-1,0,0 for a negative X)")
-    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
-    p.add_argument("--noise", type=float, default=0.5, help="pixel noise sigma, px (default 0.5)")
-    p.add_argument("--pd", type=float, default=0.95, help="detection probability P_D0 (default 0.95)")
-    p.add_argument("--false-alarms", type=float, default=1.0,
-                   help="mean false alarms per camera per frame (Poisson, default 1)")
-    p.add_argument("--reflections", type=int, default=0, help="persistent reflections per camera")
-    p.add_argument("--merge-px", type=float, default=2.0, help="merge detections closer than this, px")
-    p.add_argument("--no-occlusion", action="store_true", help="do not hide markers behind capsules")
-    p.add_argument("--quiet", action="store_true", help="print nothing on success")
+    add_detection_flags(p, "do not hide markers behind capsules")
     p.set_defaults(run=run)
 
 

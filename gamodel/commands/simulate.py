@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
+from gamodel.commands.flags import add_detection_flags
 from gamodel.errors import InputError
 
 
@@ -30,15 +31,7 @@ def add_parser(subparsers) -> None:
     length.add_argument("--frames", type=int, default=None, help="number of frames")
     length.add_argument("--duration", type=float, default=None, help="seconds (default 20)")
     p.add_argument("--fps", type=float, default=60.0, help="frames per second (default 60)")
-    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
-    p.add_argument("--noise", type=float, default=0.5, help="pixel noise sigma, px (default 0.5)")
-    p.add_argument("--pd", type=float, default=0.95, help="detection probability P_D0 (default 0.95)")
-    p.add_argument("--false-alarms", type=float, default=1.0,
-                   help="mean false alarms per camera per frame (Poisson, default 1)")
-    p.add_argument("--reflections", type=int, default=0, help="persistent reflections per camera (default 0)")
-    p.add_argument("--merge-px", type=float, default=2.0, help="merge detections closer than this, px (default 2)")
-    p.add_argument("--no-occlusion", action="store_true", help="do not hide markers behind the body")
-    p.add_argument("--quiet", action="store_true", help="print nothing on success")
+    add_detection_flags(p, "do not hide markers behind the body")
     p.set_defaults(run=run)
 
 

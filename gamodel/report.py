@@ -32,6 +32,7 @@ img { max-width: 100%; border: 1px solid #eee; }
 <h1>$title</h1>
 $notes
 <h2>Metrics</h2>
+$headline
 $metrics
 <h2>Settings</h2>
 $settings
@@ -58,9 +59,9 @@ def format_value(value) -> str:
     return str(value)
 
 
-def _flatten(doc: dict, prefix: str = "") -> list:
+def _flatten(doc: dict, prefix: str = "", ordered: bool = False) -> list:
     rows = []
-    for key in sorted(doc):
+    for key in (doc if ordered else sorted(doc)):
         value = doc[key]
         name = f"{prefix}{key}"
         if isinstance(value, dict) and value and all(not isinstance(v, dict) for v in value.values()) \
@@ -73,13 +74,14 @@ def _flatten(doc: dict, prefix: str = "") -> list:
     return rows
 
 
-def table(doc: dict, units: dict | None = None) -> str:
-    """Two-column HTML table of a (nested) dict, keys sorted; ``units`` name -> suffix."""
+def table(doc: dict, units: dict | None = None, ordered: bool = False) -> str:
+    """Two-column HTML table of a (nested) dict, keys sorted (or in their order when
+    ``ordered``); ``units`` name -> suffix."""
     if not doc:
         return '<p class="note">(none)</p>'
     units = units or {}
     cells = []
-    for name, value in _flatten(doc):
+    for name, value in _flatten(doc, ordered=ordered):
         unit = units.get(name, "")
         cls = ' class="num"' if isinstance(value, (int, float)) and not isinstance(value, bool) else ""
         text = format_value(value) + (f" {unit}" if unit and value is not None else "")
@@ -108,8 +110,9 @@ def _figure(path: Path, caption: str) -> str:
             f'<img alt="{html.escape(path.name)}" src="data:image/png;base64,{data}"></figure>')
 
 
-def render(title: str, settings: dict, metrics: dict, figures=(), notes=()) -> str:
-    """The page as text. figures: (path, caption) pairs of PNG files; notes: lines of text."""
+def render(title: str, settings: dict, metrics: dict, figures=(), notes=(), headline=None) -> str:
+    """The page as text. figures: (path, caption) pairs of PNG files; notes: lines of text;
+    headline: the main metrics (label -> text, shown first, in order), e.g. :func:`headline`."""
     figs = []
     for path, caption in figures:
         path = Path(path)
@@ -117,14 +120,16 @@ def render(title: str, settings: dict, metrics: dict, figures=(), notes=()) -> s
             raise InputError("figure not found", file=str(path))
         figs.append(_figure(path, caption))
     note = "\n".join(f'<p class="note">{html.escape(n)}</p>' for n in notes)
-    return _PAGE.substitute(title=html.escape(title), notes=note, metrics=table(metrics),
+    main = table(headline, ordered=True) + "\n<h3>All metrics</h3>\n" if headline else ""
+    return _PAGE.substitute(title=html.escape(title), notes=note, headline=main, metrics=table(metrics),
                             settings=table(settings), figures="\n".join(figs) or "<p>(none)</p>")
 
 
-def write_report(path, title: str, settings: dict, metrics: dict, figures=(), notes=()) -> Path:
+def write_report(path, title: str, settings: dict, metrics: dict, figures=(), notes=(),
+                 headline=None) -> Path:
     """Write report.html atomically (see :func:`render`); returns the path."""
     from gamodel import io
-    text = render(title, settings, metrics, figures, notes)
+    text = render(title, settings, metrics, figures, notes, headline)
     with io.atomic_write(path) as fh:
         fh.write(text)
     return Path(path)

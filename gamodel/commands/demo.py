@@ -101,8 +101,8 @@ def draw(folder: Path, case, tracker, result, metrics: dict, sett: dict) -> Path
     paths = plots.plot_run(data, folder / "figures")
     figs = [(p, plots.figure_title(p.name)) for p in paths]
     title = f"gamodel demo: {case.motion} ({case.model}), {len(case.cams)} cameras, {sett['filter'].upper()}"
-    return report.write_report(folder / "report.html", title, sett, report.headline(metrics) | {"all": metrics},
-                               figs, notes=_notes(case, metrics, sett))
+    return report.write_report(folder / "report.html", title, sett, metrics, figs,
+                               notes=_notes(case, metrics, sett), headline=report.headline(metrics))
 
 
 def _notes(case, metrics: dict, sett: dict) -> list:

@@ -56,9 +56,9 @@ def write_html(folder: Path, data, paths, title: str) -> Path:
     from gamodel.plots import figure_title
     from gamodel.report import headline, write_report
     metrics = dict(data.metrics)
-    shown = (headline(metrics) | {"all": metrics}) if metrics else {}
     figs = [(p, figure_title(p.name)) for p in paths]
-    return write_report(folder / "report.html", title, data.report.get("settings") or {}, shown, figs)
+    return write_report(folder / "report.html", title, data.report.get("settings") or {}, metrics, figs,
+                        headline=headline(metrics) if metrics else None)
 
 
 def run(args) -> int:

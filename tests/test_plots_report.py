@@ -1,0 +1,42 @@
+"""report.html: escaped, self-contained, ordered headline, deterministic, bad figures refused."""
+
+from __future__ import annotations
+
+import base64
+
+import pytest
+
+from gamodel.errors import InputError
+from gamodel.report import format_value, render, write_report
+
+PNG = base64.b64decode("iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8z8BQDwAEhQGAhKmMIQAAAABJRU5ErkJggg==")
+
+
+def test_render_escapes_and_embeds(tmp_path):
+    fig = tmp_path / "a.png"
+    fig.write_bytes(PNG)
+    page = render("<script>x</script>", {"model": "two<legs"}, {"rmse_mm": 2.345678},
+                  [(fig, "caption & more")], notes=["a < b"], headline={"z first": "1", "a second": "2"})
+    assert "<script>" not in page and "&lt;script&gt;" in page and "two&lt;legs" in page
+    assert "caption &amp; more" in page and "a &lt; b" in page
+    assert page.count("data:image/png;base64,") == 1 and base64.b64encode(PNG).decode() in page
+    assert page.index("z first") < page.index("a second") < page.index("rmse_mm")
+    assert ">2.346<" in page
+
+
+def test_write_report_deterministic_and_refuses_missing_figure(tmp_path):
+    a, b = tmp_path / "a.html", tmp_path / "b.html"
+    doc = {"b": [1, 2.5, None], "a": {"x": True, "y": float("nan")}}
+    write_report(a, "t", doc, doc)
+    write_report(b, "t", dict(reversed(doc.items())), doc)
+    assert a.read_bytes() == b.read_bytes()
+    with pytest.raises(InputError, match="figure not found"):
+        write_report(tmp_path / "c.html", "t", {}, {}, [(tmp_path / "missing.png", "x")])
+    assert not (tmp_path / "c.html").exists()
+
+
+@pytest.mark.parametrize("value, text", [(None, "-"), (True, "true"), (3, "3"), (0.000123456, "0.0001235"),
+                                         (float("inf"), "-"), (list(range(14)), "[0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, ...]"),
+                                         ({"b": 1, "a": 2.0}, "a: 2; b: 1")])
+def test_format_value(value, text):
+    assert format_value(value) == text

@@ -196,3 +196,21 @@ def test_plot_command(run_dirs, tmp_path, capsys):
     assert main(["plot", str(run), "--out", str(tmp_path / "f2"), "--frame", "9999"]) == 2
     assert "--frame" in capsys.readouterr().err
     assert not (tmp_path / "f2").exists()
+
+
+def test_plot_finds_inputs_through_report_settings(run_dirs, tmp_path, capsys):
+    """A gamodel track folder alone: calib and detections come from report.json's paths."""
+    import json
+    import shutil
+    from gamodel.cli import main
+    run, truth = run_dirs
+    alone = tmp_path / "alone"
+    shutil.copytree(run, alone)
+    rep = json.loads((alone / "report.json").read_text())
+    rep["settings"].update(calib=str(truth / "calib.toml"), detections=str(truth / "detections.csv"))
+    (alone / "report.json").write_text(json.dumps(rep))
+    assert main(["plot", str(alone), "--no-report"]) == 0
+    err = capsys.readouterr().err
+    assert "no truth.csv" in err and "per-camera" not in err and "particle" not in err
+    names = {p.name for p in (alone / "figures").iterdir()}
+    assert "camera_cam_1.png" in names and "error.png" not in names and "report.html" not in names

@@ -61,6 +61,18 @@ def write_html(folder: Path, data, paths, title: str) -> Path:
                         headline=headline(metrics) if metrics else None)
 
 
+def skipped(data) -> list:
+    """Why figures were left out (missing inputs), one line each."""
+    out = []
+    if data.truth is None:
+        out.append("no truth.csv (pass --truth DIR): error.png skipped, no truth drawn")
+    if data.cams is None or data.detections is None:
+        out.append("no calib.toml / detections.csv (RUN_DIR, --truth, or report.json's paths): per-camera and P_D figures skipped")
+    if not data.samples and (data.report.get("settings") or {}).get("filter") == "pf":
+        out.append("no particle samples (samples.npz): pf_samples.png skipped")
+    return out
+
+
 def run(args) -> int:
     from gamodel import io
     from gamodel.plots import load_run, plot_run
@@ -74,5 +86,7 @@ def run(args) -> int:
         if not args.no_report:
             write_html(tmp, data, paths, f"gamodel run {args.run_dir.name}")
     if not args.quiet:
+        for note in skipped(data):
+            print(f"gamodel plot: {note}", file=sys.stderr)
         print(f"wrote {len(paths)} figures to {out}: {', '.join(p.name for p in paths)}", file=sys.stderr)
     return 0

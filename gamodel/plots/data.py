@@ -146,7 +146,9 @@ def _truth_labels(assoc, det, names: tuple) -> list:
 
 
 def load_run(run_dir, truth_dir=None) -> RunData:
-    """Read a run folder (and its truth folder, if any) into a :class:`RunData`."""
+    """Read a run folder (and its truth folder, if any) into a :class:`RunData`. The
+    calibration and detections are looked for in both folders, then at the paths report.json's
+    settings name (where gamodel track read them)."""
     from gamodel import io
     from gamodel import model as loader
     run_dir = Path(run_dir)
@@ -188,10 +190,21 @@ def _load_state(data: RunData, path: Path, io) -> None:
         data.qdot = _aligned(table.frames, rates, data.frames)
 
 
+def _setting_path(data: RunData, key: str, run_dir: Path):
+    """A file named in report.json's settings (as given to gamodel track), if it still exists."""
+    value = (data.report.get("settings") or {}).get(key)
+    if not isinstance(value, str) or not value:
+        return None
+    for path in (Path(value), run_dir / value):
+        if path.is_file():
+            return path
+    return None
+
+
 def _load_inputs(data: RunData, folders, io, run_dir: Path) -> None:
     from gamodel.camera import load_calibration
-    calib = _first(folders, "calib.toml")
-    det_path = _first(folders, "detections.csv")
+    calib = _first(folders, "calib.toml") or _setting_path(data, "calib", run_dir)
+    det_path = _first(folders, "detections.csv") or _setting_path(data, "detections", run_dir)
     if calib is not None:
         data.cams = load_calibration(calib)
     if det_path is not None and data.cams is not None:

@@ -108,16 +108,17 @@ def _merge(tot, bits, det, n):
         idx = np.argsort(tot, axis=1, kind="stable")[:, :k]
     cs = tot[r, idx]                                                      # (N, k) sorted
     if n == 1:
-        active, combos = np.zeros(0, dtype=int), np.zeros((1, 0), dtype=int)
-    else:
-        delta = cs[:, 1:] - cs[:, :1]
-        fin = delta[delta < np.inf]
-        if fin.size < n - 1:
+        active, combos = [], np.zeros((1, 0), dtype=int)
+    else:  # the rule of murty.merge_sums, on Python floats (N x k is tiny)
+        rows = cs.tolist()
+        excess = [[x - row[0] for x in row[1:]] for row in rows]
+        fin = sorted(d for ex in excess for d in ex if d < np.inf)
+        if len(fin) < n - 1:
             return None
-        thr = np.partition(fin, n - 2)[n - 2]
-        cnt = (delta <= thr).sum(axis=1)
-        active = np.flatnonzero(cnt)
-        combos = _combos(tuple((cnt[active] + 1).tolist()))
+        thr = fin[n - 2]
+        cnt = [sum(d <= thr for d in ex) for ex in excess]
+        active = [i for i, c in enumerate(cnt) if c]
+        combos = _combos(tuple(cnt[i] + 1 for i in active))
         if combos is None:
             return None
     const = float(cs[:, 0].sum() - cs[active, 0].sum())

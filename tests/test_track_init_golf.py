@@ -30,3 +30,14 @@ def test_auto_started_golf_tracks_the_swing():
     err = np.linalg.norm(marker_positions(case.module, res) - case.markers_true, axis=-1)
     assert np.isfinite(err).all()
     assert np.sqrt(np.mean(err ** 2)) * 1e3 < 5.0  # mm; before the fix 180 mm (lost in the downswing)
+
+
+def test_marker_seen_by_one_camera_gets_its_other_views():
+    # seed 1, frame 600 (the grip): l_hand is seen by one camera in the richest frame, so it is
+    # free along that camera's ray and its other view lay outside the 6 px gate; the 3D candidate
+    # point sharing its detection supplies that view (before: l_hand 171 mm off)
+    case = simulate_case("golf", frames=612, seed=1)  # the draws depend on the take length
+    m = case.module
+    res = initialise(m, case.cams, case.detections[600:610], case.fps, fit_lengths=True)
+    err = np.linalg.norm(m.markers(res.q, res.p) - case.markers_true[600 + res.frame_offset], axis=1)
+    assert err.max() < 0.01, err

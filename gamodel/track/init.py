@@ -276,9 +276,34 @@ def _velocity(Q: np.ndarray, fps: float, t0: int) -> np.ndarray:
     return coef[-2]
 
 
-def _window_fit(module, cams, window, Q, p, fit_lengths, s: InitSettings):
-    """Joint 2D fit of all window frames (shared p when fit_lengths). Returns FitResult, obs."""
-    obs = [associate(module, cams, q, p, d, s.gate_px)[0] for q, d in zip(Q, window)]
+def _other_views(obs, labels, rows, dets):
+    """obs of one frame plus the unlabelled views of each 3D candidate point (rows (P, M)
+    detection indices) whose labelled views all name one marker seen in fewer than two cameras:
+    such a marker is free along its one camera's ray, so its other views can lie far outside the
+    tight gate (a hand seen in one camera came back 17 cm off along the ray)."""
+    pairs, uv = [obs.pairs], [obs.uv]
+    n_cams = np.bincount(obs.pairs[:, 1], minlength=1) if len(obs.pairs) else np.zeros(1, int)
+    for row in rows:
+        views = [(m, d) for m, d in enumerate(row) if d >= 0]
+        names = {int(labels[m][d]) for m, d in views if labels[m][d] >= 0}
+        if len(names) != 1:
+            continue
+        k = names.pop()
+        new = [(m, d) for m, d in views if labels[m][d] < 0]
+        if new and (n_cams[k] if k < len(n_cams) else 0) < 2:
+            pairs.append(np.array([(m, k) for m, _ in new], int))
+            uv.append(np.array([dets[m][d] for m, d in new], float))
+    return fit.Observations(np.concatenate(pairs).reshape(-1, 2), np.concatenate(uv).reshape(-1, 2))
+
+
+def _window_fit(module, cams, window, Q, p, fit_lengths, s: InitSettings, rows=None):
+    """Joint 2D fit of all window frames (shared p when fit_lengths), on the gated associations
+    completed by :func:`_other_views` (rows: per frame the candidate points' detection rows).
+    Returns FitResult, obs."""
+    obs = []
+    for t, (q, d) in enumerate(zip(Q, window)):
+        o, labels = associate(module, cams, q, p, d, s.gate_px)
+        obs.append(o if rows is None else _other_views(o, labels, rows[t], d))
     res = fit.fit_2d(module, cams, obs, Q, p, fit_params=fit_lengths, loss="soft_l1",
                      solver="lm", max_nfev=20, prior_sigma=s.prior_sigma, smooth_sigma=s.smooth,
                      pose_sigma=s.pose_sigma)
@@ -335,16 +360,16 @@ def initialise(module, cams, detections_window, fps: float, fit_lengths: bool = 
         errors = []
         for r in order[:tries]:
             try:
-                return _from_reference(module, cams, window, fps, r, pts[r][0], p0, fit_lengths, s)
+                return _from_reference(module, cams, window, fps, r, pts, p0, fit_lengths, s)
             except InitFailed as err:
                 errors.append(f"frame {r}: {err}")
     raise InitFailed("; ".join(errors))
 
 
-def _from_reference(module, cams, window, fps, r, X_points, p0, fit_lengths, s):
-    q_r, p, assign, _ = label_frame(module, X_points, p0, fit_lengths, s)
+def _from_reference(module, cams, window, fps, r, pts, p0, fit_lengths, s):
+    q_r, p, assign, _ = label_frame(module, pts[r][0], p0, fit_lengths, s)
     Q = _propagate(module, cams, window, r, q_r, p, s)
-    res, obs = _window_fit(module, cams, window, Q, p, fit_lengths, s)
+    res, obs = _window_fit(module, cams, window, Q, p, fit_lengths, s, [v for _, v, _ in pts])
     counts = [len(np.unique(o.pairs[:, 1])) if len(o.pairs) else 0 for o in obs]
     rms = _inlier_rms(res, s.gate_px)
     need = _min_markers(module, s)

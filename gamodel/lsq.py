@@ -1,4 +1,4 @@
-"""Least-squares machinery shared by :mod:`gamodel.fit` and the start-up (:mod:`gamodel.track.init`).
+"""Least-squares machinery shared by :mod:`gamodel.fit` and the start-up (gamodel.track.init).
 
 - :func:`solve_lm`: a projected Levenberg-Marquardt (dense or sparse normal equations, soft_l1 by
   IRLS, variables held at a bound frozen), with :func:`arrow_solve` for the block-arrow systems of

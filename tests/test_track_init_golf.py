@@ -29,7 +29,7 @@ def test_auto_started_golf_tracks_the_swing():
     res = tr.run(case.detections)
     err = np.linalg.norm(marker_positions(case.module, res) - case.markers_true, axis=-1)
     assert np.isfinite(err).all()
-    assert np.sqrt(np.mean(err ** 2)) * 1e3 < 5.0  # mm; before the fix 180 mm (lost in the downswing)
+    assert np.sqrt(np.mean(err ** 2)) * 1e3 < 5.0  # mm; before the fix 180 mm (lost in the swing)
 
 
 def test_marker_seen_by_one_camera_gets_its_other_views():
@@ -39,5 +39,6 @@ def test_marker_seen_by_one_camera_gets_its_other_views():
     case = simulate_case("golf", frames=612, seed=1)  # the draws depend on the take length
     m = case.module
     res = initialise(m, case.cams, case.detections[600:610], case.fps, fit_lengths=True)
-    err = np.linalg.norm(m.markers(res.q, res.p) - case.markers_true[600 + res.frame_offset], axis=1)
+    X_true = case.markers_true[600 + res.frame_offset]
+    err = np.linalg.norm(m.markers(res.q, res.p) - X_true, axis=1)
     assert err.max() < 0.01, err

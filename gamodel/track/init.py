@@ -293,7 +293,8 @@ def _other_views(obs, labels, rows, dets):
         if new and (n_cams[k] if k < len(n_cams) else 0) < 2:
             pairs.append(np.array([(m, k) for m, _ in new], int))
             uv.append(np.array([dets[m][d] for m, d in new], float))
-    return fit.Observations(np.concatenate(pairs).reshape(-1, 2), np.concatenate(uv).reshape(-1, 2))
+    return fit.Observations(np.concatenate(pairs).reshape(-1, 2),
+                            np.concatenate(uv).reshape(-1, 2))
 
 
 def _window_fit(module, cams, window, Q, p, fit_lengths, s: InitSettings, rows=None):

@@ -254,7 +254,7 @@ class Associator:
 
     def _pd(self, pd, valid):
         pd = np.full(valid.shape, self.pd0) if pd is None else np.asarray(pd, dtype=float)
-        return np.where(valid, np.clip(pd, 1e-4, 1.0 - 1e-6), 0.0)
+        return np.where(valid, np.minimum(np.maximum(pd, 1e-4), 1.0 - 1e-6), 0.0)
 
     def _costs(self, fp, pd, image_sizes):
         """Pair costs (P,) and miss costs (M, N)."""

@@ -83,9 +83,11 @@ def _closest_fast(cam_centres, markers, rod_a, rod_b):
         return None
     s = np.minimum(np.maximum((b * f - c * e) / denom, 0.0), 1.0)
     t = (b * s + f) / e
-    s_lo = np.minimum(np.maximum(-c / a, 0.0), 1.0)                      # t clamped to 0
-    s_hi = np.minimum(np.maximum((b - c) / a, 0.0), 1.0)                 # t clamped to 1
-    s = np.where(t < 0.0, s_lo, np.where(t > 1.0, s_hi, s))
+    hi = t > 1.0
+    out = hi | (t < 0.0)
+    if out.any():  # t clamped to 1: s = (b - c) / a, to 0: s = -c / a, clamped
+        s_out = np.minimum(np.maximum((np.where(hi, b, 0.0) - c) / a, 0.0), 1.0)
+        s = np.where(out, s_out, s)
     t = np.minimum(np.maximum(t, 0.0), 1.0)
     gap = s[..., None] * d1[:, :, None] - t[..., None] * d2
     gap += r[:, None]

@@ -200,8 +200,9 @@ class Tracker:
         tm["association"] += t3 - t2
         tm["update"] += t4 - t3
         for key, val in (getattr(self.associator, "last_timings", None) or {}).items():
-            if not key.startswith("n_"):
-                tm["assoc." + key] = tm.get("assoc." + key, 0.0) + float(val)
+            if key[:2] != "n_":
+                name = "assoc." + key
+                tm[name] = tm.get(name, 0.0) + float(val)
 
     @property
     def _centres(self) -> np.ndarray:

@@ -286,22 +286,28 @@ def test_n_best_lists_are_prefixes(n_best):
 
 @pytest.mark.parametrize("distort", [False, True])
 def test_fast_path_equals_general_path(distort):
-    """Frames without coupling take assoc_fast; it must give the general path's hypotheses."""
+    """Frames with at most one candidate per camera and marker take assoc_fast (independent or
+    coupled); it must give the general path's hypotheses."""
     rng = np.random.default_rng(11)
     cams = _rig(distort)
-    fast_frames = 0
+    fast_frames = coupled_frames = 0
     for trial in range(40):
-        dets, _, uv_pred, S = _scene(rng, cams, _body(rng), miss_p=0.2, fa_rate=2.0)
+        X = _body(rng)
+        if trial % 2:  # a close pair: shared gated detections (the coupled fast path)
+            X[1] = X[0] + rng.normal(0, 0.006, 3)
+        dets, _, uv_pred, S = _scene(rng, cams, X, miss_p=0.2, fa_rate=2.0)
         pd = rng.uniform(0.3, 0.99, size=uv_pred.shape[:2])
         for n_best in (1, 3, 5, 12):
             kw = dict(n_best=n_best, use_pr=trial % 4 != 3)
             fast = Associator(**kw)
             got = _run(fast, cams, dets, uv_pred, S, pd)
             ref = _run(Associator(fast=False, **kw), cams, dets, uv_pred, S, pd)
-            fast_frames += fast.last_timings["merge"] == 0.0 and fast.last_timings["n_coupled"] == 0
+            on_fast = fast.last_timings["merge"] == 0.0
+            fast_frames += on_fast and fast.last_timings["n_coupled"] == 0
+            coupled_frames += on_fast and fast.last_timings["n_coupled"] > 0
             assert len(got) == len(ref)
             for g, r in zip(got, ref):
                 np.testing.assert_array_equal(g.assign, r.assign)
                 assert g.log_score == pytest.approx(r.log_score, rel=1e-12, abs=1e-9)
                 assert g.prob == pytest.approx(r.prob, rel=1e-9, abs=1e-12)
-    assert fast_frames > 40
+    assert fast_frames > 20 and coupled_frames >= 4, (fast_frames, coupled_frames)

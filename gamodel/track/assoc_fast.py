@@ -24,12 +24,16 @@ MAX_ENUM = 4096  # joint hypotheses enumerated in the merge; above: the general 
 _BITS: dict = {}
 
 
-def applies(grid, M: int, max_combinations: int) -> bool:
-    """Whether the frame on this :class:`gamodel.track.gating.DenseGrid` takes the fast path."""
+def applies(grid, M: int, max_combinations: int):
+    """Which fast path the frame on this :class:`gamodel.track.gating.DenseGrid` takes: None
+    (the general path), "independent" (nothing coupled) or "coupled" (at most one candidate
+    per camera and marker, but some detection gated by two markers)."""
     ins = grid.inside
     if ins.shape[2] == 0 or ins.shape[1] == 0 or 2 ** M > max_combinations:
-        return False
-    return ins.sum(axis=2).max() <= 1 and ins.sum(axis=1).max() <= 1
+        return None
+    if ins.sum(axis=2).max() > 1:
+        return None
+    return "independent" if ins.sum(axis=1).max() <= 1 else "coupled"
 
 
 def _bits(M: int):
@@ -55,9 +59,11 @@ def _combos(sizes: tuple):
     return _COMBOS[sizes]
 
 
-def associate(assoc, grid, pd, valid, cams_packed, image_sizes):
+def associate(assoc, grid, pd, valid, cams_packed, image_sizes, mode="independent"):
     """The n best joint hypotheses (as ``Associator.associate``) or None when the merge would
-    need the general machinery (fewer finite alternatives than n - 1, or too many ties)."""
+    need the general machinery (fewer finite alternatives than n - 1, or too many ties).
+    mode "coupled" (see :func:`applies`): the tables are built here, the coupled groups and
+    the merge are the general path's (``Associator._coupled_part``, ``_assemble``)."""
     M, N = valid.shape
     ins = grid.inside
     has = ins.any(axis=2)                                                 # (M, N)
@@ -73,7 +79,26 @@ def associate(assoc, grid, pd, valid, cams_packed, image_sizes):
     tot = cost[np.arange(M)[:, None], :, dig].sum(axis=0)                 # (2^M, N)
     if assoc.use_pr and M > 1:
         _add_pr(assoc, tot, grid, det, has, views, bits, cams_packed)
+    if mode == "coupled":
+        return _coupled(assoc, grid, tot.T, bits, det, has)
     return _merge(tot.T, bits, det, assoc.n_best)
+
+
+def _coupled(assoc, grid, tot, bits, det, has):
+    """The general path's groups and merge on the tables tot (N, T) (one candidate per camera
+    and marker, so the tuples are bits (T, M) of the candidates det (M, N))."""
+    M, N = det.shape
+    markers, coupled, _ = assoc._split(grid.pairs(), has.astype(int), M, N)
+    tot = tot[markers]
+    tup = np.where(bits[None], det.T[markers, None, :], -1)              # (n, T, M)
+    in_group = np.zeros(markers.size, dtype=bool)
+    parts = []
+    for g in coupled:
+        in_group[g] = True
+        parts.append(assoc._coupled_part(tot[g], tup[g], markers[g]))
+    table = assoc._lone_lists(tot[~in_group], tup[~in_group])
+    assoc._n_coupled = len(coupled)
+    return assoc._assemble(markers[~in_group], table, parts, M, N)
 
 
 def _add_pr(assoc, tot, grid, det, has, views, bits, cams_packed):

@@ -206,15 +206,17 @@ class Associator:
         M, N = valid.shape
         uv_pred, S = np.asarray(uv_pred, float), np.asarray(S, float)
         grid = dense_grid(uv_pred, S, detections, self.gate_prob, valid)
-        if self.fast and self.tables and grid is not None and \
-                assoc_fast.applies(grid, M, self.max_combinations):
+        mode = assoc_fast.applies(grid, M, self.max_combinations) if \
+            self.fast and self.tables and grid is not None else None
+        if mode is not None:
             t1 = time.perf_counter()
-            out = assoc_fast.associate(self, grid, pd, valid, cams_packed, image_sizes)
+            self._n_coupled = 0
+            out = assoc_fast.associate(self, grid, pd, valid, cams_packed, image_sizes, mode)
             if out is not None:
                 t2 = time.perf_counter()
                 self.last_timings = {"gate": t1 - t0, "independent": t2 - t1, "kbest": 0.0,
                                      "merge": 0.0, "combine": t2 - t1, "total": t2 - t0,
-                                     "n_coupled": 0, "n_blocks": 0}
+                                     "n_coupled": self._n_coupled, "n_blocks": 0}
                 return out
         fp = grid.pairs() if grid is not None else gate_pairs(uv_pred, S, detections,
                                                               self.gate_prob, valid)

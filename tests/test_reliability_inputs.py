@@ -215,3 +215,63 @@ def test_simulate_rejects_a_camera_that_sees_nothing(tmp_path, capsys, take):
     out = tmp_path / "sim"
     code, err = run(capsys, "simulate", "walking", "--duration", "0.5", "--calib", calib, "--out", out)
     assert_clean_failure(code, err, out, "calib.toml", "cam_2", "sees none")
+
+
+# ------------------------------------------------------------------ recordings (gamodel render)
+
+@pytest.fixture(scope="module")
+def recording_files(tmp_path_factory):
+    """A small synthetic walk-like recording written as C3D and TRC (no shared data needed)."""
+    import numpy as np
+
+    from gamodel.recording import Recording, write_c3d, write_trc
+
+    folder = tmp_path_factory.mktemp("rec")
+    t = np.arange(60) / 60.0
+    base = np.array([[0.0, 0.1, 0.9], [0.0, 0.1, 0.5], [0.0, 0.1, 0.1]])
+    pts = base[None] + np.stack([0.3 * t, 0 * t, 0.02 * np.sin(6 * t)], -1)[:, None]
+    rec = Recording(("HIP", "KNE", "ANK"), pts, 60.0)
+    write_c3d(folder / "walk.c3d", rec)
+    write_trc(folder / "walk.trc", rec)
+    return folder
+
+
+def _render(capsys, path, out, *extra):
+    return run(capsys, "render", path, "--markers", "HIP,KNE,ANK", "--ring", 3, "--out", out, *extra)
+
+
+def test_render_accepts_the_good_recordings(tmp_path, capsys, recording_files):
+    for name in ("walk.c3d", "walk.trc"):
+        code, err = _render(capsys, recording_files / name, tmp_path / name)
+        assert code == 0, err
+        assert (tmp_path / name / "detections.csv").is_file()
+
+
+@pytest.mark.parametrize("name", ["walk.c3d", "walk.trc"])
+def test_render_rejects_truncated_recordings(tmp_path, capsys, recording_files, name):
+    raw = (recording_files / name).read_bytes()
+    bad = tmp_path / name
+    bad.write_bytes(raw[: len(raw) // 2])
+    out = tmp_path / "case"
+    code, err = _render(capsys, bad, out)
+    assert_clean_failure(code, err, out, name)
+
+
+def test_render_rejects_unknown_units(tmp_path, capsys, recording_files):
+    text = (recording_files / "walk.trc").read_text()
+    lines = text.splitlines()
+    head = lines[2].split("\t")
+    assert "mm" in head or "m" in head, lines[:3]
+    lines[2] = "\t".join("furlongs" if v in ("mm", "m") else v for v in head)
+    bad = tmp_path / "walk.trc"
+    bad.write_text("\n".join(lines) + "\n")
+    out = tmp_path / "case"
+    code, err = _render(capsys, bad, out)
+    assert_clean_failure(code, err, out, "walk.trc", "furlongs")
+
+
+def test_render_rejects_missing_labels(tmp_path, capsys, recording_files):
+    out = tmp_path / "case"
+    code, err = run(capsys, "render", recording_files / "walk.c3d", "--markers", "HIP,LKNE",
+                    "--ring", 3, "--out", out)
+    assert_clean_failure(code, err, out, "LKNE")

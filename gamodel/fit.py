@@ -79,28 +79,41 @@ def neutral_pose(module) -> np.ndarray:
 # ----------------------------------------------------------------------------- 3D, one frame
 
 
+def half_ranges(module) -> np.ndarray:
+    """(N_STATE,) half of each coordinate's limit range (pi where unlimited), radians."""
+    lo, hi = state_bounds(module)
+    return 0.5 * (np.where(np.isfinite(hi), hi, np.pi) - np.where(np.isfinite(lo), lo, -np.pi))
+
+
 def fit_pose_3d(module, X: np.ndarray, q0: np.ndarray, p=None, loss: str = "linear",
-                f_scale: float = 0.02, max_iter: int = 30):
+                f_scale: float = 0.02, max_iter: int = 30, pose_scale: float | None = None):
     """Fit one pose to labelled 3D markers with p fixed.
 
     X: (N_MARKER, 3) metres, NaN rows unobserved; q0: (N_STATE,) start. Returns (q (N_STATE,),
-    rms metres over the observed markers). Joint limits are bounds.
+    rms metres over the observed markers). Joint limits are bounds. pose_scale (metres; None:
+    off) adds the residuals ``pose_scale * (q - neutral) / half_ranges`` on the angles: a weak
+    pull toward the neutral pose that settles the directions the markers leave free.
     """
     p = np.asarray(module.DEFAULT_PARAMS if p is None else p, dtype=float)
     ok = np.all(np.isfinite(X), axis=1)
     if ok.sum() < 2:
         raise InputError(f"fit_pose_3d needs at least 2 observed markers (got {int(ok.sum())})")
     lo, hi = state_bounds(module)
-    target = X[ok].ravel()
+    target, n_r = X[ok].ravel(), 3 * int(ok.sum())
+    w = np.zeros(module.N_STATE) if pose_scale is None else pose_scale / half_ranges(module)
+    w[:3], q_n = 0.0, neutral_pose(module)
+    rows = np.flatnonzero(w)
 
     def fun(q):
-        return module.markers(q, p)[ok].ravel() - target
+        return np.concatenate([module.markers(q, p)[ok].ravel() - target,
+                               w[rows] * (q[rows] - q_n[rows])])
 
     def jac(q):
-        return module.markers_jacobian(q, p)[ok].reshape(-1, module.N_STATE)
+        J = module.markers_jacobian(q, p)[ok].reshape(-1, module.N_STATE)
+        return np.vstack([J, np.eye(module.N_STATE)[rows] * w[rows, None]])
 
     q, r, _, _ = solve_lm(fun, jac, q0, lo, hi, loss, f_scale, max_iter)
-    return q, float(np.sqrt(np.mean((r ** 2).reshape(-1, 3).sum(1))))
+    return q, float(np.sqrt(np.mean((r[:n_r] ** 2).reshape(-1, 3).sum(1))))
 
 
 def align_origin(module, X: np.ndarray, q: np.ndarray, p=None) -> np.ndarray:

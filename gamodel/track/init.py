@@ -13,7 +13,8 @@ false alarms and misses) and returns the pose, velocity and subject parameters t
    "missing") keeps only those whose every assigned pair respects those bounds -- the rods' lengths
    decide which points can be neighbours, and the difference vectors give the up/down and left/right
    cues the limits imply (:mod:`gamodel.track.labelling`). The best labellings are fitted by least squares (3D, joint limits as
-   bounds); the one explaining most markers with the smallest residual wins.
+   bounds); most markers and the smallest residual win, ties (within noise) go to the pose
+   nearest neutral.
 3. **Window refinement**: the pose is propagated through the window frame by frame (2D association
    by gated assignment of predicted marker images, per-frame 2D fits), then all frames are fitted
    together on the 2D detections with shared subject parameters (``fit_lengths``) and a robust loss
@@ -64,6 +65,9 @@ class InitSettings:
     smooth: float = 0.05            # std of q_t - q_{t-1} in the window fit (m, rad per frame)
     prior_sigma: float = 0.02       # m: prior on p toward the YAML values (weakly seen parts)
     pose_sigma: float | None = 1.0  # rad: prior on the angles toward neutral (free directions)
+    noise_floor: float = 0.005      # m: labelling fits below this residual tie ...
+    plausibility: float = 1.0       # ... and are told apart by the pose (labelling.implausibility)
+    pose_scale: float = 0.005       # m: weight of that pull toward neutral in its 3D refit
     seed: int = 0
 
 
@@ -193,8 +197,8 @@ def _best_labelling(module, X_points, S, p, fit_lengths, s):
     rng, best, best_cost = np.random.default_rng(s.seed), None, np.inf
     for a in S:
         n_miss = int((a < 0).sum())
-        if 9.0 * n_miss >= best_cost:
-            continue
+        if (len(a) - n_miss) * (s.noise_floor / 0.005) ** 2 + 9.0 * n_miss >= best_cost:
+            continue  # the least this labelling can cost
         q, rms = labelling.fit_labelling(module, X_points, a, p, s, rng)
         p_a = p
         if fit_lengths and module.N_PARAM and rms < 3 * s.fit3d_rms:
@@ -202,10 +206,25 @@ def _best_labelling(module, X_points, S, p, fit_lengths, s):
             r = fit.fit_3d(module, Xm, q[None], p, True, sigma=0.002, prior_sigma=s.prior_sigma,
                            solver="lm", max_nfev=20)
             q, p_a, rms = r.Q[0], r.p, r.rms * 1e-3
-        cost = (len(a) - n_miss) * (rms / 0.005) ** 2 + 9.0 * n_miss
-        if rms < s.fit3d_rms and cost < best_cost:
+        if rms >= s.fit3d_rms:
+            continue
+        cost = _labelling_cost(module, X_points, a, q, p_a, rms, s, best_cost)
+        if cost < best_cost:
             best, best_cost = (q, p_a, a, rms), cost
     return best
+
+
+def _labelling_cost(module, X_points, a, q, p, rms, s: InitSettings, bound=np.inf) -> float:
+    """Score of one fitted labelling a: ``n_seen * max(rms, noise_floor)^2 / (5 mm)^2 +
+    9 * n_miss + plausibility * labelling.implausibility``. Residuals below the 3D points'
+    noise do not tell labellings apart, so among those the pose nearer neutral (relative to the
+    joint ranges) wins; a misfit of a few cm still outweighs any pose. The pose term (a refit)
+    is skipped when the rest already reaches ``bound``."""
+    n_miss = int((a < 0).sum())
+    cost = (len(a) - n_miss) * (max(rms, s.noise_floor) / 0.005) ** 2 + 9.0 * n_miss
+    if s.plausibility and cost < bound:
+        cost += s.plausibility * labelling.implausibility(module, X_points, a, q, p, s.pose_scale)
+    return cost
 
 
 def _min_markers(module, s: InitSettings) -> int:

@@ -134,6 +134,18 @@ def marker_array(module, X_points, assign) -> np.ndarray:
     return Xm
 
 
+def implausibility(module, X_points, assign, q, p, pose_scale: float = 0.005) -> float:
+    """How far from neutral a labelling's pose must be: ``sum(((q' - neutral) / half range)^2)``
+    over the joint angles (~1 per joint at its range's edge, 0 at neutral), q' = q refitted to
+    the labelled points with that term weighted as a residual of ``pose_scale`` metres
+    (:func:`gamodel.fit.fit_pose_3d`), so the directions the points leave free (a missing
+    marker's joint) sit at neutral instead of wherever the fit left them. Breaks ties between
+    labellings that fit the points equally well (a foot read backwards)."""
+    Xm = marker_array(module, X_points, assign)
+    q, _ = fit.fit_pose_3d(module, Xm, q, p, pose_scale=pose_scale, max_iter=15)
+    return float(np.sum(((q - fit.neutral_pose(module)) / fit.half_ranges(module))[3:] ** 2))
+
+
 def fit_labelling(module, X_points, assign, p, s, rng):
     """Best pose for one labelling with p fixed: 3D fits from the neutral pose, then random
     starts within the limits until one fits well. Returns (q (N_STATE,), rms metres)."""

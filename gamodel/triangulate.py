@@ -166,7 +166,7 @@ class TupleScorer:
             self.xy[idx] = undistort(uv[idx], self.cams[m], iterations)
 
     @classmethod
-    def from_points(cls, xy: np.ndarray, rig) -> "TupleScorer":
+    def from_points(cls, xy: np.ndarray, rig) -> TupleScorer:
         """A scorer over given ideal normalised points xy (M, P, 2) (P per camera, finite), e.g.
         one candidate per (camera, marker): tuple entries then index the P points."""
         self = cls.__new__(cls)

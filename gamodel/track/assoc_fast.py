@@ -17,6 +17,7 @@ from math import prod
 import numpy as np
 
 from gamodel.projection import undistort
+from gamodel.track.hypotheses import softmax_hypotheses
 from gamodel.triangulate import TupleScorer
 
 _LOG2PI = float(np.log(2.0 * np.pi))
@@ -64,7 +65,7 @@ def associate(assoc, grid, pd, valid, cams_packed, image_sizes, mode="independen
     need the general machinery (fewer finite alternatives than n - 1, or too many ties).
     mode "coupled" (see :func:`applies`): the tables are built here, the coupled groups and
     the merge are the general path's (``Associator._coupled_part``, ``_assemble``)."""
-    M, N = valid.shape
+    M = valid.shape[0]
     ins = grid.inside
     has = ins.any(axis=2)                                                 # (M, N)
     det = np.where(has, ins.argmax(axis=2), -1)
@@ -153,6 +154,4 @@ def _merge(tot, bits, det, n):
     pick[:, active] = combos[order]
     chosen = bits[idx[np.arange(N), pick]]                                # (H, N, M)
     assign = np.where(chosen.transpose(0, 2, 1), det[None], -1)
-    from gamodel.track.association import _softmax_hypotheses
-
-    return _softmax_hypotheses(list(assign), totals[order].tolist())
+    return softmax_hypotheses(list(assign), totals[order].tolist())

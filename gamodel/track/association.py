@@ -30,34 +30,21 @@ docs/tracking_association.md):
 
 from __future__ import annotations
 
-import math
 import time
-from dataclasses import dataclass
 from math import comb, factorial, prod
 
 import numpy as np
 
 from gamodel.track import assoc_fast
-from gamodel.track.gating import dense_grid, gate_frame, gate_pairs
+from gamodel.track.gating import dense_grid, gate_pairs
+from gamodel.track.hypotheses import JointHypothesis
+from gamodel.track.hypotheses import softmax_hypotheses as _softmax_hypotheses
 from gamodel.track.murty import conflict_free_kbest, k_best_sparse, merge_sums
 from gamodel.triangulate import TupleScorer
 
 __all__ = ["JointHypothesis", "Associator", "NearestNeighbourAssociator", "count_combinations"]
 
 _LOG2PI = float(np.log(2.0 * np.pi))
-
-
-@dataclass
-class JointHypothesis:
-    """One joint association of a frame.
-
-    assign (M, N) int: detection index given to marker n in camera m, or -1 (missed / not seen);
-    log_score: log-likelihood ratio of the hypothesis (up to a per-frame constant);
-    prob: probability normalised over the hypotheses returned for the frame.
-    """
-    assign: np.ndarray
-    log_score: float
-    prob: float
 
 
 def count_combinations(N: int, Q_list) -> int:
@@ -150,17 +137,6 @@ def _unique_keys(keys: np.ndarray, space: int):
         return np.flatnonzero(mark), (np.cumsum(mark) - 1)[keys]
     uk, inv = np.unique(keys, return_inverse=True)
     return uk, inv.reshape(keys.shape)
-
-
-def _softmax_hypotheses(assigns, costs):
-    """JointHypothesis list from assigns [(M, N)] and costs (n,) in increasing cost."""
-    ls = [-float(c) for c in costs]
-    if not ls:
-        return []
-    top = max(ls)
-    w = [math.exp(x - top) for x in ls]
-    total = sum(w)
-    return [JointHypothesis(a, s, p / total) for a, s, p in zip(assigns, ls, w)]
 
 
 class Associator:
@@ -407,35 +383,5 @@ class Associator:
         return _softmax_hypotheses(list(out), [t + const for t, _ in best])
 
 
-class NearestNeighbourAssociator:
-    """Baseline: per camera, greedy nearest neighbour inside the gate (no Murty, no P_R).
-
-    Pairs are taken in increasing Mahalanobis distance, each marker and detection once.
-    Same constructor keywords and ``associate`` signature as :class:`Associator`; returns one
-    hypothesis with prob 1 and log_score ``-sum d1^2 / 2``.
-    """
-
-    def __init__(self, gate_prob: float = 0.9999, **_ignored):
-        self.gate_prob = gate_prob
-        self.last_timings: dict = {}
-
-    def associate(self, uv_pred, S, pd, valid, detections, cams_packed, image_sizes):
-        """See :meth:`Associator.associate`; ``pd``, ``cams_packed`` and ``image_sizes`` unused."""
-        t0 = time.perf_counter()
-        valid = np.asarray(valid, dtype=bool)
-        gated = gate_frame(np.asarray(uv_pred, float), np.asarray(S, float), detections,
-                           self.gate_prob, valid)
-        assign = np.full(valid.shape, -1, dtype=int)
-        total = 0.0
-        for m, g in enumerate(gated):
-            used: set[int] = set()
-            for i in np.argsort(g.d2, kind="stable").tolist():
-                r, q = int(g.rows[i]), int(g.cols[i])
-                if assign[m, r] < 0 and q not in used:
-                    assign[m, r] = q
-                    used.add(q)
-                    total += float(g.d2[i])
-        dt = time.perf_counter() - t0
-        self.last_timings = {"gate": dt, "independent": 0.0, "kbest": 0.0, "merge": 0.0,
-                             "combine": 0.0, "total": dt, "n_blocks": 0}
-        return [JointHypothesis(assign, -0.5 * total, 1.0)]
+# the baseline lives in its own module; re-exported here (its documented home)
+from gamodel.track.association_nn import NearestNeighbourAssociator

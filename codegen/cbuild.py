@@ -13,7 +13,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from gamodel.model import CompileUnavailable, build_c
+from gamodel.cbackend import CompileUnavailable, build_c
 
 __all__ = ["CompileUnavailable", "build_c", "prebuild", "compile_seconds"]
 

@@ -8,8 +8,9 @@ false alarms and misses) and returns the pose, velocity and subject parameters t
    other camera, re-triangulated and kept when its reprojection residual is small; then a greedy
    pass (most views first, then lowest residual) uses each detection at most once.
 2. **Labelling**: the model's kinematic structure bounds every marker pair's distance and
-   difference vector (sampled over poses within the joint limits, widened by a tolerance that
-   covers unknown subject lengths). A depth-first search over labellings (a point per marker, or
+   difference vector (sampled over poses within the joint limits with p at its YAML values,
+   widened by ``fixed_tol`` + ``abs_tol``; lengths are fixed here even with ``fit_lengths``,
+   docs/fitting.md). A depth-first search over labellings (a point per marker, or
    "missing") keeps only those whose every assigned pair respects those bounds -- the rods' lengths
    decide which points can be neighbours, and the difference vectors give the up/down and left/right
    cues the limits imply (:mod:`gamodel.track.labelling`). The best labellings are fitted by least squares (3D, joint limits as
@@ -17,8 +18,10 @@ false alarms and misses) and returns the pose, velocity and subject parameters t
    nearest neutral.
 3. **Window refinement**: the pose is propagated through the window frame by frame (2D association
    by gated assignment of predicted marker images, per-frame 2D fits), then all frames are fitted
-   together on the 2D detections with shared subject parameters (``fit_lengths``) and a robust loss
-   (:func:`gamodel.fit.fit_2d`). Velocities come from a polynomial fit over the window.
+   together on the 2D detections with shared subject parameters (``fit_lengths``: two passes,
+   associations at ``first_gate_px`` then ``gate_px``) and a robust loss
+   (:mod:`gamodel.track.window`, :func:`gamodel.fit.fit_2d`). Velocities come from a polynomial
+   fit over the window.
 
 Raises :class:`InitFailed` when the window holds no consistent body (the pipeline retries later).
 """
@@ -29,15 +32,13 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from gamodel import fit, lsq
 from gamodel.projection import depth, project
 from gamodel.track import labelling
 from gamodel.track.ekf import blas_threads
+from gamodel.track.window import associate, inlier_rms, start_frame, window_fit
 from gamodel.triangulate import epipolar_distance, triangulate_batch
-
-_BIG = 1e9
 
 
 class InitFailed(RuntimeError):
@@ -51,15 +52,18 @@ class InitSettings:
     epipolar_px: float = 3.0        # pair match: symmetric epipolar distance
     reproj_px: float = 3.0          # 3D candidate: max reprojection residual per view
     extend_px: float = 4.0          # gate for adding a third (fourth, ...) view
-    length_tol: float = 0.15        # relative tolerance on kinematic distances (fit_lengths)
+    length_tol: float = 0.15        # relative tolerance on kinematic distances (label_frame with
+                                    # fit_lengths; initialise labels with lengths fixed)
     fixed_tol: float = 0.05         # the same with lengths fixed
     abs_tol: float = 0.02           # metres added to every bound
     fit3d_rms: float = 0.02         # metres: a labelled 3D fit must be this good
     gate_px: float = 6.0            # 2D association gate after a fit
+    first_gate_px: float = 15.0     # first window-fit pass with fit_lengths (0: one pass)
     wide_gate_px: float = 25.0      # first association in a new frame
     max_residual_px: float = 3.0    # final RMS reprojection residual (inliers)
     min_markers: int | None = None
     n_labellings: int = 12          # labellings fitted in 3D
+    max_nodes: int = 100000         # labelling search budget (branch-and-bound nodes)
     n_starts: int = 3               # pose starts per labelling
     samples: int = 3000             # poses sampled for the kinematic bounds
     smooth: float = 0.05            # std of q_t - q_{t-1} in the window fit (m, rad per frame)
@@ -183,7 +187,8 @@ def label_frame(module, X_points, p, fit_lengths, s: InitSettings):
     rel = s.length_tol if fit_lengths else s.fixed_tol
     b = labelling.pair_bounds(module, p, rel, s.abs_tol, s.samples, s.seed)
     S = labelling.labellings(labelling.compatibility(b, X_points),
-                               labelling.excess_cost(b, X_points), need, s.n_labellings)
+                               labelling.excess_cost(b, X_points), need, s.n_labellings,
+                               max_nodes=s.max_nodes)
     if not len(S):
         raise InitFailed("no labelling of the 3D points fits the model's kinematics")
     best = _best_labelling(module, X_points, S, p, fit_lengths, s)
@@ -234,29 +239,6 @@ def _min_markers(module, s: InitSettings) -> int:
 # ----------------------------------------------------------------------------- 2D, window
 
 
-def associate(module, cams, q, p, dets, gate_px: float):
-    """Gated optimal assignment of predicted marker images to detections in each camera.
-
-    cams packed (M, 21); q (N_STATE,); dets M arrays (n_m, 2). Returns (Observations, labels:
-    per camera (n_m,) marker index or -1).
-    """
-    X = module.markers(q, p)
-    pairs, uv, labels = [], [], []
-    for m, cam in enumerate(cams):
-        lab = np.full(len(dets[m]), -1)
-        if len(dets[m]):
-            d = np.linalg.norm(project(X, cam)[:, None] - dets[m][None], axis=2)
-            d[~(depth(X, cam) > 0)] = _BIG
-            r, c = linear_sum_assignment(np.where(d < gate_px, d, _BIG))
-            hit = d[r, c] < gate_px
-            lab[c[hit]] = r[hit]
-            pairs += [(m, k) for k in r[hit]]
-            uv.append(dets[m][c[hit]])
-        labels.append(lab)
-    uv = np.concatenate(uv) if uv else np.zeros((0, 2))
-    return fit.Observations(np.array(pairs, int).reshape(-1, 2), uv.reshape(-1, 2)), labels
-
-
 def _fit_frame(module, cams, q0, p, dets, s: InitSettings):
     """Associate (wide gate), fit, re-associate (tight gate), fit: one frame, p fixed."""
     q, lo, hi = q0, *lsq.state_bounds(module)
@@ -293,60 +275,6 @@ def _velocity(Q: np.ndarray, fps: float, t0: int) -> np.ndarray:
     t = (np.arange(F) - t0) / fps
     coef = np.polyfit(t, Q, min(2, F - 2) if F > 3 else 1)
     return coef[-2]
-
-
-def _other_views(obs, labels, rows, dets):
-    """obs of one frame plus the unlabelled views of each 3D candidate point (rows (P, M)
-    detection indices) whose labelled views all name one marker seen in fewer than two cameras:
-    such a marker is free along its one camera's ray, so its other views can lie far outside the
-    tight gate (a hand seen in one camera came back 17 cm off along the ray)."""
-    pairs, uv = [obs.pairs], [obs.uv]
-    n_cams = np.bincount(obs.pairs[:, 1], minlength=1) if len(obs.pairs) else np.zeros(1, int)
-    for row in rows:
-        views = [(m, d) for m, d in enumerate(row) if d >= 0]
-        names = {int(labels[m][d]) for m, d in views if labels[m][d] >= 0}
-        if len(names) != 1:
-            continue
-        k = names.pop()
-        new = [(m, d) for m, d in views if labels[m][d] < 0]
-        if new and (n_cams[k] if k < len(n_cams) else 0) < 2:
-            pairs.append(np.array([(m, k) for m, _ in new], int))
-            uv.append(np.array([dets[m][d] for m, d in new], float))
-    return fit.Observations(np.concatenate(pairs).reshape(-1, 2),
-                            np.concatenate(uv).reshape(-1, 2))
-
-
-def _window_fit(module, cams, window, Q, p, fit_lengths, s: InitSettings, rows=None):
-    """Joint 2D fit of all window frames (shared p when fit_lengths), on the gated associations
-    completed by :func:`_other_views` (rows: per frame the candidate points' detection rows).
-    Returns FitResult, obs."""
-    obs = []
-    for t, (q, d) in enumerate(zip(Q, window)):
-        o, labels = associate(module, cams, q, p, d, s.gate_px)
-        obs.append(o if rows is None else _other_views(o, labels, rows[t], d))
-    res = fit.fit_2d(module, cams, obs, Q, p, fit_params=fit_lengths, loss="soft_l1",
-                     solver="lm", max_nfev=20, prior_sigma=s.prior_sigma, smooth_sigma=s.smooth,
-                     pose_sigma=s.pose_sigma)
-    return res, obs
-
-
-def _start_frame(module, Q, p, enough) -> int:
-    """First window frame with enough markers whose fitted markers agree with the neighbouring
-    frames' (midpoint, or linear extrapolation at the ends): a frame deviating by more than
-    3 x the median deviation + 1 cm holds a local swap (e.g. two markers a few cm apart)."""
-    X = module.markers_batch(Q, p)
-    ok = enough.copy()
-    if len(X) >= 3:
-        pred = np.concatenate([2 * X[1:2] - X[2:3], 0.5 * (X[:-2] + X[2:]), 2 * X[-2:-1] - X[-3:-2]])
-        dev = np.linalg.norm(X - pred, axis=2).max(1)
-        ok &= dev <= 3 * np.median(dev) + 0.01
-    return int(np.flatnonzero(ok)[0]) if ok.any() else int(np.flatnonzero(enough)[0])
-
-
-def _inlier_rms(res: fit.FitResult, gate_px: float) -> float:
-    d = res.residuals[np.isfinite(res.residuals)]
-    d = d[d < gate_px]
-    return float(np.sqrt(np.mean(d ** 2))) if len(d) else np.inf
 
 
 # ----------------------------------------------------------------------------- entry point
@@ -387,15 +315,18 @@ def initialise(module, cams, detections_window, fps: float, fit_lengths: bool = 
 
 
 def _from_reference(module, cams, window, fps, r, pts, p0, fit_lengths, s):
-    q_r, p, assign, _ = label_frame(module, pts[r][0], p0, fit_lengths, s)
+    # Lengths fixed here even with fit_lengths: the fit-length bounds plus a one-frame refit of
+    # pose and all parameters to the few labelled points no longer tell labellings apart (a
+    # wrong labelling won on a real recording); the window fit estimates the parameters.
+    q_r, p, _, _ = label_frame(module, pts[r][0], p0, False, s)
     Q = _propagate(module, cams, window, r, q_r, p, s)
-    res, obs = _window_fit(module, cams, window, Q, p, fit_lengths, s, [v for _, v, _ in pts])
+    res, obs = window_fit(module, cams, window, Q, p, fit_lengths, s, [v for _, v, _ in pts])
     counts = [len(np.unique(o.pairs[:, 1])) if len(o.pairs) else 0 for o in obs]
-    rms = _inlier_rms(res, s.gate_px)
+    rms = inlier_rms(res, s.gate_px)
     need = _min_markers(module, s)
     if rms > s.max_residual_px or max(counts) < need:
         raise InitFailed(f"window fit residual {rms:.2f} px with {max(counts)} markers seen")
-    t0 = _start_frame(module, res.Q, res.p, np.array(counts) >= need)
+    t0 = start_frame(module, res.Q, res.p, np.array(counts) >= need)
     _, labels = associate(module, cams, res.Q[t0], res.p, window[t0], s.gate_px)
     return InitResult(q=res.Q[t0], qdot=_velocity(res.Q, fps, t0), p=res.p, frame_offset=t0,
                       residual_px=rms, labels=labels, Q=res.Q, per_marker_px=res.per_marker)

@@ -136,7 +136,7 @@ def test_merge_sums_matches_enumeration(seed):
 
 @pytest.mark.parametrize("seed", range(15))
 def test_conflict_free_kbest_matches_brute_force(seed):
-    from gamodel.track.murty import conflict_free_kbest
+    from gamodel.track.picks import conflict_free_kbest
     rng = np.random.default_rng(900 + seed)
     n, T, M = int(rng.integers(1, 4)), int(rng.integers(1, 6)), int(rng.integers(1, 4))
     tup = rng.integers(-1, 3, size=(n, T, M))                    # detections 0..2 or miss

@@ -39,7 +39,8 @@ from gamodel.track import assoc_fast
 from gamodel.track.gating import dense_grid, gate_pairs
 from gamodel.track.hypotheses import JointHypothesis
 from gamodel.track.hypotheses import softmax_hypotheses as _softmax_hypotheses
-from gamodel.track.murty import conflict_free_kbest, k_best_sparse, merge_sums
+from gamodel.track.murty import k_best_sparse, merge_sums
+from gamodel.track.picks import conflict_free_kbest
 from gamodel.triangulate import TupleScorer
 
 __all__ = ["JointHypothesis", "Associator", "NearestNeighbourAssociator", "count_combinations"]

@@ -39,7 +39,7 @@ from gamodel.track import assoc_fast
 from gamodel.track.gating import dense_grid, gate_pairs
 from gamodel.track.hypotheses import JointHypothesis
 from gamodel.track.hypotheses import softmax_hypotheses as _softmax_hypotheses
-from gamodel.track.murty import k_best_sparse, merge_sums
+from gamodel.track.murty import k_best_sparse, merge_sums, union_labels
 from gamodel.track.picks import conflict_free_kbest
 from gamodel.triangulate import TupleScorer
 
@@ -68,20 +68,8 @@ def _link_markers(fp, N):
     dup = np.flatnonzero(key[order][1:] == key[order][:-1])
     if dup.size == 0:
         return np.arange(N)
-    parent = list(range(N))
-
-    def find(x):
-        while parent[x] != x:
-            parent[x] = parent[parent[x]]
-            x = parent[x]
-        return x
-
     rows = fp.rows[order]
-    for i in dup.tolist():
-        ra, rb = find(int(rows[i])), find(int(rows[i + 1]))
-        if ra != rb:
-            parent[ra] = rb
-    return np.array([find(x) for x in range(N)])
+    return np.array(union_labels(N, zip(rows[dup].tolist(), rows[dup + 1].tolist())))
 
 
 def _option_table(fp, pair, miss, counts, single):

@@ -208,9 +208,11 @@ def merge_sums(parts: list[list[tuple[float, object]]], k: int) -> list[tuple[fl
     return out
 
 
-def _components(n_rows: int, edges) -> list[list[int]]:
-    """Connected components of rows linked through shared columns; ``edges`` iterable of (r, c)."""
-    parent = list(range(n_rows))
+def union_labels(n: int, links) -> list[int]:
+    """Root label per item 0..n-1 after joining every pair (a, b) of ``links`` (union-find with
+    path halving; written here because scipy's connected_components costs more than the tiny
+    graphs of one frame)."""
+    parent = list(range(n))
 
     def find(a):
         while parent[a] != a:
@@ -218,17 +220,25 @@ def _components(n_rows: int, edges) -> list[list[int]]:
             a = parent[a]
         return a
 
+    for a, b in links:
+        ra, rb = find(a), find(b)
+        if ra != rb:
+            parent[ra] = rb
+    return [find(x) for x in range(n)]
+
+
+def _components(n_rows: int, edges) -> list[list[int]]:
+    """Connected components of rows linked through shared columns; ``edges`` iterable of (r, c)."""
     owner: dict[int, int] = {}
+    links = []
     for r, c in edges:
         if c in owner:
-            ra, rb = find(r), find(owner[c])
-            if ra != rb:
-                parent[ra] = rb
+            links.append((r, owner[c]))
         else:
             owner[c] = r
     groups: dict[int, list[int]] = {}
-    for r in range(n_rows):
-        groups.setdefault(find(r), []).append(r)
+    for r, root in enumerate(union_labels(n_rows, links)):
+        groups.setdefault(root, []).append(r)
     return list(groups.values())
 
 

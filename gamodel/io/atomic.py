@@ -19,6 +19,28 @@ def _umask() -> int:
     return mask
 
 
+def _temp_beside(path: Path, suffix: str) -> tuple[int, str]:
+    """(fd, name) of a new temporary file in ``path``'s folder, or a one-line InputError."""
+    try:
+        return tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix, dir=path.parent)
+    except OSError as err:
+        raise InputError(f"cannot write here ({err.strerror or err})", file=str(path)) from None
+
+
+@contextmanager
+def _renamed_onto(tmp: str, path: Path):
+    """Run the body; then give ``tmp`` the usual permissions and rename it onto ``path``; on any
+    exception (KeyboardInterrupt included) remove ``tmp``."""
+    try:
+        yield
+        os.chmod(tmp, 0o666 & ~_umask())
+        os.replace(tmp, path)
+    except BaseException:
+        with suppress(FileNotFoundError):
+            os.unlink(tmp)
+        raise
+
+
 @contextmanager
 def atomic_write(path, mode: str = "w", encoding: str = "utf-8", newline: str | None = None):
     """Open a temporary file beside ``path`` for writing; on success fsync it and rename it onto
@@ -26,23 +48,14 @@ def atomic_write(path, mode: str = "w", encoding: str = "utf-8", newline: str | 
     if mode not in ("w", "wt", "wb"):
         raise ValueError(f"atomic_write mode must be 'w' or 'wb' (got {mode!r})")
     path = Path(path)
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    except OSError as err:
-        raise InputError(f"cannot write here ({err.strerror or err})", file=str(path)) from None
-    try:
-        binary = "b" in mode
+    fd, tmp = _temp_beside(path, ".tmp")
+    binary = "b" in mode
+    with _renamed_onto(tmp, path):
         with os.fdopen(fd, mode, encoding=None if binary else encoding,
                        newline=None if binary else newline) as fh:
             yield fh
             fh.flush()
             os.fsync(fh.fileno())
-        os.chmod(tmp, 0o666 & ~_umask())
-        os.replace(tmp, path)
-    except BaseException:
-        with suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
 
 
 @contextmanager
@@ -50,21 +63,12 @@ def atomic_path(path, suffix: str = ""):
     """Yield a temporary path beside ``path`` for libraries that write by file name (ezc3d);
     on success it is fsynced and renamed onto ``path``, on any exception removed."""
     path = Path(path)
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix or path.suffix, dir=path.parent)
-    except OSError as err:
-        raise InputError(f"cannot write here ({err.strerror or err})", file=str(path)) from None
+    fd, tmp = _temp_beside(path, suffix or path.suffix)
     os.close(fd)
-    try:
+    with _renamed_onto(tmp, path):
         yield Path(tmp)
         with open(tmp, "rb+") as fh:
             os.fsync(fh.fileno())
-        os.chmod(tmp, 0o666 & ~_umask())
-        os.replace(tmp, path)
-    except BaseException:
-        with suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
 
 
 def _exchange(a: Path, b: Path) -> bool:

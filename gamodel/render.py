@@ -240,14 +240,14 @@ class RenderCase:
 def _point_slots(cams, X, hidden, s, rng, counts, n_marker):
     """Slots for every point (markers then clutter): uv (T, M, K, 2), valid (T, M, K)."""
     from gamodel.projection import project
-    from gamodel.sim.detections import FAR, inside_image as _inside, visible_mask as _visible
+    from gamodel.sim.detections import FAR, inside_image, visible_mask
     with np.errstate(all="ignore"):
         uv = np.stack([project(X, c.packed()) for c in cams], axis=1)
-    seen = _visible(cams, X).transpose(1, 0, 2)
+    seen = visible_mask(cams, X).transpose(1, 0, 2)
     gap = ~np.isfinite(X).all(axis=2)[:, None, :] & np.ones(seen.shape, bool)
     detected = rng.random(seen.shape) < s.p_detect
     uv = uv + rng.normal(0.0, 1.0, uv.shape) * s.noise_px
-    inside = _inside(cams, uv.transpose(1, 0, 2, 3)).transpose(1, 0, 2)
+    inside = inside_image(cams, uv.transpose(1, 0, 2, 3)).transpose(1, 0, 2)
     hidden = hidden if s.occlusion else np.zeros_like(seen)
     mk = np.arange(X.shape[1]) < n_marker
     counts["gaps"] = int(gap[..., mk].sum())
@@ -263,7 +263,8 @@ def render_points(cams, X, n_marker: int, capsule_ends, radii, settings=None, se
     written unlabelled) with capsules ``capsule_ends`` (T, S, 2, 3) of ``radii`` (S,).
     Returns the simulator's SimResult (labels -1 for clutter and false alarms) with extra
     counts ``clutter`` and ``false_alarms``."""
-    from gamodel.sim.detections import SimSettings, false_alarm_slots as _false_slots, merge_close, shuffle_and_pack as _shuffle_and_pack
+    from gamodel.sim.detections import (SimSettings, false_alarm_slots, merge_close,
+                                        shuffle_and_pack)
     s = settings or SimSettings()
     s.check()
     rng = np.random.default_rng([int(seed), 0x5E])
@@ -271,14 +272,14 @@ def render_points(cams, X, n_marker: int, capsule_ends, radii, settings=None, se
     centres = np.array([c.centre for c in cams])
     hidden = hidden_by_capsules(centres, X, capsule_ends[:, :, 0], capsule_ends[:, :, 1], radii)
     uv_p, valid_p = _point_slots(cams, X, hidden, s, rng, counts, n_marker)
-    uv_f, valid_f = _false_slots(cams, T, s, rng)
+    uv_f, valid_f = false_alarm_slots(cams, T, s, rng)
     lab_p = np.where(np.arange(X.shape[1]) < n_marker, np.arange(X.shape[1]), -2)
     labels = np.concatenate([np.broadcast_to(lab_p, valid_p.shape),
                              np.full(valid_f.shape, -1)], axis=2).copy()
     uv, valid = np.concatenate([uv_p, uv_f], axis=2), np.concatenate([valid_p, valid_f], axis=2)
     labels[~valid] = -1
     counts["merged"], counts["merged_markers"] = merge_close(uv, valid, labels, s.merge_px)
-    res = _shuffle_and_pack(uv, valid, labels, rng, counts)
+    res = shuffle_and_pack(uv, valid, labels, rng, counts)
     counts["clutter"] = int((res.label == -2).sum())
     counts["false_alarms"] = counts["false"] - counts["clutter"]
     res.label[res.label == -2] = -1

@@ -11,14 +11,19 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-TRACKED, LOST, REINIT = 0, 1, 2
+# Per-frame status. BACKFILLED: estimated by the backward pass before a start-up or
+# re-initialisation (gamodel.track.backfill); it counts as tracked everywhere (markers.csv,
+# state.csv, evaluate, plots, report.json "frames_tracked") except as part of a forward segment.
+TRACKED, LOST, REINIT, BACKFILLED = 0, 1, 2, 3
 
 
 @dataclass
 class TrackResult:
     """frames (T,), x (T, n_x) and std (T, n_x) (NaN when lost), assign (T, M, N) detection
-    index or -1, status (T,) TRACKED / LOST / REINIT, nis (T,) mean per-pair normalised
-    innovation, p (N_PARAM,) subject parameters, reinit_frames, timings (seconds per stage)."""
+    index or -1, status (T,) TRACKED / LOST / REINIT / BACKFILLED, nis (T,) mean per-pair
+    normalised innovation, p (N_PARAM,) subject parameters, reinit_frames, timings (seconds per
+    stage). ``covariances`` of a BACKFILLED frame k are the backward pass's, in forward
+    coordinates: x_pred, P_pred predicted from frame k + 1 (not k - 1)."""
 
     frames: np.ndarray
     x: np.ndarray
@@ -58,6 +63,25 @@ class Recorder:
             self.cov["P"][k] = st.P
             self.cov["x_pred"][k], self.cov["P_pred"][k] = st.x_pred, st.P_pred
 
+    def backfilled(self, k: int, stage, d: np.ndarray, assign, nis) -> None:
+        """Frame k estimated by a backward pass (gamodel.track.backfill) whose stage holds the
+        reversed state D x; d (n_x,) the signs D. Stored in forward coordinates."""
+        self.x[k], self.std[k] = stage.x * d, stage.std
+        self.assign[k], self.nis[k] = assign, nis
+        self.status[k] = BACKFILLED
+        if self.cov is not None:
+            dd = np.outer(d, d)
+            self.cov["P"][k] = stage.P * dd
+            if hasattr(stage, "x_pred"):  # EKF (the particle filter keeps no predictions)
+                self.cov["x_pred"][k], self.cov["P_pred"][k] = stage.x_pred * d, stage.P_pred * dd
+
+    def blank(self, lo: int, hi: int) -> None:
+        """Declare frames [lo, hi) lost: no estimate, no assignment."""
+        self.x[lo:hi] = np.nan
+        self.std[lo:hi] = np.nan
+        self.status[lo:hi] = LOST
+        self.assign[lo:hi] = -1
+
     def result(self, tracker, wall: float) -> TrackResult:
         tm = dict(tracker.timings)
         tm["total"] = wall
@@ -72,14 +96,15 @@ class Recorder:
 # ---------------------------------------------------------------------------- smoothing
 
 def segments(status: np.ndarray) -> list[tuple[int, int]]:
-    """Uninterrupted filter runs [lo, hi) of a status history (T,): a LOST frame ends one and a
-    REINIT frame starts a new one."""
+    """Uninterrupted forward filter runs [lo, hi) of a status history (T,): a LOST or BACKFILLED
+    frame ends one and a REINIT frame starts a new one."""
     out, lo = [], None
     for k, s in enumerate(status.tolist()):
-        if s == LOST or (s == REINIT and lo is not None):
+        gap = s in (LOST, BACKFILLED)
+        if gap or (s == REINIT and lo is not None):
             if lo is not None:
                 out.append((lo, k))
-            lo = None if s == LOST else k
+            lo = None if gap else k
         elif lo is None:
             lo = k
     if lo is not None:
@@ -87,23 +112,49 @@ def segments(status: np.ndarray) -> list[tuple[int, int]]:
     return out
 
 
+def backfilled_runs(status: np.ndarray) -> list[tuple[int, int]]:
+    """Maximal runs [lo, hi) of BACKFILLED frames of a status history (T,). One backward pass
+    gives one run (a REINIT frame always follows it)."""
+    fill = np.concatenate([[False], np.asarray(status) == BACKFILLED, [False]])
+    edges = np.flatnonzero(fill[1:] != fill[:-1])
+    return list(zip(edges[::2].tolist(), edges[1::2].tolist()))
+
+
 def smooth(result: TrackResult, F: np.ndarray) -> TrackResult:
-    """RTS-smoothed copy of an EKF result (needs ``keep_covariances``), run per segment."""
-    from gamodel.track.ekf import blas_threads, rts_smooth
+    """RTS-smoothed copy of an EKF result (needs ``keep_covariances``), run per segment.
+
+    Forward segments are smoothed forwards with F. A backfilled run is a filter run in reversed
+    time (its predictions come from the next frame), so it is smoothed on its own, in its own
+    time order, with its transition in forward coordinates F^-1 (= D F D, gamodel.track.backfill).
+    It is not joined to the forward segment after it: the backward pass started from that
+    segment's filtered state, so one smoother over both would count those measurements twice."""
+    from gamodel.track.ekf import blas_threads
 
     cov = result.covariances
     if cov is None:
         raise ValueError("smoothing needs a run with keep_covariances=True")
     x, std = result.x.copy(), result.std.copy()
+    runs = [(slice(lo, hi), F) for lo, hi in segments(result.status)]
+    F_back = np.linalg.inv(F)
+    runs += [(slice(hi - 1, lo - 1 if lo else None, -1), F_back)
+             for lo, hi in backfilled_runs(result.status)]
     with blas_threads(1):  # small matrices (see ekf.blas_threads)
-        for lo, hi in segments(result.status):
-            xs, Ps = rts_smooth(result.x[lo:hi], cov["P"][lo:hi], cov["x_pred"][lo:hi],
-                                cov["P_pred"][lo:hi], F)
-            x[lo:hi] = xs
-            std[lo:hi] = np.sqrt(np.maximum(np.diagonal(Ps, axis1=1, axis2=2), 0.0))
+        for sl, F_run in runs:
+            _smooth_run(result.x, cov, x, std, sl, F_run)
     return TrackResult(result.frames, x, std, result.assign, result.status, result.nis,
                        result.p, result.reinit_frames, result.timings, result.init_info,
                        None, result.samples)
+
+
+def _smooth_run(x_in, cov, x, std, sl: slice, F: np.ndarray) -> None:
+    """RTS over the frames ``sl`` (in filter time order) of x_in (T, n_x); writes x, std."""
+    from gamodel.track.ekf import rts_smooth
+
+    if not np.isfinite(cov["P_pred"][sl][1:]).all():  # no predictions kept (particle filter)
+        return
+    xs, Ps = rts_smooth(x_in[sl], cov["P"][sl], cov["x_pred"][sl], cov["P_pred"][sl], F)
+    x[sl] = xs
+    std[sl] = np.sqrt(np.maximum(np.diagonal(Ps, axis1=1, axis2=2), 0.0))
 
 
 # ---------------------------------------------------------------------------- run folder
@@ -197,6 +248,8 @@ def run_report(module, result: TrackResult, settings: dict) -> dict:
         "reinitialised_frames": list(result.reinit_frames), "initialisations": result.init_info,
         "frames_tracked": int((result.status != LOST).sum()),
         "frames_lost": int((result.status == LOST).sum()),
+        "frames_backfilled": int((result.status == BACKFILLED).sum()),
+        "backfilled_frames": [[lo, hi - 1] for lo, hi in backfilled_runs(result.status)],
         "timings_s": tm, "timings_us_per_frame": per_frame,
         "fps": tm.get("frames_per_second"),
     }

@@ -10,7 +10,9 @@ Per frame k (M cameras, N markers):
 Association, occlusion, filter and initialisation are constructor arguments (swappable). A track
 is lost after ``loss_frames`` consecutive frames without any gated detection or with a mean
 normalised innovation above ``loss_nis``; it is then re-initialised by the initialiser and the
-frame recorded in ``reinit_frames``.
+frame recorded in ``reinit_frames``. After every start-up and re-initialisation at frame s the
+frames before s that were lost are tracked backwards in time from the state at s
+(gamodel.track.backfill, ``backfill``) and recorded as BACKFILLED.
 """
 
 from __future__ import annotations
@@ -21,9 +23,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from gamodel.errors import InputError
-from gamodel.track import dynamics
-from gamodel.track.outputs import LOST, REINIT, TRACKED, Recorder, TrackResult
+from gamodel.track import backfill, dynamics
 from gamodel.track.ekf import EKFStage, blas_threads, frame_pairs
+from gamodel.track.outputs import (
+    BACKFILLED,
+    LOST,
+    REINIT,
+    TRACKED,
+    Recorder,
+    TrackResult,
+)
 from gamodel.track.pf import PFStage
 
 
@@ -47,6 +56,7 @@ class TrackerConfig:
     sd0: tuple = (0.01, 0.02, 0.2, 1.0)  # initial std: origin m, angles rad, origin m/s, rad/s
     keep_samples: bool = False
     keep_covariances: bool = False  # needed by the smoother
+    backfill: bool = True  # track the lost frames before each (re-)start backwards in time
 
 
 def _default_associator():
@@ -107,13 +117,16 @@ class Tracker:
         self.timings = {"prediction": 0.0, "occlusion": 0.0, "association": 0.0, "update": 0.0}
         self._exclude, self._in_run = None, False
 
-    def _make_stage(self):
+    def _make_stage(self, rng=None, samples: bool = True):
+        """A new filter stage (the particle filter drawing from ``rng``, default the tracker's;
+        ``samples``: keep particles when ``config.keep_samples``)."""
         args = (self.module, self.be, self.pm, self.cams_packed, self.sizes)
         if self.cfg.filter == "ekf":
             return EKFStage(*args)
         if self.cfg.filter == "pf":
-            return PFStage(*args, n_particles=self.cfg.n_particles, rng=self.rng,
-                           proposal=self.cfg.proposal, keep_samples=self.cfg.keep_samples,
+            return PFStage(*args, n_particles=self.cfg.n_particles,
+                           rng=self.rng if rng is None else rng, proposal=self.cfg.proposal,
+                           keep_samples=self.cfg.keep_samples and samples,
                            estimate=self.cfg.estimate)
         raise ValueError(f"filter must be ekf or pf (got {self.cfg.filter!r})")
 
@@ -242,6 +255,7 @@ class _Loop:
         self.tr, self.get, self.T, self.rec, self.progress = tracker, get, T, rec, progress
         self.lost, self.next_try, self.first = need_init, 0, need_init
         self.started = not need_init
+        self.fill_from = -1  # the frame whose state starts a backward pass (-1: none pending)
 
     def run(self) -> None:
         k = 0
@@ -251,6 +265,9 @@ class _Loop:
                 continue
             assign, nis, bad = self.tr.step(self.get(k))
             self.rec.frame(k, self.tr, assign, nis)
+            if k == self.fill_from:
+                lo = backfill.previous_end(self.rec.status, k, LOST)
+                backfill.fill_before(self.tr, self.get, self.rec, k, lo)
             self.tr._bad = self.tr._bad + 1 if bad else 0
             if self.tr._bad >= self.tr.cfg.loss_frames:
                 self._declare_lost(k)
@@ -260,11 +277,7 @@ class _Loop:
 
     def _declare_lost(self, k: int) -> None:
         """Blank the bad run that led here and start re-initialising at the next frame."""
-        lo = k - self.tr._bad + 1
-        self.rec.x[lo:k + 1] = np.nan
-        self.rec.std[lo:k + 1] = np.nan
-        self.rec.status[lo:k + 1] = LOST
-        self.rec.assign[lo:k + 1] = -1
+        self.rec.blank(k - self.tr._bad + 1, k + 1)
         self.lost, self.next_try = True, k + 1
 
     def _recover(self, k: int) -> int:
@@ -288,7 +301,17 @@ class _Loop:
             self.rec.reinit.append(start)
         self.rec.init_info.append({"frame": start, **info})
         self.lost, self.first, self.started = False, False, True
+        self.fill_from = start if self.tr.cfg.backfill else -1
         return start
 
 
-__all__ = ["Tracker", "TrackerConfig", "TrackResult", "frame_pairs", "TRACKED", "LOST", "REINIT"]
+__all__ = [
+    "BACKFILLED",
+    "LOST",
+    "REINIT",
+    "TRACKED",
+    "TrackResult",
+    "Tracker",
+    "TrackerConfig",
+    "frame_pairs",
+]

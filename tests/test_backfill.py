@@ -1,0 +1,132 @@
+"""Backfilling (gamodel.track.backfill): the frames before a late first start-up and between a
+loss and its re-initialisation are tracked backwards in time and recorded as BACKFILLED."""
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from gamodel.sim.detections import simulate_case
+from gamodel.track import backfill, dynamics
+from gamodel.track.outputs import (
+    BACKFILLED,
+    LOST,
+    REINIT,
+    TRACKED,
+    marker_positions,
+    smooth,
+)
+from gamodel.track.pipeline import InitFailedHere, Tracker, TrackerConfig
+
+
+@pytest.fixture(scope="module")
+def walk():
+    return simulate_case("walking", duration=2.0, seed=3)
+
+
+def _late_initialiser(case, dets, refused):
+    """A perfect initialiser (true state and velocity) that refuses windows starting at a frame
+    in ``refused``."""
+    qdot = np.gradient(case.Q_true, 1.0 / case.fps, axis=0)
+
+    def initialise(module, cams, window, fps, fit_lengths=True):
+        k = next(i for i in range(len(dets)) if dets[i] is window[0])
+        if k in refused:
+            raise InitFailedHere("not here")
+        return SimpleNamespace(q=case.Q_true[k], qdot=qdot[k], p=module.DEFAULT_PARAMS,
+                               frame_offset=0, residual_px=0.3, labels=None)
+
+    return initialise
+
+
+def _run(case, dets, refused=range(20), **cfg):
+    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig(**cfg),
+                 initialiser=_late_initialiser(case, dets, refused))
+    return tr, tr.run(dets)
+
+
+def _rmse_mm(case, res, frames):
+    err = 1000 * np.linalg.norm(marker_positions(case.module, res) - case.markers_true, axis=-1)
+    return float(np.sqrt(np.mean(err[frames] ** 2)))
+
+
+def _assoc_accuracy(case, res, frames):
+    ok = tot = 0
+    for k in frames:
+        for m, lab in enumerate(case.labels[k]):
+            got = np.full(len(lab), -1)
+            a = res.assign[k, m]
+            got[a[a >= 0]] = np.flatnonzero(a >= 0)
+            ok += int((got[lab >= 0] == lab[lab >= 0]).sum())
+            tot += int((lab >= 0).sum())
+    return ok / tot
+
+
+def test_reversed_model_is_the_forward_model():
+    for origin in ("constant_velocity", "random_walk"):
+        pm = dynamics.constant_velocity(np.full(6, 0.5), 60.0, origin=origin)
+        d = backfill.reversal_signs(pm)
+        # x_{k+1} = F x_k + G w_k  <=>  D x_k = F D x_{k+1} - F D G w_k, and -F D G = +-G
+        # column by column (a symmetric noise), so the same F, Q run backwards on D x
+        assert np.allclose((d[:, None] * pm.F) * d, np.linalg.inv(pm.F))
+        FDG = pm.F @ (d[:, None] * pm.G)
+        assert np.allclose(np.abs(FDG), np.abs(pm.G))
+        assert np.allclose(FDG @ np.diag(pm.sigma_w**2) @ FDG.T, pm.Q)
+
+
+@pytest.mark.parametrize("filt", ["ekf", "pf"])
+def test_late_first_start_is_backfilled(walk, filt):
+    dets = list(walk.detections)
+    tr, res = _run(walk, dets, filter=filt, n_particles=150, seed=2,
+                   keep_covariances=filt == "ekf")
+    assert res.status[20] == REINIT and (res.status[:20] == BACKFILLED).all()
+    assert (res.status[21:] == TRACKED).all() and not res.reinit_frames
+    assert np.isfinite(res.x).all() and np.isfinite(res.std).all()
+    bf, fw = np.arange(20), np.arange(20, len(dets))
+    rmse_bf, rmse_fw = _rmse_mm(walk, res, bf), _rmse_mm(walk, res, fw)
+    assert rmse_bf < min(2 * rmse_fw, 10.0)
+    assert _assoc_accuracy(walk, res, bf) > 0.99
+    if filt == "ekf":  # the backfilled run is smoothed in its own (reversed) time order
+        sm = smooth(res, tr.pm.F)
+        assert _rmse_mm(walk, sm, bf) < 0.9 * rmse_bf
+        assert _rmse_mm(walk, sm, fw) < 0.9 * rmse_fw
+
+
+def test_reinitialisation_gap_is_backfilled(walk):
+    dets = list(walk.detections)
+    for k in range(40, 51):  # 11 frames without any detection, then a late re-start at 72
+        dets[k] = [np.zeros((0, 2)) for _ in walk.cams]
+    _, res = _run(walk, dets, refused=set(range(20)) | set(range(41, 70)), loss_frames=8,
+                  retry_frames=3)
+    s = res.reinit_frames[0]
+    assert s == 72 and res.status[s] == REINIT
+    # forward: tracked to 39, lost at 47 (40-47 blanked); the backward pass from 72 fills
+    # 71..51, then loses itself in the blackout (50..43 bad) and blanks it
+    assert (res.status[51:s] == BACKFILLED).all() and (res.status[40:51] == LOST).all()
+    assert np.isnan(res.x[40:51]).all() and (res.assign[40:51] == -1).all()
+    assert (res.status[:21] == BACKFILLED).all() and res.status[21] == REINIT  # retries 0, 3, ..
+    bf = np.arange(51, s)
+    assert _rmse_mm(walk, res, bf) < 10.0 and _assoc_accuracy(walk, res, bf) > 0.99
+
+
+def test_backfill_off_keeps_the_forward_run(walk):
+    dets = list(walk.detections)
+    _, on = _run(walk, dets, filter="pf", n_particles=100, seed=4)
+    _, off = _run(walk, dets, filter="pf", n_particles=100, seed=4, backfill=False)
+    assert (off.status[:20] == LOST).all() and not (off.status == BACKFILLED).any()
+    assert np.isnan(off.x[:20]).all() and (off.assign[:20] == -1).all()
+    # the forward frames are the same with and without the backward pass (own random stream)
+    assert np.array_equal(on.x[20:], off.x[20:]) and np.array_equal(on.assign[20:], off.assign[20:])
+    assert np.array_equal(on.nis[20:], off.nis[20:])
+    given = Tracker(walk.module, walk.cams, walk.fps).run(
+        dets, init_state=(walk.Q_true[0], None))
+    assert not (given.status == BACKFILLED).any()  # nothing before frame 0 to fill
+
+
+def test_backfill_is_deterministic(walk):
+    dets = list(walk.detections[:50])
+    outs = [_run(walk, dets, filter="pf", n_particles=100, seed=7)[1] for _ in range(2)]
+    a, b = outs
+    assert (a.status[:20] == BACKFILLED).all()
+    assert np.array_equal(a.x, b.x, equal_nan=True) and np.array_equal(a.assign, b.assign)
+    assert np.array_equal(a.status, b.status)

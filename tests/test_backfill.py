@@ -109,6 +109,17 @@ def test_reinitialisation_gap_is_backfilled(walk):
     assert _rmse_mm(walk, res, bf) < 10.0 and _assoc_accuracy(walk, res, bf) > 0.99
 
 
+def test_start_lost_at_once_is_not_backfilled_from(walk):
+    dets = list(walk.detections)
+    for k in range(20, 30):  # the start-up at 20 is followed by 10 frames without detections
+        dets[k] = [np.zeros((0, 2)) for _ in walk.cams]
+    _, res = _run(walk, dets)
+    assert [i["frame"] for i in res.init_info] == [20, 30] and res.reinit_frames == [30]
+    # 20 was blanked with its bad run (lost at 29), so it starts no backward pass; the one from
+    # 30 loses itself in 29..20 and never reaches 0..19
+    assert (res.status[:30] == LOST).all() and (res.status[31:] == TRACKED).all()
+
+
 def test_backfill_off_keeps_the_forward_run(walk):
     dets = list(walk.detections)
     _, on = _run(walk, dets, filter="pf", n_particles=100, seed=4)

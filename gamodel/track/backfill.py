@@ -2,9 +2,10 @@
 
 The automatic start-up (gamodel.track.init) succeeds only on some window, at frame s say, and a
 re-initialisation after a loss likewise; the frames before s were LOST. Once the forward filter
-has its state at s (after the update at s), ``fill_before`` runs the same filter backwards over
-frames s-1, s-2, ... down to ``lo`` (frame 0, or the frame after the previous tracked segment)
-and writes its estimates into those frames with status BACKFILLED.
+has its state at s (after the update at s) and has kept it (s was not blanked by a loss in the
+next ``loss_frames`` frames; gamodel.track.pipeline), ``fill_before`` runs the same filter
+backwards over frames s-1, s-2, ... down to ``lo`` (frame 0, or the frame after the previous
+tracked segment) and writes its estimates into those frames with status BACKFILLED.
 
 Time reversal. With the sign vector D = (+1 for positions, -1 for velocities) the reversed state
 x' = D x follows the forward model backwards: for one constant-velocity coordinate
@@ -41,9 +42,11 @@ def reversal_signs(pm) -> np.ndarray:
     return d
 
 
-def reversed_start(stage, d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The backward filter's start (D x, D P D) from a forward stage's estimate x (n_x,),
-    covariance P (n_x, n_x) (EKF: filtered; PF: the particles' weighted mean and covariance)."""
+def reversed_start(stage, pm) -> tuple[np.ndarray, np.ndarray]:
+    """The backward filter's start (D x, D P D) (copies) from a forward stage's estimate x
+    (n_x,), covariance P (n_x, n_x) (EKF: filtered; PF: the particles' weighted mean and
+    covariance); pm: the process model."""
+    d = reversal_signs(pm)
     return np.asarray(stage.x, float) * d, np.asarray(stage.P, float) * np.outer(d, d)
 
 
@@ -58,17 +61,17 @@ def _swapped(tracker, stage):
         tracker.stage, tracker._skip_predict, tracker._bad = saved
 
 
-def fill_before(tracker, get, rec, s: int, lo: int) -> int:
-    """Track frames s-1 down to lo backwards from the tracker's current state (that of frame
-    s) and record them as BACKFILLED. get(k): frame k's detections (list over cameras of (Q, 2)
-    pixel arrays); rec: the run's outputs.Recorder. Returns the first frame left filled (s when
-    nothing was filled)."""
+def fill_before(tracker, get, rec, s: int, lo: int, start) -> int:
+    """Track frames s-1 down to lo backwards from ``start`` = (D x, D P D), frame s's state
+    (``reversed_start``), and record them as BACKFILLED. get(k): frame k's detections (list over
+    cameras of (Q, 2) pixel arrays); rec: the run's outputs.Recorder. Returns the first frame
+    left filled (s when nothing was filled)."""
     if s <= lo:
         return s
     t0 = time.perf_counter()
     d = reversal_signs(tracker.pm)
     stage = tracker._make_stage(rng=np.random.default_rng([tracker.cfg.seed, s]), samples=False)
-    stage.reset(*reversed_start(tracker.stage, d), tracker.p)
+    stage.reset(*start, tracker.p)
     first = s
     with _swapped(tracker, stage):
         for k in range(s - 1, lo - 1, -1):

@@ -255,7 +255,8 @@ class _Loop:
         self.tr, self.get, self.T, self.rec, self.progress = tracker, get, T, rec, progress
         self.lost, self.next_try, self.first = need_init, 0, need_init
         self.started = not need_init
-        self.fill_from = -1  # the frame whose state starts a backward pass (-1: none pending)
+        self.fill_from = -1  # the last start-up frame, whose state starts a backward pass
+        self.fill = None  # (s, reversed state at s) of the backward pass waiting for its check
 
     def run(self) -> None:
         k = 0
@@ -266,14 +267,27 @@ class _Loop:
             assign, nis, bad = self.tr.step(self.get(k))
             self.rec.frame(k, self.tr, assign, nis)
             if k == self.fill_from:
-                lo = backfill.previous_end(self.rec.status, k, LOST)
-                backfill.fill_before(self.tr, self.get, self.rec, k, lo)
+                self.fill = (k, backfill.reversed_start(self.tr.stage, self.tr.pm))
             self.tr._bad = self.tr._bad + 1 if bad else 0
             if self.tr._bad >= self.tr.cfg.loss_frames:
                 self._declare_lost(k)
+            if self.fill is not None:
+                self._backfill(k)
             if self.progress:
                 self.progress(k, self.T)
             k += 1
+
+    def _backfill(self, k: int) -> None:
+        """Run the pending backward pass from its start-up frame s once the forward loop has
+        kept s (``loss_frames`` frames on, a loss has been declared, or the run ends): a start
+        whose own bad run was blanked gives no backfill."""
+        s, start = self.fill
+        if not (self.lost or k >= s + self.tr.cfg.loss_frames - 1 or k == self.T - 1):
+            return
+        self.fill = None
+        if self.rec.status[s] != LOST:
+            lo = backfill.previous_end(self.rec.status, s, LOST)
+            backfill.fill_before(self.tr, self.get, self.rec, s, lo, start)
 
     def _declare_lost(self, k: int) -> None:
         """Blank the bad run that led here and start re-initialising at the next frame."""

@@ -193,6 +193,12 @@ class TupleScorer:
 
     def log_pr_multi(self, t: np.ndarray, v: np.ndarray, cams, sigma: float) -> np.ndarray:
         """ln P_R (U,) of tuples t (U, K) with views v (U, K) bool, at least two per tuple."""
+        return self.consistency(t, v, cams, sigma)[0]
+
+    def consistency(self, t: np.ndarray, v: np.ndarray, cams, sigma: float):
+        """(ln P_R (U,), scale (U,)) of tuples t (U, K) with views v (U, K), at least two per
+        tuple; scale is the mean over the views of depth / focal length (metres per pixel at
+        the triangulated point)."""
         cams = list(cams)
         if cams == list(range(self.P.shape[0])):
             P, off, f = self.P, self.offset, self.f
@@ -203,7 +209,8 @@ class TupleScorer:
         Xc = (X @ P[:, :, :3].reshape(-1, 3).T).reshape(t.shape + (3,)) + P[:, :, 3]
         e = (Xc[..., :2] / Xc[..., 2:3] - xy) * f
         r2 = np.where(v, (e * e).sum(axis=2), 0.0).sum(axis=1)
-        return -0.5 * np.where(np.isnan(r2), 1e12, r2) / sigma ** 2
+        scale = np.where(v, np.abs(Xc[..., 2]) / f.mean(axis=1), 0.0).sum(axis=1) / v.sum(axis=1)
+        return -0.5 * np.where(np.isnan(r2), 1e12, r2) / sigma ** 2, scale
 
 
 def _skew(v: np.ndarray) -> np.ndarray:

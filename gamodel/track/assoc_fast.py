@@ -17,6 +17,7 @@ from math import prod
 import numpy as np
 
 from gamodel.projection import undistort
+from gamodel.track import clutter3d
 from gamodel.track.hypotheses import softmax_hypotheses
 from gamodel.triangulate import TupleScorer
 
@@ -79,7 +80,7 @@ def associate(assoc, grid, pd, valid, cams_packed, image_sizes, mode="independen
     dig, bits, views = _bits(M)
     tot = cost[np.arange(M)[:, None], :, dig].sum(axis=0)                 # (2^M, N)
     if assoc.use_pr and M > 1:
-        _add_pr(assoc, tot, grid, det, has, views, bits, cams_packed)
+        _add_pr(assoc, tot, grid, det, has, views, bits, cams_packed, (pd, log_fa))
     if mode == "coupled":
         return _coupled(assoc, grid, tot.T, bits, det, has)
     return _merge(tot.T, bits, det, assoc.n_best)
@@ -102,8 +103,9 @@ def _coupled(assoc, grid, tot, bits, det, has):
     return assoc._assemble(markers[~in_group], table, parts, M, N)
 
 
-def _add_pr(assoc, tot, grid, det, has, views, bits, cams_packed):
-    """tot (2^M, N) -= ln P_R of every finite tuple with >= 2 views (in place)."""
+def _add_pr(assoc, tot, grid, det, has, views, bits, cams_packed, pd_fa):
+    """tot (2^M, N) -= ln P_R of every finite tuple with >= 2 views, += the 3D clutter term
+    when ``assoc.clutter_density`` > 0 (in place); pd_fa = (P_D (M, N), ln lambda (M,))."""
     ok = (tot < np.inf) & (views >= 2)[:, None]
     tc, nc = np.nonzero(ok)
     if tc.size == 0:
@@ -119,7 +121,15 @@ def _add_pr(assoc, tot, grid, det, has, views, bits, cams_packed):
     v = bits[tc]
     t = np.repeat(nc[:, None], M, axis=1)
     scorer = TupleScorer.from_points(xy, rig)
-    tot[tc, nc] -= scorer.log_pr_multi(t, v, range(M), assoc.pr_sigma_px)
+    log_pr, scale = scorer.consistency(t, v, range(M), assoc.pr_sigma_px)
+    tot[tc, nc] -= log_pr
+    if assoc.clutter_density > 0:
+        dig = _bits(M)[0]
+        terms = clutter3d.tuple_log_terms(clutter3d.option_terms(*pd_fa, 2), dig)   # (N, 2^M)
+        o = np.zeros(tot.shape[::-1])
+        o[nc, tc] = clutter3d.opportunity(np.log(assoc.clutter_density), assoc.pr_sigma_px,
+                                          log_pr, scale, views[tc], terms[nc, tc])
+        tot += clutter3d.point_terms(o, dig, 2).T
 
 
 def _merge(tot, bits, det, n):

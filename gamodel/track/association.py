@@ -35,7 +35,7 @@ from math import comb, factorial, prod
 
 import numpy as np
 
-from gamodel.track import assoc_fast
+from gamodel.track import assoc_fast, clutter3d
 from gamodel.track.gating import dense_grid, gate_pairs
 from gamodel.track.hypotheses import JointHypothesis
 from gamodel.track.hypotheses import softmax_hypotheses as _softmax_hypotheses
@@ -140,17 +140,21 @@ class Associator:
     hypotheses of a coupled group (and per-camera hypotheses on the Murty path) costing more
     than the best + prune_gap nats are not kept (odds below e^-prune_gap; the best is exact);
     tables=False sends every group through the Murty path (the paper's algorithm, for comparison);
-    fast=False skips the fast path for uncoupled frames (``assoc_fast``; identical results).
+    fast=False skips the fast path for uncoupled frames (``assoc_fast``; identical results);
+    clutter_density: unmodelled 3D points per m^3 near the body (real markers the model does
+    not track), 0 = the paper's independent 2-D false alarms only (see
+    :mod:`gamodel.track.clutter3d`; not applied to groups on the Murty path).
     """
 
     def __init__(self, B: int = 8, n_best: int = 5, gate_prob: float = 0.9999, pd0: float = 0.95,
                  false_alarm_rate: float = 1.0, use_pr: bool = True, pr_sigma_px: float = 1.0,
                  max_combinations: int = 4096, beam_width: int = 256, prune_gap: float = 10.0,
-                 tables: bool = True, fast: bool = True):
+                 tables: bool = True, fast: bool = True, clutter_density: float = 0.0):
         self.B, self.n_best, self.gate_prob, self.pd0 = int(B), int(n_best), gate_prob, pd0
         self.false_alarm_rate, self.use_pr, self.pr_sigma_px = false_alarm_rate, use_pr, pr_sigma_px
         self.max_combinations, self.beam_width = int(max_combinations), int(beam_width)
         self.prune_gap, self.tables, self.fast = float(prune_gap), bool(tables), bool(fast)
+        self.clutter_density = float(clutter_density)
         self.last_timings: dict = {}
 
     def associate(self, uv_pred, S, pd, valid, detections, cams_packed, image_sizes):
@@ -185,14 +189,16 @@ class Associator:
                 return out
         fp = grid.pairs() if grid is not None else gate_pairs(uv_pred, S, detections,
                                                               self.gate_prob, valid)
-        pair, miss = self._costs(fp, self._pd(pd, valid), image_sizes)
+        pd = self._pd(pd, valid)
+        pair, miss = self._costs(fp, pd, image_sizes)
         t1 = time.perf_counter()
         frame = TupleScorer(detections, self._rig(cams_packed), (fp.cam, fp.cols))
         counts = np.bincount(fp.cam * N + fp.rows, minlength=M * N).reshape(M, N)
         markers, coupled, big = self._split(fp, counts, M, N)
         parts, lone = [], markers
         if markers.size:
-            tot, tup = self._tables(fp, pair, miss, counts, markers, frame)
+            tot, tup = self._tables(fp, pair, miss, counts, markers, frame,
+                                    (pd, self._log_fa(image_sizes)))
             in_group = np.zeros(markers.size, dtype=bool)
             for g in coupled:
                 in_group[g] = True
@@ -223,10 +229,14 @@ class Associator:
         pd = np.full(valid.shape, self.pd0) if pd is None else np.asarray(pd, dtype=float)
         return np.where(valid, np.minimum(np.maximum(pd, 1e-4), 1.0 - 1e-6), 0.0)
 
+    def _log_fa(self, image_sizes):
+        """ln lambda_m (M,): the false-alarm density per camera (px^-2)."""
+        area = np.prod(np.asarray(image_sizes, dtype=float), axis=1)
+        return np.log(max(self.false_alarm_rate, 1e-12) / area)
+
     def _costs(self, fp, pd, image_sizes):
         """Pair costs (P,) and miss costs (M, N)."""
-        area = np.prod(np.asarray(image_sizes, dtype=float), axis=1)
-        log_fa = np.log(max(self.false_alarm_rate, 1e-12) / area)
+        log_fa = self._log_fa(image_sizes)
         ll = -0.5 * fp.d2 - _LOG2PI - 0.5 * fp.logdet[fp.cam, fp.rows]
         return -(np.log(pd[fp.cam, fp.rows]) + ll - log_fa[fp.cam]), -np.log1p(-pd)
 
@@ -252,15 +262,25 @@ class Associator:
         return np.array(table, dtype=int), coupled, big
 
     # -- per-marker option tables: every option combination, vectorised ------------------------
-    def _tables(self, fp, pair, miss, counts, markers, frame):
-        """Costs (n, T) (P_C, misses and P_R) of every detection tuple (n, T, M) per marker."""
+    def _tables(self, fp, pair, miss, counts, markers, frame, pd_fa):
+        """Costs (n, T) (P_C, misses, P_R and the 3D clutter term) of every detection tuple
+        (n, T, M) per marker; pd_fa = (P_D (M, N), ln lambda (M,))."""
         cost, det = _option_table(fp, pair, miss, counts, markers)
         tot, tup = _grid(cost, det)
-        M = cost.shape[0]
+        M, _, J = cost.shape
         if self.use_pr and M > 1:
             views = tup >= 0
             ok = (tot < np.inf) & (views.sum(axis=2) >= 2)
-            tot[ok] -= frame.log_pr_multi(tup[ok], views[ok], range(M), self.pr_sigma_px)
+            log_pr, scale = frame.consistency(tup[ok], views[ok], range(M), self.pr_sigma_px)
+            tot[ok] -= log_pr
+            if self.clutter_density > 0:
+                dig = _digits(J, M)
+                terms = clutter3d.tuple_log_terms(
+                    clutter3d.option_terms(pd_fa[0][:, markers], pd_fa[1], J), dig)
+                o = np.zeros(tot.shape)
+                o[ok] = clutter3d.opportunity(np.log(self.clutter_density), self.pr_sigma_px,
+                                              log_pr, scale, views[ok].sum(axis=1), terms[ok])
+                tot += clutter3d.point_terms(o, dig, J)
         return tot, tup
 
     def _lone_lists(self, tot, tup):

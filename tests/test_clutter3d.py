@@ -1,0 +1,115 @@
+"""The unmodelled-3D-point term of the association (gamodel.track.clutter3d) on synthetic scenes."""
+
+import numpy as np
+import pytest
+
+from gamodel.camera import pack_cameras, ring_rig
+from gamodel.projection import project, project_jacobian
+from gamodel.track.association import Associator
+
+SIZE = (1920, 1088)
+
+
+def _rig(n=4):
+    return pack_cameras(ring_rig(n, 3.6, 1.5, look_at=(0, 0, 1), size=SIZE))
+
+
+def _prediction(X_pred, cams, sigma_m, noise_px=0.7):
+    uv, S = [], []
+    for cam in cams:
+        u, J = project_jacobian(X_pred, cam)
+        uv.append(u)
+        S.append(sigma_m ** 2 * J @ J.transpose(0, 2, 1) + noise_px ** 2 * np.eye(2))
+    return np.array(uv), np.array(S)
+
+
+def _run(assoc, cams, dets, uv, S, pd=0.95):
+    M, N = uv.shape[:2]
+    return assoc.associate(uv, S, np.full((M, N), pd), np.ones((M, N), bool), dets, cams,
+                           np.tile(SIZE, (M, 1)))
+
+
+def _marker_and_neighbour(rng, cams, hidden_cam=3, offset=(0.005, 0.0, 0.015), noise=0.3):
+    """One marker at X (its point hidden in camera ``hidden_cam``) and an unmodelled real marker
+    ``offset`` away seen in every camera; detections shuffled. Returns dets, X, index of the
+    true detection per camera (-1 where hidden)."""
+    X = np.array([[0.05, -0.02, 1.1]])
+    Y = X + np.asarray(offset)
+    dets, truth = [], []
+    for m, cam in enumerate(cams):
+        pts = [project(Y, cam)[0] + rng.normal(0, noise, 2)]
+        if m != hidden_cam:
+            pts.append(project(X, cam)[0] + rng.normal(0, noise, 2))
+        perm = rng.permutation(len(pts))
+        dets.append(np.array(pts)[perm])
+        truth.append(int(np.argsort(perm)[1]) if m != hidden_cam else -1)
+    return dets, X, np.array(truth)
+
+
+def test_a_marker_hidden_in_one_camera_keeps_its_point_against_a_neighbour_seen_in_all():
+    """The paper's 2-D false-alarm model rewards views: the marker swaps to the unmodelled point
+    seen in every camera. With unmodelled 3D points in the model, the prediction decides."""
+    rng = np.random.default_rng(3)
+    cams = _rig()
+    right_paper = right_3d = 0
+    for _ in range(10):
+        dets, X, truth = _marker_and_neighbour(rng, cams)
+        uv, S = _prediction(X + rng.normal(0, 0.002, 3), cams, 0.010)
+        paper = _run(Associator(), cams, dets, uv, S)[0].assign[:, 0]
+        ours = _run(Associator(clutter_density=50.0), cams, dets, uv, S)[0].assign[:, 0]
+        right_paper += np.array_equal(paper, truth)
+        right_3d += np.array_equal(ours, truth)
+    assert right_3d == 10
+    assert right_paper <= 2
+
+
+def test_a_lone_point_is_taken_whole_as_in_the_paper_model():
+    """No competing point: the term is not applied; all four views are taken even with a wide,
+    uncertain prediction and a low P_D."""
+    rng = np.random.default_rng(4)
+    cams = _rig()
+    X = np.array([[0.0, 0.1, 0.9]])
+    dets = [project(X, c) + rng.normal(0, 0.3, (1, 2)) for c in cams]
+    uv, S = _prediction(X + 0.01, cams, 0.02)
+    for pd in (0.95, 0.3):
+        ref = _run(Associator(), cams, dets, uv, S, pd)
+        got = _run(Associator(clutter_density=50.0), cams, dets, uv, S, pd)
+        np.testing.assert_array_equal(got[0].assign[:, 0], [0, 0, 0, 0])
+        assert [h.log_score for h in got] == pytest.approx([h.log_score for h in ref])
+
+
+def test_taking_part_of_a_point_costs_more_than_taking_it_whole():
+    """Two competing points: the marker takes every view of the one it is predicted at, not the
+    subset that happens to be nearer in some cameras."""
+    rng = np.random.default_rng(8)
+    cams = _rig()
+    for _ in range(10):
+        dets, X, truth = _marker_and_neighbour(rng, cams, hidden_cam=-1, offset=(0.0, 0.0, 0.02))
+        uv, S = _prediction(X, cams, 0.004)
+        best = _run(Associator(clutter_density=50.0, n_best=8), cams, dets, uv, S)
+        np.testing.assert_array_equal(best[0].assign[:, 0], truth)
+
+
+@pytest.mark.parametrize("rho", [1.0, 50.0, 5000.0])
+def test_fast_path_equals_general_path_with_the_term(rho):
+    rng = np.random.default_rng(12)
+    cams = _rig(3)
+    for trial in range(30):
+        X = rng.uniform([-0.25, -0.3, 0.6], [0.25, 0.3, 1.4], size=(6, 3))
+        X[1] = X[0] + rng.normal(0, 0.01, 3)
+        dets = []
+        for cam in cams:
+            keep = rng.random(len(X)) > 0.15
+            pts = np.concatenate([project(X[keep], cam) + rng.normal(0, 0.5, (keep.sum(), 2)),
+                                  rng.uniform([0, 0], SIZE, (2, 2))])
+            dets.append(pts[rng.permutation(len(pts))])
+        uv, S = _prediction(X + rng.normal(0, 0.003, X.shape), cams, 0.006)
+        pd = rng.uniform(0.3, 0.99)
+        for n_best in (1, 5):
+            fast = _run(Associator(clutter_density=rho, n_best=n_best), cams, dets, uv, S, pd)
+            ref = _run(Associator(clutter_density=rho, n_best=n_best, fast=False), cams, dets, uv,
+                       S, pd)
+            assert len(fast) == len(ref)
+            for g, r in zip(fast, ref):
+                np.testing.assert_array_equal(g.assign, r.assign)
+                assert g.log_score == pytest.approx(r.log_score, rel=1e-12, abs=1e-9)

@@ -1,0 +1,83 @@
+"""Markers triangulated from the tracker's assignments (gamodel.track.refine)."""
+
+import numpy as np
+import pytest
+
+from gamodel.camera import ring_rig
+from gamodel.projection import project
+from gamodel.track import refine
+
+
+@pytest.fixture(scope="module")
+def tracked():
+    from gamodel.sim.detections import simulate_case
+    from gamodel.track.outputs import marker_positions
+    from gamodel.track.pipeline import Tracker, TrackerConfig
+    case = simulate_case("walking", duration=2.0, seed=5, cameras=4, radius=4.0)
+    Q = case.Q_true
+    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig(fit_lengths=False))
+    res = tr.run(case.detections, init_state=(Q[0], (Q[1] - Q[0]) * case.fps))
+    return case, res, marker_positions(case.module, res)
+
+
+def _rmse(X, truth):
+    return float(np.sqrt(np.nanmean(np.sum((X - truth) ** 2, axis=2)))) * 1e3
+
+
+def test_triangulated_markers_beat_a_biased_model_on_a_tracked_walk(tracked):
+    """Where the model is off (on real data: soft tissue; here every model marker shifted by
+    6 mm), the assigned detections pin the markers: the triangulation does not use the model
+    beyond the gap fill and the distance check."""
+    case, res, X_model = tracked
+    biased = X_model + np.array([0.006, 0.0, 0.0])
+    R = refine.triangulated_markers(case.cams, case.detections, res.assign, biased)
+    assert (R.source == refine.TRIANGULATED).mean() > 0.9
+    assert np.isfinite(R.xyz).all()
+    assert _rmse(R.xyz, case.markers_true) < 0.7 * _rmse(biased, case.markers_true)
+    tri = R.source == refine.TRIANGULATED
+    assert (R.views[tri] >= 2).all() and (R.residual_px[tri] < 2.5).all()
+
+
+def _one_marker(views):
+    """Detections (1 frame) of one marker at X seen by a 4-camera ring, each camera's view of
+    X replaced by ``views[m]``: 'x' the marker, 'y' a point 30 mm away, '' nothing."""
+    cams = ring_rig(4, 3.6, 1.5, look_at=(0, 0, 1), size=(1920, 1088))
+    X, Y = np.array([[0.0, 0.0, 1.0]]), np.array([[0.0, 0.03, 1.02]])
+    dets, assign = [], np.full((1, 4, 1), -1)
+    for m, (cam, v) in enumerate(zip(cams, views)):
+        pts = {"x": project(X, cam.packed()), "y": project(Y, cam.packed())}.get(v)
+        dets.append(np.zeros((0, 2)) if pts is None else pts)
+        assign[0, m, 0] = 0 if pts is not None else -1
+    return cams, [dets], assign, X[None]
+
+
+def test_one_wrong_view_of_four_is_dropped():
+    cams, dets, assign, X = _one_marker("xxxy")
+    R = refine.triangulated_markers(cams, dets, assign, X + 0.004)
+    assert R.source[0, 0] == refine.TRIANGULATED and R.views[0, 0] == 3
+    np.testing.assert_allclose(R.xyz[0, 0], X[0, 0], atol=1e-6)
+
+
+def test_two_views_of_two_points_fall_back_to_the_model():
+    """A marker seen in one camera and a neighbour 30 mm away in another meet along an epipolar
+    line: consistent by residual, far from the model: the model marker is kept."""
+    cams, dets, assign, X = _one_marker(["x", "", "y", ""])
+    model = X + 0.003
+    R = refine.triangulated_markers(cams, dets, assign, model)
+    assert R.source[0, 0] == refine.MODEL
+    np.testing.assert_array_equal(R.xyz, model)
+
+
+def test_gap_fill_adds_an_unassigned_detection_near_the_model():
+    cams, dets, assign, X = _one_marker("xxxx")
+    assign[0, 1:, 0] = -1  # the tracker assigned camera 0 only
+    R = refine.triangulated_markers(cams, dets, assign, X + 0.002)
+    assert R.source[0, 0] == refine.TRIANGULATED and R.views[0, 0] == 4
+    far = refine.triangulated_markers(cams, dets, assign, X + 0.05)   # 50 mm off: no gap fill
+    assert far.source[0, 0] == refine.MODEL
+
+
+def test_lost_frames_stay_empty():
+    cams, dets, assign, X = _one_marker("xx  ")
+    R = refine.triangulated_markers(cams, dets, np.full_like(assign, -1), np.full_like(X, np.nan))
+    assert R.source[0, 0] == refine.NONE and np.isnan(R.xyz).all()

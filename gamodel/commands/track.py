@@ -14,6 +14,8 @@ import numpy as np
 
 from gamodel.errors import InputError
 
+DEFAULT_REFIT_SPAN = 600  # frames of the first pass the default two-pass refit draws from
+
 
 def add_parser(subparsers) -> None:
     p = subparsers.add_parser("track", help="track markers from unlabelled detections",
@@ -33,6 +35,12 @@ def add_parser(subparsers) -> None:
                    help="state CSV (truth_state.csv / state.csv layout): start from its first row")
     p.add_argument("--lengths", choices=("fit", "fixed"), default="fit",
                    help="fit subject lengths at start-up (default) or keep the model's")
+    p.add_argument("--refit-span", type=int, default=None, metavar="FRAMES",
+                   help="two passes: track the first FRAMES frames, refit the subject's lengths "
+                        "and offsets on the detections the tracker assigned there (up to 90 "
+                        "frames spread over them), then track the whole take with them; 0: one "
+                        f"pass (default {DEFAULT_REFIT_SPAN} with the automatic start-up and "
+                        "--lengths fit, else 0)")
     p.add_argument("--association", choices=("full", "nn"), default="full",
                    help="the paper's multi-camera association (default) or nearest neighbour")
     p.add_argument("--origin", choices=("constant_velocity", "random_walk"),
@@ -47,6 +55,10 @@ def _check_args(args) -> None:
         raise InputError(f"must be >= 10 (got {args.particles})", key="--particles")
     if args.smooth and args.filter != "ekf":
         raise InputError("works with --filter ekf only", key="--smooth")
+    if args.refit_span is not None and args.refit_span < 0:
+        raise InputError(f"must be >= 0 (got {args.refit_span})", key="--refit-span")
+    if args.refit_span and args.lengths == "fixed":
+        raise InputError("refits the lengths: it needs --lengths fit", key="--refit-span")
     for key in ("calib", "detections", "init_state"):
         path = getattr(args, key)
         if path is not None and not path.is_file():
@@ -83,23 +95,59 @@ def _progress(enabled: bool):
     return bar
 
 
-def build_tracker(args, module, cams):
-    """Tracker configured from the command-line arguments."""
+def refit_span(args) -> int:
+    """The effective --refit-span: as given, else DEFAULT_REFIT_SPAN with the automatic start-up
+    and --lengths fit, else 0 (one pass)."""
+    if args.refit_span is not None:
+        return int(args.refit_span)
+    auto = args.init_state is None and args.lengths == "fit"
+    return DEFAULT_REFIT_SPAN if auto else 0
+
+
+def _config_and_associator(args):
     from gamodel.track import association
-    from gamodel.track.pipeline import Tracker, TrackerConfig
+    from gamodel.track.pipeline import TrackerConfig
 
     cfg = TrackerConfig(filter=args.filter, n_particles=args.particles, seed=args.seed,
                         fit_lengths=args.lengths == "fit", origin=args.origin,
                         keep_covariances=args.smooth)
     kind = association.Associator if args.association == "full" else association.NearestNeighbourAssociator
+    return cfg, kind
+
+
+def build_tracker(args, module, cams):
+    """Tracker configured from the command-line arguments (one pass)."""
+    from gamodel.track.pipeline import Tracker
+
+    cfg, kind = _config_and_associator(args)
     return Tracker(module, cams, args.fps, cfg, associator=kind())
+
+
+def track_take(args, module, cams, det, init, progress):
+    """(TrackResult, Tracker of the final pass, refit summary or None): one pass, or with a
+    refit span the two passes of gamodel.track.refit.track_two_pass."""
+    span = refit_span(args)
+    if not span:
+        tracker = build_tracker(args, module, cams)
+        return tracker.run(det, init_state=init, progress=progress), tracker, None
+    from gamodel.track.refit import RefitSettings, track_two_pass
+
+    cfg, kind = _config_and_associator(args)
+    result, _, info = track_two_pass(module, cams, det, args.fps, cfg, RefitSettings(span=span),
+                                     associator=kind, init_state=init, progress=progress)
+    summary = {k: v for k, v in info.items() if k not in ("first", "tracker", "p_first")}
+    if "p_first" in info:
+        summary["params_first_pass"] = dict(zip(module.PARAM_NAMES, info["p_first"].tolist()))
+    return result, info["tracker"], summary
 
 
 def settings(args) -> dict:
     keys = ("model", "calib", "detections", "fps", "filter", "particles", "smooth", "seed",
             "init_state", "lengths", "association", "origin")
-    return {k: (str(getattr(args, k)) if isinstance(getattr(args, k), Path) else getattr(args, k))
-            for k in keys}
+    out = {k: (str(getattr(args, k)) if isinstance(getattr(args, k), Path) else getattr(args, k))
+           for k in keys}
+    out["refit_span"] = refit_span(args)
+    return out
 
 
 def run(args) -> int:
@@ -112,16 +160,29 @@ def run(args) -> int:
     cams = load_calibration(args.calib)
     det = io.read_detections(args.detections, cameras=[c.name for c in cams])
     init = read_init_state(args.init_state, module, args.fps) if args.init_state else None
-    tracker = build_tracker(args, module, cams)
     show = not args.quiet and sys.stderr.isatty()
-    result = tracker.run(det, init_state=init, progress=_progress(show))
+    result, tracker, refit = track_take(args, module, cams, det, init, _progress(show))
     if args.smooth:
         result = outputs.smooth(result, tracker.pm.F)
     report = outputs.run_report(module, result, settings(args))
+    if refit is not None:
+        report["refit"] = refit
     with io.output_dir(args.out, overwrite=args.overwrite) as folder:
         outputs.write_run(folder, module, tracker.pm, result, det, [c.name for c in cams], report)
     if not args.quiet:
+        if refit is not None:
+            print(_refit_line(refit))
         print(f"tracked {report['frames_tracked']}/{report['frames']} frames at "
               f"{report['fps']:.0f} frames/s, re-initialised at {report['reinitialised_frames']}; "
               f"wrote {args.out}")
     return 0
+
+
+def _refit_line(refit: dict) -> str:
+    sec = refit.get("seconds", {})
+    if refit.get("refit") != "done":
+        return f"subject refit skipped: {refit.get('reason', '')}"
+    return (f"subject refit on {refit['n_frames']} frames ({refit['observations']} detections, "
+            f"{refit['dropped']} dropped): {refit['rms_px_before']:.2f} -> "
+            f"{refit['rms_px_after']:.2f} px, in {sec.get('refit', 0.0):.1f} s (first pass "
+            f"{sec.get('first_pass', 0.0):.1f} s)")

@@ -86,10 +86,15 @@ def association_stats(true_m: np.ndarray, est_m: np.ndarray) -> dict:
             "true_detections": n_real}
 
 
-def swap_runs(frames: np.ndarray, cameras, true_m: np.ndarray, est_m: np.ndarray) -> list:
+def swap_runs(frames: np.ndarray, cameras, true_m: np.ndarray, est_m: np.ndarray,
+              also_right: np.ndarray | None = None) -> list:
     """Durations (frames) of identity swaps: per (camera, true marker), maximal runs of
-    consecutive frames where its detection carried another marker's name."""
+    consecutive frames where its detection carried another marker's name. ``also_right``
+    (rows,) bool: rows whose estimate is right although it is not the true label (a merged
+    detection given to another of its members: it is that marker's image too)."""
     wrong = (true_m != "") & (est_m != "") & (est_m != true_m)
+    if also_right is not None:
+        wrong &= ~np.asarray(also_right, dtype=bool)
     if not wrong.any():
         return []
     groups: dict = {}

@@ -263,8 +263,8 @@ def render_points(cams, X, n_marker: int, capsule_ends, radii, settings=None, se
     written unlabelled) with capsules ``capsule_ends`` (T, S, 2, 3) of ``radii`` (S,).
     Returns the simulator's SimResult (labels -1 for clutter and false alarms) with extra
     counts ``clutter`` and ``false_alarms``."""
-    from gamodel.sim.detections import (SimSettings, false_alarm_slots, merge_close,
-                                        shuffle_and_pack)
+    from gamodel.sim.detections import (SimSettings, false_alarm_slots, member_bits,
+                                        merge_close, shuffle_and_pack)
     s = settings or SimSettings()
     s.check()
     rng = np.random.default_rng([int(seed), 0x5E])
@@ -278,8 +278,9 @@ def render_points(cams, X, n_marker: int, capsule_ends, radii, settings=None, se
                              np.full(valid_f.shape, -1)], axis=2).copy()
     uv, valid = np.concatenate([uv_p, uv_f], axis=2), np.concatenate([valid_p, valid_f], axis=2)
     labels[~valid] = -1
-    counts["merged"], counts["merged_markers"] = merge_close(uv, valid, labels, s.merge_px)
-    res = shuffle_and_pack(uv, valid, labels, rng, counts)
+    bits = member_bits(labels)  # clutter (-2) carries no marker bit
+    counts["merged"], counts["merged_markers"] = merge_close(uv, valid, labels, s.merge_px, bits)
+    res = shuffle_and_pack(uv, valid, labels, rng, counts, bits)
     counts["clutter"] = int((res.label == -2).sum())
     counts["false_alarms"] = counts["false"] - counts["clutter"]
     res.label[res.label == -2] = -1

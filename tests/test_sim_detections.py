@@ -228,3 +228,26 @@ def test_real_calibration_detections_match_opencv():
             r = ref[t, missing]
             assert ((r[:, 0] < -0.5) | (r[:, 0] > w - 0.5) | (r[:, 1] < -0.5) | (r[:, 1] > h - 0.5)
                     | ~cam.visible(case.markers_true[t, missing])).all()
+
+
+def test_merged_rows_carry_every_member_bit():
+    from gamodel.sim.detections import member_bits
+    uv = np.array([[[[10.0, 10.0], [11.0, 10.5], [400.0, 300.0], [10.5, 11.0]]]])
+    valid = np.ones((1, 1, 4), bool)
+    lab = np.array([[[0, 3, 5, -1]]])
+    bits = member_bits(lab)
+    merge_close(uv, valid, lab, 2.0, bits)
+    kept = np.flatnonzero(valid[0, 0])
+    assert len(kept) == 2
+    merged = kept[lab[0, 0, kept] != 5][0]
+    assert bits[0, 0, merged] == (1 << 0) | (1 << 3)      # the false alarm adds no bit
+    assert bits[0, 0, kept[lab[0, 0, kept] == 5][0]] == 1 << 5
+
+
+def test_simulated_members_match_labels_outside_merges():
+    case = simulate_case("walking", duration=1.0, seed=2, merge_px=20.0)
+    lab, bits = case.result.label, case.result.members
+    marks = lab >= 0
+    assert ((bits[marks] >> lab[marks]) & 1).all()
+    assert (bits[~marks] == 0).all()  # a merge with a marker keeps the marker's label
+    assert (np.array([bin(b).count("1") for b in bits[marks]]) > 1).any()   # some merges

@@ -74,6 +74,17 @@ class SimResult:
     uv: np.ndarray
     label: np.ndarray
     counts: dict = field(default_factory=dict)
+    members: np.ndarray | None = None  # (rows,) int64 bit mask of the markers each row images
+
+
+def member_bits(labels: np.ndarray) -> np.ndarray:
+    """Bit masks (same shape) of marker labels: ``1 << label``, 0 for labels < 0 (false alarms,
+    clutter). After :func:`merge_close` a merged row carries every member's bit; a model of
+    more than 62 markers gets no masks (None)."""
+    lab = np.asarray(labels)
+    if lab.size and lab.max(initial=-1) > 62:
+        return None
+    return np.where(lab >= 0, np.left_shift(1, np.maximum(lab, 0), dtype=np.int64), 0)
 
 
 def visible_mask(cams, X):
@@ -143,8 +154,9 @@ def false_alarm_slots(cams, T: int, s: SimSettings, rng):
     return np.where(valid[..., None], uv, FAR), valid
 
 
-def _merge_group(uv, lab, members):
-    """Merge one single-linkage group in place: mean position; label per the module rule."""
+def _merge_group(uv, lab, members, bits=None):
+    """Merge one single-linkage group in place: mean position; label per the module rule;
+    ``bits`` (K,) member masks: the kept row gets every member's."""
     centre = uv[members].mean(axis=0)
     marks = [k for k in members if lab[k] >= 0]
     keep = members[0]
@@ -153,6 +165,8 @@ def _merge_group(uv, lab, members):
         keep = min(zip(dist, [lab[k] for k in marks], marks))[2]
     uv[members] = FAR
     uv[keep] = centre
+    if bits is not None:
+        bits[keep] = np.bitwise_or.reduce(bits[members])
     return keep
 
 
@@ -173,21 +187,23 @@ def _components(close):
     return groups
 
 
-def merge_close(uv, valid, labels, merge_px: float):
+def merge_close(uv, valid, labels, merge_px: float, bits=None):
     """Merge detections closer than merge_px within each frame and camera (in place).
 
-    uv (T, M, K, 2), valid (T, M, K), labels (T, M, K) int (-1 false alarm). Returns the number
-    of rows removed and how many of those were marker detections."""
+    uv (T, M, K, 2), valid (T, M, K), labels (T, M, K) int (-1 false alarm); bits (T, M, K)
+    optional member masks (:func:`member_bits`), OR-ed into the kept row of a merge. Returns the
+    number of rows removed and how many of those were marker detections."""
     if merge_px <= 0 or uv.shape[2] < 2:
         return 0, 0
     removed = removed_marks = 0
     for lo in range(0, len(uv), 2000):
-        a, b = _merge_chunk(uv[lo:lo + 2000], valid[lo:lo + 2000], labels[lo:lo + 2000], merge_px)
+        a, b = _merge_chunk(uv[lo:lo + 2000], valid[lo:lo + 2000], labels[lo:lo + 2000], merge_px,
+                            None if bits is None else bits[lo:lo + 2000])
         removed, removed_marks = removed + a, removed_marks + b
     return removed, removed_marks
 
 
-def _merge_chunk(uv, valid, labels, merge_px: float):
+def _merge_chunk(uv, valid, labels, merge_px: float, bits=None):
     """merge_close on a block of frames (bounded memory for the (T, M, K, K) distances)."""
     d = np.linalg.norm(uv[:, :, :, None] - uv[:, :, None, :], axis=-1)
     close = (d < merge_px) & valid[..., None] & valid[..., None, :]
@@ -196,7 +212,8 @@ def _merge_chunk(uv, valid, labels, merge_px: float):
     for t, m in zip(*np.nonzero(close.sum(axis=(-1, -2)) > uv.shape[2])):
         for members in _components(close[t, m]):
             if len(members) > 1:
-                keep = _merge_group(uv[t, m], labels[t, m], members)
+                keep = _merge_group(uv[t, m], labels[t, m], members,
+                                    None if bits is None else bits[t, m])
                 gone = members[members != keep]
                 removed += len(gone)
                 removed_marks += int((labels[t, m][gone] >= 0).sum())
@@ -221,18 +238,21 @@ def simulate_detections(module, cams, Q, settings: SimSettings | None = None, se
     labels = np.concatenate([np.broadcast_to(lab_m, valid_m.shape),
                              np.full(valid_f.shape, -1)], axis=2).copy()
     labels[~valid] = -1
-    counts["merged"], counts["merged_markers"] = merge_close(uv, valid, labels, s.merge_px)
-    return shuffle_and_pack(uv, valid, labels, rng, counts)
+    bits = member_bits(labels)
+    counts["merged"], counts["merged_markers"] = merge_close(uv, valid, labels, s.merge_px, bits)
+    return shuffle_and_pack(uv, valid, labels, rng, counts, bits)
 
 
-def shuffle_and_pack(uv, valid, labels, rng, counts) -> SimResult:
+def shuffle_and_pack(uv, valid, labels, rng, counts, bits=None) -> SimResult:
     """Random order of the valid slots per frame and camera (uv (T, M, K, 2), valid and labels
-    (T, M, K), rng a numpy Generator) -> SimResult with per-frame lists, flat rows, and
-    ``counts`` (updated in place) given its ``true`` and ``false`` row counts."""
+    (T, M, K), rng a numpy Generator; bits optional member masks) -> SimResult with per-frame
+    lists, flat rows, and ``counts`` (updated in place) given its ``true`` and ``false`` row
+    counts."""
     keys = np.where(valid, rng.random(valid.shape), np.inf)
     order = np.argsort(keys, axis=-1, kind="stable")
     uv = np.take_along_axis(uv, order[..., None], axis=2)
     labels = np.take_along_axis(labels, order, axis=2)
+    bits = None if bits is None else np.take_along_axis(bits, order, axis=2)
     n = valid.sum(axis=-1)                                              # (T, M)
     ok = np.arange(valid.shape[2])[None, None, :] < n[..., None]
     t, m, k = np.nonzero(ok)
@@ -240,7 +260,8 @@ def shuffle_and_pack(uv, valid, labels, rng, counts) -> SimResult:
     labs = [[labels[i, j, :n[i, j]].copy() for j in range(n.shape[1])] for i in range(n.shape[0])]
     counts["true"] = int((labels[t, m, k] >= 0).sum())
     counts["false"] = int((labels[t, m, k] < 0).sum())
-    return SimResult(dets, labs, t, m, k, uv[t, m, k], labels[t, m, k], counts)
+    return SimResult(dets, labs, t, m, k, uv[t, m, k], labels[t, m, k], counts,
+                     None if bits is None else bits[t, m, k])
 
 
 # ----------------------------------------------------------------------------- whole cases

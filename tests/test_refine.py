@@ -35,7 +35,28 @@ def test_triangulated_markers_beat_a_biased_model_on_a_tracked_walk(tracked):
     assert np.isfinite(R.xyz).all()
     assert _rmse(R.xyz, case.markers_true) < 0.7 * _rmse(biased, case.markers_true)
     tri = R.source == refine.TRIANGULATED
-    assert (R.views[tri] >= 2).all() and (R.residual_px[tri] < 2.5).all()
+    assert (R.views[tri] >= 1).all()
+    # the model's spread is measured from the data: about the 6 mm shift (per axis / 1.538)
+    assert (R.sigma_m > 0.002).all() and (R.sigma_m < 0.008).all()
+
+
+def test_fusion_uses_the_model_only_where_the_views_do_not_pin_the_point():
+    """One view pins two directions; along the ray the model decides. Four views pin it all."""
+    cams, dets, assign, X = _one_marker("x   ")
+    model = X + np.array([0.004, 0.004, 0.004])
+    one = refine.triangulated_markers(cams, dets, assign, model)
+    ray = cams[0].centre - X[0, 0]
+    ray /= np.linalg.norm(ray)
+    off, moff = one.xyz[0, 0] - X[0, 0], model[0, 0] - X[0, 0]
+
+    def across(v):
+        return np.linalg.norm(v - ray * (v @ ray))
+
+    assert across(off) < 0.5 * across(moff)                         # pulled onto the ray
+    assert off @ ray == pytest.approx(moff @ ray, rel=0.3)          # depth from the model
+    cams, dets, assign, X = _one_marker("xxxx")
+    four = refine.triangulated_markers(cams, dets, assign, model)
+    assert np.linalg.norm(four.xyz[0, 0] - X[0, 0]) < 0.0015        # vs 6.9 mm for the model
 
 
 def _one_marker(views):
@@ -55,14 +76,22 @@ def test_one_wrong_view_of_four_is_dropped():
     cams, dets, assign, X = _one_marker("xxxy")
     R = refine.triangulated_markers(cams, dets, assign, X + 0.004)
     assert R.source[0, 0] == refine.TRIANGULATED and R.views[0, 0] == 3
-    np.testing.assert_allclose(R.xyz[0, 0], X[0, 0], atol=1e-6)
+    assert np.linalg.norm(R.xyz[0, 0] - X[0, 0]) < 0.0015   # the model is 6.9 mm off
 
 
-def test_two_views_of_two_points_fall_back_to_the_model():
-    """A marker seen in one camera and a neighbour 30 mm away in another meet along an epipolar
-    line: consistent by residual, far from the model: the model marker is kept."""
+def test_a_view_of_a_neighbour_is_dropped_against_the_model():
+    """A marker seen in one camera and a neighbour 36 mm away in another: the two views do not
+    agree with the model; the neighbour's is dropped, the marker's kept."""
     cams, dets, assign, X = _one_marker(["x", "", "y", ""])
     model = X + 0.003
+    R = refine.triangulated_markers(cams, dets, assign, model)
+    assert R.source[0, 0] == refine.TRIANGULATED and R.views[0, 0] == 1
+    assert np.linalg.norm(R.xyz[0, 0] - X[0, 0]) < np.linalg.norm(model[0, 0] - X[0, 0])
+
+
+def test_every_view_from_a_neighbour_falls_back_to_the_model():
+    cams, dets, assign, X = _one_marker("yyyy")
+    model = X + 0.002
     R = refine.triangulated_markers(cams, dets, assign, model)
     assert R.source[0, 0] == refine.MODEL
     np.testing.assert_array_equal(R.xyz, model)

@@ -1,23 +1,25 @@
-"""Marker positions triangulated from the detections the tracker assigned, model-filled.
+"""Marker positions from the detections the tracker assigned, fused with the model marker.
 
 The rigid-rod model places a skin marker to within its soft-tissue motion (3-7 mm on real
 recordings); the detections the tracker assigned to that marker pin it to the camera noise
-(about 2 mm in a 4-camera rig). Per frame and marker:
+(about 2 mm in a 4-camera rig) where the views' geometry is good, and poorly along a short
+baseline or with one view. Per frame and marker:
 
 1. the views: the detections the tracker assigned (``TrackResult.assign``); where fewer than
    two cameras were assigned, the nearest detection assigned to no marker within
-   ``gap_radius_px`` of the model marker's projection is added in each other camera (a marker
-   the association left out, e.g. for a low predicted P_D);
-2. multi-view DLT (gamodel.triangulate, re-weighted towards the reprojection error); while a
-   triangulation from three or more views has a view off by more than ``max_residual_px``, its
-   worst view is dropped and the point re-triangulated (one wrong view would pull it);
-3. the triangulation is kept where its RMS residual is below ``max_residual_px`` and it lies
-   within ``max_model_m`` of the model marker (two views of two different points can meet
-   along an epipolar line: a marker seen in one camera and a nearby unmodelled marker in
-   another triangulate to a point far from both); elsewhere the model marker (``source`` 2),
-   NaN where the track was lost.
+   ``gap_radius_px`` of the model marker's projection is added in each other camera;
+2. the model's spread per marker, ``sigma_m`` (m, per axis): from the frames with three or
+   more views, the median distance between the plain triangulation and the model marker
+   divided by 1.538 (the median of a 3-D Gaussian's norm in units of its per-axis sigma),
+   clipped to ``SIGMA_M_RANGE`` (``SIGMA_M_DEFAULT`` with fewer than 10 such frames);
+3. the MAP point of the views and the model marker as a prior (:func:`fuse`: reprojection
+   errors over ``sigma_px``, distance to the model over ``sigma_m``), dropping the worst view
+   while one is off by more than ``max_residual_px``; a point farther than 5 ``sigma_m`` from
+   the model (every view from one nearby unmodelled marker) is not trusted;
+4. where the track was lost (no model marker), the plain triangulation of >= 2 views.
 
-Uses no truth; this is what ``gamodel track`` writes as markers_triangulated.csv.
+``source``: 1 from detections (fused, or triangulated where lost), 2 the model marker alone,
+0 nothing. Uses no truth; ``gamodel track`` writes it as markers_refined.csv.
 """
 
 from __future__ import annotations
@@ -26,20 +28,23 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from gamodel.projection import project, project_jacobian
 from gamodel.triangulate import triangulate_batch
 
-TRIANGULATED, MODEL, NONE = 1, 2, 0
+TRIANGULATED, MODEL, NONE = 1, 2, 0  # source codes
 
 
 @dataclass
 class Refined:
-    """xyz (T, N, 3) metres; views (T, N) cameras used; source (T, N) TRIANGULATED / MODEL /
-    NONE; residual_px (T, N) RMS reprojection residual of the triangulation (NaN if none)."""
+    """xyz (T, N, 3) metres; views (T, N) cameras used; source (T, N) TRIANGULATED (from
+    detections) / MODEL / NONE; residual_px (T, N) RMS residual of a plain triangulation (where
+    the track was lost; NaN elsewhere); sigma_m (N,) the model's spread per marker (m)."""
 
     xyz: np.ndarray
     views: np.ndarray
     source: np.ndarray
     residual_px: np.ndarray
+    sigma_m: np.ndarray | None = None
 
 
 def assigned_views(detections, assign: np.ndarray):
@@ -93,29 +98,93 @@ def robust_triangulate(uv: np.ndarray, mask: np.ndarray, packed: np.ndarray, max
     return X, mask, rms
 
 
+def fuse(uv: np.ndarray, mask: np.ndarray, packed: np.ndarray, X0: np.ndarray,
+         sigma_px: float, sigma_m, iterations: int = 3) -> np.ndarray:
+    """The point (S, 3) minimising ``sum_k |pi_k(X) - uv_k|^2 / sigma_px^2 + |X - X0|^2 /
+    sigma_m^2`` over the views ``mask`` (S, M) of uv (S, M, 2): the detections where they pin
+    the point, the model marker X0 (S, 3) along directions they do not (a poor baseline, one
+    view); sigma_m scalar or (S,). Gauss-Newton from X0 (batched 3x3 normal equations)."""
+    X = X0.copy()
+    w = mask.astype(float) / sigma_px ** 2
+    prior = np.broadcast_to(1.0 / np.asarray(sigma_m, dtype=float) ** 2, X.shape[:1])
+    for _ in range(iterations):
+        A = prior[:, None, None] * np.eye(3)
+        b = (X0 - X) * prior[:, None]
+        for m in range(packed.shape[0]):
+            u, J = project_jacobian(X, packed[m])
+            r = np.where(mask[:, m, None], uv[:, m] - u, 0.0)
+            A += w[:, m, None, None] * np.einsum("sai,saj->sij", J, J)
+            b += w[:, m, None] * np.einsum("sai,sa->si", J, r)
+        X = X + np.linalg.solve(A, b[..., None])[..., 0]
+    return X
+
+
+def model_spread(uv, mask, packed, X_model, max_px: float) -> np.ndarray:
+    """sigma_m (N,) metres per axis: the model markers' spread about the detections (step 2)."""
+    N = mask.shape[1]
+    out = np.full(N, SIGMA_M_DEFAULT)
+    for n in range(N):
+        rows = np.flatnonzero((mask[:, n].sum(axis=1) >= 3) & np.isfinite(X_model[:, n]).all(axis=1))
+        if rows.size >= 10:
+            X, _, rms = robust_triangulate(uv[rows, n], mask[rows, n], packed, max_px)
+            d = np.linalg.norm(X - X_model[rows, n], axis=1)[rms < max_px]
+            if d.size >= 10:
+                out[n] = np.median(d) / 1.538
+    return np.clip(out, *SIGMA_M_RANGE)
+
+
+SIGMA_M_RANGE = (0.0015, 0.02)  # metres: the model's spread per axis is clipped to this
+SIGMA_M_DEFAULT = 0.005  # metres, for a marker with fewer than 10 well-seen frames
+
+
+def fused_points(uv, mask, packed, X0, sigma_m, sigma_px: float, max_px: float):
+    """Step 3 on sets (S, ...): (X (S, 3), views used (S, M), trusted (S,) bool)."""
+    mask = mask.copy()
+    for _ in range(packed.shape[0] + 1):
+        X = fuse(uv, mask, packed, X0, sigma_px, sigma_m)
+        res = np.stack([np.linalg.norm(project(X, packed[m]) - uv[:, m], axis=1)
+                        for m in range(packed.shape[0])], axis=1)
+        res = np.where(mask, res, -1.0)
+        bad = res.max(axis=1) > max_px
+        if not bad.any():
+            break
+        rows = np.flatnonzero(bad)
+        mask[rows, res[rows].argmax(axis=1)] = False
+    near = np.linalg.norm(X - X0, axis=1) < 5.0 * sigma_m
+    return X, mask, near & mask.any(axis=1)
+
+
 def triangulated_markers(cams, detections, assign: np.ndarray, X_model: np.ndarray,
                          max_residual_px: float = 2.5, gap_radius_px: float = 10.0,
-                         max_model_m: float = 0.012) -> Refined:
+                         sigma_px: float = 1.0) -> Refined:
     """The refined markers of a run: cams list of Camera; detections list over frames of lists
     over cameras of (Q, 2) px; assign (T, M, N) from TrackResult; X_model (T, N, 3) metres
     model markers (NaN where lost). See the module docstring."""
     from gamodel.camera import pack_cameras
+    packed = pack_cameras(cams)
     assign = np.array(assign, dtype=np.int64)
     T, M, N = assign.shape
     uv, mask = assigned_views(detections, assign)
     fill_gaps(cams, detections, assign, X_model, uv, mask, gap_radius_px)
-    flat_uv, flat_mask = uv.reshape(-1, M, 2), mask.reshape(-1, M)
-    X, res = np.full((T * N, 3), np.nan), np.full(T * N, np.nan)
-    used = np.zeros_like(flat_mask)
-    ok = flat_mask.sum(axis=1) >= 2
-    if ok.any():
-        X[ok], used[ok], res[ok] = robust_triangulate(flat_uv[ok], flat_mask[ok],
-                                                      pack_cameras(cams), max_residual_px)
-    X = X.reshape(T, N, 3)
-    have_model = np.isfinite(X_model).all(axis=2)
-    with np.errstate(invalid="ignore"):
-        near = ~have_model | (np.linalg.norm(X - X_model, axis=2) < max_model_m)
-    good = np.isfinite(X).all(axis=2) & (res < max_residual_px).reshape(T, N) & near
-    xyz = np.where(good[..., None], X, X_model)
-    source = np.where(good, TRIANGULATED, np.where(have_model, MODEL, NONE)).astype(np.int8)
-    return Refined(xyz, used.reshape(T, N, M).sum(axis=2), source, res.reshape(T, N))
+    sigma_m = model_spread(uv, mask, packed, X_model, max_residual_px)
+    xyz, used = X_model.copy(), np.zeros_like(mask)
+    res = np.full((T, N), np.nan)
+    source = np.where(np.isfinite(X_model).all(axis=2), MODEL, NONE).astype(np.int8)
+    have = (source == MODEL) & mask.any(axis=2)
+    if have.any():
+        X, u, ok = fused_points(uv[have], mask[have], packed, X_model[have],
+                                np.broadcast_to(sigma_m, (T, N))[have], sigma_px, max_residual_px)
+        _put(xyz, used, source, have, X, u, ok)
+    lost = (source == NONE) & (mask.sum(axis=2) >= 2)
+    if lost.any():
+        X, u, rms = robust_triangulate(uv[lost], mask[lost], packed, max_residual_px)
+        _put(xyz, used, source, lost, X, u, np.isfinite(X).all(axis=1) & (rms < max_residual_px))
+        res[lost] = rms
+    return Refined(xyz, used.sum(axis=2), source, res, sigma_m)
+
+
+def _put(xyz, used, source, where, X, views, ok) -> None:
+    """Write the trusted points ``ok`` of the sets selected by ``where`` (T, N) in place."""
+    t, n = np.nonzero(where)
+    t, n = t[ok], n[ok]
+    xyz[t, n], used[t, n], source[t, n] = X[ok], views[ok], TRIANGULATED

@@ -36,8 +36,8 @@ def test_triangulated_markers_beat_a_biased_model_on_a_tracked_walk(tracked):
     assert _rmse(R.xyz, case.markers_true) < 0.7 * _rmse(biased, case.markers_true)
     tri = R.source == refine.TRIANGULATED
     assert (R.views[tri] >= 1).all()
-    # the model's spread is measured from the data: about the 6 mm shift (per axis / 1.538)
-    assert (R.sigma_m > 0.002).all() and (R.sigma_m < 0.008).all()
+    # the model's spread is measured from the data: SPREAD_FACTOR x 6 mm / 1.538 = 7.8 mm
+    assert (R.sigma_m > 0.005).all() and (R.sigma_m < 0.011).all()
 
 
 def test_fusion_uses_the_model_only_where_the_views_do_not_pin_the_point():

@@ -9,8 +9,9 @@ baseline or with one view. Per frame and marker:
    two cameras were assigned, the nearest detection assigned to no marker within
    ``gap_radius_px`` of the model marker's projection is added in each other camera;
 2. the model's spread per marker, ``sigma_m`` (m, per axis): from the frames with three or
-   more views, the median distance between the plain triangulation and the model marker
-   divided by 1.538 (the median of a 3-D Gaussian's norm in units of its per-axis sigma),
+   more views, ``SPREAD_FACTOR`` times the median distance between the plain triangulation and
+   the model marker divided by 1.538 (the median of a 3-D Gaussian's norm in units of its
+   per-axis sigma),
    clipped to ``SIGMA_M_RANGE`` (``SIGMA_M_DEFAULT`` with fewer than 10 such frames);
 3. the MAP point of the views and the model marker as a prior (:func:`fuse`: reprojection
    errors over ``sigma_px``, distance to the model over ``sigma_m``), dropping the worst view
@@ -129,12 +130,17 @@ def model_spread(uv, mask, packed, X_model, max_px: float) -> np.ndarray:
             X, _, rms = robust_triangulate(uv[rows, n], mask[rows, n], packed, max_px)
             d = np.linalg.norm(X - X_model[rows, n], axis=1)[rms < max_px]
             if d.size >= 10:
-                out[n] = np.median(d) / 1.538
+                out[n] = SPREAD_FACTOR * np.median(d) / 1.538
     return np.clip(out, *SIGMA_M_RANGE)
 
 
 SIGMA_M_RANGE = (0.0015, 0.02)  # metres: the model's spread per axis is clipped to this
 SIGMA_M_DEFAULT = 0.005  # metres, for a marker with fewer than 10 well-seen frames
+# The filter's markers were fitted to these same detections, so their distance to the
+# triangulations understates their error; the prior uses twice it. Chosen on the real-data
+# benchmark (fused RMSE / oracle over 3 trials x 2 rigs: factor 1 up to 1.30, 2 up to 1.08,
+# 3 up to 1.03 but worse on the 3-camera rings).
+SPREAD_FACTOR = 2.0
 
 
 def fused_points(uv, mask, packed, X0, sigma_m, sigma_px: float, max_px: float):

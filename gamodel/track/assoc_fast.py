@@ -129,6 +129,8 @@ def _add_pr(assoc, tot, grid, det, has, views, bits, cams_packed, pd_fa):
         o = np.zeros(tot.shape[::-1])
         o[nc, tc] = clutter3d.opportunity(np.log(assoc.clutter_density), assoc.pr_sigma_px,
                                           log_pr, scale, views[tc], terms[nc, tc])
+        shared = (grid.inside.sum(axis=1) > 1)[np.arange(M)[:, None], np.maximum(det, 0)] & has
+        o[(shared.T[:, None, :] & bits[None]).any(axis=2)] = 0.0  # see clutter3d.shared_tuples
         tot += clutter3d.point_terms(o, dig, 2).T
 
 

@@ -280,6 +280,7 @@ class Associator:
                 o = np.zeros(tot.shape)
                 o[ok] = clutter3d.opportunity(np.log(self.clutter_density), self.pr_sigma_px,
                                               log_pr, scale, views[ok].sum(axis=1), terms[ok])
+                o[clutter3d.shared_tuples(tup, fp.cam, fp.cols, fp.rows, M)] = 0.0
                 tot += clutter3d.point_terms(o, dig, J)
         return tot, tup
 

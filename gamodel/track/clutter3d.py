@@ -91,6 +91,21 @@ def _chi2_limit(k: np.ndarray) -> np.ndarray:
     return _CHI2[top][k]
 
 
+def shared_tuples(tup: np.ndarray, cam: np.ndarray, cols: np.ndarray, rows: np.ndarray,
+                  M: int) -> np.ndarray:
+    """(n, T) bool: the tuple tup (n, T, M) (detection index per camera, -1 none) uses a
+    detection that two or more markers gate (gated pairs cam, rows (markers), cols (P,)).
+    Such a point is more likely another marker's than unmodelled: it is no candidate."""
+    Q = int(cols.max(initial=-1)) + 2
+    key = np.unique(cam * Q * 10 ** 6 + cols * 10 ** 6 + rows)  # distinct (camera, det, marker)
+    cd = key // 10 ** 6
+    uniq, count = np.unique(cd, return_counts=True)
+    sh = np.zeros(M * Q, dtype=bool)
+    sh[uniq[count > 1]] = True
+    idx = np.arange(M) * Q + np.where(tup >= 0, tup, Q - 1)
+    return sh[idx].any(axis=-1)
+
+
 def point_terms(o: np.ndarray, dig: np.ndarray, J: int) -> np.ndarray:
     """The cost (n, T) each tuple pays for breaking up candidate points.
 

@@ -89,8 +89,10 @@ def score(case, res, seconds: float, cpu_seconds: float | None = None) -> dict:
 def run_method(case, method) -> dict:
     label, cfg, assoc, do_smooth, start = method
     init = _initial_state(case, start)
-    kind = association.Associator if assoc == "full" else association.NearestNeighbourAssociator
-    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig(**cfg), associator=kind())
+    config = TrackerConfig(**cfg)
+    kind = (association.NearestNeighbourAssociator() if assoc == "nn" else   # as the tracker's own
+            association.Associator(clutter_density=config.clutter_density))
+    tr = Tracker(case.module, case.cams, case.fps, config, associator=kind)
     t0, c0 = time.perf_counter(), time.process_time()
     res = tr.run(case.detections, init_state=init)
     if do_smooth:

@@ -57,12 +57,13 @@ class TrackerConfig:
     keep_samples: bool = False
     keep_covariances: bool = False  # needed by the smoother
     backfill: bool = True  # track the lost frames before each (re-)start backwards in time
+    clutter_density: float = 50.0  # unmodelled 3D points per m^3 (gamodel.track.clutter3d); 0 = off
 
 
-def _default_associator():
+def _default_associator(config: TrackerConfig):
     from gamodel.track.association import Associator
 
-    return Associator()
+    return Associator(clutter_density=config.clutter_density)
 
 
 def _default_occlusion():
@@ -108,7 +109,7 @@ class Tracker:
         self.cams_packed = pack_cameras(self.cams)
         self.sizes = np.array([c.size for c in self.cams], dtype=float)
         self.p = np.array(module.DEFAULT_PARAMS if p is None else p, dtype=float)
-        self.associator = associator if associator is not None else _default_associator()
+        self.associator = associator if associator is not None else _default_associator(self.cfg)
         self.occlusion = occlusion if occlusion is not None else _default_occlusion()
         self._initialiser = initialiser
         self.pm = dynamics.for_module(module, fps, self.cfg.origin, self.cfg.origin_accel)

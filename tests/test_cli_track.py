@@ -3,6 +3,7 @@ exits 2 with one line and leaves nothing behind; same seed -> byte-identical out
 
 import json
 
+import numpy as np
 import pytest
 
 from gamodel.cli import main
@@ -26,8 +27,10 @@ def test_track_then_evaluate(take, tmp_path, capsys):
     out = tmp_path / "run"
     assert _track(take, out, "--smooth") == 0
     assert sorted(p.name for p in out.iterdir()) == ["associations.csv", "markers.csv",
-                                                     "report.json", "state.csv"]
+                                                     "markers_refined.csv", "report.json",
+                                                     "state.csv"]
     rep = json.loads((out / "report.json").read_text())
+    assert rep["refined"]["from_detections"] > 0.9
     assert rep["frames"] == 90 and rep["settings"]["smooth"] is True
     assert rep["frames_lost"] == 0 and "l_thigh.length" in rep["params"]
     header = (out / "state.csv").read_text().splitlines()[0].split(",")
@@ -44,7 +47,7 @@ def test_same_seed_is_byte_identical(take, tmp_path, filt):
     runs = [tmp_path / "a", tmp_path / "b"]
     for r in runs:
         assert _track(take, r, "--filter", filt, "--particles", "100", "--seed", "9") == 0
-    for name in ("markers.csv", "state.csv", "associations.csv"):
+    for name in ("markers.csv", "markers_refined.csv", "state.csv", "associations.csv"):
         assert (runs[0] / name).read_bytes() == (runs[1] / name).read_bytes()
 
 
@@ -92,3 +95,14 @@ def test_automatic_start_up_fits_lengths(take, tmp_path):
     assert main(["evaluate", "--truth", str(take), "--est", str(out), "--quiet"]) == 0
     m = json.loads((out / "metrics.json").read_text())
     assert m["rmse_mm"] < 6.0 and m["coverage"] > 0.85
+
+
+def test_refined_markers_file_matches_the_markers_file(take, tmp_path):
+    from gamodel import io
+    out = tmp_path / "run"
+    assert _track(take, out) == 0
+    model, refined = io.read_markers(out / "markers.csv"), io.read_markers(out / "markers_refined.csv")
+    assert refined.names == model.names and np.array_equal(refined.frames, model.frames)
+    truth = io.read_markers(take / "truth.csv")
+    err = lambda X: np.sqrt(np.nanmean(np.sum((X - truth.xyz) ** 2, axis=2))) * 1e3  # noqa: E731
+    assert err(refined.xyz) < 1.3 * err(model.xyz)  # simulated rigid body: the model is exact

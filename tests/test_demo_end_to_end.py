@@ -11,7 +11,8 @@ import pytest
 from gamodel.cli import main
 
 PROMISED = {"calib.toml", "detections.csv", "truth.csv", "truth_state.csv", "truth_assoc.csv",
-            "case.json", "markers.csv", "state.csv", "associations.csv", "report.json",
+            "case.json", "markers.csv", "markers_refined.csv", "state.csv", "associations.csv",
+            "report.json",
             "metrics.json", "report.html", "figures"}
 FIGURES = {"stick_figure.png", "markers_xyz.png", "error.png", "coverage.png",
            "detection_probability.png", "camera_cam_1.png", "camera_cam_2.png", "camera_cam_3.png"}

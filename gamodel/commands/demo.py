@@ -2,8 +2,8 @@
 
 With no arguments: 10 s of walking (two_legs) seen by 3 cameras, tracked with the EKF. Writes
 --out (default demo_out/) atomically: the simulated take (calib.toml, detections.csv, truth*.csv,
-case.json), the tracking run (markers.csv, state.csv, associations.csv, report.json),
-metrics.json, figures/*.png and report.html (one self-contained page).
+case.json), the tracking run (markers.csv, markers_refined.csv, state.csv, associations.csv,
+report.json), metrics.json, figures/*.png and report.html (one self-contained page).
 """
 
 from __future__ import annotations
@@ -87,7 +87,7 @@ def write_outputs(folder: Path, case, tracker, result, sett: dict) -> dict:
     write_case(case, folder, overwrite=True)  # fills the empty folder atomically
     report = outputs.run_report(case.module, result, sett)
     outputs.write_run(folder, case.module, tracker.pm, result, detections(case),
-                      [c.name for c in case.cams], report)
+                      [c.name for c in case.cams], report, cams=case.cams)
     metrics = evaluate.evaluate(folder, folder)
     io.write_json(folder / "metrics.json", metrics)
     return metrics

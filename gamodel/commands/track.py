@@ -168,7 +168,8 @@ def run(args) -> int:
     if refit is not None:
         report["refit"] = refit
     with io.output_dir(args.out, overwrite=args.overwrite) as folder:
-        outputs.write_run(folder, module, tracker.pm, result, det, [c.name for c in cams], report)
+        outputs.write_run(folder, module, tracker.pm, result, det, [c.name for c in cams], report,
+                          cams=cams)
     if not args.quiet:
         if refit is not None:
             print(_refit_line(refit))

@@ -218,9 +218,10 @@ def _rows_vectorised(result, det, cam_names, marker_names):
 
 
 def write_run(folder, module, pm, result: TrackResult, detections, cam_names,
-              report: dict) -> None:
+              report: dict, cams=None) -> None:
     """Write markers.csv, state.csv, associations.csv and report.json into ``folder`` (the
-    temporary folder of gamodel.io.output_dir)."""
+    temporary folder of gamodel.io.output_dir); with ``cams`` (list of Camera) also
+    markers_refined.csv (gamodel.track.refine: the assigned detections fused with the model)."""
     from pathlib import Path
 
     from gamodel import io
@@ -228,6 +229,14 @@ def write_run(folder, module, pm, result: TrackResult, detections, cam_names,
     folder = Path(folder)
     X = marker_positions(module, result)
     io.write_markers(folder / "markers.csv", result.frames, module.MARKER_NAMES, X)
+    if cams is not None:
+        from gamodel.track.refine import triangulated_markers
+        per_frame = [detections.per_camera(k) for k in range(len(result.frames))]
+        R = triangulated_markers(cams, per_frame, result.assign, X)
+        io.write_markers(folder / "markers_refined.csv", result.frames, module.MARKER_NAMES, R.xyz)
+        report = {**report, "refined": {
+            "from_detections": float((R.source == 1).mean()),
+            "model_spread_mm": dict(zip(module.MARKER_NAMES, np.round(R.sigma_m * 1e3, 2).tolist()))}}
     names, idx = state_columns(module, pm)
     io.write_states(folder / "state.csv", result.frames, names, result.x[:, idx],
                     result.std[:, idx])

@@ -123,7 +123,7 @@ def _add_pr(assoc, tot, grid, det, has, views, bits, cams_packed, pd_fa):
     scorer = TupleScorer.from_points(xy, rig)
     log_pr, scale = scorer.consistency(t, v, range(M), assoc.pr_sigma_px)
     tot[tc, nc] -= log_pr
-    if assoc.clutter_density > 0:
+    if assoc.clutter_density > 0 and (has.sum(axis=0) >= 4).any():  # else no two points
         dig = _bits(M)[0]
         terms = clutter3d.tuple_log_terms(clutter3d.option_terms(*pd_fa, 2), dig)   # (N, 2^M)
         o = np.zeros(tot.shape[::-1])

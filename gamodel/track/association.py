@@ -276,26 +276,10 @@ class Associator:
             # two disjoint points (>= 2 views each) need >= 4 candidates: else nothing to do
             sel = np.flatnonzero(counts[:, markers].sum(axis=0) >= 4)
             if self.clutter_density > 0 and sel.size:
-                tot[sel] += self._clutter(tup[sel], ok, log_pr, scale, views, sel,
-                                          pd_fa[0][:, markers[sel]], pd_fa[1], fp, J)
+                tot[sel] += clutter3d.table_terms(
+                    tup[sel], ok, (log_pr, scale), views, sel, (pd_fa[0][:, markers[sel]], pd_fa[1]),
+                    (fp.cam, fp.cols, fp.rows), _digits(J, M), J, self)
         return tot, tup
-
-    def _clutter(self, tup, ok, log_pr, scale, views, sel, pd, log_fa, fp, J):
-        """The unmodelled-point term (clutter3d) of the table rows ``sel``: (len(sel), T);
-        log_pr, scale are given for the entries ``ok`` (n, T) of every row."""
-        M = tup.shape[2]
-        dig = _digits(J, M)
-        terms = clutter3d.tuple_log_terms(clutter3d.option_terms(pd, log_fa, J), dig)
-        pos = np.full(ok.shape, -1)
-        pos[ok] = np.arange(int(ok.sum()))
-        at = pos[sel]
-        have = at >= 0
-        o = np.zeros(at.shape)
-        o[have] = clutter3d.opportunity(np.log(self.clutter_density), self.pr_sigma_px,
-                                        log_pr[at[have]], scale[at[have]],
-                                        views[sel].sum(axis=2)[have], terms[have])
-        o[clutter3d.shared_tuples(tup, fp.cam, fp.cols, fp.rows, M)] = 0.0
-        return clutter3d.point_terms(o, dig, J)
 
     def _lone_lists(self, tot, tup):
         """Per-marker sorted top-k costs (n, k) (inf padded) and the tuples (n, k, M)."""

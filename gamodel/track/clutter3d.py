@@ -91,6 +91,23 @@ def _chi2_limit(k: np.ndarray) -> np.ndarray:
     return _CHI2[top][k]
 
 
+def table_terms(tup, ok, pr, views, sel, pd_fa, pairs, dig, J, assoc) -> np.ndarray:
+    """The term (len(sel), T) of the table rows ``sel`` of Associator._tables: tup (len(sel),
+    T, M) their tuples; ok (n, T) the entries of every row that P_R scored, pr = (ln P_R,
+    scale) for them; views (n, T, M); pd_fa = (P_D (M, len(sel)), ln lambda (M,)); pairs the
+    frame's gated (cam, cols, rows); dig (M, T) the option digits; assoc its settings."""
+    terms = tuple_log_terms(option_terms(*pd_fa, J), dig)
+    pos = np.full(ok.shape, -1)
+    pos[ok] = np.arange(int(ok.sum()))
+    at = pos[sel]
+    have = at >= 0
+    o = np.zeros(at.shape)
+    o[have] = opportunity(np.log(assoc.clutter_density), assoc.pr_sigma_px, pr[0][at[have]],
+                          pr[1][at[have]], views[sel].sum(axis=2)[have], terms[have])
+    o[shared_tuples(tup, *pairs, tup.shape[2])] = 0.0
+    return point_terms(o, dig, J)
+
+
 def shared_tuples(tup: np.ndarray, cam: np.ndarray, cols: np.ndarray, rows: np.ndarray,
                   M: int) -> np.ndarray:
     """(n, T) bool: the tuple tup (n, T, M) (detection index per camera, -1 none) uses a

@@ -131,6 +131,10 @@ def evaluate(truth_dir, est_dir) -> dict:
     est = io.read_markers(_need(est_dir, "markers.csv"))
     err = marker_errors(truth, est)
     metrics = {"frames": int(len(truth.frames)), **error_stats(err, truth.xyz)}
+    if (est_dir / "markers_refined.csv").is_file():  # gamodel track's fused markers
+        refined = io.read_markers(est_dir / "markers_refined.csv")
+        stats = error_stats(marker_errors(truth, refined), truth.xyz)
+        metrics.update({f"refined_{k}": v for k, v in stats.items()})
     ta = io.read_associations(_need(truth_dir, "truth_assoc.csv"))
     ea = io.read_associations(_need(est_dir, "associations.csv"))
     true_m, est_m = match_associations(ta, ea)
@@ -145,6 +149,7 @@ def evaluate(truth_dir, est_dir) -> dict:
 
 ROWS = (("marker RMSE", "rmse_mm", "mm", 2), ("marker median", "median_mm", "mm", 2),
         ("marker p95", "p95_mm", "mm", 2), ("marker max", "max_mm", "mm", 1),
+        ("refined RMSE", "refined_rmse_mm", "mm", 2), ("refined p95", "refined_p95_mm", "mm", 2),
         ("coverage", "coverage", "%", 2), ("association accuracy", "association_accuracy", "%", 3),
         ("missed detections", "missed_fraction", "%", 3),
         ("false alarms accepted", "false_alarms_accepted", "%", 3),

@@ -40,6 +40,7 @@ def test_track_then_evaluate(take, tmp_path, capsys):
     assert "marker RMSE" in printed
     m = json.loads((out / "metrics.json").read_text())
     assert m["rmse_mm"] < 5.0 and m["association_accuracy"] > 0.99 and m["coverage"] == 1.0
+    assert m["refined_rmse_mm"] < 5.0 and m["refined_coverage"] == 1.0 and "refined RMSE" in printed
 
 
 @pytest.mark.parametrize("filt", ["pf", "ekf"])

@@ -218,10 +218,13 @@ def _rows_vectorised(result, det, cam_names, marker_names):
 
 
 def write_run(folder, module, pm, result: TrackResult, detections, cam_names,
-              report: dict, cams=None) -> None:
+              report: dict, cams=None, exports=(), fps: float | None = None,
+              up: str = "z") -> None:
     """Write markers.csv, state.csv, associations.csv and report.json into ``folder`` (the
     temporary folder of gamodel.io.output_dir); with ``cams`` (list of Camera) also
-    markers_refined.csv (gamodel.track.refine: the assigned detections fused with the model)."""
+    markers_refined.csv (gamodel.track.refine: the assigned detections fused with the model);
+    ``exports`` ("trc", "c3d"): the same markers as markers[_refined].trc / .c3d (mm, at ``fps``,
+    the world's Z up written as ``up``: "z" keeps it, "y" turns it to OpenSim's Y up)."""
     from pathlib import Path
 
     from gamodel import io
@@ -229,11 +232,13 @@ def write_run(folder, module, pm, result: TrackResult, detections, cam_names,
     folder = Path(folder)
     X = marker_positions(module, result)
     io.write_markers(folder / "markers.csv", result.frames, module.MARKER_NAMES, X)
+    tables = {"markers": X}
     if cams is not None:
         from gamodel.track.refine import triangulated_markers
         per_frame = [detections.per_camera(k) for k in range(len(result.frames))]
         R = triangulated_markers(cams, per_frame, result.assign, X)
         io.write_markers(folder / "markers_refined.csv", result.frames, module.MARKER_NAMES, R.xyz)
+        tables["markers_refined"] = R.xyz
         report = {**report, "refined": {
             "from_detections": float((R.source == 1).mean()),
             "model_spread_mm": dict(zip(module.MARKER_NAMES, np.round(R.sigma_m * 1e3, 2).tolist()))}}
@@ -243,6 +248,11 @@ def write_run(folder, module, pm, result: TrackResult, detections, cam_names,
     io.write_associations(folder / "associations.csv",
                           *association_rows(result, detections, cam_names, module.MARKER_NAMES))
     io.write_json(folder / "report.json", report)
+    for fmt in exports:
+        from gamodel.recording import from_markers, write_recording
+        for stem, xyz in tables.items():
+            rec = from_markers(result.frames, module.MARKER_NAMES, xyz, fps, "z", str(folder))
+            write_recording(folder / f"{stem}.{fmt}", rec, up)
 
 
 def run_report(module, result: TrackResult, settings: dict) -> dict:

@@ -14,6 +14,7 @@ from gamodel.track.outputs import (
     REINIT,
     TRACKED,
     marker_positions,
+    run_report,
     smooth,
 )
 from gamodel.track.pipeline import InitFailedHere, Tracker, TrackerConfig
@@ -86,6 +87,9 @@ def test_late_first_start_is_backfilled(walk, filt):
     rmse_bf, rmse_fw = _rmse_mm(walk, res, bf), _rmse_mm(walk, res, fw)
     assert rmse_bf < min(2 * rmse_fw, 10.0)
     assert _assoc_accuracy(walk, res, bf) > 0.99
+    rep = run_report(walk.module, res, {})
+    assert rep["frames_backfilled"] == 20 and rep["backfilled_frames"] == [[0, 19]]
+    assert rep["frames_tracked"] == len(dets) and rep["frames_lost"] == 0
     if filt == "ekf":  # the backfilled run is smoothed in its own (reversed) time order
         sm = smooth(res, tr.pm.F)
         assert _rmse_mm(walk, sm, bf) < 0.9 * rmse_bf

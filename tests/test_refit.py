@@ -91,6 +91,9 @@ def test_selected_frames_spread_over_the_span_and_skip_lost_frames(subject):
     idx = select_frames(m, res, RefitSettings(span=180, n_frames=30))
     assert len(idx) == 30 and idx.max() < 180 and not ((idx >= 50) & (idx < 100)).any()
     assert np.diff(idx).max() < 70 and idx.min() < 15 and idx.max() > 165
+    res.status[20:150] = 1  # a pass mostly lost: its associations are not trusted
+    with pytest.raises(RefitSkipped, match="refit needs 90"):
+        select_frames(m, res, RefitSettings(span=180, n_frames=30))
 
 
 # ----------------------------------------------------------------------------- command line

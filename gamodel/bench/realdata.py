@@ -2,16 +2,34 @@
 
 For each trial of ../shared/data/mocap that a packaged real marker-set model fits:
 1. subject parameters (lengths, marker offsets) are fitted to labelled 3D frames with
-   gamodel.fit.fit_3d (what ``gamodel fit-model`` does) and the per-marker residuals kept;
+   gamodel.fit.fit_3d (what ``gamodel fit-model`` does: up to 60 frames spread evenly over the
+   fit range among those with >= 60 % of the markers, soft_l1) on frames that are NOT evaluated
+   (held out):
+   - HDM05 (window 3240-3990, upright walking with a turn): the earlier upright walk of the same
+     recording, frames 1880-2150 (the part before is marching in place and standing, the part
+     after a crouched walk; a fit on those transfers badly: soft-tissue offsets depend on the
+     motion);
+   - BTS (360-600) and the upper limb (0-580) have no other part of the same motion and
+     quality, so each window is split in two halves: the subject is fitted on one half and the
+     other half is tracked and evaluated, both ways (two folds). The main table pools the two
+     folds (errors over all frames, swaps and lost frames summed); a second table gives each
+     fold;
+   ``main(same_window=True)`` (``--same-window``) restores the old, optimistic fit on every n-th
+   frame of the evaluated window itself, for comparison only;
 2. the trial is rendered (gamodel.render) into a 3-camera ring fitted to the subject and into
    the shared real 4-camera Qualisys rig (the subject moved into that rig's volume by a rigid
    placement: rotation about Z to line the walk up with the rig's long axis, then a shift of the
    trajectory's centre to the point nearest every camera's optical axis, height unchanged), with
    0.7 px noise, P_D0 0.95, 1 false alarm per camera per frame, limb capsule occlusion, and the
-   recording's other markers as unlabelled clutter;
+   recording's other markers as unlabelled clutter; cameras and placement come from the whole
+   window, so both folds see the same rig;
 3. the tracker (gamodel.track.pipeline.Tracker, EKF, the paper's multi-camera association) runs
-   on the unlabelled detections, started either by its own initialiser (when gamodel.track.init
-   exists) or from the pose fitted to the first frame's labelled 3D markers;
+   on the unlabelled detections, started (STARTS) by its own initialiser with the labelled
+   subject parameters ("own"), from the pose fitted to the first frames' labelled 3D markers
+   ("given"), or without any labelled data: the own initialiser fitting the lengths on its
+   10-frame window ("own-fit", one pass) followed by the longer-span refit from the tracker's
+   own 2D associations and a second pass ("own+refit", gamodel.track.refit.track_two_pass over
+   the whole take);
 4. estimates are compared with the real markers: the model's markers ("track"), the markers
    triangulated from the detections the tracker assigned to them, model-filled where fewer than
    two cameras were assigned ("track+dlt"), and the oracle (gamodel.oracle: triangulated from the
@@ -38,8 +56,10 @@ LEG_CAPSULES = ("{s}FWT-{s}KNE:0.06,{s}KNE-{s}ANK:0.045,{s}HEE-{s}TOE:0.03")
 
 @dataclass(frozen=True)
 class Trial:
-    """A recording and the model that tracks it. frames: evaluated window; fit_frames: labelled
-    frames for the subject fit (start, stop, step)."""
+    """A recording and the model that tracks it. frames: evaluated window (start, stop);
+    fit_frames: (start, stop) labelled frames outside the window for the subject fit, or () for
+    a two-fold split of the window (fit on one half, evaluate on the other, both ways);
+    same_step: every n-th frame of the window for the old same-window fit (comparison only)."""
 
     name: str
     file: str
@@ -50,6 +70,7 @@ class Trial:
     up: str = "z"
     markers: tuple = ()  # (model name, recording label) pairs; () = model names are the labels
     notes: str = ""
+    same_step: int = 15
 
 
 BTS_LABELS = {"SACR": "sacrum", "RASI": "r asis", "LASI": "l asis",
@@ -59,23 +80,25 @@ BTS_LABELS = {"SACR": "sacrum", "RASI": "r asis", "LASI": "l asis",
 
 TRIALS = (
     Trial("hdm05_walk", "mocap/HDM05_mm_01-02_03_locomotion.c3d", "hdm05_lower", (3240, 3990),
-          (3240, 3990, 15), ",".join(LEG_CAPSULES.format(s=s) for s in "LR"),
-          notes="upright walking with a turn; subject fitted on every 15th frame of the window"),
-    Trial("bts_walk", "mocap/BTS_gait_walk.c3d", "pig_lower", (360, 600), (360, 600, 8),
+          (1880, 2150), ",".join(LEG_CAPSULES.format(s=s) for s in "LR"),
+          notes="upright walking with a turn; subject fitted on the earlier upright walk "
+                "(frames 1880-2150, before the crouched walk)", same_step=15),
+    Trial("bts_walk", "mocap/BTS_gait_walk.c3d", "pig_lower", (360, 600), (),
           "RASI-RKNE:0.06,RKNE-RSHB:0.045,RHEE-RMET:0.03,LASI-LKNE:0.06,LKNE-LSHB:0.045,"
           "LHEE-LMET:0.03", up="y", markers=tuple(BTS_LABELS.items()),
-          notes="Y-up file; the window where the walkway's cameras saw the subject (gaps remain)"),
-    Trial("vicon_upper_limb", "mocap/ezc3d_Vicon_upperlimb.c3d", "upper_limb", (0, 580),
-          (0, 580, 20), "ACRO_tip-EPICl:0.045,EPICl-STYLr:0.035,STYLr-INDEX:0.025,T1-T10:0.06",
-          notes="seated reaching; subject fitted on every 20th frame of the same trial"),
+          notes="Y-up file; the window where the walkway's cameras saw the subject (gaps "
+                "remain); two-fold", same_step=8),
+    Trial("vicon_upper_limb", "mocap/ezc3d_Vicon_upperlimb.c3d", "upper_limb", (0, 580), (),
+          "ACRO_tip-EPICl:0.045,EPICl-STYLr:0.035,STYLr-INDEX:0.025,T1-T10:0.06",
+          notes="seated reaching; two-fold", same_step=20),
 )
 
 # Not in the default table: 26 markers in tight 4-marker clusters make the association slow
 # (3-4 frames/s here) and fragile; run with main(extra=True) or bench/realdata.py --extra.
 EXTRA_TRIALS = (
     Trial("c3dorg_walk", "mocap/c3dorg_Sample01_Eb015pi_walk.c3d", "cluster_lower", (0, 450),
-          (0, 450, 15), "RTH1-RTH4:0.06,RSK1-RSK4:0.05,LTH1-LTH4:0.06,LSK1-LSK4:0.05",
-          notes="c3d.org Sample01: 4-marker clusters per segment, 50 Hz"),
+          (), "RTH1-RTH4:0.06,RSK1-RSK4:0.05,LTH1-LTH4:0.06,LSK1-LSK4:0.05",
+          notes="c3d.org Sample01: 4-marker clusters per segment, 50 Hz; two-fold"),
 )
 
 
@@ -92,6 +115,9 @@ class Run:
     fps: float = float("nan")
     init: str = ""
     show_oracle: bool = True  # the oracle does not depend on the start: one row per rig
+    part: str = ""            # "held-out", "fold 1/2", "fold 2/2" or "same" (subject fit scheme)
+    p: np.ndarray | None = None  # subject parameters the estimates use
+    refit: dict | None = None    # own+refit: the refit's summary (gamodel.track.refit)
 
 
 # ----------------------------------------------------------------------------- data and subject
@@ -114,6 +140,38 @@ def labelled(labels, points, pairs) -> np.ndarray:
 def fit_subject(module, X: np.ndarray, max_nfev: int = 80):
     """Subject parameters from labelled 3D frames X (T, N, 3) (robust loss)."""
     return fit.fit_3d(module, X, loss="soft_l1", max_nfev=max_nfev)
+
+
+FIT_MAX_FRAMES = 60   # labelled frames per held-out subject fit, spread evenly (as fit-model)
+FIT_MIN_PRESENT = 0.6  # ... among the frames with at least this fraction of the markers
+
+
+def fit_frame_indices(X: np.ndarray, a: int, b: int, n: int = FIT_MAX_FRAMES) -> np.ndarray:
+    """Up to n recording frames spread evenly over [a, b) among those with >= 60 % of the
+    markers present (X (T, N, 3), NaN gaps)."""
+    cand = np.arange(a, b)[np.isfinite(X[a:b]).all(axis=2).mean(axis=1) >= FIT_MIN_PRESENT]
+    if len(cand) <= n:
+        return cand
+    return cand[np.unique(np.round(np.linspace(0, len(cand) - 1, n)).astype(int))]
+
+
+def eval_parts(trial: Trial, X: np.ndarray, quick: bool = False, same_window: bool = False):
+    """[(part, evaluated frames (a, b), labelled frame indices of its subject fit)]: the held-out
+    schemes of the module docstring (a disjoint labelled range, or two folds of the window), or
+    with ``same_window`` the old fit on every ``same_step``-th frame of the evaluated window."""
+    a, b = trial.frames
+    b = min(b, a + 240) if quick else b
+    n = 20 if quick else FIT_MAX_FRAMES
+    if same_window:
+        return [("same", (a, b), np.arange(*trial.frames, trial.same_step * (3 if quick else 1)))]
+    if trial.fit_frames:
+        fa, fb = trial.fit_frames
+        if fa < trial.frames[1] and trial.frames[0] < fb:
+            raise ValueError(f"{trial.name}: fit frames {trial.fit_frames} overlap the window")
+        return [("held-out", (a, b), fit_frame_indices(X, fa, fb, n))]
+    m = (a + b) // 2
+    return [("fold 1/2", (a, m), fit_frame_indices(X, m, b, n)),
+            ("fold 2/2", (m, b), fit_frame_indices(X, a, m, n))]
 
 
 def module_for(trial: Trial):
@@ -148,15 +206,19 @@ def placement_for(cams, W: np.ndarray) -> render.Placement:
     return render.Placement(float(angle), (float(target[0] - mid[0]), float(target[1] - mid[1]), 0.0))
 
 
-def render_trial(trial, data, rig: str, frames, seed: int = 0):
+def render_trial(trial, data, rig: str, frames, seed: int = 0, place=None):
+    """Render frames (a, b) of a trial into ``rig``. The cameras (ring3: aimed at, qualisys4: the
+    subject placed by) come from the frames ``place`` (default: ``frames``), so the folds of a
+    window see the same cameras and placement."""
     from gamodel.camera import load_calibration
     labels, points, fps, up, pairs = data
-    kw = dict(clutter="rest", capsules=render.parse_capsules(trial.capsules), settings=SETTINGS,
-              seed=seed, frames=frames, up=up, source=trial.file)
+    kw = {"clutter": "rest", "capsules": render.parse_capsules(trial.capsules),
+          "settings": SETTINGS, "seed": seed, "frames": frames, "up": up, "source": trial.file}
+    pa, pb = place or frames
+    W = render.to_world(labelled(labels, points, pairs)[pa:pb], up)
     if rig == "ring3":
-        return render.render(labels, points, fps, pairs, ring=3, **kw)
+        return render.render(labels, points, fps, pairs, cams=render.auto_ring(W, 3)[0], **kw)
     cams = load_calibration(SHARED / RIG)
-    W = render.to_world(labelled(labels, points, pairs)[frames[0]:frames[1]], up)
     return render.render(labels, points, fps, pairs, cams=cams,
                          placement=placement_for(cams, W), **kw)
 
@@ -171,29 +233,42 @@ def start_state(module, X: np.ndarray, p, fps: float):
     return q0, (q1 - q0) * fps
 
 
-STARTS = ("own", "given")  # the tracker's own initialiser; the pose of the labelled first frame
+# own: the tracker's own initialiser with the labelled subject parameters; own+refit: the own
+# initialiser fitting the lengths at start-up (TrackerConfig.fit_lengths), then the longer-span
+# refit from the tracker's own 2D associations over the whole take and a second pass
+# (gamodel.track.refit.track_two_pass); its first pass is reported as "own-fit" (the one-pass
+# default of the tracker before the refit); given: the pose of the labelled first frames.
+# own-fit and own+refit use no labelled data at all.
+STARTS = ("own", "own+refit", "given")
+REFIT = None  # gamodel.track.refit.RefitSettings of own+refit; None: the whole take (span 0)
 
 
 def track(module, case, p, start: str = "own"):
-    """Run the tracker on a rendered case, started by its own initialiser (``"own"``, when
-    gamodel.track.init exists) or from the pose fitted to the first two frames' labelled
-    markers (``"given"``). Returns (result, RTS-smoothed result, how it was started)."""
+    """Run the tracker on a rendered case (see STARTS). Returns [(result, RTS-smoothed result,
+    how it was started, the subject parameters it used, the refit's summary or None)]: one
+    entry, two for own+refit (its first pass as "own-fit", then the second pass)."""
     from gamodel.track.outputs import smooth
     from gamodel.track.pipeline import Tracker, TrackerConfig
-    cfg = TrackerConfig(fit_lengths=False, pd0=0.95, keep_covariances=True)
+    cfg = TrackerConfig(fit_lengths=start == "own+refit", pd0=0.95, keep_covariances=True)
+    if start == "own+refit":
+        from gamodel.track.refit import RefitSettings, track_two_pass
+        res, p2, info = track_two_pass(module, case.cams, case.detections, case.fps, cfg,
+                                       REFIT or RefitSettings(span=0))
+        F = info["tracker"].pm.F
+        summary = {k: v for k, v in info.items() if k not in ("first", "tracker", "frames")}
+        first = info["first"]
+        sm = smooth(first, F)
+        out = [(first, sm, "own-fit", np.asarray(first.p, float), None)]
+        # refit skipped (too few tracked frames): own+refit is the first pass itself
+        out.append((res, sm if first is res else smooth(res, F), start, p2, summary))
+        return out
     tracker = Tracker(module, case.cams, case.fps, cfg, p=p)
-    try:
-        if start == "own":
-            import gamodel.track.init  # noqa: F401
-            return _finish(tracker, tracker.run(case.detections), "own", smooth)
-    except ImportError:
-        pass
-    init = start_state(module, case.markers_true, p, case.fps)
-    return _finish(tracker, tracker.run(case.detections, init_state=init), "given", smooth)
-
-
-def _finish(tracker, res, how, smooth):
-    return res, smooth(res, tracker.pm.F), how
+    if start == "own":
+        res = tracker.run(case.detections)
+    else:
+        res = tracker.run(case.detections, init_state=start_state(module, case.markers_true, p,
+                                                                 case.fps))
+    return [(res, smooth(res, tracker.pm.F), start, np.asarray(res.p, float), None)]
 
 
 def assigned_rows(case, assign: np.ndarray):
@@ -297,50 +372,77 @@ def swaps(case, assign: np.ndarray, names) -> tuple[int, int, float]:
     return len(runs), int(sum(r > 2 for r in runs)), right
 
 
-def rows_for(run: Run, module) -> list[dict]:
-    truth = run.case.markers_true
-    orc_ok = np.isfinite(run.estimates["oracle"]).all(axis=2)
-    n_sw, n_long, right = swaps(run.case, run.assign, module.MARKER_NAMES)
+def rows_for(runs, module) -> list[dict]:
+    """Table rows of one trial, rig and start: a Run, or the Runs of its folds, pooled (errors
+    over the concatenated frames, swaps and lost frames summed, assoc weighted by the true
+    detections, fps over the total time)."""
+    runs = list(runs) if isinstance(runs, (list, tuple)) else [runs]
+    r0 = runs[0]
+    truth = np.concatenate([r.case.markers_true for r in runs])
+    est = {k: np.concatenate([r.estimates[k] for r in runs]) for k in r0.estimates}
+    orc_ok = np.isfinite(est["oracle"]).all(axis=2)
+    sw = [swaps(r.case, r.assign, module.MARKER_NAMES) for r in runs]
+    n_true = np.array([(r.case.result.label >= 0).sum() for r in runs], float)
+    right = float(np.dot([x[2] for x in sw], n_true) / max(n_true.sum(), 1))
+    n_frames = sum(r.case.n_frames for r in runs)
+    fps = n_frames / sum(r.case.n_frames / r.fps for r in runs)
+    name = r0.trial.name if len(runs) > 1 or r0.part in ("held-out", "same") else \
+        f"{r0.trial.name} {r0.part[5:]}"
     rows = []
-    for method, E in run.estimates.items():
-        if method == "oracle" and not run.show_oracle:
+    for method, E in est.items():
+        if method == "oracle" and not r0.show_oracle:
             continue
-        row = {"trial": run.trial.name, "rig": run.rig, "start": "-" if method == "oracle" else
-               run.init, "method": method,
-               **error_stats(E, truth, orc_ok), "swaps": "-", "sustained": "-", "lost": "-",
-               "fps": "-", "assoc": "-"}
+        row = {"trial": name, "rig": r0.rig, "start": "-" if method == "oracle" else r0.init,
+               "method": method, **error_stats(E, truth, orc_ok), "swaps": "-",
+               "sustained": "-", "lost": "-", "fps": "-", "assoc": "-"}
         if method != "oracle":
-            row.update(swaps=n_sw, sustained=n_long, lost=run.lost, fps=f"{run.fps:.0f}",
-                       assoc=f"{right:.4f}")
+            row.update(swaps=sum(x[0] for x in sw), sustained=sum(x[1] for x in sw),
+                       lost=sum(r.lost for r in runs), fps=f"{fps:.0f}", assoc=f"{right:.4f}")
         rows.append(row)
     return rows
+
+
+def pooled(runs: list) -> list[list]:
+    """Runs grouped by (trial, rig, start), in order: the folds of one group pool into one row set."""
+    groups: dict = {}
+    for r in runs:
+        groups.setdefault((r.trial.name, r.rig, r.init), []).append(r)
+    return list(groups.values())
 
 
 # ----------------------------------------------------------------------------- driver
 
 def run_trial(trial: Trial, quick: bool = False, rigs=("ring3", "qualisys4"), log=print,
-              starts=STARTS):
-    """Fit the subject, then render + track + compare in each rig and for each way of starting
-    the tracker. Returns (runs, fit result)."""
+              starts=STARTS, same_window: bool = False):
+    """Fit the subject (held out from the evaluated frames, see the module docstring), then
+    render + track + compare in each rig and for each way of starting the tracker. Returns
+    (runs, [(part, subject FitResult, fit frame indices)])."""
     module = module_for(trial)
     data = load_trial(trial)
-    X_all = labelled(data[0], data[1], data[4])
-    a, b, s = trial.fit_frames
-    sub = fit_subject(module, render.to_world(X_all[a:b:s * (3 if quick else 1)], data[3]),
-                      max_nfev=30 if quick else 80)
-    log(f"{trial.name}: subject fit on {len(range(a, b, s))} frames, RMS {sub.rms:.2f} mm")
-    frames = (trial.frames[0], trial.frames[0] + 240) if quick else trial.frames
-    runs = []
-    for rig in rigs:
-        case = render_trial(trial, data, rig, frames)
-        for start in starts:
-            t0 = time.perf_counter()
-            tr, smoothed, how = track(module, case, sub.p, start)
-            fps = case.n_frames / (time.perf_counter() - t0)
-            runs.append(Run(trial, rig, case, estimates_for(module, case, tr, smoothed, sub.p),
-                            tr.assign, int((tr.status == 1).sum()), fps, how,
-                            start == starts[-1]))
-    return runs, sub
+    X_all = render.to_world(labelled(data[0], data[1], data[4]), data[3])
+    runs, subs = [], []
+    for part, frames, idx in eval_parts(trial, X_all, quick, same_window):
+        sub = fit_subject(module, X_all[idx], max_nfev=30 if quick else 80)
+        subs.append((part, sub, idx))
+        log(f"{trial.name} {part}: subject fit on {len(idx)} frames {idx[0]}-{idx[-1]}, RMS "
+            f"{sub.rms:.2f} mm; evaluated {frames[0]}-{frames[1]}")
+        place = (trial.frames[0], min(trial.frames[1], trial.frames[0] + 240) if quick else
+                 trial.frames[1])
+        for rig in rigs:
+            case = render_trial(trial, data, rig, frames, place=place)
+            for start in starts:
+                t0 = time.perf_counter()
+                out = track(module, case, sub.p, start)
+                wall = time.perf_counter() - t0
+                for tr, smoothed, how, p, refit in out:
+                    # own-fit: the first pass's own time; own+refit: both passes and the refit
+                    sec = tr.timings.get("total", wall) if how == "own-fit" else wall
+                    runs.append(Run(trial, rig, case, estimates_for(module, case, tr, smoothed,
+                                                                    p),
+                                    tr.assign, int((tr.status == 1).sum()),
+                                    case.n_frames / sec, how, start == starts[-1], part, p,
+                                    refit))
+    return runs, subs
 
 
 def rows(quick: bool = False) -> list[dict]:
@@ -351,44 +453,72 @@ def rows(quick: bool = False) -> list[dict]:
     for trial in TRIALS:
         runs, _ = run_trial(trial, quick, log=lambda *_: None)
         module = module_for(trial)
-        out += [row for run in runs for row in rows_for(run, module)]
+        out += [row for group in pooled(runs) for row in rows_for(group, module)]
     return out
 
 
-def main(quick: bool = False, plots=None, extra: bool = False) -> int:
-    """Print the real-data table (and the subject-fit residuals per marker) for every trial
-    (``extra``: also EXTRA_TRIALS); with ``plots`` (a folder), also write the plots of the first
-    trial's runs there."""
+def main(quick: bool = False, plots=None, extra: bool = False, same_window: bool = False) -> int:
+    """Print the real-data table (folds pooled), the per-fold table, the summary against the
+    targets and notes (subject fits, refits) for every trial (``extra``: also EXTRA_TRIALS;
+    ``same_window``: the old subject fit on the evaluated window); with ``plots`` (a folder),
+    also write the plots of the first trial's runs there."""
     if not (SHARED / "mocap").is_dir():
         print(f"real data not found at {SHARED}; nothing to do")
         return 0
-    rows, notes = [], []
+    from gamodel.bench.realdata_report import format_table, format_targets
+    table, folds, notes = [], [], []
     for trial in TRIALS + (EXTRA_TRIALS if extra else ()):
-        runs, sub = run_trial(trial, quick)
+        runs, subs = run_trial(trial, quick, same_window=same_window)
         module = module_for(trial)
+        for group in pooled(runs):
+            table += rows_for(group, module)
+            if len(group) > 1:
+                folds += [r for run in group for r in rows_for(run, module)
+                          if r["method"] in ("track", "track+dlt", "oracle")]
         for run in runs:
-            rows += rows_for(run, module)
             if plots is not None and trial is TRIALS[0] and run.init == "given":
                 from gamodel.bench.realdata_report import plot_run
                 plot_run(run, module, plots)
-            c = run.case.counts
-            notes.append(f"{trial.name}/{run.rig}: {run.case.n_frames} frames, {len(run.case.cams)} "
-                         f"cameras, {len(run.case.clutter)} clutter markers, started from "
-                         f"{run.init}; detections {c['true']} true, {c['clutter']} clutter, "
-                         f"{c['false_alarms']} false alarms, {c['occluded']} occluded, "
-                         f"{c['outside']} outside the image; placement rotate_z "
-                         f"{run.case.placement.rotate_z_deg:.1f} deg, shift "
-                         f"{np.round(run.case.placement.shift, 3).tolist()} m")
-        per = ", ".join(f"{n} {e:.1f}" for n, e in zip(module.MARKER_NAMES, sub.per_marker))
-        notes.append(f"{trial.name} subject fit RMS {sub.rms:.2f} mm; per marker (mm): {per}")
-    from gamodel.bench.realdata_report import format_table
-    print(format_table(rows))
+            notes.append(run_note(run))
+        for part, sub, idx in subs:
+            per = ", ".join(f"{n} {e:.1f}" for n, e in zip(module.MARKER_NAMES, sub.per_marker))
+            notes.append(f"{trial.name} {part} subject fit on {len(idx)} frames ({idx[0]}-"
+                         f"{idx[-1]}) RMS {sub.rms:.2f} mm; per marker (mm): {per}")
+    print(format_table(table))
+    if folds:
+        print("\nPer fold (subject fitted on the other half of the window):")
+        print(format_table(folds))
+    print("\nAgainst the targets (track+dlt RMSE@orc / oracle RMSE; coverage (oracle); "
+          "sustained swaps):")
+    print(format_targets(table))
+    print()
     print("\n".join(notes))
     return 0
+
+
+def run_note(run: Run) -> str:
+    c = run.case.counts
+    text = (f"{run.trial.name}/{run.rig} {run.part}: {run.case.n_frames} frames, "
+            f"{len(run.case.cams)} cameras, {len(run.case.clutter)} clutter markers, started "
+            f"from {run.init}; detections {c['true']} true, {c['clutter']} clutter, "
+            f"{c['false_alarms']} false alarms, {c['occluded']} occluded, {c['outside']} outside "
+            f"the image; placement rotate_z {run.case.placement.rotate_z_deg:.1f} deg, shift "
+            f"{np.round(run.case.placement.shift, 3).tolist()} m")
+    if run.refit:
+        r, sec = run.refit, run.refit.get("seconds", {})
+        text += (f"; refit {r['refit']}" + (f" on {r['n_frames']} frames, {r['observations']} "
+                 f"observations ({r['dropped']} dropped), {r['rms_px_before']:.2f} -> "
+                 f"{r['rms_px_after']:.2f} px, largest parameter change "
+                 f"{r['param_change_mm_max']:.1f} mm" if r["refit"] == "done" else
+                 f" ({r.get('reason', '')})") +
+                 f"; seconds: first pass {sec.get('first_pass', 0):.2f}, refit "
+                 f"{sec.get('refit', 0):.2f}, second pass {sec.get('second_pass', 0):.2f}")
+    return text
 
 
 if __name__ == "__main__":
     import sys
     args = sys.argv[1:]
     raise SystemExit(main(quick="--quick" in args, extra="--extra" in args,
+                          same_window="--same-window" in args,
                           plots=args[args.index("--plots") + 1] if "--plots" in args else None))

@@ -50,7 +50,7 @@ def _plot_error(run, t, out_dir: Path, plt) -> None:
     plt.close(fig)
 
 
-COLUMNS = (("trial", "{:<17}"), ("rig", "{:<9}"), ("start", "{:<5}"), ("method", "{:<10}"), ("rmse", "{:>7.2f}"),
+COLUMNS = (("trial", "{:<20}"), ("rig", "{:<9}"), ("start", "{:<9}"), ("method", "{:<10}"), ("rmse", "{:>7.2f}"),
            ("rmse_common", "{:>10.2f}"), ("median", "{:>7.2f}"), ("p95", "{:>7.2f}"),
            ("coverage", "{:>8.4f}"), ("assoc", "{:>7}"), ("swaps", "{:>6}"), ("sustained", "{:>10}"),
            ("lost", "{:>5}"), ("fps", "{:>5}"))
@@ -65,4 +65,20 @@ def format_table(rows: list[dict]) -> str:
     lines = [head, "-" * len(head)]
     for r in rows:
         lines.append(" ".join(fmt.format(r[k]) for k, fmt in COLUMNS))
+    return "\n".join(lines)
+
+
+def format_targets(rows: list[dict], estimate: str = "track+dlt") -> str:
+    """A Markdown table, one line per trial, rig and start: ``estimate``'s RMSE@orc over the
+    oracle's RMSE, its coverage (the oracle's), sustained swaps."""
+    oracle = {(r["trial"], r["rig"]): r for r in rows if r["method"] == "oracle"}
+    lines = ["| trial / rig | start | RMSE ratio | coverage (oracle) | sustained swaps |",
+             "|---|---|---|---|---|"]
+    for r in rows:
+        o = oracle.get((r["trial"], r["rig"]))
+        if r["method"] != estimate or o is None:
+            continue
+        lines.append(f"| {r['trial']} / {r['rig']} | {r['start']} | "
+                     f"{r['rmse_common'] / o['rmse']:.2f} | {r['coverage']:.3f} "
+                     f"({o['coverage']:.3f}) | {r['sustained']} |")
     return "\n".join(lines)

@@ -19,8 +19,10 @@ Wrong associations: the loss is ``soft_l1`` with ``f_scale`` 3 sigmas, then ever
 whose residual after that fit exceeds ``outlier_px`` is dropped and the fit repeated from its
 result.
 
-Fallback: with fewer than ``min_frames`` usable frames (a short take, a track mostly lost)
-:func:`refit_params` raises :class:`RefitSkipped`; :func:`track_two_pass` then keeps the first
+Fallback: with fewer than ``min_frames`` usable frames, or fewer than ``min_usable_frac`` (half)
+of the span's frames (a short take; a first pass mostly lost, whose associations are not to be
+trusted: on real data a refit on such a pass moved offsets by 10-24 cm, fitting the wrong
+labels), :func:`refit_params` raises :class:`RefitSkipped`; :func:`track_two_pass` then keeps the first
 pass's parameters (``info["refit"] == "skipped"``, ``info["reason"]`` says why) and does not
 run a second pass unless the first one stopped at ``span`` before the end of the take.
 
@@ -45,8 +47,10 @@ class RefitSkipped(RuntimeError):
 @dataclass(frozen=True)
 class RefitSettings:
     """span: first-pass frames the refit draws from (0: the whole take); n_frames: frames fitted
-    jointly; min_frames: fewer usable frames raise RefitSkipped; min_marker_frac: a usable frame
-    has this fraction of the markers assigned in >= 2 cameras; f_scale in sigmas (the model's
+    jointly; min_frames, min_usable_frac: fewer usable frames than min_frames, or than this
+    fraction of the span, raise RefitSkipped (a first pass mostly lost or thinly seen has
+    untrustworthy associations); min_marker_frac: a usable frame has this fraction of the
+    markers assigned in >= 2 cameras; f_scale in sigmas (the model's
     MEASUREMENT_NOISE_PX); prior_sigma m (toward the YAML values); pose_sigma rad (toward
     neutral, for directions the data leaves free); outlier_px: observations with a larger
     residual after the first fit are dropped before the second (0: one fit only); rounds:
@@ -56,6 +60,7 @@ class RefitSettings:
     span: int = 600
     n_frames: int = 90
     min_frames: int = 20
+    min_usable_frac: float = 0.5
     min_marker_frac: float = 0.6
     loss: str = "soft_l1"
     f_scale: float = 3.0
@@ -83,10 +88,10 @@ def select_frames(module, result, settings: RefitSettings | None = None) -> np.n
     views = (assign >= 0).sum(axis=1)                       # (T, N) cameras per marker
     need = max(3, math.ceil(s.min_marker_frac * module.N_MARKER))
     usable = np.flatnonzero(ok & ((views >= 2).sum(axis=1) >= need))
-    if len(usable) < s.min_frames:
+    if len(usable) < max(s.min_frames, s.min_usable_frac * span):
         raise RefitSkipped(f"{len(usable)} of the first {span} frames are tracked with >= {need} "
                            f"markers assigned in >= 2 cameras; the refit needs "
-                           f"{s.min_frames}")
+                           f"{max(s.min_frames, math.ceil(s.min_usable_frac * span))}")
     pairs = views.sum(axis=1)
     picks = [run[np.argmax(pairs[run])] for run in np.array_split(usable, min(s.n_frames,
                                                                               len(usable)))]

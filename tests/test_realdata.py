@@ -94,19 +94,3 @@ def test_real_rig_sees_the_placed_walk():
                                              .sum(axis=0) >= 2).mean() > 0.99
 
 
-def test_gap_fill_restores_missing_assignments_from_the_model_position_only():
-    case = toy_case(p_detect=1.0, false_alarms=3.0, merge_px=0.0)
-    T, M = case.n_frames, len(case.cams)
-    assign = np.full((T, M, 3), -1)
-    for t in range(T):
-        for m in range(M):
-            for k, lab in enumerate(case.result.labels[t][m]):
-                if lab >= 0:
-                    assign[t, m, lab] = k
-    partial = assign.copy()
-    partial[::3, :, 1] = -1          # B unassigned in every camera, every third frame
-    partial[1::3, 1:, 2] = -1        # C left with one camera
-    lab = rd.gap_fill(case, case.markers_true, partial)
-    assert np.array_equal(lab, case.result.label)
-    far = rd.gap_fill(case, case.markers_true + [0.5, 0.0, 0.0], partial)  # model far off
-    assert (far >= 0).sum() < (lab >= 0).sum()

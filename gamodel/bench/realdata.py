@@ -30,10 +30,13 @@ For each trial of ../shared/data/mocap that a packaged real marker-set model fit
    10-frame window ("own-fit", one pass) followed by the longer-span refit from the tracker's
    own 2D associations and a second pass ("own+refit", gamodel.track.refit.track_two_pass over
    the whole take);
-4. estimates are compared with the real markers: the model's markers ("track"), the markers
-   triangulated from the detections the tracker assigned to them, model-filled where fewer than
-   two cameras were assigned ("track+dlt"), and the oracle (gamodel.oracle: triangulated from the
-   truly associated detections, which the tracker never sees).
+4. estimates are compared with the real markers: the model's markers ("track", and
+   "track+rts" after the RTS smoother), the detections the tracker assigned to each marker
+   fused with the smoothed model marker ("refined": gamodel.track.refine, what
+   ``gamodel track --smooth`` writes as markers_refined.csv), and the oracle (gamodel.oracle:
+   triangulated from the truly associated detections, which the tracker never sees). Swaps
+   count a merged detection (two markers' images within merge_px) given to any of its members
+   as right (SimResult.members).
 """
 
 from __future__ import annotations
@@ -299,48 +302,16 @@ def model_markers(module, tr, p) -> np.ndarray:
 
 
 def estimates_for(module, case, tr, smoothed, p) -> dict:
-    """The estimates of a run: model markers (filter, RTS smoother), tracker labels + DLT
-    (model-filled where fewer than two cameras were assigned), and the oracle."""
+    """The estimates of a run: model markers (filter, RTS smoother), the refined markers
+    (assigned detections fused with the smoothed model, gamodel.track.refine) and the oracle."""
+    from gamodel.track.refine import triangulated_markers
     X_model = model_markers(module, tr, p)
     X_rts = model_markers(module, smoothed, p)
-    lab = gap_fill(case, X_rts, tr.assign)
-    res = case.result
-    dlt = oracle.oracle_markers(case.cams, res.frame, res.camera, res.uv, lab, case.n_frames,
-                                module.N_MARKER)
-    good = np.isfinite(dlt.xyz).all(axis=2) & (dlt.residual_px < MAX_DLT_RESIDUAL_PX)
-    hybrid = np.where(good[..., None], dlt.xyz, X_rts)
+    refined = triangulated_markers(case.cams, case.detections, tr.assign, X_rts).xyz
     res = case.result
     orc = oracle.oracle_markers(case.cams, res.frame, res.camera, res.uv, res.label,
                                 case.n_frames, module.N_MARKER).xyz
-    return {"track": X_model, "track+rts": X_rts, "track+dlt": hybrid, "oracle": orc}
-
-
-MAX_DLT_RESIDUAL_PX = 2.5  # RMS reprojection residual above which a triangulation is not trusted
-GAP_RADIUS_PX = 10.0       # how far from a marker's model projection a gap-filling detection may be
-
-
-def gap_fill(case, X_ref: np.ndarray, assign: np.ndarray, radius: float = GAP_RADIUS_PX):
-    """Per detection row, the tracker's marker label, plus for every marker the tracker assigned
-    in fewer than two cameras the nearest detection (not assigned to another marker) within
-    ``radius`` px of its projected model position X_ref (T, N, 3) in each camera. Uses no truth."""
-    _, _, _, lab = assigned_rows(case, assign)
-    offsets, res = _row_offsets(case.result), case.result
-    need = ((assign >= 0).sum(axis=1) < 2) & np.isfinite(X_ref).all(axis=2)  # (T, N)
-    t_idx, n_idx = np.nonzero(need)
-    for m, cam in enumerate(case.cams):
-        if not len(t_idx):
-            break
-        uv = cam.project(X_ref[t_idx, n_idx])
-        for t, n, pred in zip(t_idx.tolist(), n_idx.tolist(), uv):
-            dets, lo = res.detections[t][m], offsets[t, m]
-            free = lab[lo:lo + len(dets)] < 0
-            if not free.any() or assign[t, m, n] >= 0:
-                continue
-            d = np.where(free, np.linalg.norm(dets - pred, axis=1), np.inf)
-            k = int(np.argmin(d))
-            if d[k] < radius:
-                lab[lo + k] = n
-    return lab
+    return {"track": X_model, "track+rts": X_rts, "refined": refined, "oracle": orc}
 
 
 # ----------------------------------------------------------------------------- metrics
@@ -366,7 +337,9 @@ def swaps(case, assign: np.ndarray, names) -> tuple[int, int, float]:
     marker) of the tracker's labels vs the truth labels."""
     f, c, _, est = assigned_rows(case, assign)
     names = np.array(list(names) + [""], dtype=object)
-    runs = swap_runs(f, c, names[case.result.label], names[est])
+    members = case.result.members  # a merged detection is each member's image
+    also = None if members is None else (est >= 0) & ((members >> np.maximum(est, 0)) & 1 > 0)
+    runs = swap_runs(f, c, names[case.result.label], names[est], also)
     true = case.result.label >= 0
     right = float((est[true] == case.result.label[true]).mean()) if true.any() else np.nan
     return len(runs), int(sum(r > 2 for r in runs)), right
@@ -474,7 +447,7 @@ def main(quick: bool = False, plots=None, extra: bool = False, same_window: bool
             table += rows_for(group, module)
             if len(group) > 1:
                 folds += [r for run in group for r in rows_for(run, module)
-                          if r["method"] in ("track", "track+dlt", "oracle")]
+                          if r["method"] in ("track", "refined", "oracle")]
         for run in runs:
             if plots is not None and trial is TRIALS[0] and run.init == "given":
                 from gamodel.bench.realdata_report import plot_run
@@ -488,7 +461,7 @@ def main(quick: bool = False, plots=None, extra: bool = False, same_window: bool
     if folds:
         print("\nPer fold (subject fitted on the other half of the window):")
         print(format_table(folds))
-    print("\nAgainst the targets (track+dlt RMSE@orc / oracle RMSE; coverage (oracle); "
+    print("\nAgainst the targets (refined RMSE@orc / oracle RMSE; coverage (oracle); "
           "sustained swaps):")
     print(format_targets(table))
     print()

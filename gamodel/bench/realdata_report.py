@@ -68,7 +68,7 @@ def format_table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
-def format_targets(rows: list[dict], estimate: str = "track+dlt") -> str:
+def format_targets(rows: list[dict], estimate: str = "refined") -> str:
     """A Markdown table, one line per trial, rig and start: ``estimate``'s RMSE@orc over the
     oracle's RMSE, its coverage (the oracle's), sustained swaps."""
     oracle = {(r["trial"], r["rig"]): r for r in rows if r["method"] == "oracle"}

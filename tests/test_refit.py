@@ -12,7 +12,12 @@ from gamodel import model
 from gamodel.sim.detections import SimSettings, default_rig, simulate_detections
 from gamodel.sim.motions import MOTIONS
 from gamodel.track.pipeline import TrackerConfig
-from gamodel.track.refit import RefitSettings, RefitSkipped, select_frames, track_two_pass
+from gamodel.track.refit import (
+    RefitSettings,
+    RefitSkipped,
+    select_frames,
+    track_two_pass,
+)
 
 FPS = 60.0
 
@@ -57,7 +62,7 @@ def test_refit_recovers_the_subject_and_the_second_pass_is_better(subject):
 
 
 def test_two_pass_from_the_automatic_start_up_with_a_short_span(subject):
-    m, cams, Q, X, p_true, dets = subject
+    m, cams, _, X, p_true, dets = subject
     res, p, info = track_two_pass(m, cams, dets, FPS, TrackerConfig(fit_lengths=True),
                                   RefitSettings(span=120))
     assert len(info["first"].x) == 120 and len(res.x) == len(dets)   # first pass stops at span
@@ -67,7 +72,7 @@ def test_two_pass_from_the_automatic_start_up_with_a_short_span(subject):
 
 
 def test_too_few_tracked_frames_skip_the_refit_and_keep_the_first_pass(subject):
-    m, cams, Q, X, p_true, dets = subject
+    m, cams, Q, _, _, dets = subject
     short = dets[:15]
     init = (Q[0], (Q[1] - Q[0]) * FPS)
     res, p, info = track_two_pass(m, cams, short, FPS, TrackerConfig(fit_lengths=False),
@@ -83,7 +88,7 @@ def test_too_few_tracked_frames_skip_the_refit_and_keep_the_first_pass(subject):
 
 
 def test_selected_frames_spread_over_the_span_and_skip_lost_frames(subject):
-    m, cams, Q, X, p_true, dets = subject
+    m, cams, Q, _, _, dets = subject
     init = (Q[0], (Q[1] - Q[0]) * FPS)
     from gamodel.track.pipeline import Tracker
     res = Tracker(m, cams, FPS, TrackerConfig(fit_lengths=False)).run(dets[:200], init_state=init)

@@ -173,9 +173,12 @@ def run(args) -> int:
     if not args.quiet:
         if refit is not None:
             print(_refit_line(refit))
-        print(f"tracked {report['frames_tracked']}/{report['frames']} frames at "
-              f"{report['fps']:.0f} frames/s, re-initialised at {report['reinitialised_frames']}; "
-              f"wrote {args.out}")
+        rate = f"{report['fps']:.0f} frames/s"
+        if refit is not None and refit.get("seconds", {}).get("second_pass"):
+            total = sum(refit["seconds"].values())
+            rate += f" (the final pass; both passes and the refit {total:.1f} s)"
+        print(f"tracked {report['frames_tracked']}/{report['frames']} frames at {rate}, "
+              f"re-initialised at {report['reinitialised_frames']}; wrote {args.out}")
     return 0
 
 

@@ -124,6 +124,18 @@ def test_start_lost_at_once_is_not_backfilled_from(walk):
     assert (res.status[:30] == LOST).all() and (res.status[31:] == TRACKED).all()
 
 
+def test_start_struggling_after_loss_frames_is_not_backfilled_from(walk):
+    dets = list(walk.detections)
+    for k in range(22, 41):  # 2 good frames after the start-up at 20, then 19 empty ones
+        dets[k] = [np.zeros((0, 2)) for _ in walk.cams]
+    _, res = _run(walk, dets, refused=set(range(20)) | set(range(32, 41)))
+    assert [i["frame"] for i in res.init_info] == [20, 42]
+    # at 29 (= 20 + loss_frames - 1) the track from 20 is in a bad run: no backward pass from
+    # 20; the one from 42 fills 41 and loses itself in the empty frames
+    assert (res.status[:20] == LOST).all() and (res.status[22:41] == LOST).all()
+    assert res.status[41] == BACKFILLED and (res.status == BACKFILLED).sum() == 1
+
+
 def test_backfill_off_keeps_the_forward_run(walk):
     dets = list(walk.detections)
     _, on = _run(walk, dets, filter="pf", n_particles=100, seed=4)

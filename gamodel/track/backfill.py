@@ -2,8 +2,8 @@
 
 The automatic start-up (gamodel.track.init) succeeds only on some window, at frame s say, and a
 re-initialisation after a loss likewise; the frames before s were LOST. Once the forward filter
-has its state at s (after the update at s) and has kept it (s was not blanked by a loss in the
-next ``loss_frames`` frames; gamodel.track.pipeline), ``fill_before`` runs the same filter
+has its state at s (after the update at s) and has proved it (``loss_frames`` frames later the
+track is not lost and that frame was good; gamodel.track.pipeline), ``fill_before`` runs the same filter
 backwards over frames s-1, s-2, ... down to ``lo`` (frame 0, or the frame after the previous
 tracked segment) and writes its estimates into those frames with status BACKFILLED.
 

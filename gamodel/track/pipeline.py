@@ -280,13 +280,15 @@ class _Loop:
 
     def _backfill(self, k: int) -> None:
         """Run the pending backward pass from its start-up frame s once the forward loop has
-        kept s (``loss_frames`` frames on, a loss has been declared, or the run ends): a start
-        whose own bad run was blanked gives no backfill."""
+        proved s: at frame s + loss_frames - 1 (or the last frame) the track is not lost and
+        that frame was good. A start lost sooner, or struggling then, gives no backfill (on the
+        real upper-limb take a start-up 43 mm off, lost 12 frames later, backfilled 4 frames at
+        40-190 mm)."""
         s, start = self.fill
         if not (self.lost or k >= s + self.tr.cfg.loss_frames - 1 or k == self.T - 1):
             return
         self.fill = None
-        if self.rec.status[s] != LOST:
+        if not self.lost and self.tr._bad == 0:
             lo = backfill.previous_end(self.rec.status, s, LOST)
             backfill.fill_before(self.tr, self.get, self.rec, s, lo, start)
 

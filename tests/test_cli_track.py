@@ -107,3 +107,44 @@ def test_refined_markers_file_matches_the_markers_file(take, tmp_path):
     truth = io.read_markers(take / "truth.csv")
     err = lambda X: np.sqrt(np.nanmean(np.sum((X - truth.xyz) ** 2, axis=2))) * 1e3  # noqa: E731
     assert err(refined.xyz) < 1.3 * err(model.xyz)  # simulated rigid body: the model is exact
+
+
+def test_export_writes_trc_and_c3d_with_the_stated_up_axis(take, tmp_path):
+    from gamodel import io
+    from gamodel.recording import read_recording
+    out = tmp_path / "run"
+    assert _track(take, out, "--export", "trc,c3d", "--export-up", "y") == 0
+    for stem in ("markers", "markers_refined"):
+        csv = io.read_markers(out / f"{stem}.csv")
+        for fmt in ("trc", "c3d"):
+            rec = read_recording(out / f"{stem}.{fmt}", up="z")  # back to the world's Z up
+            assert rec.up == "z" and tuple(rec.labels) == tuple(csv.names)
+            np.testing.assert_allclose(rec.points, csv.xyz, atol=2e-6)  # written in mm
+    assert "up=y" in (out / "markers.trc").read_text().splitlines()[0]
+    rep = json.loads((out / "report.json").read_text())
+    assert rep["settings"]["export"] == "trc,c3d" and rep["settings"]["export_up"] == "y"
+
+
+@pytest.mark.parametrize("flags,key", [(("--export", "fbx"), "--export"),
+                                       (("--clutter-density", "-1"), "--clutter-density"),
+                                       (("--clutter-density", "nan"), "--clutter-density")])
+def test_bad_export_and_clutter_flags_are_one_line_errors(take, tmp_path, capsys, flags, key):
+    out = tmp_path / "run"
+    assert _track(take, out, *flags) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and key in err[0] and not out.exists()
+
+
+def test_clutter_density_reaches_the_association(take, tmp_path):
+    """The flag sets the associator of every pass (0 = the paper's model) and is recorded."""
+    from gamodel.cli import build_parser
+    from gamodel.commands.track import _config_and_associator
+    for rho in (0.0, 50.0, 7.5):
+        args = build_parser().parse_args(["track", "--model", "two_legs", "--calib", "c.toml",
+                                          "--detections", "d.csv", "--fps", "60", "--out", "o",
+                                          "--clutter-density", str(rho)])
+        cfg, make = _config_and_associator(args)
+        assert cfg.clutter_density == rho and make().clutter_density == rho
+    out = tmp_path / "run"
+    assert _track(take, out, "--clutter-density", "0") == 0
+    assert json.loads((out / "report.json").read_text())["settings"]["clutter_density"] == 0.0

@@ -1,11 +1,13 @@
 """``gamodel track``: track a subject from unlabelled detections (association + EKF or PF).
 
-Writes markers.csv, state.csv, associations.csv and report.json (docs/formats.md) into --out,
-atomically. The filters, association and loss handling are described in docs/tracking.md.
+Writes markers.csv, markers_refined.csv, state.csv, associations.csv and report.json
+(docs/formats.md), and with --export the markers as TRC / C3D, into --out, atomically. The
+filters, association and loss handling are described in docs/tracking.md.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 import sys
 from pathlib import Path
@@ -45,6 +47,16 @@ def add_parser(subparsers) -> None:
                    help="the paper's multi-camera association (default) or nearest neighbour")
     p.add_argument("--origin", choices=("constant_velocity", "random_walk"),
                    default="constant_velocity", help="origin process model (default constant_velocity)")
+    p.add_argument("--clutter-density", type=float, default=50.0, metavar="PER_M3",
+                   help="unmodelled 3D points (markers the model does not track) per m^3 near "
+                        "the body, for the association (default 50; 0: the paper's 2-D false "
+                        "alarms only)")
+    p.add_argument("--export", default="", metavar="FORMATS",
+                   help="also write markers and markers_refined as trc and/or c3d (mm), e.g. "
+                        "trc,c3d (default none)")
+    p.add_argument("--export-up", choices=("z", "y"), default="z",
+                   help="up axis of the exported files: z keeps the calibration's world (Z up), "
+                        "y turns it to OpenSim's Y up (default z)")
     p.set_defaults(run=run)
 
 
@@ -59,10 +71,22 @@ def _check_args(args) -> None:
         raise InputError(f"must be >= 0 (got {args.refit_span})", key="--refit-span")
     if args.refit_span and args.lengths == "fixed":
         raise InputError("refits the lengths: it needs --lengths fit", key="--refit-span")
+    if not (math.isfinite(args.clutter_density) and args.clutter_density >= 0):
+        raise InputError(f"must be a finite number >= 0 (got {args.clutter_density})",
+                         key="--clutter-density")
+    bad = [f for f in export_formats(args) if f not in ("trc", "c3d")]
+    if bad:
+        raise InputError(f"formats must be trc and/or c3d (got {','.join(bad)})", key="--export")
     for key in ("calib", "detections", "init_state"):
         path = getattr(args, key)
         if path is not None and not path.is_file():
             raise InputError("file not found", file=str(path))
+
+
+def export_formats(args) -> tuple:
+    """The --export formats, in order, without repeats."""
+    parts = [f.strip().lower() for f in args.export.split(",") if f.strip()]
+    return tuple(dict.fromkeys(parts))
 
 
 def read_init_state(path, module, fps: float):
@@ -110,9 +134,10 @@ def _config_and_associator(args):
 
     cfg = TrackerConfig(filter=args.filter, n_particles=args.particles, seed=args.seed,
                         fit_lengths=args.lengths == "fit", origin=args.origin,
-                        keep_covariances=args.smooth)
-    kind = association.Associator if args.association == "full" else association.NearestNeighbourAssociator
-    return cfg, kind
+                        keep_covariances=args.smooth, clutter_density=args.clutter_density)
+    if args.association == "nn":
+        return cfg, association.NearestNeighbourAssociator
+    return cfg, functools.partial(association.Associator, clutter_density=cfg.clutter_density)
 
 
 def build_tracker(args, module, cams):
@@ -143,7 +168,8 @@ def track_take(args, module, cams, det, init, progress):
 
 def settings(args) -> dict:
     keys = ("model", "calib", "detections", "fps", "filter", "particles", "smooth", "seed",
-            "init_state", "lengths", "association", "origin")
+            "init_state", "lengths", "association", "origin", "clutter_density", "export",
+            "export_up")
     out = {k: (str(getattr(args, k)) if isinstance(getattr(args, k), Path) else getattr(args, k))
            for k in keys}
     out["refit_span"] = refit_span(args)
@@ -169,7 +195,7 @@ def run(args) -> int:
         report["refit"] = refit
     with io.output_dir(args.out, overwrite=args.overwrite) as folder:
         outputs.write_run(folder, module, tracker.pm, result, det, [c.name for c in cams], report,
-                          cams=cams)
+                          cams=cams, exports=export_formats(args), fps=args.fps, up=args.export_up)
     if not args.quiet:
         if refit is not None:
             print(_refit_line(refit))

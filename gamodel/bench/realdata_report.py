@@ -25,10 +25,14 @@ def plot_run(run, module, out_dir, markers=("LKNE", "LANK", "RTOE"), seconds: fl
             ax.plot(t[:T], case.markers_true[:T, i, c], color=f"C{k}", lw=2.2, alpha=0.45,
                     label=f"{name} real" if c == 2 else None)
             ax.plot(t[:T], run.estimates["track"][:T, i, c], color=f"C{k}", lw=0.9, ls="--",
-                    label=f"{name} tracked" if c == 2 else None)
+                    label=f"{name} model" if c == 2 else None)
+            if "refined" in run.estimates:
+                ax.plot(t[:T], run.estimates["refined"][:T, i, c], color=f"C{k}", lw=0.8,
+                        label=f"{name} refined" if c == 2 else None)
     axes[0].set_ylabel("z (m)"), axes[1].set_ylabel("x (m)"), axes[1].set_xlabel("time (s)")
     axes[0].legend(ncol=3, fontsize=7, loc="upper right")
-    axes[0].set_title(f"{run.trial.name}, {run.rig}: tracked (model) vs real markers", fontsize=9)
+    axes[0].set_title(f"{run.trial.name}, {run.rig}: tracked (model dashed, refined thin) vs "
+                      "real (thick)", fontsize=9)
     fig.tight_layout()
     fig.savefig(out_dir / f"realdata_{run.trial.name}_{run.rig}_traj.png")
     plt.close(fig)

@@ -113,3 +113,23 @@ def test_fast_path_equals_general_path_with_the_term(rho):
             for g, r in zip(fast, ref):
                 np.testing.assert_array_equal(g.assign, r.assign)
                 assert g.log_score == pytest.approx(r.log_score, rel=1e-12, abs=1e-9)
+
+
+def test_point_terms_on_a_hand_made_table():
+    """Two cameras, two detections each (options 0 = none, 1, 2; column = 3 d0 + d1). Points
+    (1, 1) with o = 10 and (2, 2) with o = 20; a tuple owes o(F) - o(F minus t) per point it
+    touches, minus the cheaper point's 10."""
+    from gamodel.track import clutter3d
+    from gamodel.track.association import _digits
+    dig = _digits(3, 2)
+    o = np.zeros((1, 9))
+    o[0, 3 * 1 + 1], o[0, 3 * 2 + 2] = 10.0, 20.0
+    pay = clutter3d.point_terms(o, dig, 3)[0]
+    col = {(a, b): 3 * a + b for a in range(3) for b in range(3)}
+    assert pay[col[1, 1]] == 0.0 and pay[col[2, 2]] == 10.0        # whole points
+    assert pay[col[1, 0]] == 0.0 and pay[col[0, 2]] == 10.0        # a view of one point
+    assert pay[col[1, 2]] == 20.0                                  # a view of each
+    assert pay[col[0, 0]] == 0.0
+    single = o.copy()
+    single[0, col[2, 2]] = 0.0                                     # one point: no competition
+    assert not clutter3d.point_terms(single, dig, 3).any()

@@ -130,7 +130,9 @@ def point_terms(o: np.ndarray, dig: np.ndarray, J: int) -> np.ndarray:
     option digits of the tuple columns, camera 0 most significant (as ``np.indices``), J the
     options per camera. Points F are tuples with o > 0 that no one-view-larger tuple with o > 0
     contains, kept greedily (largest o first, at most MAX_POINTS) so that no two share a
-    detection. A tuple pays ``o(F) - o(F \\ t)`` for each point F it shares a detection with."""
+    detection. A tuple pays ``o(F) - o(F \\ t)`` for each point F it shares a detection with,
+    minus the smallest o of the marker's points (never below 0); markers with fewer than two
+    points pay nothing."""
     n, T = o.shape
     weights = J ** np.arange(dig.shape[0] - 1, -1, -1)
     maximal = (o > 0) & ~_has_superset(o, dig, weights, J)

@@ -94,3 +94,32 @@ def test_real_rig_sees_the_placed_walk():
                                              .sum(axis=0) >= 2).mean() > 0.99
 
 
+
+
+@needs_shared
+def test_sternum_keeps_its_point_against_the_untracked_neighbours_in_the_real_rig():
+    """Upper-limb trial in the real 4-camera rig, started from the labelled pose: STER is hidden
+    in one camera while STERr (26 mm away, not tracked) is seen in all four. The paper's 2-D
+    false alarms give STER STERr's views from the first frame (the thorax follows); with
+    unmodelled 3D points the sternum keeps its own (gamodel.track.clutter3d)."""
+    from gamodel.track.association import Associator
+    from gamodel.track.outputs import marker_positions
+    from gamodel.track.pipeline import Tracker, TrackerConfig
+    trial = next(t for t in rd.TRIALS if t.name == "vicon_upper_limb")
+    module = rd.module_for(trial)
+    data = rd.load_trial(trial)
+    X = rd.labelled(data[0], data[1], data[4])
+    sub = rd.fit_subject(module, render.to_world(X[0:580:20], data[3]))
+    case = rd.render_trial(trial, data, "qualisys4", trial.frames)
+    init = rd.start_state(module, case.markers_true, sub.p, case.fps)
+    err = {}
+    for rho in (0.0, 50.0):
+        tr = Tracker(module, case.cams, case.fps, TrackerConfig(fit_lengths=False), p=sub.p,
+                     associator=Associator(clutter_density=rho))
+        res = tr.run(case.detections[:60], n_frames=60, init_state=init)
+        d = np.linalg.norm(marker_positions(module, res) - case.markers_true[:60], axis=2) * 1e3
+        rms = np.sqrt(np.nanmean(d ** 2, axis=0))
+        err[rho] = {n: float(rms[module.MARKER_NAMES.index(n)]) for n in ("STER", "XIPH")}
+    # measured: STER 25.4 / XIPH 24.1 mm (paper's model) against 6.6 / 4.9 mm
+    assert err[0.0]["STER"] > 15.0 and err[0.0]["XIPH"] > 15.0, err
+    assert err[50.0]["STER"] < 9.0 and err[50.0]["XIPH"] < 8.0, err

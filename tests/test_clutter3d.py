@@ -2,9 +2,10 @@
 
 import numpy as np
 import pytest
+from test_track_assoc import _predict
 
 from gamodel.camera import pack_cameras, ring_rig
-from gamodel.projection import project, project_jacobian
+from gamodel.projection import project
 from gamodel.track.association import Associator
 
 SIZE = (1920, 1088)
@@ -15,12 +16,7 @@ def _rig(n=4):
 
 
 def _prediction(X_pred, cams, sigma_m, noise_px=0.7):
-    uv, S = [], []
-    for cam in cams:
-        u, J = project_jacobian(X_pred, cam)
-        uv.append(u)
-        S.append(sigma_m ** 2 * J @ J.transpose(0, 2, 1) + noise_px ** 2 * np.eye(2))
-    return np.array(uv), np.array(S)
+    return _predict(X_pred, cams, sigma_m, noise_px)
 
 
 def _run(assoc, cams, dets, uv, S, pd=0.95):

@@ -86,3 +86,24 @@ def format_targets(rows: list[dict], estimate: str = "refined") -> str:
                      f"{r['rmse_common'] / o['rmse']:.2f} | {r['coverage']:.3f} "
                      f"({o['coverage']:.3f}) | {r['sustained']} |")
     return "\n".join(lines)
+
+
+def run_note(run) -> str:
+    """One line on a run (gamodel.bench.realdata.Run): its case, start, placement, refit."""
+    c = run.case.counts
+    text = (f"{run.trial.name}/{run.rig} {run.part}: {run.case.n_frames} frames, "
+            f"{len(run.case.cams)} cameras, {len(run.case.clutter)} clutter markers, started "
+            f"from {run.init}; detections {c['true']} true, {c['clutter']} clutter, "
+            f"{c['false_alarms']} false alarms, {c['occluded']} occluded, {c['outside']} outside "
+            f"the image; placement rotate_z {run.case.placement.rotate_z_deg:.1f} deg, shift "
+            f"{np.round(run.case.placement.shift, 3).tolist()} m")
+    if run.refit:
+        r, sec = run.refit, run.refit.get("seconds", {})
+        text += (f"; refit {r['refit']}" + (f" on {r['n_frames']} frames, {r['observations']} "
+                 f"observations ({r['dropped']} dropped), {r['rms_px_before']:.2f} -> "
+                 f"{r['rms_px_after']:.2f} px, largest parameter change "
+                 f"{r['param_change_mm_max']:.1f} mm" if r["refit"] == "done" else
+                 f" ({r.get('reason', '')})") +
+                 f"; seconds: first pass {sec.get('first_pass', 0):.2f}, refit "
+                 f"{sec.get('refit', 0):.2f}, second pass {sec.get('second_pass', 0):.2f}")
+    return text

@@ -5,6 +5,7 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+from test_track_pipeline import _assoc_accuracy
 
 from gamodel.sim.detections import simulate_case
 from gamodel.track import backfill, dynamics
@@ -49,18 +50,6 @@ def _run(case, dets, refused=range(20), **cfg):
 def _rmse_mm(case, res, frames):
     err = 1000 * np.linalg.norm(marker_positions(case.module, res) - case.markers_true, axis=-1)
     return float(np.sqrt(np.mean(err[frames] ** 2)))
-
-
-def _assoc_accuracy(case, res, frames):
-    ok = tot = 0
-    for k in frames:
-        for m, lab in enumerate(case.labels[k]):
-            got = np.full(len(lab), -1)
-            a = res.assign[k, m]
-            got[a[a >= 0]] = np.flatnonzero(a >= 0)
-            ok += int((got[lab >= 0] == lab[lab >= 0]).sum())
-            tot += int((lab >= 0).sum())
-    return ok / tot
 
 
 def test_reversed_model_is_the_forward_model():

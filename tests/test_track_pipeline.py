@@ -27,10 +27,11 @@ def _errors_mm(case, res):
     return 1000 * np.linalg.norm(X - case.markers_true, axis=-1)
 
 
-def _assoc_accuracy(case, res):
+def _assoc_accuracy(case, res, frames=None):
+    """Fraction of true detections given the right marker (over ``frames``, default all)."""
     ok = tot = 0
-    for k, per in enumerate(case.labels):
-        for m, lab in enumerate(per):
+    for k in range(len(case.labels)) if frames is None else frames:
+        for m, lab in enumerate(case.labels[k]):
             got = np.full(len(lab), -1)
             a = res.assign[k, m]
             got[a[a >= 0]] = np.flatnonzero(a >= 0)

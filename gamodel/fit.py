@@ -281,7 +281,7 @@ def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
            loss: str = "linear", f_scale: float = 3.0, sigma: float | None = None,
            prior_sigma: float | None = 0.1, max_nfev: int = 100,
            solver: str = "lm", smooth_sigma: float | None = None, hold="auto",
-           pose_sigma: float | None = None) -> FitResult:
+           pose_sigma: float | None = None, p_prior=None) -> FitResult:
     """Fit poses (and shared p) to labelled 2D detections through the generated ``measure``.
 
     cams: list of Camera or packed (M, 21). observations: sequence of T :class:`Observations`.
@@ -292,6 +292,8 @@ def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
     radians per frame; None: off), a weak smoothness term that also fixes unobservable directions.
     hold: as in :func:`fit_3d`. pose_sigma: std (radians; None: off) of a weak prior pulling
     every angle toward the neutral pose, which picks the pose in directions the data leaves free.
+    p_prior: (N_PARAM,) centre of the prior on p and of the held directions (None: the YAML
+    values; a fitted subject's parameters when refining that subject).
     """
     module, cams = FastBackend(module), as_packed(cams)
     sigma = float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0) if sigma is None else sigma)
@@ -300,7 +302,8 @@ def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
     if sum(len(o.pairs) for o in obs) == 0:
         raise InputError("fit_2d got no labelled detections")
     Q0 = np.asarray(Q0, float).reshape(len(obs), module.N_STATE)
-    prob = Problem2D(module, cams, obs, Q0, p0, fit_params, prior_sigma, sigma, smooth_sigma)
+    prob = Problem2D(module, cams, obs, Q0, p0, fit_params, prior_sigma, sigma, smooth_sigma,
+                     p_prior)
     _apply_hold(module, prob, hold)
     if pose_sigma:
         prob.pose_prior(neutral_pose(module), pose_sigma)

@@ -157,11 +157,13 @@ def solve_lm(fun, jac, x0, lo, hi, loss: str = "linear", f_scale: float = 1.0,
 class Problem:
     """Stacked unknowns z = (q_0 .. q_{T-1}, p) and their bounds; subclasses give residuals."""
 
-    def __init__(self, module, Q0, p0, fit_params, prior_sigma, smooth_sigma=None):
+    def __init__(self, module, Q0, p0, fit_params, prior_sigma, smooth_sigma=None,
+                 p_prior=None):
         self.m, self.T, self.n = module, len(Q0), module.N_STATE
         self.fit_params = bool(fit_params) and module.N_PARAM > 0
         self.p_fixed = np.array(module.DEFAULT_PARAMS if p0 is None else p0, dtype=float)
-        self.p_prior = np.asarray(module.DEFAULT_PARAMS, dtype=float)
+        # the prior's centre (and the held directions' values): the YAML values, or a subject's
+        self.p_prior = np.asarray(module.DEFAULT_PARAMS if p_prior is None else p_prior, float)
         self.np = module.N_PARAM if self.fit_params else 0
         self.z0 = np.concatenate([np.asarray(Q0, float).ravel(), self.p_fixed[: self.np]])
         self.held = np.zeros((self.np, 0))
@@ -288,8 +290,9 @@ class Problem3D(Problem):
 
 
 class Problem2D(Problem):
-    def __init__(self, module, cams, obs, Q0, p0, fit_params, prior_sigma, sigma, smooth_sigma):
-        super().__init__(module, Q0, p0, fit_params, prior_sigma, smooth_sigma)
+    def __init__(self, module, cams, obs, Q0, p0, fit_params, prior_sigma, sigma, smooth_sigma,
+                 p_prior=None):
+        super().__init__(module, Q0, p0, fit_params, prior_sigma, smooth_sigma, p_prior)
         self.cams, self.obs, self.sigma = cams, obs, float(sigma)
 
     def _measure(self, Q, p):

@@ -68,7 +68,9 @@ class Trial:
     """A recording and the model that tracks it. frames: evaluated window (start, stop);
     fit_frames: (start, stop) labelled frames outside the window for the subject fit, or () for
     a two-fold split of the window (fit on one half, evaluate on the other, both ways);
-    same_step: every n-th frame of the window for the old same-window fit (comparison only)."""
+    same_step: every n-th frame of the window for the old same-window fit (comparison only);
+    soft_tissue: the tracker's marker-displacement std in metres (TrackerConfig.soft_tissue_sd,
+    ``gamodel track --soft-tissue``; 0: off), tau SOFT_TISSUE_TAU."""
 
     name: str
     file: str
@@ -80,6 +82,7 @@ class Trial:
     markers: tuple = ()  # (model name, recording label) pairs; () = model names are the labels
     notes: str = ""
     same_step: int = 15
+    soft_tissue: float = 0.003
 
 
 BTS_LABELS = {"SACR": "sacrum", "RASI": "r asis", "LASI": "l asis",
@@ -99,7 +102,10 @@ TRIALS = (
                 "remain); two-fold", same_step=8),
     Trial("vicon_upper_limb", "mocap/ezc3d_Vicon_upperlimb.c3d", "upper_limb", (0, 580), (),
           "ACRO_tip-EPICl:0.045,EPICl-STYLr:0.035,STYLr-INDEX:0.025,T1-T10:0.06",
-          notes="seated reaching; two-fold", same_step=20),
+          notes="seated reaching; two-fold", same_step=20,
+          # tracked markers 1-3 cm from 37 untracked ones: a displacement state lets a marker
+          # slide onto a neighbour (docs/realdata.md), so this marker set tracks rigid
+          soft_tissue=0.0),
 )
 
 # Not in the default table: 26 markers in tight 4-marker clusters make the association slow
@@ -107,7 +113,8 @@ TRIALS = (
 EXTRA_TRIALS = (
     Trial("c3dorg_walk", "mocap/c3dorg_Sample01_Eb015pi_walk.c3d", "cluster_lower", (0, 450),
           (), "RTH1-RTH4:0.06,RSK1-RSK4:0.05,LTH1-LTH4:0.06,LSK1-LSK4:0.05",
-          notes="c3d.org Sample01: 4-marker clusters per segment, 50 Hz; two-fold"),
+          notes="c3d.org Sample01: 4-marker clusters per segment, 50 Hz; two-fold",
+          soft_tissue=0.0),
 )
 
 
@@ -250,20 +257,23 @@ def start_state(module, X: np.ndarray, p, fps: float):
 # own-fit and own+refit use no labelled data at all.
 STARTS = ("own", "own+refit", "given")
 REFIT = None  # gamodel.track.refit.RefitSettings of own+refit; None: the whole take (span 0)
+SOFT_TISSUE_TAU = 1.0  # s, correlation time of the marker displacements (Trial.soft_tissue)
 
 
-def track(module, case, p, start: str = "own"):
+def track(module, case, p, start: str = "own", soft_tissue: float = 0.0):
     """Run the tracker on a rendered case (see STARTS). Returns [(result, RTS-smoothed result,
     how it was started, the subject parameters it used, the refit's summary or None)]: one
-    entry, two for own+refit (its first pass as "own-fit", then the second pass)."""
+    entry, two for own+refit (its first pass as "own-fit", then the second pass). soft_tissue:
+    marker-displacement std (m; 0: off)."""
     from gamodel.track.outputs import smooth
     from gamodel.track.pipeline import Tracker, TrackerConfig
-    cfg = TrackerConfig(fit_lengths=start == "own+refit", pd0=0.95, keep_covariances=True)
+    cfg = TrackerConfig(fit_lengths=start == "own+refit", pd0=0.95, keep_covariances=True,
+                        soft_tissue_sd=soft_tissue, soft_tissue_tau=SOFT_TISSUE_TAU)
     if start == "own+refit":
         from gamodel.track.refit import RefitSettings, track_two_pass
         res, p2, info = track_two_pass(module, case.cams, case.detections, case.fps, cfg,
                                        REFIT or RefitSettings(span=0))
-        F = info["tracker"].pm.F
+        F = info["tracker"].pm
         summary = {k: v for k, v in info.items() if k not in ("first", "tracker", "frames")}
         first = info["first"]
         sm = smooth(first, F)
@@ -277,17 +287,19 @@ def track(module, case, p, start: str = "own"):
     else:
         res = tracker.run(case.detections, init_state=start_state(module, case.markers_true, p,
                                                                  case.fps))
-    return [(res, smooth(res, tracker.pm.F), start, np.asarray(res.p, float), None)]
+    return [(res, smooth(res, tracker.pm), start, np.asarray(res.p, float), None)]
 
 
 def model_markers(module, tr, p) -> np.ndarray:
-    """(T, N, 3) model markers of a tracking result, NaN where the track was lost."""
+    """(T, N, 3) model markers of a tracking result (with its marker displacements, if any),
+    NaN where the track was lost."""
     from gamodel.track.outputs import LOST
     ok = (tr.status != LOST) & np.isfinite(tr.x[:, :module.N_STATE]).all(axis=1)
     X = np.full((len(tr.x), module.N_MARKER, 3), np.nan)
     if ok.any():
         X[ok] = module.markers_batch(tr.x[ok, :module.N_STATE], p)
-    return X
+    d = tr.displacements()
+    return X if d is None else X + d
 
 
 def estimates_for(module, case, tr, smoothed, p) -> dict:
@@ -325,7 +337,7 @@ def run_trial(trial: Trial, quick: bool = False, rigs=("ring3", "qualisys4"), lo
             case = render_trial(trial, data, rig, frames, place=place)
             for start in starts:
                 t0 = time.perf_counter()
-                out = track(module, case, sub.p, start)
+                out = track(module, case, sub.p, start, trial.soft_tissue)
                 wall = time.perf_counter() - t0
                 for tr, smoothed, how, p, refit in out:
                     # own-fit: the first pass's own time; own+refit: both passes and the refit

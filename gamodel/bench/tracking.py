@@ -96,7 +96,7 @@ def run_method(case, method) -> dict:
     t0, c0 = time.perf_counter(), time.process_time()
     res = tr.run(case.detections, init_state=init)
     if do_smooth:
-        res = smooth(res, tr.pm.F)
+        res = smooth(res, tr.pm)
     return score(case, res, time.perf_counter() - t0, time.process_time() - c0)
 
 

@@ -51,6 +51,12 @@ def add_parser(subparsers) -> None:
                    help="unmodelled 3D points (markers the model does not track) per m^3 near "
                         "the body, for the association (default 50; 0: the paper's 2-D false "
                         "alarms only)")
+    p.add_argument("--soft-tissue", type=float, default=0.0, metavar="MM",
+                   help="give every marker a displacement state against its segment (soft "
+                        "tissue, a subject's offsets a little off): its stationary std in mm "
+                        "(EKF; default 0: off; 3 suits skin markers a few cm apart)")
+    p.add_argument("--soft-tissue-tau", type=float, default=1.0, metavar="SECONDS",
+                   help="correlation time of those displacements (default 1.0)")
     p.add_argument("--export", default="", metavar="FORMATS",
                    help="also write markers and markers_refined as trc and/or c3d (mm), e.g. "
                         "trc,c3d (default none)")
@@ -74,6 +80,14 @@ def _check_args(args) -> None:
     if not (math.isfinite(args.clutter_density) and args.clutter_density >= 0):
         raise InputError(f"must be a finite number >= 0 (got {args.clutter_density})",
                          key="--clutter-density")
+    if not (math.isfinite(args.soft_tissue) and args.soft_tissue >= 0):
+        raise InputError(f"must be a finite number >= 0 (got {args.soft_tissue})",
+                         key="--soft-tissue")
+    if not (math.isfinite(args.soft_tissue_tau) and args.soft_tissue_tau > 0):
+        raise InputError(f"must be a finite number > 0 (got {args.soft_tissue_tau})",
+                         key="--soft-tissue-tau")
+    if args.soft_tissue and args.filter != "ekf":
+        raise InputError("works with --filter ekf only", key="--soft-tissue")
     bad = [f for f in export_formats(args) if f not in ("trc", "c3d")]
     if bad:
         raise InputError(f"formats must be trc and/or c3d (got {','.join(bad)})", key="--export")
@@ -134,7 +148,9 @@ def _config_and_associator(args):
 
     cfg = TrackerConfig(filter=args.filter, n_particles=args.particles, seed=args.seed,
                         fit_lengths=args.lengths == "fit", origin=args.origin,
-                        keep_covariances=args.smooth, clutter_density=args.clutter_density)
+                        keep_covariances=args.smooth, clutter_density=args.clutter_density,
+                        soft_tissue_sd=args.soft_tissue / 1000.0,
+                        soft_tissue_tau=args.soft_tissue_tau)
     if args.association == "nn":
         return cfg, association.NearestNeighbourAssociator
     return cfg, functools.partial(association.Associator, clutter_density=cfg.clutter_density)
@@ -168,7 +184,8 @@ def track_take(args, module, cams, det, init, progress):
 
 def settings(args) -> dict:
     keys = ("model", "calib", "detections", "fps", "filter", "particles", "smooth", "seed",
-            "init_state", "lengths", "association", "origin", "clutter_density", "export",
+            "init_state", "lengths", "association", "origin", "clutter_density", "soft_tissue",
+            "soft_tissue_tau", "export",
             "export_up")
     out = {k: (str(getattr(args, k)) if isinstance(getattr(args, k), Path) else getattr(args, k))
            for k in keys}
@@ -189,7 +206,7 @@ def run(args) -> int:
     show = not args.quiet and sys.stderr.isatty()
     result, tracker, refit = track_take(args, module, cams, det, init, _progress(show))
     if args.smooth:
-        result = outputs.smooth(result, tracker.pm.F)
+        result = outputs.smooth(result, tracker.pm)
     report = outputs.run_report(module, result, settings(args))
     if refit is not None:
         report["refit"] = refit

@@ -15,10 +15,12 @@ x' = D x follows the forward model backwards: for one constant-velocity coordina
     (-theta_dot_k)  = (-theta_dot_{k+1}) + dt w_k
 
 i.e. ``x'_k = F x'_{k+1} + G w_k`` with the same F, G and Q; a random-walk origin (no velocity)
-is symmetric as it is. So the backward pass is the unchanged filter (association, occlusion,
+is symmetric as it is, and so is a marker displacement (gamodel.track.dynamics.with_displacements:
+stationary, hence time-reversible). So the backward pass is the unchanged filter (association, occlusion,
 update, joint limits: the EKF's clip zeroes a velocity, the PF's reflection negates it, both
 sign-symmetric) started from (D x_s, D P_s D) and fed the frames in reverse order. In forward
-coordinates its transition is D F D = F^-1, which the smoother uses (outputs.smooth).
+coordinates its transition is D F D (``backward_transition``; F^-1 but for the displacements),
+which the smoother uses (outputs.smooth).
 
 The backward pass stops at ``lo`` or when it would itself be declared lost (``loss_frames``
 consecutive bad frames, same rule as forward); its bad run is then blanked (LOST) like the
@@ -36,10 +38,19 @@ import numpy as np
 
 
 def reversal_signs(pm) -> np.ndarray:
-    """D (n_x,): +1 for the positions, -1 for the velocities of process model ``pm``."""
+    """D (n_x,): +1 for the positions (and marker displacements), -1 for the velocities of
+    process model ``pm``."""
     d = np.ones(pm.n_x)
-    d[pm.n_q:] = -1.0
+    d[pm.n_q: pm.n_x - getattr(pm, "n_disp", 0)] = -1.0
     return d
+
+
+def backward_transition(pm) -> np.ndarray:
+    """The backward pass's transition in forward coordinates, D F D (n_x, n_x): F^-1 for the
+    constant-velocity and random-walk blocks; the displacement block (stationary, reversible)
+    keeps its decay a."""
+    d = reversal_signs(pm)
+    return pm.F * np.outer(d, d)
 
 
 def reversed_start(stage, pm) -> tuple[np.ndarray, np.ndarray]:

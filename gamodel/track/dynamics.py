@@ -41,7 +41,9 @@ class ProcessModel:
     """Linear process ``x_{k+1} = F x_k + G w_k``, ``w_k ~ N(0, diag(sigma_w^2))``.
 
     Attributes: F (n_x, n_x), G (n_x, n_w), sigma_w (n_w,), n_q (positions, first in x),
-    vel_index (n_q,) int: index in x of each position's velocity, or -1 if it has none.
+    vel_index (n_q,) int: index in x of each position's velocity, or -1 if it has none;
+    n_disp: trailing marker-displacement states (3 per marker, :func:`with_displacements`), 0
+    without them.
     """
 
     F: np.ndarray
@@ -50,6 +52,7 @@ class ProcessModel:
     n_q: int
     vel_index: np.ndarray
     dt: float
+    n_disp: int = 0
 
     @property
     def n_x(self) -> int:
@@ -60,8 +63,14 @@ class ProcessModel:
         """Process noise covariance ``G diag(sigma_w^2) G^T``, (n_x, n_x)."""
         return (self.G * self.sigma_w**2) @ self.G.T
 
+    @property
+    def disp_slice(self) -> slice:
+        """The marker-displacement block of x (empty without one)."""
+        return slice(self.n_x - self.n_disp, self.n_x)
+
     def state(self, q: np.ndarray, q_dot: np.ndarray | None = None) -> np.ndarray:
-        """Filter state (n_x,) from positions q (n_q,) and velocities q_dot (n_q,) (0 if None)."""
+        """Filter state (n_x,) from positions q (n_q,) and velocities q_dot (n_q,) (0 if None);
+        marker displacements start at 0."""
         x = np.zeros(self.n_x)
         x[: self.n_q] = q
         if q_dot is not None:
@@ -125,11 +134,37 @@ def for_module(module, fps: float, origin: str = DEFAULT_ORIGIN,
     return constant_velocity(module.PROCESS_NOISE, fps, 3, origin, origin_accel)
 
 
+def with_displacements(pm: ProcessModel, n_markers: int, sd: float, tau: float) -> ProcessModel:
+    """``pm`` with a world-frame displacement d_n (3,) per marker appended to x (soft tissue:
+    skin markers move against the bone, and a subject fitted on another take has offsets a few
+    cm off in parts of this one). Each coordinate is a first-order Gauss-Markov process
+
+        d_{k+1} = a d_k + w_k,   a = exp(-dt / tau),   w_k ~ N(0, sd^2 (1 - a^2))
+
+    stationary with std ``sd`` (metres) and correlation time ``tau`` (seconds): d follows a
+    displacement that persists for about tau and decays to 0 where nothing is seen, so the
+    skeleton, not the displacements, carries what all markers agree on. The model marker n is
+    then ``X_n(q) + d_n``. The process is time-reversible (same a and noise backwards), which
+    backfilling relies on (gamodel.track.backfill)."""
+    if sd <= 0 or tau <= 0:
+        raise ValueError(f"displacement sd and tau must be > 0 (got {sd}, {tau})")
+    if pm.n_disp:
+        raise ValueError("the process model already has displacement states")
+    n = 3 * int(n_markers)
+    a = float(np.exp(-pm.dt / tau))
+    F = block_diag(pm.F, a * np.eye(n))
+    G = block_diag(pm.G, np.eye(n))
+    sigma = np.concatenate([pm.sigma_w, np.full(n, sd * np.sqrt(1.0 - a * a))])
+    return ProcessModel(F, G, sigma, pm.n_q, pm.vel_index, pm.dt, n)
+
+
 def stack(models: list[ProcessModel]) -> ProcessModel:
     """Block-diagonal stack of several limbs' process models, keeping positions first.
 
     The stacked x is (q_1, ..., q_L, velocities of 1, ..., velocities of L).
     """
+    if any(m.n_disp for m in models):
+        raise ValueError("stack the limbs first, then add displacement states")
     perm, vel_index, n_q = [], [], sum(m.n_q for m in models)
     off_v, off_x = n_q, 0
     for m in models:

@@ -17,6 +17,8 @@ import numpy as np
 from scipy.linalg import cho_factor, cho_solve
 from scipy.linalg.lapack import dpotrf, dpotrs
 
+from gamodel.projection import project_jacobian
+
 
 class EKF:
     """Extended Kalman filter with the Joseph-form update.
@@ -175,11 +177,18 @@ class Stage:
 
 
 class EKFStage(Stage):
-    """EKF behind the pipeline: S_mn = H_mn P_qq H_mn^T + R from the generated Jacobian."""
+    """EKF behind the pipeline: S_mn = H_mn P H_mn^T + R from the generated Jacobian.
+
+    With marker-displacement states (``pm.n_disp``, gamodel.track.dynamics.with_displacements)
+    marker n is ``X_n(q) + d_n``: its pixels and dpi/dX come from gamodel.projection at that
+    point and its Jacobian rows are ``[dpi/dX dX_n/dq, 0, ..., dpi/dX, ...]`` (dX/dq from the
+    generated code).
+    """
 
     def reset(self, x, P, p) -> None:
         self.ekf = EKF(x, P, self.pm.F, self.pm.Q)
         self.x_pred, self.P_pred = self.ekf.x, self.ekf.P
+        self._d0 = self.pm.n_x - getattr(self.pm, "n_disp", 0)
 
     def predict(self) -> None:
         self.ekf.predict()
@@ -187,26 +196,58 @@ class EKFStage(Stage):
 
     def predicted(self, p):
         """uv (M, N, 2), S (M, N, 2, 2), valid (M, N), markers (N, 3), joints (J, 3)."""
-        q = self.ekf.x[: self.nq]
-        self._y, self._H = self.be.measure(q, self.cams, None, p)
-        Hr = self._H.reshape(-1, 2, self.nq)
-        S = Hr @ self.ekf.P[: self.nq, : self.nq] @ Hr.transpose(0, 2, 1)
+        q, P = self.ekf.x[: self.nq], self.ekf.P
+        X, J = self._geometry(q, p)
+        if self._d0 < self.pm.n_x:
+            X = X + self.ekf.x[self._d0:].reshape(-1, 3)
+            S = self._displaced(X, self.be.markers_jacobian(q, p), P)
+        else:
+            self._y, self._H = self.be.measure(q, self.cams, None, p)
+            Hr = self._H.reshape(-1, 2, self.nq)
+            S = Hr @ P[: self.nq, : self.nq] @ Hr.transpose(0, 2, 1)
         S[:, 0, 0] += self.r_var
         S[:, 1, 1] += self.r_var
         uv = self._y.reshape(self.M, self.N, 2)
-        X, J = self._geometry(q, p)
         return uv, S.reshape(self.M, self.N, 2, 2), self.visible(X, uv), X, J
+
+    def _displaced(self, X, JX, P):
+        """Displaced markers X (N, 3), their dX/dq JX (N, 3, nq): set self._y (2MN,), self._H
+        (2MN, nq) and self._D = dpi/dX (M, N, 2, 3); return H P H^T (MN, 2, 2)."""
+        uv, D = zip(*(project_jacobian(X, cam) for cam in self.cams))
+        self._y, self._D = np.stack(uv).ravel(), np.stack(D)
+        N, d0, nq = self.N, self._d0, self.nq
+        D = self._D.reshape(-1, 2, 3)
+        n = np.tile(np.arange(N), self.M)
+        Hr = D @ JX[n]                                                 # (MN, 2, nq)
+        self._H = Hr.reshape(-1, nq)
+        idx = d0 + np.arange(3 * N).reshape(N, 3)
+        Pqd = P[:nq][:, idx].transpose(1, 0, 2)                        # (N, nq, 3)
+        Pdd = P[idx[:, :, None], idx[:, None, :]]                      # (N, 3, 3)
+        cross = Hr @ Pqd[n] @ D.transpose(0, 2, 1)                     # (MN, 2, 2)
+        return (Hr @ P[:nq, :nq] @ Hr.transpose(0, 2, 1) + cross + cross.transpose(0, 2, 1)
+                + D @ Pdd[n] @ D.transpose(0, 2, 1))
 
     def update(self, hyps, dets, uv, S):
         """Update with the best hypothesis; returns (assign (M, N), mean pair NIS)."""
         assign = hyps[0].assign if hyps else np.full((self.M, self.N), -1)
         k, z = chosen_pairs(assign, dets)
-        self.ekf.update(z, self._y.reshape(-1, 2)[k].ravel(),
-                        self._H.reshape(-1, 2, self.nq)[k].reshape(-1, self.nq), self.r_var)
+        H = self._H.reshape(-1, 2, self.nq)[k].reshape(-1, self.nq)
+        if self._d0 < self.pm.n_x and k.size:
+            H = self._full_rows(H, k)
+        self.ekf.update(z, self._y.reshape(-1, 2)[k].ravel(), H, self.r_var)
         self._enforce_limits()
         # y^T S^-1 y of the whole update per pair (2 expected), as mean_nis but with the
         # cross-pair correlations of S
         return assign, 2.0 * self.ekf.nis / len(z) if len(z) else 0.0
+
+    def _full_rows(self, Hq, k):
+        """Jacobian rows (2K, n_x) of the chosen pairs k (K,) with their displacement columns."""
+        H = np.zeros((len(Hq), self.pm.n_x))
+        H[:, : self.nq] = Hq
+        rows = np.arange(2 * len(k)).reshape(-1, 2)
+        cols = self._d0 + 3 * (k % self.N)[:, None] + np.arange(3)
+        H[rows[:, :, None], cols[:, None, :]] = self._D.reshape(-1, 2, 3)[k]
+        return H
 
     def _enforce_limits(self) -> None:
         """Project the estimate onto the joint limits (clip q, zero the velocity pushing out)."""

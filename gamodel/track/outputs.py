@@ -37,6 +37,13 @@ class TrackResult:
     init_info: list = field(default_factory=list)
     covariances: dict | None = None  # {"P": (T,n,n), "x_pred": (T,n), "P_pred": (T,n,n)}
     samples: list | None = None
+    n_disp: int = 0
+
+    def displacements(self) -> np.ndarray | None:
+        """(T, N_MARKER, 3) estimated marker displacements (metres), None without them."""
+        if not self.n_disp:
+            return None
+        return self.x[:, self.x.shape[1] - self.n_disp:].reshape(len(self.x), -1, 3)
 
 
 
@@ -89,7 +96,8 @@ class Recorder:
         tm["frames_per_second"] = T / wall if wall > 0 else float("inf")
         samples = getattr(tracker.stage, "samples", None)
         return TrackResult(np.arange(T), self.x, self.std, self.assign, self.status, self.nis,
-                           tracker.p.copy(), self.reinit, tm, self.init_info, self.cov, samples)
+                           tracker.p.copy(), self.reinit, tm, self.init_info, self.cov, samples,
+                           tracker.pm.n_disp)
 
 
 
@@ -120,12 +128,14 @@ def backfilled_runs(status: np.ndarray) -> list[tuple[int, int]]:
     return list(zip(edges[::2].tolist(), edges[1::2].tolist()))
 
 
-def smooth(result: TrackResult, F: np.ndarray) -> TrackResult:
-    """RTS-smoothed copy of an EKF result (needs ``keep_covariances``), run per segment.
+def smooth(result: TrackResult, model) -> TrackResult:
+    """RTS-smoothed copy of an EKF result (needs ``keep_covariances``), run per segment; model:
+    the run's process model (``tracker.pm``) or just its F (n_x, n_x) when it has no
+    displacement states.
 
     Forward segments are smoothed forwards with F. A backfilled run is a filter run in reversed
     time (its predictions come from the next frame), so it is smoothed on its own, in its own
-    time order, with its transition in forward coordinates F^-1 (= D F D, gamodel.track.backfill).
+    time order, with its transition in forward coordinates D F D (gamodel.track.backfill).
     It is not joined to the forward segment after it: the backward pass started from that
     segment's filtered state, so one smoother over both would count those measurements twice."""
     from gamodel.track.ekf import blas_threads
@@ -134,8 +144,13 @@ def smooth(result: TrackResult, F: np.ndarray) -> TrackResult:
     if cov is None:
         raise ValueError("smoothing needs a run with keep_covariances=True")
     x, std = result.x.copy(), result.std.copy()
+    F = getattr(model, "F", model)
+    if hasattr(model, "F"):
+        from gamodel.track.backfill import backward_transition
+        F_back = backward_transition(model)
+    else:
+        F_back = np.linalg.inv(F)
     runs = [(slice(lo, hi), F) for lo, hi in segments(result.status)]
-    F_back = np.linalg.inv(F)
     runs += [(slice(hi - 1, lo - 1 if lo else None, -1), F_back)
              for lo, hi in backfilled_runs(result.status)]
     with blas_threads(1):  # small matrices (see ekf.blas_threads)
@@ -143,7 +158,7 @@ def smooth(result: TrackResult, F: np.ndarray) -> TrackResult:
             _smooth_run(result.x, cov, x, std, sl, F_run)
     return TrackResult(result.frames, x, std, result.assign, result.status, result.nis,
                        result.p, result.reinit_frames, result.timings, result.init_info,
-                       None, result.samples)
+                       None, result.samples, result.n_disp)
 
 
 def _smooth_run(x_in, cov, x, std, sl: slice, F: np.ndarray) -> None:
@@ -160,14 +175,16 @@ def _smooth_run(x_in, cov, x, std, sl: slice, F: np.ndarray) -> None:
 # ---------------------------------------------------------------------------- run folder
 
 def marker_positions(module, result: TrackResult, backend=None) -> np.ndarray:
-    """(T, N_MARKER, 3) metres from the estimated states, NaN where nothing was estimated."""
+    """(T, N_MARKER, 3) metres from the estimated states (the model's markers plus the estimated
+    displacements where the run has them), NaN where nothing was estimated."""
     be = backend or getattr(module, "c", None) or module
     q = result.x[:, : module.N_STATE]
     ok = np.isfinite(q).all(axis=1)
     out = np.full((len(q), module.N_MARKER, 3), np.nan)
     if ok.any():
         out[ok] = be.markers_batch(np.ascontiguousarray(q[ok]), result.p)
-    return out
+    d = result.displacements() if hasattr(result, "displacements") else None
+    return out if d is None else out + d
 
 
 def state_columns(module, pm) -> tuple[list[str], np.ndarray]:

@@ -58,6 +58,10 @@ class TrackerConfig:
     keep_covariances: bool = False  # needed by the smoother
     backfill: bool = True  # track the lost frames before each (re-)start backwards in time
     clutter_density: float = 50.0  # unmodelled 3D points per m^3 (gamodel.track.clutter3d); 0 = off
+    # marker displacement states (EKF; gamodel.track.dynamics.with_displacements): stationary std
+    # (m, 0 = off) and correlation time (s) of each marker's soft-tissue displacement
+    soft_tissue_sd: float = 0.0
+    soft_tissue_tau: float = 1.0
 
 
 def _default_associator(config: TrackerConfig):
@@ -90,6 +94,24 @@ def _init_failed() -> tuple:
     return (InitFailed, InitFailedHere)
 
 
+# a (re)start's displacement std, as a fraction of the stationary one (Tracker.initial_covariance).
+# On the upper-limb trial in the real rig a start at the full 3 mm let STYLu take an untracked
+# wrist marker 33 mm away within 10 frames (33 mm RMSE for that fold); 0.05: 7 mm, as rigid.
+SOFT_TISSUE_START = 0.05
+
+
+def _process_model(module, fps: float, cfg: TrackerConfig):
+    """The run's process model: gamodel.track.dynamics, with marker displacements when
+    ``cfg.soft_tissue_sd`` > 0 (EKF only)."""
+    pm = dynamics.for_module(module, fps, cfg.origin, cfg.origin_accel)
+    if not cfg.soft_tissue_sd:
+        return pm
+    if cfg.filter != "ekf":
+        raise ValueError("soft-tissue displacement states need the EKF (filter='ekf')")
+    return dynamics.with_displacements(pm, module.N_MARKER, cfg.soft_tissue_sd,
+                                       cfg.soft_tissue_tau)
+
+
 class InitFailedHere(Exception):
     """Raised by custom initialisers when a window does not allow a start-up."""
 
@@ -112,7 +134,7 @@ class Tracker:
         self.associator = associator if associator is not None else _default_associator(self.cfg)
         self.occlusion = occlusion if occlusion is not None else _default_occlusion()
         self._initialiser = initialiser
-        self.pm = dynamics.for_module(module, fps, self.cfg.origin, self.cfg.origin_accel)
+        self.pm = _process_model(module, fps, self.cfg)
         self.rng = np.random.default_rng(self.cfg.seed)
         self.stage = self._make_stage()
         self.timings = {"prediction": 0.0, "occlusion": 0.0, "association": 0.0, "update": 0.0}
@@ -140,6 +162,10 @@ class Tracker:
         sd[:3] = s_a
         v = self.pm.vel_index[:3]
         sd[v[v >= 0]] = s_va
+        # displacements start near 0 (the start-up put the model on the detections) and spread
+        # to their stationary std over ~tau: a wide start would let a marker slide onto a
+        # neighbouring point while the pose is still uncertain
+        sd[self.pm.disp_slice] = self.cfg.soft_tissue_sd * SOFT_TISSUE_START
         return np.diag(sd**2)
 
     def start(self, q: np.ndarray, q_dot: np.ndarray | None = None) -> None:

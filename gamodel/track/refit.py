@@ -120,9 +120,11 @@ def _residuals(module, cams, obs, Q, p) -> list:
     return out
 
 
-def refit_params(module, cams, detections, result, settings: RefitSettings | None = None):
+def refit_params(module, cams, detections, result, settings: RefitSettings | None = None,
+                 p_prior=None):
     """Refit subject parameters p (and the chosen frames' poses) on a first-pass TrackResult's
-    assigned detections. Returns (p (N_PARAM,), info dict: frames, observations used and
+    assigned detections; the prior pulls p toward ``p_prior`` (None: the YAML values; a fitted
+    subject's parameters when refining that subject). Returns (p (N_PARAM,), info dict: frames, observations used and
     dropped, RMS pixel residual before / after, seconds). Raises RefitSkipped (too few frames)."""
     s = settings or RefitSettings()
     t0 = time.perf_counter()
@@ -134,7 +136,7 @@ def refit_params(module, cams, detections, result, settings: RefitSettings | Non
     before = np.concatenate(_residuals(module, packed, obs, Q0, p0))
     kw = {"fit_params": True, "loss": s.loss, "f_scale": s.f_scale, "prior_sigma": s.prior_sigma,
           "max_nfev": s.max_nfev, "solver": "lm", "smooth_sigma": None, "hold": "auto",
-          "pose_sigma": s.pose_sigma}
+          "pose_sigma": s.pose_sigma, "p_prior": p_prior}
     res = fit.fit_2d(module, packed, obs, Q0, p0, **kw)
     dropped = 0
     if s.outlier_px:
@@ -163,7 +165,8 @@ def track_two_pass(module, cams, detections, fps: float, config=None, settings=N
     settings: RefitSettings (``span``: the first pass stops there; ``rounds`` > 1: refit again
     on the span tracked with the refitted p, as often); associator: None (the tracker's
     default) or a callable returning a fresh associator for each pass; p, init_state: as for
-    Tracker / Tracker.run. Returns (TrackResult of the final pass, p, info): info holds the last
+    Tracker / Tracker.run (a given p, e.g. a subject fitted by ``gamodel fit-model`` on another
+    take, is also the centre of the refit's prior: the refit refines that subject). Returns (TrackResult of the final pass, p, info): info holds the last
     refit's summary (or ``refit: "skipped"`` and ``reason``; ``history``: every round's),
     ``first`` (the first pass's TrackResult), ``p_first`` (its p), ``tracker`` (the final
     pass's Tracker, e.g. for its process model) and ``seconds`` per stage (first_pass, refit,
@@ -189,7 +192,7 @@ def track_two_pass(module, cams, detections, fps: float, config=None, settings=N
     for k in range(rounds):
         t1 = time.perf_counter()
         try:
-            p_new, info = refit_params(module, cams, detections, last, s)
+            p_new, info = refit_params(module, cams, detections, last, s, p_prior=p)
         except RefitSkipped as err:
             info, p_new = {"refit": "skipped", "reason": str(err)}, p_cur
         sec["refit"] += time.perf_counter() - t1

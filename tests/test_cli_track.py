@@ -127,7 +127,12 @@ def test_export_writes_trc_and_c3d_with_the_stated_up_axis(take, tmp_path):
 
 @pytest.mark.parametrize("flags,key", [(("--export", "fbx"), "--export"),
                                        (("--clutter-density", "-1"), "--clutter-density"),
-                                       (("--clutter-density", "nan"), "--clutter-density")])
+                                       (("--clutter-density", "nan"), "--clutter-density"),
+                                       (("--soft-tissue", "-2"), "--soft-tissue"),
+                                       (("--soft-tissue", "inf"), "--soft-tissue"),
+                                       (("--soft-tissue-tau", "0"), "--soft-tissue-tau"),
+                                       (("--soft-tissue", "3", "--filter", "pf"),
+                                        "--soft-tissue")])
 def test_bad_export_and_clutter_flags_are_one_line_errors(take, tmp_path, capsys, flags, key):
     out = tmp_path / "run"
     assert _track(take, out, *flags) == 2
@@ -148,3 +153,20 @@ def test_clutter_density_reaches_the_association(take, tmp_path):
     out = tmp_path / "run"
     assert _track(take, out, "--clutter-density", "0") == 0
     assert json.loads((out / "report.json").read_text())["settings"]["clutter_density"] == 0.0
+
+
+def test_soft_tissue_flag_adds_displacement_states(take, tmp_path):
+    """--soft-tissue MM reaches the config in metres, the markers carry the displacements (the
+    smoothed run's markers.csv differs from the rigid one) and the setting is recorded."""
+    from gamodel import io
+    rigid, soft = tmp_path / "rigid", tmp_path / "soft"
+    assert _track(take, rigid, "--smooth") == 0
+    assert _track(take, soft, "--smooth", "--soft-tissue", "3", "--soft-tissue-tau", "0.5") == 0
+    rep = json.loads((soft / "report.json").read_text())["settings"]
+    assert rep["soft_tissue"] == 3.0 and rep["soft_tissue_tau"] == 0.5
+    a, b = io.read_markers(rigid / "markers.csv"), io.read_markers(soft / "markers.csv")
+    d = np.linalg.norm(a.xyz - b.xyz, axis=-1)
+    assert 0 < np.nanmax(d) < 0.01  # metres: displaced, by millimetres on an exact model
+    truth = io.read_markers(take / "truth.csv")
+    for run in (a, b):  # both within a few mm of the truth on this exact model
+        assert np.sqrt(np.nanmean(np.sum((run.xyz - truth.xyz) ** 2, axis=-1))) < 0.006

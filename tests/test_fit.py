@@ -128,6 +128,22 @@ def test_fit_2d_recovers_lengths(legs):
     assert res.unit == "px" and 0.2 < res.rms < 1.0
 
 
+def test_fit_2d_prior_pulls_toward_p_prior(legs):
+    """A tight prior holds p at its centre: the YAML values by default, a given subject's
+    parameters with p_prior (what a refit of a fitted subject uses)."""
+    rng = np.random.default_rng(8)
+    cams = ring_rig(3, 3.5, 2.2, (0.0, 0.0, 0.5))
+    Q = _poses(legs, 6, rng, spread=0.4)
+    p_true, _ = _subject(legs, rng)
+    obs = _observations(legs, cams, Q, p_true, rng)
+    kw = {"prior_sigma": 1e-5, "hold": None, "max_nfev": 20}
+    yaml = fit.fit_2d(legs, cams, obs, Q, p_true, **kw)
+    subject = fit.fit_2d(legs, cams, obs, Q, legs.DEFAULT_PARAMS, p_prior=p_true, **kw)
+    assert np.abs(yaml.p - legs.DEFAULT_PARAMS).max() < 1e-3
+    assert np.abs(subject.p - p_true).max() < 1e-3
+    assert np.abs(p_true - legs.DEFAULT_PARAMS).max() > 0.01
+
+
 def test_pixel_params_jacobian_matches_finite_differences(legs):
     rng = np.random.default_rng(7)
     cams = pack_cameras(ring_rig(3, 3.5, 2.2, (0.0, 0.0, 0.5)))

@@ -146,3 +146,38 @@ def test_backfill_is_deterministic(walk):
     assert (a.status[:20] == BACKFILLED).all()
     assert np.array_equal(a.x, b.x, equal_nan=True) and np.array_equal(a.assign, b.assign)
     assert np.array_equal(a.status, b.status)
+
+
+def test_start_lost_before_it_is_proved_is_retracted_and_backfilled(walk):
+    """A first start-up at a wrong pose that is lost within its probation leaves no frame: all
+    of them are blanked, not only the bad run that declared the loss (the frames of that start
+    are reported bad but for its third, so that run starts after it), the next start is
+    backfilled down to frame 0 and the wrong start is marked retracted."""
+    dets = list(walk.detections)
+    qdot = np.gradient(walk.Q_true, 1.0 / walk.fps, axis=0)
+    calls = []
+
+    def initialise(module, cams, window, fps, fit_lengths=True):
+        k = next(i for i in range(len(dets)) if dets[i] is window[0])
+        calls.append(k)
+        q = walk.Q_true[k].copy()
+        if len(calls) == 1:
+            q[:3] += 0.5  # origin half a metre off: every frame of this start is bad
+        return SimpleNamespace(q=q, qdot=qdot[k], p=module.DEFAULT_PARAMS, frame_offset=0,
+                               residual_px=0.3, labels=None)
+
+    tr = Tracker(walk.module, walk.cams, walk.fps, TrackerConfig(), initialiser=initialise)
+    step, seen = tr.step, []
+
+    def step_one_good(d):
+        assign, nis, bad = step(d)
+        seen.append(bad)
+        return assign, nis, bad if len(calls) > 1 else len(seen) != 3
+
+    tr.step = step_one_good
+    res = tr.run(dets)
+    assert len(calls) >= 2 and res.init_info[0].get("retracted") is True
+    s = res.init_info[-1]["frame"]
+    assert not res.init_info[-1].get("retracted") and s >= tr.cfg.loss_frames
+    assert (res.status[:s] == BACKFILLED).all(), res.status[:s]
+    assert _rmse_mm(walk, res, np.arange(len(dets))) < 10.0

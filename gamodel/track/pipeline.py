@@ -284,6 +284,7 @@ class _Loop:
         self.started = not need_init
         self.fill_from = -1  # the last start-up frame, whose state starts a backward pass
         self.fill = None  # (s, reversed state at s) of the backward pass waiting for its check
+        self.on_trial = None  # the last start-up frame while that start is not yet proved
 
     def run(self) -> None:
         k = 0
@@ -296,6 +297,7 @@ class _Loop:
             if k == self.fill_from:
                 self.fill = (k, backfill.reversed_start(self.tr.stage, self.tr.pm))
             self.tr._bad = self.tr._bad + 1 if bad else 0
+            self._probation(k)
             if self.tr._bad >= self.tr.cfg.loss_frames:
                 self._declare_lost(k)
             if self.fill is not None:
@@ -318,9 +320,25 @@ class _Loop:
             lo = backfill.previous_end(self.rec.status, s, LOST)
             backfill.fill_before(self.tr, self.get, self.rec, s, lo, start)
 
+    def _probation(self, k: int) -> None:
+        """A start-up is proved, as for backfilling, when ``loss_frames - 1`` frames after it
+        the track is not lost and that frame was good."""
+        s = self.on_trial
+        if s is not None and k >= s + self.tr.cfg.loss_frames - 1 and self.tr._bad == 0:
+            self.on_trial = None
+
     def _declare_lost(self, k: int) -> None:
-        """Blank the bad run that led here and start re-initialising at the next frame."""
-        self.rec.blank(k - self.tr._bad + 1, k + 1)
+        """Blank the bad run that led here and start re-initialising at the next frame. A start
+        lost before it was proved is retracted: every frame since it is blanked, not just the bad
+        run (on the real upper-limb take a start 43 mm off had bad frames, one frame under the
+        loss threshold, then the bad run that declared the loss; its first frames stayed, at
+        43-81 mm)."""
+        lo = k - self.tr._bad + 1
+        if self.on_trial is not None:
+            lo = min(lo, self.on_trial)
+            self.rec.init_info[-1]["retracted"] = True
+            self.on_trial = None
+        self.rec.blank(lo, k + 1)
         self.lost, self.next_try = True, k + 1
 
     def _recover(self, k: int) -> int:
@@ -345,6 +363,7 @@ class _Loop:
         self.rec.init_info.append({"frame": start, **info})
         self.lost, self.first, self.started = False, False, True
         self.fill_from = start if self.tr.cfg.backfill else -1
+        self.on_trial = start
         return start
 
 

@@ -129,6 +129,8 @@ def test_export_writes_trc_and_c3d_with_the_stated_up_axis(take, tmp_path):
                                        (("--clutter-density", "-1"), "--clutter-density"),
                                        (("--clutter-density", "nan"), "--clutter-density"),
                                        (("--soft-tissue", "-2"), "--soft-tissue"),
+                                       (("--p-absent", "1"), "--p-absent"),
+                                       (("--p-absent", "-0.1"), "--p-absent"),
                                        (("--soft-tissue", "inf"), "--soft-tissue"),
                                        (("--soft-tissue-tau", "0"), "--soft-tissue-tau"),
                                        (("--soft-tissue", "3", "--filter", "pf"),
@@ -150,6 +152,7 @@ def test_clutter_density_reaches_the_association(take, tmp_path):
                                           "--clutter-density", str(rho)])
         cfg, make = _config_and_associator(args)
         assert cfg.clutter_density == rho and make().clutter_density == rho
+        assert cfg.p_absent == 0.05 and make().p_absent == 0.05  # the default
     out = tmp_path / "run"
     assert _track(take, out, "--clutter-density", "0") == 0
     assert json.loads((out / "report.json").read_text())["settings"]["clutter_density"] == 0.0

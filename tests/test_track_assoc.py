@@ -126,8 +126,9 @@ def test_pr_disambiguates_markers_close_in_one_camera():
     assert wins_plain <= 2  # without P_R camera 0 swaps the pair
 
 
-def _brute_force_joint(cams, dets, uv_pred, S, pd, fa_rate, sigma, gate_prob):
-    """Every joint hypothesis inside the gate, scored from scratch (scipy densities, cv-free DLT)."""
+def _brute_force_joint(cams, dets, uv_pred, S, pd, fa_rate, sigma, gate_prob, p_absent=0.0):
+    """Every joint hypothesis inside the gate, scored from scratch (scipy densities, cv-free DLT;
+    p_absent: each marker absent from the frame with that probability)."""
     from scipy.stats import multivariate_normal
 
     from gamodel.track.gating import gate_threshold
@@ -164,6 +165,11 @@ def _brute_force_joint(cams, dets, uv_pred, S, pd, fa_rate, sigma, gate_prob):
                     _, res = triangulate(np.array([dets[m][A[m, n]] for m in ms]), cams[ms])
                     cache[key] = 0.5 * (res ** 2).sum() / sigma ** 2
             cost += cache[key]
+            if p_absent and (A[:, n] < 0).all():  # missed everywhere: or absent
+                miss = np.log(1 - pd[:, n]).sum()
+                cost += miss - np.log((1 - p_absent) * np.exp(miss) + p_absent)
+            elif p_absent:
+                cost -= np.log(1 - p_absent)
         scores.append((cost, A))
     scores.sort(key=lambda x: x[0])
     return scores
@@ -195,6 +201,29 @@ def test_matches_brute_force_over_the_whole_gated_space(use_pr, path):
     np.testing.assert_allclose([-h.log_score for h in got], [c for c, _ in ref[:25]], atol=2e-3)
     assert np.array_equal(got[0].assign, ref[0][1])
     assert len({h.assign.tobytes() for h in got}) == len(got)
+
+
+def test_absent_markers_match_brute_force():
+    """With p_absent, the "missed everywhere" tuple of a marker costs -ln((1-p) prod(1-P_D) + p)
+    (the marker is not in the frame) and every other tuple -ln(1-p) more: the tables path and
+    the fast path agree with the brute force, and a marker without a detection is now cheap."""
+    rng = np.random.default_rng(6)
+    cams = _rig()
+    dets, truth, uv_pred, S = _close_pair_scene(rng, cams)
+    dets[1] = np.concatenate([dets[1], dets[1][truth[1, 2]][None] + [2.0, -1.0]])
+    pd = np.full((3, 4), 0.9)
+    for fast in (True, False):
+        assoc = Associator(B=1000, n_best=25, pr_sigma_px=0.7, false_alarm_rate=2.0,
+                           prune_gap=1e3, p_absent=0.05, fast=fast)
+        got = _run(assoc, cams, dets, uv_pred, S, pd)
+        ref = _brute_force_joint(cams, dets, uv_pred, S, pd, 2.0, 0.7, assoc.gate_prob, 0.05)
+        np.testing.assert_allclose([-h.log_score for h in got], [c for c, _ in ref[:25]],
+                                   atol=2e-3)
+        assert np.array_equal(got[0].assign, ref[0][1])
+    lone = [d[:0] for d in dets]  # nothing detected anywhere but one point in camera 0
+    lone[0] = dets[0][:1]
+    on, off = (_run(Associator(p_absent=p), cams, lone, uv_pred, S, pd) for p in (0.05, 0.0))
+    assert on[0].log_score > off[0].log_score  # "absent" explains the empty cameras better
 
 
 def test_beam_search_agrees_with_exhaustive_on_easy_frames():

@@ -91,7 +91,8 @@ def run_method(case, method) -> dict:
     init = _initial_state(case, start)
     config = TrackerConfig(**cfg)
     kind = (association.NearestNeighbourAssociator() if assoc == "nn" else   # as the tracker's own
-            association.Associator(clutter_density=config.clutter_density))
+            association.Associator(clutter_density=config.clutter_density,
+                                   p_absent=config.p_absent))
     tr = Tracker(case.module, case.cams, case.fps, config, associator=kind)
     t0, c0 = time.perf_counter(), time.process_time()
     res = tr.run(case.detections, init_state=init)

@@ -51,6 +51,10 @@ def add_parser(subparsers) -> None:
                    help="unmodelled 3D points (markers the model does not track) per m^3 near "
                         "the body, for the association (default 50; 0: the paper's 2-D false "
                         "alarms only)")
+    p.add_argument("--p-absent", type=float, default=0.05, metavar="P",
+                   help="probability that a marker is absent from a frame (a gap in the "
+                        "recording: fallen off, hidden from every camera), for the association "
+                        "(default 0.05; 0: every marker always present, the paper's model)")
     p.add_argument("--soft-tissue", type=float, default=0.0, metavar="MM",
                    help="give every marker a displacement state against its segment (soft "
                         "tissue, a subject's offsets a little off): its stationary std in mm "
@@ -80,6 +84,8 @@ def _check_args(args) -> None:
     if not (math.isfinite(args.clutter_density) and args.clutter_density >= 0):
         raise InputError(f"must be a finite number >= 0 (got {args.clutter_density})",
                          key="--clutter-density")
+    if not (math.isfinite(args.p_absent) and 0 <= args.p_absent < 1):
+        raise InputError(f"must be a number in [0, 1) (got {args.p_absent})", key="--p-absent")
     if not (math.isfinite(args.soft_tissue) and args.soft_tissue >= 0):
         raise InputError(f"must be a finite number >= 0 (got {args.soft_tissue})",
                          key="--soft-tissue")
@@ -149,11 +155,12 @@ def _config_and_associator(args):
     cfg = TrackerConfig(filter=args.filter, n_particles=args.particles, seed=args.seed,
                         fit_lengths=args.lengths == "fit", origin=args.origin,
                         keep_covariances=args.smooth, clutter_density=args.clutter_density,
-                        soft_tissue_sd=args.soft_tissue / 1000.0,
+                        p_absent=args.p_absent, soft_tissue_sd=args.soft_tissue / 1000.0,
                         soft_tissue_tau=args.soft_tissue_tau)
     if args.association == "nn":
         return cfg, association.NearestNeighbourAssociator
-    return cfg, functools.partial(association.Associator, clutter_density=cfg.clutter_density)
+    return cfg, functools.partial(association.Associator, clutter_density=cfg.clutter_density,
+                                  p_absent=cfg.p_absent)
 
 
 def build_tracker(args, module, cams):
@@ -184,7 +191,8 @@ def track_take(args, module, cams, det, init, progress):
 
 def settings(args) -> dict:
     keys = ("model", "calib", "detections", "fps", "filter", "particles", "smooth", "seed",
-            "init_state", "lengths", "association", "origin", "clutter_density", "soft_tissue",
+            "init_state", "lengths", "association", "origin", "clutter_density", "p_absent",
+            "soft_tissue",
             "soft_tissue_tau", "export",
             "export_up")
     out = {k: (str(getattr(args, k)) if isinstance(getattr(args, k), Path) else getattr(args, k))

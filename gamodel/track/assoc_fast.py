@@ -81,6 +81,9 @@ def associate(assoc, grid, pd, valid, cams_packed, image_sizes, mode="independen
     tot = cost[np.arange(M)[:, None], :, dig].sum(axis=0)                 # (2^M, N)
     if assoc.use_pr and M > 1:
         _add_pr(assoc, tot, grid, det, has, views, bits, cams_packed, (pd, log_fa))
+    if getattr(assoc, "p_absent", 0.0) > 0:
+        from gamodel.track.association import with_absence
+        with_absence(tot, np.broadcast_to((views == 0)[:, None], tot.shape), assoc.p_absent)
     if mode == "coupled":
         return _coupled(assoc, grid, tot.T, bits, det, has)
     return _merge(tot.T, bits, det, assoc.n_best)

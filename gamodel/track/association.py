@@ -48,6 +48,15 @@ __all__ = ["JointHypothesis", "Associator", "NearestNeighbourAssociator", "count
 _LOG2PI = float(np.log(2.0 * np.pi))
 
 
+def with_absence(tot: np.ndarray, none: np.ndarray, p_absent: float) -> None:
+    """A marker is absent from the whole frame with probability p_absent (a real recording's
+    gap: the marker fell off, or no camera saw it): its "missed everywhere" tuple (``none``,
+    the same shape as tot) costs ``-ln((1 - p) prod_m (1 - P_D) + p)`` and every other tuple
+    ``-ln(1 - p)`` more (in place)."""
+    tot[none] = -np.logaddexp(np.log1p(-p_absent) - tot[none], np.log(p_absent))
+    tot[~none] -= np.log1p(-p_absent)
+
+
 def count_combinations(N: int, Q_list) -> int:
     """Exact number of joint hypotheses for N markers and Q_m detections per camera.
 
@@ -135,7 +144,9 @@ class Associator:
     gate_prob: chi-square gate probability; pd0: P_D used when ``pd`` is None;
     false_alarm_rate: expected false alarms per camera per frame (uniform over the image);
     use_pr: add the triangulation term; pr_sigma_px: per-view reprojection residual std (px) of
-    a correct multi-view assignment; max_combinations / beam_width: exhaustive-scoring limit
+    a correct multi-view assignment; p_absent: probability that a marker is not in the frame at
+    all (:func:`with_absence`; 0: the paper's model, every marker present; not on the Murty
+    path); max_combinations / beam_width: exhaustive-scoring limit
     (per block, and per independent marker) and the beam size above it; prune_gap: joint
     hypotheses of a coupled group (and per-camera hypotheses on the Murty path) costing more
     than the best + prune_gap nats are not kept (odds below e^-prune_gap; the best is exact);
@@ -149,12 +160,14 @@ class Associator:
     def __init__(self, B: int = 8, n_best: int = 5, gate_prob: float = 0.9999, pd0: float = 0.95,
                  false_alarm_rate: float = 1.0, use_pr: bool = True, pr_sigma_px: float = 1.0,
                  max_combinations: int = 4096, beam_width: int = 256, prune_gap: float = 10.0,
-                 tables: bool = True, fast: bool = True, clutter_density: float = 0.0):
+                 tables: bool = True, fast: bool = True, clutter_density: float = 0.0,
+                 p_absent: float = 0.0):
         self.B, self.n_best, self.gate_prob, self.pd0 = int(B), int(n_best), gate_prob, pd0
         self.false_alarm_rate, self.use_pr, self.pr_sigma_px = false_alarm_rate, use_pr, pr_sigma_px
         self.max_combinations, self.beam_width = int(max_combinations), int(beam_width)
         self.prune_gap, self.tables, self.fast = float(prune_gap), bool(tables), bool(fast)
         self.clutter_density = float(clutter_density)
+        self.p_absent = float(p_absent)
         self.last_timings: dict = {}
 
     def associate(self, uv_pred, S, pd, valid, detections, cams_packed, image_sizes):
@@ -279,6 +292,8 @@ class Associator:
                 tot[sel] += clutter3d.table_terms(
                     tup[sel], ok, (log_pr, scale), views, sel, (pd_fa[0][:, markers[sel]], pd_fa[1]),
                     (fp.cam, fp.cols, fp.rows), _digits(J, M), J, self)
+        if self.p_absent > 0:
+            with_absence(tot, (tup < 0).all(axis=2), self.p_absent)
         return tot, tup
 
     def _lone_lists(self, tot, tup):

@@ -58,6 +58,8 @@ class TrackerConfig:
     keep_covariances: bool = False  # needed by the smoother
     backfill: bool = True  # track the lost frames before each (re-)start backwards in time
     clutter_density: float = 50.0  # unmodelled 3D points per m^3 (gamodel.track.clutter3d); 0 = off
+    # probability that a marker is absent from a frame (a recording's gap; Associator.p_absent)
+    p_absent: float = 0.05
     # marker displacement states (EKF; gamodel.track.dynamics.with_displacements): stationary std
     # (m, 0 = off) and correlation time (s) of each marker's soft-tissue displacement
     soft_tissue_sd: float = 0.0
@@ -67,7 +69,7 @@ class TrackerConfig:
 def _default_associator(config: TrackerConfig):
     from gamodel.track.association import Associator
 
-    return Associator(clutter_density=config.clutter_density)
+    return Associator(clutter_density=config.clutter_density, p_absent=config.p_absent)
 
 
 def _default_occlusion():

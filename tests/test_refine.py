@@ -36,8 +36,15 @@ def test_triangulated_markers_beat_a_biased_model_on_a_tracked_walk(tracked):
     assert _rmse(R.xyz, case.markers_true) < 0.7 * _rmse(biased, case.markers_true)
     tri = R.source == refine.TRIANGULATED
     assert (R.views[tri] >= 1).all()
-    # the model's spread is measured from the data: SPREAD_FACTOR x 6 mm / 1.538 = 7.8 mm
-    assert (R.sigma_m > 0.005).all() and (R.sigma_m < 0.011).all()
+    # the model's spread is measured from the data, the triangulation's own noise taken out
+    # (at the simulator's 0.5 px): SPREAD_FACTOR x sqrt(6^2 / 2.366) = 7.8 mm; the exact
+    # model alone sits at the 1 mm floor
+    s = refine.triangulated_markers(case.cams, case.detections, res.assign, biased,
+                                    sigma_px=0.5).sigma_m
+    assert (s > 0.0065).all() and (s < 0.0095).all(), s
+    exact = refine.triangulated_markers(case.cams, case.detections, res.assign, X_model,
+                                        sigma_px=0.5).sigma_m
+    assert np.allclose(exact, refine.SIGMA_M_RANGE[0])
 
 
 def test_fusion_uses_the_model_only_where_the_views_do_not_pin_the_point():

@@ -257,7 +257,8 @@ def estimates_for(module, case, tr, smoothed, p) -> dict:
     from gamodel.track.refine import triangulated_markers
     X_model = model_markers(module, tr, p)
     X_rts = model_markers(module, smoothed, p)
-    refined = triangulated_markers(case.cams, case.detections, tr.assign, X_rts).xyz
+    refined = triangulated_markers(case.cams, case.detections, tr.assign, X_rts,
+                                   sigma_px=float(module.MEASUREMENT_NOISE_PX)).xyz
     res = case.result
     orc = oracle.oracle_markers(case.cams, res.frame, res.camera, res.uv, res.label,
                                 case.n_frames, module.N_MARKER).xyz

@@ -253,7 +253,8 @@ def write_run(folder, module, pm, result: TrackResult, detections, cam_names,
     if cams is not None:
         from gamodel.track.refine import triangulated_markers
         per_frame = [detections.per_camera(k) for k in range(len(result.frames))]
-        R = triangulated_markers(cams, per_frame, result.assign, X)
+        R = triangulated_markers(cams, per_frame, result.assign, X,
+                                 sigma_px=float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0)))
         io.write_markers(folder / "markers_refined.csv", result.frames, module.MARKER_NAMES, R.xyz)
         tables["markers_refined"] = R.xyz
         report = {**report, "refined": {

@@ -9,10 +9,11 @@ baseline or with one view. Per frame and marker:
    two cameras were assigned, the nearest detection assigned to no marker within
    ``gap_radius_px`` of the model marker's projection is added in each other camera;
 2. the model's spread per marker, ``sigma_m`` (m, per axis): from the frames with three or
-   more views, ``SPREAD_FACTOR`` times the median distance between the plain triangulation and
-   the model marker divided by 1.538 (the median of a 3-D Gaussian's norm in units of its
-   per-axis sigma),
-   clipped to ``SIGMA_M_RANGE`` (``SIGMA_M_DEFAULT`` with fewer than 10 such frames);
+   more views, the model marker's distance d to the plain triangulation minus what the
+   triangulation's own noise explains (its covariance trace at ``sigma_px``): ``SPREAD_FACTOR``
+   times sqrt(median(d^2 - tr Sigma_tri) / 2.366) (2.366: the median of a 3-D Gaussian's squared
+   norm in units of its per-axis variance), clipped to ``SIGMA_M_RANGE`` (``SIGMA_M_DEFAULT``
+   with fewer than 10 such frames);
 3. the MAP point of the views and the model marker as a prior (:func:`fuse`: reprojection
    errors over ``sigma_px``, distance to the model over ``sigma_m``), dropping the worst view
    while one is off by more than ``max_residual_px``; a point farther than 5 ``sigma_m`` from
@@ -120,26 +121,41 @@ def fuse(uv: np.ndarray, mask: np.ndarray, packed: np.ndarray, X0: np.ndarray,
     return X
 
 
-def model_spread(uv, mask, packed, X_model, max_px: float) -> np.ndarray:
+def model_spread(uv, mask, packed, X_model, max_px: float, sigma_px: float = 1.0) -> np.ndarray:
     """sigma_m (N,) metres per axis: the model markers' spread about the detections (step 2)."""
     N = mask.shape[1]
     out = np.full(N, SIGMA_M_DEFAULT)
     for n in range(N):
         rows = np.flatnonzero((mask[:, n].sum(axis=1) >= 3) & np.isfinite(X_model[:, n]).all(axis=1))
         if rows.size >= 10:
-            X, _, rms = robust_triangulate(uv[rows, n], mask[rows, n], packed, max_px)
-            d = np.linalg.norm(X - X_model[rows, n], axis=1)[rms < max_px]
-            if d.size >= 10:
-                out[n] = SPREAD_FACTOR * np.median(d) / 1.538
+            X, used, rms = robust_triangulate(uv[rows, n], mask[rows, n], packed, max_px)
+            good = rms < max_px
+            if good.sum() >= 10:
+                d2 = np.sum((X[good] - X_model[rows[good], n]) ** 2, axis=1)
+                excess = np.median(d2 - _triangulation_trace(X[good], used[good], packed, sigma_px))
+                out[n] = SPREAD_FACTOR * np.sqrt(max(excess, 0.0) / 2.366)
     return np.clip(out, *SIGMA_M_RANGE)
 
 
-SIGMA_M_RANGE = (0.0015, 0.02)  # metres: the model's spread per axis is clipped to this
+def _triangulation_trace(X, used, packed, sigma_px: float) -> np.ndarray:
+    """tr of the covariance (S,) m^2 of points X (S, 3) triangulated from the views ``used``
+    (S, M) with pixel noise sigma_px: (sum_m J_m^T J_m / sigma_px^2)^-1, J = dpi_m/dX."""
+    A = np.zeros((len(X), 3, 3))
+    for m in range(packed.shape[0]):
+        _, J = project_jacobian(X, packed[m])
+        A += used[:, m, None, None] * np.einsum("sai,saj->sij", J, J) / sigma_px ** 2
+    return np.trace(np.linalg.inv(A + 1e-12 * np.eye(3)), axis1=1, axis2=2)
+
+
+SIGMA_M_RANGE = (0.001, 0.02)  # metres: the model's spread per axis is clipped to this
 SIGMA_M_DEFAULT = 0.005  # metres, for a marker with fewer than 10 well-seen frames
 # The filter's markers were fitted to these same detections, so their distance to the
 # triangulations understates their error; the prior uses twice it. Chosen on the real-data
-# benchmark (fused RMSE / oracle over 3 trials x 2 rigs: factor 1 up to 1.30, 2 up to 1.08,
-# 3 up to 1.03 but worse on the 3-camera rings).
+# benchmark (fused RMSE / oracle over 3 trials x 2 rigs). With the triangulation noise taken out
+# (the spread used to be 2 x median(d) / 1.538, noise included: in the 3-camera rings the prior
+# was then wider than the smoothed model's error): HDM05 / ring3 2.86 -> 1.91 mm, BTS / ring3
+# 5.47 -> 3.91, HDM05 / Qualisys 1.29 -> 1.18, upper limb 2.08 / 1.95 -> 2.08 / 1.98, BTS /
+# Qualisys 2.06 -> 2.10 (factor 1 or 3 and a floor of 0.5 or 1.5 mm compared).
 SPREAD_FACTOR = 2.0
 
 
@@ -165,14 +181,15 @@ def triangulated_markers(cams, detections, assign: np.ndarray, X_model: np.ndarr
                          sigma_px: float = 1.0) -> Refined:
     """The refined markers of a run: cams list of Camera; detections list over frames of lists
     over cameras of (Q, 2) px; assign (T, M, N) from TrackResult; X_model (T, N, 3) metres
-    model markers (NaN where lost). See the module docstring."""
+    model markers (NaN where lost); sigma_px: the detections' pixel noise (``gamodel track``
+    passes the model's MEASUREMENT_NOISE_PX). See the module docstring."""
     from gamodel.camera import pack_cameras
     packed = pack_cameras(cams)
     assign = np.array(assign, dtype=np.int64)
     T, M, N = assign.shape
     uv, mask = assigned_views(detections, assign)
     fill_gaps(cams, detections, assign, X_model, uv, mask, gap_radius_px)
-    sigma_m = model_spread(uv, mask, packed, X_model, max_residual_px)
+    sigma_m = model_spread(uv, mask, packed, X_model, max_residual_px, sigma_px)
     xyz, used = X_model.copy(), np.zeros_like(mask)
     res = np.full((T, N), np.nan)
     source = np.where(np.isfinite(X_model).all(axis=2), MODEL, NONE).astype(np.int8)

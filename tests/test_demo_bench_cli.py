@@ -85,3 +85,15 @@ def test_tracking_suite_adapter(monkeypatch, capsys):
     assert "walking: ['EKF', 'NN+EKF']" in out
     failed = next(ln for ln in out.splitlines() if "walking" in ln and "FAILED" in ln)
     assert "RuntimeError: filter diverged" in failed
+
+
+def test_bench_realdata_runs_only_when_asked(monkeypatch, tmp_path, capsys, fake_suites):
+    """The real-data suite is not in the default run (it needs ../shared/data and ~15 min);
+    --only realdata runs it, and without the data it has no rows and says so."""
+    from gamodel.bench import realdata
+    monkeypatch.setattr(realdata, "SHARED", tmp_path / "absent")
+    assert main(["bench", "--quick"]) == 0
+    assert [s for s, _ in fake_suites] == ["codegen", "tracking"]
+    capsys.readouterr()
+    assert main(["bench", "--quick", "--only", "realdata"]) == 0
+    assert "bench realdata: 0 rows" in capsys.readouterr().err

@@ -1,5 +1,8 @@
 """``gamodel bench``: the code-generation and tracking benchmarks as one table.
 
+``--only realdata`` runs the real-data benchmark instead (gamodel.bench.realdata: needs
+../shared/data, prints no rows without it).
+
 Each suite ``gamodel.bench.<suite>`` gives its rows (dicts of column -> value) through, in this
 order of preference: ``rows(quick)``; ``main(quick)`` returning the rows (a list, or a dict
 with ``rows``); for the codegen suite its ``generation_rows`` / ``speed_rows``, for the tracking
@@ -20,7 +23,8 @@ from pathlib import Path
 
 from gamodel.errors import InputError
 
-SUITES = ("codegen", "tracking")
+SUITES = ("codegen", "tracking", "realdata")
+DEFAULT_SUITES = ("codegen", "tracking")  # realdata: ../shared/data and ~15 min, only with --only
 
 
 def add_parser(subparsers) -> None:
@@ -28,7 +32,9 @@ def add_parser(subparsers) -> None:
                               description=__doc__.splitlines()[0])
     p.add_argument("--quick", action="store_true", help="short runs (under a minute)")
     p.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the rows to FILE")
-    p.add_argument("--only", choices=SUITES, default=None, help="run one suite only")
+    p.add_argument("--only", choices=SUITES, default=None,
+                   help="run one suite only (realdata, the real recordings of ../shared/data, "
+                        "runs only when asked: about 15 min, 4 with --quick)")
     p.set_defaults(run=run)
 
 
@@ -189,7 +195,7 @@ def format_markdown(rows: list) -> str:
 
 def run(args) -> int:
     from gamodel import io
-    suites = [args.only] if args.only else list(SUITES)
+    suites = [args.only] if args.only else list(DEFAULT_SUITES)
     rows, texts = [], {}
     for suite in suites:
         got, text = run_suite(suite, args.quick)

@@ -143,16 +143,20 @@ def test_bad_export_and_clutter_flags_are_one_line_errors(take, tmp_path, capsys
 
 
 def test_clutter_density_reaches_the_association(take, tmp_path):
-    """The flag sets the associator of every pass (0 = the paper's model) and is recorded."""
+    """The flag sets the associator of every pass (0 = the paper's model) and is recorded; P_R
+    uses the model's pixel noise."""
     from gamodel.cli import build_parser
     from gamodel.commands.track import _config_and_associator
+    from gamodel.model import load
+    module = load("two_legs")
     for rho in (0.0, 50.0, 7.5):
         args = build_parser().parse_args(["track", "--model", "two_legs", "--calib", "c.toml",
                                           "--detections", "d.csv", "--fps", "60", "--out", "o",
                                           "--clutter-density", str(rho)])
-        cfg, make = _config_and_associator(args)
+        cfg, make = _config_and_associator(args, module)
         assert cfg.clutter_density == rho and make().clutter_density == rho
         assert cfg.p_absent == 0.05 and make().p_absent == 0.05  # the default
+        assert make().pr_sigma_px == module.MEASUREMENT_NOISE_PX == 0.5
     out = tmp_path / "run"
     assert _track(take, out, "--clutter-density", "0") == 0
     assert json.loads((out / "report.json").read_text())["settings"]["clutter_density"] == 0.0

@@ -23,7 +23,7 @@ from gamodel import evaluate
 from gamodel.sim.detections import simulate_case
 from gamodel.track import association
 from gamodel.track.outputs import LOST, marker_positions, smooth
-from gamodel.track.pipeline import Tracker, TrackerConfig
+from gamodel.track.pipeline import Tracker, TrackerConfig, default_associator
 
 MOTIONS = ("walking", "tap_dance", "golf")
 METHODS = (  # label, filter settings, associator, smooth, start (truth | auto)
@@ -91,8 +91,7 @@ def run_method(case, method) -> dict:
     init = _initial_state(case, start)
     config = TrackerConfig(**cfg)
     kind = (association.NearestNeighbourAssociator() if assoc == "nn" else   # as the tracker's own
-            association.Associator(clutter_density=config.clutter_density,
-                                   p_absent=config.p_absent))
+            default_associator(config, case.module))
     tr = Tracker(case.module, case.cams, case.fps, config, associator=kind)
     t0, c0 = time.perf_counter(), time.process_time()
     res = tr.run(case.detections, init_state=init)

@@ -148,9 +148,9 @@ def refit_span(args) -> int:
     return DEFAULT_REFIT_SPAN if auto else 0
 
 
-def _config_and_associator(args):
+def _config_and_associator(args, module):
     from gamodel.track import association
-    from gamodel.track.pipeline import TrackerConfig
+    from gamodel.track.pipeline import TrackerConfig, default_associator
 
     cfg = TrackerConfig(filter=args.filter, n_particles=args.particles, seed=args.seed,
                         fit_lengths=args.lengths == "fit", origin=args.origin,
@@ -159,15 +159,14 @@ def _config_and_associator(args):
                         soft_tissue_tau=args.soft_tissue_tau)
     if args.association == "nn":
         return cfg, association.NearestNeighbourAssociator
-    return cfg, functools.partial(association.Associator, clutter_density=cfg.clutter_density,
-                                  p_absent=cfg.p_absent)
+    return cfg, functools.partial(default_associator, cfg, module)
 
 
 def build_tracker(args, module, cams):
     """Tracker configured from the command-line arguments (one pass)."""
     from gamodel.track.pipeline import Tracker
 
-    cfg, kind = _config_and_associator(args)
+    cfg, kind = _config_and_associator(args, module)
     return Tracker(module, cams, args.fps, cfg, associator=kind())
 
 
@@ -180,7 +179,7 @@ def track_take(args, module, cams, det, init, progress):
         return tracker.run(det, init_state=init, progress=progress), tracker, None
     from gamodel.track.refit import RefitSettings, track_two_pass
 
-    cfg, kind = _config_and_associator(args)
+    cfg, kind = _config_and_associator(args, module)
     result, _, info = track_two_pass(module, cams, det, args.fps, cfg, RefitSettings(span=span),
                                      associator=kind, init_state=init, progress=progress)
     summary = {k: v for k, v in info.items() if k not in ("first", "tracker", "p_first")}

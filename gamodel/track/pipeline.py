@@ -60,16 +60,22 @@ class TrackerConfig:
     clutter_density: float = 50.0  # unmodelled 3D points per m^3 (gamodel.track.clutter3d); 0 = off
     # probability that a marker is absent from a frame (a recording's gap; Associator.p_absent)
     p_absent: float = 0.05
+    # P_R's per-view residual std (px; Associator.pr_sigma_px); None: the model's pixel noise
+    # (MEASUREMENT_NOISE_PX)
+    pr_sigma_px: float | None = None
     # marker displacement states (EKF; gamodel.track.dynamics.with_displacements): stationary std
     # (m, 0 = off) and correlation time (s) of each marker's soft-tissue displacement
     soft_tissue_sd: float = 0.0
     soft_tissue_tau: float = 1.0
 
 
-def _default_associator(config: TrackerConfig):
+def default_associator(config: TrackerConfig, module):
+    """The paper's multi-camera associator with the run's settings (``gamodel track``'s)."""
     from gamodel.track.association import Associator
 
-    return Associator(clutter_density=config.clutter_density, p_absent=config.p_absent)
+    pr = config.pr_sigma_px or float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0))
+    return Associator(clutter_density=config.clutter_density, p_absent=config.p_absent,
+                      pr_sigma_px=pr)
 
 
 def _default_occlusion():
@@ -133,7 +139,8 @@ class Tracker:
         self.cams_packed = pack_cameras(self.cams)
         self.sizes = np.array([c.size for c in self.cams], dtype=float)
         self.p = np.array(module.DEFAULT_PARAMS if p is None else p, dtype=float)
-        self.associator = associator if associator is not None else _default_associator(self.cfg)
+        self.associator = (associator if associator is not None
+                           else default_associator(self.cfg, module))
         self.occlusion = occlusion if occlusion is not None else _default_occlusion()
         self._initialiser = initialiser
         self.pm = _process_model(module, fps, self.cfg)

@@ -197,11 +197,12 @@ class EKFStage(Stage):
     def predicted(self, p):
         """uv (M, N, 2), S (M, N, 2, 2), valid (M, N), markers (N, 3), joints (J, 3)."""
         q, P = self.ekf.x[: self.nq], self.ekf.P
-        X, J = self._geometry(q, p)
         if self._d0 < self.pm.n_x:
-            X = X + self.ekf.x[self._d0:].reshape(-1, 3)
-            S = self._displaced(X, self.be.markers_jacobian(q, p), P)
+            X, JX = self._markers_and_jacobian(q, p)
+            X, J = X + self.ekf.x[self._d0:].reshape(-1, 3), self.be.joints(q, p)
+            S = self._displaced(X, JX, P)
         else:
+            X, J = self._geometry(q, p)
             self._y, self._H = self.be.measure(q, self.cams, None, p)
             Hr = self._H.reshape(-1, 2, self.nq)
             S = Hr @ P[: self.nq, : self.nq] @ Hr.transpose(0, 2, 1)
@@ -209,6 +210,11 @@ class EKFStage(Stage):
         S[:, 1, 1] += self.r_var
         uv = self._y.reshape(self.M, self.N, 2)
         return uv, S.reshape(self.M, self.N, 2, 2), self.visible(X, uv), X, J
+
+    def _markers_and_jacobian(self, q, p):
+        """Markers (N, 3) and dX/dq (N, 3, nq) from one kernel run where the backend has one."""
+        both = getattr(self.be, "markers_and_jacobian", None)
+        return both(q, p) if both else (self.be.markers(q, p), self.be.markers_jacobian(q, p))
 
     def _displaced(self, X, JX, P):
         """Displaced markers X (N, 3), their dX/dq JX (N, 3, nq): set self._y (2MN,), self._H

@@ -330,8 +330,8 @@ class _Loop:
             backfill.fill_before(self.tr, self.get, self.rec, s, lo, start)
 
     def _probation(self, k: int) -> None:
-        """A start-up is proved, as for backfilling, when ``loss_frames - 1`` frames after it
-        the track is not lost and that frame was good."""
+        """A start-up is proved at its first good frame at least ``loss_frames - 1`` frames after
+        it with the track not lost (backfilling asks for exactly that frame)."""
         s = self.on_trial
         if s is not None and k >= s + self.tr.cfg.loss_frames - 1 and self.tr._bad == 0:
             self.on_trial = None

@@ -9,18 +9,29 @@ import pytest
 from gamodel.cli import main
 
 
-@pytest.fixture(scope="module")
-def take(tmp_path_factory):
+def simulate_walk(tmp_path_factory, duration: str):
+    """A simulated walking take (seed 4) in a fresh folder, by ``gamodel simulate``."""
     d = tmp_path_factory.mktemp("take") / "walk"
-    assert main(["simulate", "walking", "--duration", "1.5", "--seed", "4", "--out", str(d),
+    assert main(["simulate", "walking", "--duration", duration, "--seed", "4", "--out", str(d),
                  "--quiet"]) == 0
     return d
 
 
+def track_argv(take, out, *extra) -> list:
+    """``gamodel track`` on a simulated take with the two_legs model at 60 fps."""
+    return ["track", "--model", "two_legs", "--calib", str(take / "calib.toml"),
+            "--detections", str(take / "detections.csv"), "--fps", "60", "--out", str(out),
+            *extra]
+
+
+@pytest.fixture(scope="module")
+def take(tmp_path_factory):
+    return simulate_walk(tmp_path_factory, "1.5")
+
+
 def _track(take, out, *extra):
-    return main(["track", "--model", "two_legs", "--calib", str(take / "calib.toml"),
-                 "--detections", str(take / "detections.csv"), "--fps", "60", "--out", str(out),
-                 "--init-state", str(take / "truth_state.csv"), "--quiet", *extra])
+    return main(track_argv(take, out, "--init-state", str(take / "truth_state.csv"), "--quiet",
+                           *extra))
 
 
 def test_track_then_evaluate(take, tmp_path, capsys):

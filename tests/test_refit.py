@@ -105,18 +105,15 @@ def test_selected_frames_spread_over_the_span_and_skip_lost_frames(subject):
 
 @pytest.fixture(scope="module")
 def take(tmp_path_factory):
-    from gamodel.cli import main
-    d = tmp_path_factory.mktemp("take") / "walk"
-    assert main(["simulate", "walking", "--duration", "2", "--seed", "4", "--out", str(d),
-                 "--quiet"]) == 0
-    return d
+    from test_cli_track import simulate_walk
+    return simulate_walk(tmp_path_factory, "2")
 
 
 def _track(take, out, *extra):
+    from test_cli_track import track_argv
+
     from gamodel.cli import main
-    return main(["track", "--model", "two_legs", "--calib", str(take / "calib.toml"),
-                 "--detections", str(take / "detections.csv"), "--fps", "60", "--out", str(out),
-                 *extra])
+    return main(track_argv(take, out, *extra))
 
 
 def test_cli_refit_span(take, tmp_path, capsys):

@@ -145,7 +145,9 @@ def test_export_writes_trc_and_c3d_with_the_stated_up_axis(take, tmp_path):
                                        (("--soft-tissue", "inf"), "--soft-tissue"),
                                        (("--soft-tissue-tau", "0"), "--soft-tissue-tau"),
                                        (("--soft-tissue", "3", "--filter", "pf"),
-                                        "--soft-tissue")])
+                                        "--soft-tissue"),
+                                       (("--marker-diameter", "-1"), "--marker-diameter"),
+                                       (("--marker-diameter", "nan"), "--marker-diameter")])
 def test_bad_export_and_clutter_flags_are_one_line_errors(take, tmp_path, capsys, flags, key):
     out = tmp_path / "run"
     assert _track(take, out, *flags) == 2
@@ -168,9 +170,11 @@ def test_clutter_density_reaches_the_association(take, tmp_path):
         assert cfg.clutter_density == rho and make().clutter_density == rho
         assert cfg.p_absent == 0.05 and make().p_absent == 0.05  # the default
         assert make().pr_sigma_px == module.MEASUREMENT_NOISE_PX == 0.5
+        assert cfg.marker_radius == 0.007  # --marker-diameter 14 (mm) by default
     out = tmp_path / "run"
     assert _track(take, out, "--clutter-density", "0") == 0
-    assert json.loads((out / "report.json").read_text())["settings"]["clutter_density"] == 0.0
+    settings = json.loads((out / "report.json").read_text())["settings"]
+    assert settings["clutter_density"] == 0.0 and settings["marker_diameter"] == 14.0
 
 
 def test_soft_tissue_flag_adds_displacement_states(take, tmp_path):

@@ -103,3 +103,67 @@ def test_degenerate_rods_and_parallel_sights_use_the_general_geometry():
     got = detection_probability(cams, markers, a, b, radii, exclude, 0.95)
     np.testing.assert_allclose(got, _general(cams, markers, a, b, radii, exclude, 0.95), atol=1e-12)
     assert got[0, 0] < 0.95 * 0.5
+
+
+# ---------------------------------------------------------------- marker balls (marker_occlusion)
+
+def test_ball_on_the_sight_hides_beside_or_behind_does_not():
+    from gamodel.track.occlusion import marker_occlusion
+
+    r = 0.007
+    far = [5.0, 0.0, 0.0]
+    for ball, want in (([4.0, 0.0, 0.0], 0.0),                                # on the sight
+                       ([4.0, 0.0, r], 1 - np.exp(-0.5)),                    # one radius off
+                       ([4.0, 0.0, 3 * r], 1 - np.exp(-4.5)),
+                       ([6.0, 0.0, 0.0], 1.0),                               # behind the marker
+                       ([5.0, 0.0, 0.03], 1.0),                              # beside, same depth
+                       ([5.0 - 0.5 * r, 0.0, 0.002], 1.0)):                  # nearer by < r
+        f = marker_occlusion(CAM, np.array([far, ball]), r)
+        assert np.isclose(f[0, 0], want, atol=1e-9), (ball, f)
+        assert f[0, 1] == 1.0 or ball[0] > far[0]   # the far marker never hides the near one
+    assert (marker_occlusion(CAM, np.array([far, [np.nan] * 3]), r) == 1.0).all()
+
+
+def test_marker_balls_hide_what_their_image_discs_cover():
+    """Cross-check with OpenCV, pair by pair: ball j hides marker n (factor below its
+    one-radius value) exactly where n's cv2.projectPoints image falls inside j's image disc
+    (radius f r / distance) and j is nearer along the sight by a radius (edges excepted)."""
+    import cv2
+
+    from gamodel.track.occlusion import marker_occlusion
+
+    rng = np.random.default_rng(4)
+    r, f, c = 0.02, 1000.0, 500.0
+    K = np.array([[f, 0, c], [0, f, c], [0, 0, 1.0]])
+    X = rng.uniform([-0.15, -0.15, 2.0], [0.15, 0.15, 3.0], size=(40, 3))  # camera frame, +Z ahead
+    uv = cv2.projectPoints(X, np.zeros(3), np.zeros(3), K, np.zeros(5))[0].reshape(-1, 2)
+    got, want = [], []
+    for n in range(len(X)):
+        for j in range(len(X)):
+            gap = np.linalg.norm(X[n]) - r - X[j] @ X[n] / np.linalg.norm(X[n])
+            rho = np.linalg.norm(uv[n] - uv[j]) / (f * r / np.linalg.norm(X[j]))
+            if j == n or abs(rho - 1.0) < 0.05 or abs(gap) < 1e-3:
+                continue
+            got.append(marker_occlusion(np.zeros((1, 3)), X[[n, j]], r)[0, 0] < 1 - np.exp(-0.5))
+            want.append(rho < 1.0 and gap > 0)
+    assert sum(want) >= 5 and len(want) - sum(want) > 100
+    assert got == want
+
+
+def test_tracker_multiplies_rods_by_marker_balls(monkeypatch):
+    from gamodel.sim.detections import simulate_case
+    from gamodel.track import pipeline
+    from gamodel.track.occlusion import marker_occlusion
+
+    case = simulate_case("walking", duration=0.1, seed=1)
+    X = case.markers_true[0]
+    pd = {}
+    for radius in (0.0, 0.3):
+        tr = pipeline.Tracker(case.module, case.cams, case.fps,
+                              pipeline.TrackerConfig(marker_radius=radius))
+        tr.start(case.Q_true[0])
+        J = tr.be.joints(case.Q_true[0], tr.p)
+        pd[radius] = tr._detection_probability(X, J)
+    balls = marker_occlusion(tr._centres, X, 0.3)
+    assert (balls < 1).any()          # 30 cm balls: something hides something
+    np.testing.assert_allclose(pd[0.3], pd[0.0] * balls)

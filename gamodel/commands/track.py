@@ -61,6 +61,9 @@ def add_parser(subparsers) -> None:
                         "(EKF; default 0: off; 3 suits skin markers a few cm apart)")
     p.add_argument("--soft-tissue-tau", type=float, default=1.0, metavar="SECONDS",
                    help="correlation time of those displacements (default 1.0)")
+    p.add_argument("--marker-diameter", type=float, default=14.0, metavar="MM",
+                   help="diameter of the marker balls, which hide markers behind them in a "
+                        "camera (default 14; 0: only the model's rods hide markers)")
     p.add_argument("--export", default="", metavar="FORMATS",
                    help="also write markers and markers_refined as trc and/or c3d (mm), e.g. "
                         "trc,c3d (default none)")
@@ -92,6 +95,9 @@ def _check_args(args) -> None:
     if not (math.isfinite(args.soft_tissue_tau) and args.soft_tissue_tau > 0):
         raise InputError(f"must be a finite number > 0 (got {args.soft_tissue_tau})",
                          key="--soft-tissue-tau")
+    if not (math.isfinite(args.marker_diameter) and 0 <= args.marker_diameter <= 100):
+        raise InputError(f"must be a number of mm in [0, 100] (got {args.marker_diameter})",
+                         key="--marker-diameter")
     if args.soft_tissue and args.filter != "ekf":
         raise InputError("works with --filter ekf only", key="--soft-tissue")
     bad = [f for f in export_formats(args) if f not in ("trc", "c3d")]
@@ -156,7 +162,8 @@ def _config_and_associator(args, module):
                         fit_lengths=args.lengths == "fit", origin=args.origin,
                         keep_covariances=args.smooth, clutter_density=args.clutter_density,
                         p_absent=args.p_absent, soft_tissue_sd=args.soft_tissue / 1000.0,
-                        soft_tissue_tau=args.soft_tissue_tau)
+                        soft_tissue_tau=args.soft_tissue_tau,
+                        marker_radius=args.marker_diameter / 2000.0)
     if args.association == "nn":
         return cfg, association.NearestNeighbourAssociator
     return cfg, functools.partial(default_associator, cfg, module)
@@ -191,8 +198,7 @@ def track_take(args, module, cams, det, init, progress):
 def settings(args) -> dict:
     keys = ("model", "calib", "detections", "fps", "filter", "particles", "smooth", "seed",
             "init_state", "lengths", "association", "origin", "clutter_density", "p_absent",
-            "soft_tissue",
-            "soft_tissue_tau", "export",
+            "soft_tissue", "soft_tissue_tau", "marker_diameter", "export",
             "export_up")
     out = {k: (str(getattr(args, k)) if isinstance(getattr(args, k), Path) else getattr(args, k))
            for k in keys}

@@ -23,6 +23,10 @@ and the rod width ``sigma``. What is implemented, exactly:
 * independent rods multiply, as independent chances of not being blocked.
 
 The tracker clips the result away from 0 and 1 before taking logarithms.
+
+Markers hide markers too (:func:`marker_occlusion`): a marker ball nearer to the camera, close
+to another marker's line of sight, covers it. The tracker multiplies the rods' P_D by that
+factor (``TrackerConfig.marker_radius``).
 """
 
 from __future__ import annotations
@@ -31,7 +35,7 @@ import numpy as np
 
 from gamodel.geometry import sight_rod_closest
 
-__all__ = ["detection_probability"]
+__all__ = ["detection_probability", "marker_occlusion"]
 
 _EPS = 1e-12  # as gamodel.geometry: below this a squared length counts as zero
 
@@ -92,3 +96,28 @@ def _closest_fast(cam_centres, markers, rod_a, rod_b):
     gap = s[..., None] * d1[:, :, None] - t[..., None] * d2
     gap += r[:, None]
     return np.einsum("mnsk,mnsk->mns", gap, gap), s
+
+
+def marker_occlusion(cam_centres: np.ndarray, markers: np.ndarray, radius: float) -> np.ndarray:
+    """Factor (M, N) on P_D for markers hidden behind other markers (spheres of ``radius`` m).
+
+    A marker ball is not a rod, but it hides whatever lies behind it: where two markers' images
+    nearly coincide in a camera, the nearer one covers the farther (on the real upper-limb trial
+    the index-finger marker 5 cm in front of the back-of-hand marker, 1-4 mm from its line of
+    sight, hid it; the tracker, told it was visible, gave it the finger's image for 3 frames).
+    Marker j counts against marker n in camera m when its centre is nearer to the camera along
+    the sight than n's by more than one radius, with the rods' fall-off:
+    ``prod_j (1 - exp(-d_j^2 / (2 radius^2)))``, d_j the distance from X_j to the sight line.
+    cam_centres (M, 3), markers (N, 3) metres (NaN rows never hide anything)."""
+    C = np.asarray(cam_centres, dtype=float)[:, None, None, :]          # (M, 1, 1, 3)
+    X = np.asarray(markers, dtype=float)
+    sight = X[None, :, None, :] - C                                      # (M, N, 1, 3) to n
+    other = X[None, None, :, :] - C                                      # (M, 1, N, 3) to j
+    length = np.sqrt(np.einsum("mnik,mnik->mni", sight, sight))           # (M, N, 1)
+    along = np.einsum("mnik,mijk->mnj", sight, other) / np.maximum(length, _EPS)   # (M, N, N)
+    d2 = np.einsum("mijk,mijk->mij", other, other) - along ** 2           # (M, N, N) squared
+    front = (along > 0.0) & (along < length - radius)
+    with np.errstate(invalid="ignore"):
+        factor = np.where(front, -np.expm1(-np.maximum(d2, 0.0) / (2.0 * radius ** 2)), 1.0)
+    factor = np.where(np.isfinite(factor), factor, 1.0)
+    return factor.prod(axis=2)

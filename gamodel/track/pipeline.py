@@ -4,7 +4,8 @@ Per frame k (M cameras, N markers):
 1. predict the filter state; from it the predicted image positions uv (M, N, 2) and the 2x2
    innovation covariances S_mn = H_mn P H_mn^T + R (EKF; from the generated ``measure`` Jacobian)
    or the particles' spread plus R (particle filter);
-2. the detection probabilities P_D (M, N) from self-occlusion on the predicted pose;
+2. the detection probabilities P_D (M, N) from self-occlusion on the predicted pose (the
+   rods, and the marker balls in front of a marker);
 3. the associator's best joint hypotheses (assignment (M, N) of detection indices, -1 = missed);
 4. the update with the variable-size y_k, H_k of the chosen (camera, marker) pairs.
 Association, occlusion, filter and initialisation are constructor arguments (swappable). A track
@@ -33,6 +34,7 @@ from gamodel.track.outputs import (
     Recorder,
     TrackResult,
 )
+from gamodel.track.occlusion import marker_occlusion
 from gamodel.track.pf import PFStage
 
 
@@ -67,6 +69,9 @@ class TrackerConfig:
     # (m, 0 = off) and correlation time (s) of each marker's soft-tissue displacement
     soft_tissue_sd: float = 0.0
     soft_tissue_tau: float = 1.0
+    # radius (m) of the marker balls, which hide markers behind them (occlusion.marker_occlusion;
+    # 0 = off: only the rods hide markers, the paper's model)
+    marker_radius: float = 0.007
 
 
 def default_associator(config: TrackerConfig, module):
@@ -238,9 +243,13 @@ class Tracker:
         return assign, nis, bad
 
     def _detection_probability(self, X: np.ndarray, J: np.ndarray) -> np.ndarray:
+        """P_D (M, N): the occlusion model on the rods, times the marker balls' factor."""
         ends = self.module.SEGMENT_ENDS
-        return self.occlusion(self._centres, X, J[ends[:, 0]], J[ends[:, 1]],
-                              self.module.SEGMENT_RADII, self._exclude, self.cfg.pd0)
+        pd = self.occlusion(self._centres, X, J[ends[:, 0]], J[ends[:, 1]],
+                            self.module.SEGMENT_RADII, self._exclude, self.cfg.pd0)
+        if self.cfg.marker_radius > 0:
+            pd = pd * marker_occlusion(self._centres, X, self.cfg.marker_radius)
+        return pd
 
     def _account(self, t0, t1, t2, t3, t4) -> None:
         tm = self.timings

@@ -116,3 +116,30 @@ def own_rods(marker_pos, joint_pos, segment_ends, marker_segment, tol: float = 1
     mask = gap <= tol
     mask[np.arange(len(marker_pos)), np.asarray(marker_segment, int)] = True
     return mask
+
+
+def sight_ball_geometry(cam_centres, points):
+    """Every point as a ball against every other point's line of sight, for T poses at once.
+
+    cam_centres (M, 3), points (..., N, 3) metres. Returns (d2, along, length): d2 (..., M, N, N)
+    the squared distance from point j to the line camera m -> point n, along (..., M, N, N) the
+    distance from camera m to the foot of that perpendicular (j's depth along n's sight) and
+    length (..., M, N, 1) the distance from camera m to point n. Point j lies in front of point n
+    by ``length - along``; NaN points give NaN entries (every comparison false)."""
+    C = np.asarray(cam_centres, float)[:, None, :]                       # (M, 1, 3)
+    V = np.asarray(points, float)[..., None, :, :] - C                   # (..., M, N, 3)
+    length = np.sqrt(np.einsum("...k,...k->...", V, V))[..., None]       # (..., M, N, 1)
+    along = np.einsum("...nk,...jk->...nj", V, V) / np.maximum(length, _EPS)
+    d2 = np.einsum("...jk,...jk->...j", V, V)[..., None, :] - along ** 2
+    return np.maximum(d2, 0.0), along, length
+
+
+def hidden_by_balls(cam_centres, points, radius: float) -> np.ndarray:
+    """(..., M, N) bool: point n hidden from camera m behind another point's ball of ``radius``
+    (m): the ball's centre within ``radius`` of the line of sight and nearer to the camera along
+    it by more than ``radius`` (a ball beside the point, about as deep, covers part of its image
+    at most: the images merge instead). points (..., N, 3), cam_centres (M, 3)."""
+    d2, along, length = sight_ball_geometry(cam_centres, points)
+    with np.errstate(invalid="ignore"):
+        hit = (d2 < radius ** 2) & (along > 0.0) & (along < length - radius)
+    return hit.any(axis=-1)

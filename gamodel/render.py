@@ -240,7 +240,7 @@ class RenderCase:
 def _point_slots(cams, X, hidden, s, rng, counts, n_marker):
     """Slots for every point (markers then clutter): uv (T, M, K, 2), valid (T, M, K)."""
     from gamodel.projection import project
-    from gamodel.sim.detections import FAR, inside_image, visible_mask
+    from gamodel.sim.detections import FAR, behind_balls, inside_image, visible_mask
     with np.errstate(all="ignore"):
         uv = np.stack([project(X, c.packed()) for c in cams], axis=1)
     seen = visible_mask(cams, X).transpose(1, 0, 2)
@@ -248,7 +248,7 @@ def _point_slots(cams, X, hidden, s, rng, counts, n_marker):
     detected = rng.random(seen.shape) < s.p_detect
     uv = uv + rng.normal(0.0, 1.0, uv.shape) * s.noise_px
     inside = inside_image(cams, uv.transpose(1, 0, 2, 3)).transpose(1, 0, 2)
-    hidden = hidden if s.occlusion else np.zeros_like(seen)
+    hidden = (hidden | behind_balls(cams, X, s)) if s.occlusion else np.zeros_like(seen)
     mk = np.arange(X.shape[1]) < n_marker
     counts["gaps"] = int(gap[..., mk].sum())
     counts["outside"] = int((~seen & ~gap)[..., mk].sum())

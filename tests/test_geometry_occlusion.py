@@ -158,3 +158,28 @@ def test_rod_nearly_along_the_sight_line_hides():
     # the same rod offset sideways beyond its radius along the whole stretch: visible
     assert occluded(cam, np.array([[10.0, 0, 0]]), a + [0, 0.06, 0], b + [0, 0.06, 0],
                     np.array([0.05])).tolist() == [[False]]
+
+
+def test_hidden_by_balls_is_the_hard_edge_of_marker_occlusion_per_frame():
+    """The renderer's hard ball test and the tracker's soft factor share one geometry: a point is
+    hidden by a single ball exactly where that ball's factor is below its one-radius value, and a
+    batch of frames gives each frame's answer."""
+    from gamodel.geometry import hidden_by_balls
+    from gamodel.track.occlusion import marker_occlusion
+
+    rng = np.random.default_rng(8)
+    cams = np.array([[3.0, 0.0, 1.0], [0.0, 3.0, 1.5]])
+    X = rng.uniform(-0.2, 0.2, size=(4, 30, 3)) + [0.0, 0.0, 1.0]
+    X[1, 5] = np.nan                                          # a gap hides nothing, is not hidden
+    r = 0.02
+    hid = hidden_by_balls(cams, X, r)
+    assert hid.shape == (4, 2, 30) and hid.any() and not hid[1, :, 5].any()
+    for t in range(4):
+        np.testing.assert_array_equal(hid[t], hidden_by_balls(cams, X[t], r))
+        for j in range(30):
+            pair = np.stack([X[t], np.broadcast_to(X[t, j], X[t].shape)], axis=0)  # n, ball j
+            single = np.array([[marker_occlusion(cams, pair[:, n], r)[m, 0] for n in range(30)]
+                               for m in range(2)])
+            alone = hidden_by_balls(cams, pair.transpose(1, 0, 2), r)[:, :, 0].T   # (M, N)
+            ok = np.isfinite(single)
+            np.testing.assert_array_equal(alone[ok], (single < 1 - np.exp(-0.5))[ok])

@@ -70,6 +70,32 @@ def test_capsule_hides_a_marker_behind_it_and_never_its_own_markers():
     assert open_case.counts["occluded"] == 0 and open_case.counts["true"] == T
 
 
+def test_marker_ball_hides_the_marker_behind_it_clutter_balls_too():
+    """--marker-diameter: a marker (or an untracked clutter marker) 5 mm off the sight line and
+    nearer to the camera hides the marker behind it; at 0 (the default) nothing is hidden."""
+    T = 3
+    cam = look_at_camera("c", [3.0, 0.0, 1.0], [0.0, 0.0, 1.0])
+    far = np.tile([[0.0, 0.0, 1.0]], (T, 1))
+    near = np.tile([[1.0, 0.005, 1.0]], (T, 1))              # 5 mm off far's sight, 1 m nearer
+    side = np.tile([[0.0, 0.3, 1.0]], (T, 1))                # nowhere near any sight
+    labels = ("FAR", "NEAR", "SIDE")
+    for tracked in ([("FAR", "FAR"), ("NEAR", "NEAR"), ("SIDE", "SIDE")], [("FAR", "FAR")]):
+        clutter = None if len(tracked) == 3 else "rest"
+        P = np.stack([far, near, side], axis=1)
+        got = {mm: render.render(labels, P, 50.0, tracked, cams=[cam], clutter=clutter,
+                                 settings=SimSettings(noise_px=0.0, p_detect=1.0,
+                                                      false_alarms=0.0, merge_px=0.0,
+                                                      marker_diameter_mm=mm))
+               for mm in (0.0, 14.0, 8.0)}
+        assert got[0.0].counts["occluded"] == 0 and got[0.0].counts["true"] == T * len(tracked)
+        assert got[14.0].counts["occluded"] == T                 # FAR, behind NEAR's 7 mm ball
+        assert 0 not in got[14.0].result.label.tolist()
+        assert got[8.0].counts["occluded"] == 0                  # a 4 mm ball misses its sight
+    with pytest.raises(InputError, match="--marker-diameter"):
+        render.render(labels, P, 50.0, [("FAR", "FAR")], cams=[cam],
+                      settings=SimSettings(marker_diameter_mm=-1.0))
+
+
 def test_write_render_writes_every_file_like_simulate(tmp_path):
     labels, P, fps = walk(12)
     s = SimSettings(noise_px=0.5, p_detect=0.9, false_alarms=1.0, merge_px=2.0)

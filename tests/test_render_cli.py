@@ -51,6 +51,7 @@ def test_render_command_writes_a_case_from_a_trc(trc, tmp_path, capsys):
     (["--markers", "HIP", "--ring", "2", "--frames", "30:40"], "--frames"),
     (["--markers", "HIP", "--ring", "2", "--shift", "1,2"], "--shift"),
     (["--markers", "HIP", "--ring", "2", "--pd", "2"], "--pd"),
+    (["--markers", "HIP", "--ring", "2", "--marker-diameter", "-3"], "--marker-diameter"),
 ])
 def test_render_command_rejects_bad_input_in_one_line(trc, tmp_path, capsys, extra, message):
     path, _ = trc

@@ -45,7 +45,8 @@ def test_files_match_the_in_memory_case(take):
     assert doc["model"] == "two_legs" and doc["frames"] == 90 and doc["fps"] == 60.0
     assert doc["seed"] == 3 and doc["counts"] == case.counts
     assert doc["settings"] == {"noise_px": 0.5, "p_detect": 0.95, "false_alarms": 1.0,
-                               "reflections": 0, "merge_px": 2.0, "occlusion": True}
+                               "reflections": 0, "merge_px": 2.0, "occlusion": True,
+                               "marker_diameter_mm": 0.0}
 
 
 def test_calib_flag_reproduces_the_take(take, tmp_path):
@@ -77,7 +78,8 @@ def test_refuses_to_overwrite_then_overwrites(take, capsys):
 
 
 @pytest.mark.parametrize("flag,value", [("--pd", "1.5"), ("--noise", "-1"), ("--frames", "0"),
-                                        ("--fps", "0"), ("--radius", "-2")])
+                                        ("--fps", "0"), ("--radius", "-2"),
+                                        ("--marker-diameter", "nan")])
 def test_bad_flags_exit_2_with_one_line(tmp_path, capsys, flag, value):
     code = main(["simulate", "tap_dance", "--frames", "5", flag, value, "--out", str(tmp_path / "x")]
                 if flag != "--frames" else

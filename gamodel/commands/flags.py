@@ -14,5 +14,8 @@ def add_detection_flags(p, occlusion_help: str) -> None:
                    help="persistent reflections per camera (default 0)")
     p.add_argument("--merge-px", type=float, default=2.0,
                    help="merge detections closer than this, px (default 2)")
+    p.add_argument("--marker-diameter", type=float, default=0.0, metavar="MM",
+                   help="marker ball diameter, mm: a marker hides the markers behind it in a "
+                        "camera (default 0: markers never hide markers)")
     p.add_argument("--no-occlusion", action="store_true", help=occlusion_help)
     p.add_argument("--quiet", action="store_true", help="print nothing on success")

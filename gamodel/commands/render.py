@@ -75,7 +75,8 @@ def case_from_args(args):
         "rest" if args.clutter.strip() == "rest" else [x.strip() for x in args.clutter.split(",") if x.strip()])
     settings = SimSettings(noise_px=args.noise, p_detect=args.pd, false_alarms=args.false_alarms,
                            reflections=args.reflections, merge_px=args.merge_px,
-                           occlusion=not args.no_occlusion)
+                           occlusion=not args.no_occlusion,
+                           marker_diameter_mm=args.marker_diameter)
     cams = load_calibration(args.calib) if args.calib is not None else None
     return render.render(labels, points, fps, marker_pairs(args.markers, args.map), cams=cams,
                          ring=args.ring,

@@ -61,7 +61,7 @@ def case_from_args(args):
                          seed=args.seed, frames=args.frames, radius=args.radius, height=args.height,
                          noise_px=args.noise, p_detect=args.pd, false_alarms=args.false_alarms,
                          reflections=args.reflections, merge_px=args.merge_px,
-                         occlusion=not args.no_occlusion)
+                         occlusion=not args.no_occlusion, marker_diameter_mm=args.marker_diameter)
     if args.calib is not None:  # a user's rig: every camera must see some of the motion
         require_visible(case.cams, case.markers_true[::10], file=str(args.calib))
     return case

@@ -30,7 +30,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from gamodel.geometry import occluded_batch, own_rods
+from gamodel.geometry import hidden_by_balls, occluded_batch, own_rods
 from gamodel.projection import project
 
 FAR = 1e9  # pixel position of padding (empty) slots in the (T, M, K, 2) slot arrays
@@ -46,6 +46,7 @@ class SimSettings:
     reflections: int = 0
     merge_px: float = 2.0
     occlusion: bool = True
+    marker_diameter_mm: float = 0.0  # > 0: a marker ball hides the markers behind it (occlusion on)
 
     def check(self) -> None:
         """Raise InputError naming the CLI flag of the first out-of-range knob."""
@@ -54,7 +55,9 @@ class SimSettings:
                  ("--pd", self.p_detect, 0 <= self.p_detect <= 1, "in [0, 1]"),
                  ("--false-alarms", self.false_alarms, self.false_alarms >= 0, ">= 0 per frame"),
                  ("--reflections", self.reflections, self.reflections >= 0, ">= 0"),
-                 ("--merge-px", self.merge_px, self.merge_px >= 0, ">= 0 px"))
+                 ("--merge-px", self.merge_px, self.merge_px >= 0, ">= 0 px"),
+                 ("--marker-diameter", self.marker_diameter_mm,
+                  0 <= self.marker_diameter_mm <= 100, "a diameter in [0, 100] mm"))
         for key, value, ok, expected in rules:
             if not (ok and np.isfinite(value)):
                 raise InputError(f"must be {expected} (got {value})", key=key)
@@ -116,6 +119,20 @@ def hidden_by_body(module, cams, Q, X, chunk: int = 2000):
     return np.concatenate(parts) if parts else np.zeros((0, len(cams), X.shape[1]), bool)
 
 
+def behind_balls(cams, X, s: SimSettings, chunk: int = 256) -> np.ndarray:
+    """(T, M, K) bool: point k hidden behind another point's marker ball (gamodel.geometry.
+    hidden_by_balls, diameter ``s.marker_diameter_mm``; none when 0 or occlusion is off).
+    X (T, K, 3) metres, NaN for gaps."""
+    T, K = X.shape[:2]
+    out = np.zeros((T, len(cams), K), bool)
+    if not (s.occlusion and s.marker_diameter_mm > 0):
+        return out
+    centres, r = np.array([c.centre for c in cams]), s.marker_diameter_mm / 2000.0
+    for lo in range(0, T, chunk):
+        out[lo:lo + chunk] = hidden_by_balls(centres, X[lo:lo + chunk], r)
+    return out
+
+
 def _marker_slots(module, cams, Q, X, s: SimSettings, rng, counts):
     """Marker detections as padded slots: uv (T, M, N, 2), valid (T, M, N), labels (N,)."""
     T, N = X.shape[:2]
@@ -124,6 +141,7 @@ def _marker_slots(module, cams, Q, X, s: SimSettings, rng, counts):
         uv = np.stack([project(X, p) for p in packed], axis=1)          # (T, M, N, 2)
     seen = visible_mask(cams, X).transpose(1, 0, 2)                     # (T, M, N)
     hidden = hidden_by_body(module, cams, Q, X) if s.occlusion else np.zeros_like(seen)
+    hidden |= behind_balls(cams, X, s)
     detected = rng.random(seen.shape) < s.p_detect
     uv = uv + rng.normal(0.0, 1.0, uv.shape) * s.noise_px
     inside = inside_image(cams, uv.transpose(1, 0, 2, 3)).transpose(1, 0, 2)
@@ -317,7 +335,8 @@ def simulate_case(motion: str, cameras=3, duration: float = 20.0, fps: float = 6
                   **knobs) -> SimCase:
     """Simulate ``motion`` (a key of gamodel.sim.motions.MOTIONS) seen by ``cameras`` (a count
     for the default ring, or a list of Camera). ``frames`` overrides ``duration``; ``knobs``
-    are SimSettings fields (noise_px, p_detect, false_alarms, reflections, merge_px, occlusion)."""
+    are SimSettings fields (noise_px, p_detect, false_alarms, reflections, merge_px, occlusion,
+    marker_diameter_mm)."""
     from gamodel import model as model_loader
     from gamodel.errors import InputError
     from gamodel.sim.motions import MOTIONS

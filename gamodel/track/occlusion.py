@@ -33,7 +33,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from gamodel.geometry import sight_rod_closest
+from gamodel.geometry import sight_ball_geometry, sight_rod_closest
 
 __all__ = ["detection_probability", "marker_occlusion"]
 
@@ -109,15 +109,9 @@ def marker_occlusion(cam_centres: np.ndarray, markers: np.ndarray, radius: float
     the sight than n's by more than one radius, with the rods' fall-off:
     ``prod_j (1 - exp(-d_j^2 / (2 radius^2)))``, d_j the distance from X_j to the sight line.
     cam_centres (M, 3), markers (N, 3) metres (NaN rows never hide anything)."""
-    C = np.asarray(cam_centres, dtype=float)[:, None, None, :]          # (M, 1, 1, 3)
-    X = np.asarray(markers, dtype=float)
-    sight = X[None, :, None, :] - C                                      # (M, N, 1, 3) to n
-    other = X[None, None, :, :] - C                                      # (M, 1, N, 3) to j
-    length = np.sqrt(np.einsum("mnik,mnik->mni", sight, sight))           # (M, N, 1)
-    along = np.einsum("mnik,mijk->mnj", sight, other) / np.maximum(length, _EPS)   # (M, N, N)
-    d2 = np.einsum("mijk,mijk->mij", other, other) - along ** 2           # (M, N, N) squared
-    front = (along > 0.0) & (along < length - radius)
+    d2, along, length = sight_ball_geometry(cam_centres, markers)
     with np.errstate(invalid="ignore"):
-        factor = np.where(front, -np.expm1(-np.maximum(d2, 0.0) / (2.0 * radius ** 2)), 1.0)
+        front = (along > 0.0) & (along < length - radius)
+        factor = np.where(front, -np.expm1(-d2 / (2.0 * radius ** 2)), 1.0)
     factor = np.where(np.isfinite(factor), factor, 1.0)
     return factor.prod(axis=2)

@@ -2,7 +2,8 @@
 
 Per frame and camera (vectorised over frames): project every marker (gamodel.projection), drop
 markers behind the camera or outside the image, drop markers hidden by the body's own rods
-(capsules of the model's SEGMENT_RADII at the true pose, gamodel.geometry), drop the rest with
+(capsules of the model's SEGMENT_RADII at the true pose, gamodel.geometry) and, with
+``marker_diameter_mm`` > 0, markers behind another marker's ball (``behind_balls``), drop the rest with
 probability 1 - p_detect, add Gaussian pixel noise, add Poisson false alarms uniform over the
 image and optional persistent reflections (fixed spots per camera, seen with p_detect, jittered
 by the pixel noise), merge points closer than ``merge_px`` (single linkage) into one at their
@@ -20,7 +21,7 @@ outside = frames x cameras x markers. Random draws use numpy's default_rng([seed
 fixed order, so a seed fixes the whole take.
 
 Building blocks reused by gamodel.render (recordings rendered into cameras): ``visible_mask``,
-``inside_image``, ``hidden_by_body``, ``false_alarm_slots``, ``merge_close``,
+``inside_image``, ``hidden_by_body``, ``behind_balls``, ``false_alarm_slots``, ``merge_close``,
 ``shuffle_and_pack`` and ``FAR`` (the pixel position of empty padding slots).
 """
 

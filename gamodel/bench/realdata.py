@@ -239,24 +239,14 @@ def track(module, case, p, start: str = "own", soft_tissue: float = 0.0):
     return [(res, smooth(res, tracker.pm), start, np.asarray(res.p, float), None)]
 
 
-def model_markers(module, tr, p) -> np.ndarray:
-    """(T, N, 3) model markers of a tracking result (with its marker displacements, if any),
-    NaN where the track was lost."""
-    from gamodel.track.outputs import LOST
-    ok = (tr.status != LOST) & np.isfinite(tr.x[:, :module.N_STATE]).all(axis=1)
-    X = np.full((len(tr.x), module.N_MARKER, 3), np.nan)
-    if ok.any():
-        X[ok] = module.markers_batch(tr.x[ok, :module.N_STATE], p)
-    d = tr.displacements()
-    return X if d is None else X + d
-
-
-def estimates_for(module, case, tr, smoothed, p) -> dict:
-    """The estimates of a run: model markers (filter, RTS smoother), the refined markers
-    (assigned detections fused with the smoothed model, gamodel.track.refine) and the oracle."""
+def estimates_for(module, case, tr, smoothed) -> dict:
+    """The estimates of a run: model markers (filter, RTS smoother; with their displacements,
+    NaN where lost), the refined markers (assigned detections fused with the smoothed model,
+    gamodel.track.refine) and the oracle."""
+    from gamodel.track.outputs import marker_positions
     from gamodel.track.refine import triangulated_markers
-    X_model = model_markers(module, tr, p)
-    X_rts = model_markers(module, smoothed, p)
+    X_model = marker_positions(module, tr, backend=module)
+    X_rts = marker_positions(module, smoothed, backend=module)
     refined = triangulated_markers(case.cams, case.detections, tr.assign, X_rts,
                                    sigma_px=float(module.MEASUREMENT_NOISE_PX)).xyz
     res = case.result
@@ -292,8 +282,7 @@ def run_trial(trial: Trial, quick: bool = False, rigs=("ring3", "qualisys4"), lo
                 for tr, smoothed, how, p, refit in out:
                     # own-fit: the first pass's own time; own+refit: both passes and the refit
                     sec = tr.timings.get("total", wall) if how == "own-fit" else wall
-                    runs.append(Run(trial, rig, case, estimates_for(module, case, tr, smoothed,
-                                                                    p),
+                    runs.append(Run(trial, rig, case, estimates_for(module, case, tr, smoothed),
                                     tr.assign, int((tr.status == 1).sum()),
                                     case.n_frames / sec, how, start == starts[-1], part, p,
                                     refit))

@@ -84,20 +84,9 @@ def _check_args(args) -> None:
         raise InputError(f"must be >= 0 (got {args.refit_span})", key="--refit-span")
     if args.refit_span and args.lengths == "fixed":
         raise InputError("refits the lengths: it needs --lengths fit", key="--refit-span")
-    if not (math.isfinite(args.clutter_density) and args.clutter_density >= 0):
-        raise InputError(f"must be a finite number >= 0 (got {args.clutter_density})",
-                         key="--clutter-density")
-    if not (math.isfinite(args.p_absent) and 0 <= args.p_absent < 1):
-        raise InputError(f"must be a number in [0, 1) (got {args.p_absent})", key="--p-absent")
-    if not (math.isfinite(args.soft_tissue) and args.soft_tissue >= 0):
-        raise InputError(f"must be a finite number >= 0 (got {args.soft_tissue})",
-                         key="--soft-tissue")
-    if not (math.isfinite(args.soft_tissue_tau) and args.soft_tissue_tau > 0):
-        raise InputError(f"must be a finite number > 0 (got {args.soft_tissue_tau})",
-                         key="--soft-tissue-tau")
-    if not (math.isfinite(args.marker_diameter) and 0 <= args.marker_diameter <= 100):
-        raise InputError(f"must be a number of mm in [0, 100] (got {args.marker_diameter})",
-                         key="--marker-diameter")
+    for key, value, ok, expected in _numeric_rules(args):
+        if not (math.isfinite(value) and ok):
+            raise InputError(f"must be {expected} (got {value})", key=key)
     if args.soft_tissue and args.filter != "ekf":
         raise InputError("works with --filter ekf only", key="--soft-tissue")
     bad = [f for f in export_formats(args) if f not in ("trc", "c3d")]
@@ -107,6 +96,18 @@ def _check_args(args) -> None:
         path = getattr(args, key)
         if path is not None and not path.is_file():
             raise InputError("file not found", file=str(path))
+
+
+def _numeric_rules(args) -> tuple:
+    """(flag, value, in range, what is expected) of the association and model-size flags."""
+    return (("--clutter-density", args.clutter_density, args.clutter_density >= 0,
+             "a finite number >= 0"),
+            ("--p-absent", args.p_absent, 0 <= args.p_absent < 1, "a number in [0, 1)"),
+            ("--soft-tissue", args.soft_tissue, args.soft_tissue >= 0, "a finite number >= 0"),
+            ("--soft-tissue-tau", args.soft_tissue_tau, args.soft_tissue_tau > 0,
+             "a finite number > 0"),
+            ("--marker-diameter", args.marker_diameter, 0 <= args.marker_diameter <= 100,
+             "a number of mm in [0, 100]"))
 
 
 def export_formats(args) -> tuple:

@@ -222,13 +222,13 @@ def track(module, case, p, start: str = "own", soft_tissue: float = 0.0):
         from gamodel.track.refit import RefitSettings, track_two_pass
         res, p2, info = track_two_pass(module, case.cams, case.detections, case.fps, cfg,
                                        REFIT or RefitSettings(span=0))
-        F = info["tracker"].pm
+        pm = info["tracker"].pm
         summary = {k: v for k, v in info.items() if k not in ("first", "tracker", "frames")}
         first = info["first"]
-        sm = smooth(first, F)
+        sm = smooth(first, pm)
         out = [(first, sm, "own-fit", np.asarray(first.p, float), None)]
         # refit skipped (too few tracked frames): own+refit is the first pass itself
-        out.append((res, sm if first is res else smooth(res, F), start, p2, summary))
+        out.append((res, sm if first is res else smooth(res, pm), start, p2, summary))
         return out
     tracker = Tracker(module, case.cams, case.fps, cfg, p=p)
     if start == "own":

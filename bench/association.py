@@ -4,9 +4,9 @@
 
 Prints
 1. Murty k-best per camera (8 markers x 23 options, k = 10): a textbook Murty on scipy versus
-   gamodel.track.murty.k_best, on a fully gated (dense) matrix and on a realistically gated one;
+   gamodel.track.association.murty.k_best, on a fully gated (dense) matrix and on a realistically gated one;
 2. gating a 10,000-detection frame;
-3. per-frame association on simulated two_legs walking / tap_dance (gamodel.sim, 3 cameras,
+3. per-frame association on simulated two_legs walking / tap_dance (gamodel.data.sim, 3 cameras,
    0.5 px noise, P_D0 0.95, 1 false alarm per camera per frame, self-occlusion on), with
    predictions made by perturbing the true state (std ``--sigma-q`` rad / m on every state
    parameter) and S from the generated Jacobian: time per frame (best of 3 passes) with the
@@ -29,14 +29,14 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from gamodel.geometry import own_rods  # noqa: E402
-from gamodel.projection import project_jacobian  # noqa: E402
-from gamodel.track.association import (Associator, NearestNeighbourAssociator,  # noqa: E402
+from gamodel.vision.geometry import own_rods  # noqa: E402
+from gamodel.vision.projection import project_jacobian  # noqa: E402
+from gamodel.track.association.associator import (Associator, NearestNeighbourAssociator,  # noqa: E402
                                        count_combinations)
-from gamodel.track.gating import gate  # noqa: E402
-from gamodel.track.murty import k_best, murty_plain  # noqa: E402
+from gamodel.track.association.gating import gate  # noqa: E402
+from gamodel.track.association.murty import k_best, murty_plain  # noqa: E402
 from gamodel.track.occlusion import detection_probability  # noqa: E402
-from gamodel.triangulate import camera_centres  # noqa: E402
+from gamodel.vision.triangulate import camera_centres  # noqa: E402
 
 
 def _best_of(fn, reps=3, number=200):
@@ -121,7 +121,7 @@ def _truth(labels, N):
 
 
 def bench_case(motion, frames, sigma_q, seed=0):
-    from gamodel.sim.detections import simulate_case
+    from gamodel.data.sim.detections import simulate_case
     case = simulate_case(motion, cameras=3, frames=frames, seed=seed)
     mod, cams = case.module, case.cams
     pred = _Predictor(mod, cams, sigma_q, np.random.default_rng(seed + 1))

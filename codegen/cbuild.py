@@ -2,7 +2,7 @@
 
 The cffi build itself (API mode, cached in ``$GAMODEL_CACHE``/``~/.cache/gamodel`` by the hash of
 the C source, flags and Python version; ``-O2``, or ``-O1`` for very large sources; a one-line
-warning and the Python backend when no compiler works) lives in :mod:`gamodel.model`, because
+warning and the Python backend when no compiler works) lives in :mod:`gamodel.runtime.loader`, because
 generated modules compile their C lazily at run time and the runtime must not import ``codegen``.
 This module adds what generation and the benchmark need on top of it.
 """
@@ -13,7 +13,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from gamodel.cbackend import CompileUnavailable, build_c
+from gamodel.runtime.cbackend import CompileUnavailable, build_c
 
 __all__ = ["CompileUnavailable", "build_c", "prebuild", "compile_seconds"]
 

@@ -17,9 +17,9 @@ from pathlib import Path
 import jinja2
 
 from codegen import derive, printers
-from gamodel import chain
+from gamodel.kinematics import chain
 from gamodel.errors import ModelError
-from gamodel.spec import Model
+from gamodel.kinematics.spec import Model
 
 GENERATOR_VERSION = "0.1.0"
 CHUNK_NODES = 1500  # expression-DAG nodes per emitted function (keeps gcc -O2 fast on big models)
@@ -69,7 +69,7 @@ def make_plan(model: Model) -> Plan:
 
 
 def _items(d: derive.Derivation, kind: str, lo: int, hi: int) -> list:
-    """[(flat output index, expr)] of markers lo..hi-1 for one kind (layouts as in gamodel.model.Backend)."""
+    """[(flat output index, expr)] of markers lo..hi-1 for one kind (layouts as in gamodel.runtime.backend.Backend)."""
     n, m, npar = d.n_state, len(d.markers) // 3, d.n_param
     pos = [(i, d.markers[i]) for i in range(3 * lo, 3 * hi)]
     if kind == "markers":

@@ -6,14 +6,14 @@
 """Generated measurement model: marker positions, joints, Jacobians and the measurement function H.
 
 API: docs/architecture.md ("Generated module API"). Kernels are straight-line code from the
-geometric-algebra rotor chain (gamodel.chain) lowered to Euler-angle trig by codegen.
+geometric-algebra rotor chain (gamodel.kinematics.chain) lowered to Euler-angle trig by codegen.
 """
 
 from pathlib import Path as _Path
 
 import numpy as _np
 
-from gamodel import model as _runtime
+from gamodel.runtime import loader as _runtime
 
 _INF = float("inf")
 
@@ -69,7 +69,7 @@ MEASUREMENT_NOISE_PX = 0.5
 OP_COUNTS = { "markers": 392, "markers_jacobian": 1699, "params_jacobian": 358, "joints": 334, }
 
 # ---------------------------------------------------------------------------- kernels
-# Each kernel writes its non-zero outputs into out (the flat layouts of gamodel.model.Backend);
+# Each kernel writes its non-zero outputs into out (the flat layouts of gamodel.runtime.backend.Backend);
 # q and p hold floats (one state) or numpy columns (a batch); c<k>, s<k> are cos, sin of q[k].
 
 
@@ -1448,7 +1448,7 @@ def joints_batch(Q, p=None):
 def measure(q, cameras, pairs=None, p=None):
     """Pixels y (2K,) (u, v per (camera, marker) pair) and H = dy/dq (2K, N_STATE).
 
-    cameras: list of gamodel.camera.Camera or packed (M, 21); pairs: (K, 2) int or None (all, camera-major).
+    cameras: list of gamodel.vision.camera.Camera or packed (M, 21); pairs: (K, 2) int or None (all, camera-major).
     """
     return _PY.measure(q, cameras, pairs, p)
 

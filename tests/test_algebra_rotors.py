@@ -1,4 +1,4 @@
-"""gamodel.algebra: numeric rotors against scipy, and the gmt-based generic route against clifford."""
+"""gamodel.kinematics.algebra: numeric rotors against scipy, and the gmt-based generic route against clifford."""
 
 import math
 
@@ -7,7 +7,7 @@ import pytest
 import symengine as se
 from scipy.spatial.transform import Rotation
 
-from gamodel import algebra as A
+from gamodel.kinematics import algebra as A
 
 RNG = np.random.default_rng(7)
 

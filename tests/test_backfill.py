@@ -1,4 +1,4 @@
-"""Backfilling (gamodel.track.backfill): the frames before a late first start-up and between a
+"""Backfilling (gamodel.track.startup.backfill): the frames before a late first start-up and between a
 loss and its re-initialisation are tracked backwards in time and recorded as BACKFILLED."""
 
 from types import SimpleNamespace
@@ -7,9 +7,10 @@ import numpy as np
 import pytest
 from test_track_pipeline import _assoc_accuracy
 
-from gamodel.sim.detections import simulate_case
-from gamodel.track import backfill, dynamics
-from gamodel.track.outputs import (
+from gamodel.data.sim.detections import simulate_case
+from gamodel.track.startup import backfill
+from gamodel.track.filters import dynamics
+from gamodel.track.post.outputs import (
     BACKFILLED,
     LOST,
     REINIT,
@@ -18,7 +19,7 @@ from gamodel.track.outputs import (
     run_report,
     smooth,
 )
-from gamodel.track.pipeline import InitFailedHere, Tracker, TrackerConfig
+from gamodel.track.tracker import InitFailedHere, Tracker, TrackerConfig
 
 
 @pytest.fixture(scope="module")

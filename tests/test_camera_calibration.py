@@ -8,7 +8,7 @@ import cv2
 import numpy as np
 import pytest
 
-from gamodel.camera import (Camera, calibration_toml, load_calibration, matrix_to_rodrigues,
+from gamodel.vision.camera import (Camera, calibration_toml, load_calibration, matrix_to_rodrigues,
                             natural_key, read_calibration, rodrigues_to_matrix, save_calibration)
 from gamodel.errors import InputError
 

@@ -9,7 +9,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from gamodel.camera import Camera, calibration_toml, natural_key, read_calibration, save_calibration
+from gamodel.vision.camera import Camera, calibration_toml, natural_key, read_calibration, save_calibration
 from gamodel.errors import InputError
 
 from test_camera_calibration import VALID

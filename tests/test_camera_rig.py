@@ -8,7 +8,7 @@ import cv2
 import numpy as np
 import pytest
 
-from gamodel.camera import Camera, look_at_camera, pack_cameras, require_visible, ring_rig
+from gamodel.vision.camera import Camera, look_at_camera, pack_cameras, require_visible, ring_rig
 from gamodel.errors import InputError
 
 

@@ -1,10 +1,11 @@
-"""gamodel.chain: the generic (block) chain equals the clifford rotor chain; geometric invariants."""
+"""gamodel.kinematics.chain: the generic (block) chain equals the clifford rotor chain; geometric invariants."""
 
 import numpy as np
 import pytest
 
-from gamodel import algebra, chain
-from gamodel.spec import Joint, Marker, Model, Origin, Scalar, Segment, load_model
+from gamodel.kinematics import algebra, chain
+from gamodel.kinematics.spec import Joint, Marker, Model, Origin, Scalar, Segment
+from gamodel.kinematics.parse import load_model
 
 MODELS = ("leg", "two_legs", "two_arms", "full_body")
 RNG = np.random.default_rng(11)

@@ -95,7 +95,7 @@ def test_evaluate_missing_folder(tmp_path, capsys):
 
 
 def test_automatic_start_up_fits_lengths(take, tmp_path):
-    pytest.importorskip("gamodel.track.init")
+    pytest.importorskip("gamodel.track.startup.init")
     out = tmp_path / "auto"
     assert main(["track", "--model", "two_legs", "--calib", str(take / "calib.toml"),
                  "--detections", str(take / "detections.csv"), "--fps", "60", "--out", str(out),
@@ -122,7 +122,7 @@ def test_refined_markers_file_matches_the_markers_file(take, tmp_path):
 
 def test_export_writes_trc_and_c3d_with_the_stated_up_axis(take, tmp_path):
     from gamodel import io
-    from gamodel.recording import read_recording
+    from gamodel.data.recording import read_recording
     out = tmp_path / "run"
     assert _track(take, out, "--export", "trc,c3d", "--export-up", "y") == 0
     for stem in ("markers", "markers_refined"):
@@ -160,7 +160,7 @@ def test_clutter_density_reaches_the_association(take, tmp_path):
     uses the model's pixel noise."""
     from gamodel.cli import build_parser
     from gamodel.commands.track import _config_and_associator
-    from gamodel.model import load
+    from gamodel.runtime.loader import load
     module = load("two_legs")
     for rho in (0.0, 50.0, 7.5):
         args = build_parser().parse_args(["track", "--model", "two_legs", "--calib", "c.toml",

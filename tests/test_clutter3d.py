@@ -1,12 +1,12 @@
-"""The unmodelled-3D-point term of the association (gamodel.track.clutter3d) on synthetic scenes."""
+"""The unmodelled-3D-point term of the association (gamodel.track.association.clutter3d) on synthetic scenes."""
 
 import numpy as np
 import pytest
 from test_track_assoc import _predict
 
-from gamodel.camera import pack_cameras, ring_rig
-from gamodel.projection import project
-from gamodel.track.association import Associator
+from gamodel.vision.camera import pack_cameras, ring_rig
+from gamodel.vision.projection import project
+from gamodel.track.association.associator import Associator
 
 SIZE = (1920, 1088)
 
@@ -115,8 +115,8 @@ def test_point_terms_on_a_hand_made_table():
     """Two cameras, two detections each (options 0 = none, 1, 2; column = 3 d0 + d1). Points
     (1, 1) with o = 10 and (2, 2) with o = 20; a tuple owes o(F) - o(F minus t) per point it
     touches, minus the cheaper point's 10."""
-    from gamodel.track import clutter3d
-    from gamodel.track.association import _digits
+    from gamodel.track.association import clutter3d
+    from gamodel.track.association.associator import _digits
     dig = _digits(3, 2)
     o = np.zeros((1, 9))
     o[0, 3 * 1 + 1], o[0, 3 * 2 + 2] = 10.0, 20.0

@@ -12,9 +12,9 @@ import pytest
 import symengine as se
 
 from codegen import derive, emit
-from gamodel import chain
+from gamodel.kinematics import chain
 from gamodel.commands import generate
-from gamodel.spec import load_model
+from gamodel.kinematics.parse import load_model
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -74,7 +74,7 @@ def test_header_names_source_hash_version_and_command():
 
 
 def test_runtime_does_not_import_symbolic_packages():
-    code = ("import sys, numpy as np; import gamodel.model as m; g = m.load('two_legs'); "
+    code = ("import sys, numpy as np; import gamodel.runtime.loader as m; g = m.load('two_legs'); "
             "q = np.zeros(g.N_STATE); q[2] = 1; g.measure(q, np.zeros((0, 21))); g.c.markers(q); "
             "bad = [k for k in ('sympy', 'symengine', 'jinja2', 'codegen') if k in sys.modules]; print(bad)")
     res = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
@@ -120,8 +120,8 @@ def test_one_sin_and_one_cos_per_angle():
 
 def test_load_yaml_generates_into_cache(tmp_path, monkeypatch):
     monkeypatch.setenv("GAMODEL_CACHE", str(tmp_path / "cache"))
-    from gamodel import model as runtime
-    from gamodel.spec import standard_model_path
+    from gamodel.runtime import loader as runtime
+    from gamodel.kinematics.spec import standard_model_path
     src = tmp_path / "myleg.yaml"
     src.write_text(standard_model_path("leg").read_text())
     g = runtime.load(src)
@@ -135,7 +135,7 @@ def test_load_yaml_generates_into_cache(tmp_path, monkeypatch):
 
 def oblique_model():
     """Non-axis-aligned rods and hinge axes, another Euler order, a fixed joint, proximal markers."""
-    from gamodel.spec import Joint, Marker, Model, Origin, Scalar, Segment
+    from gamodel.kinematics.spec import Joint, Marker, Model, Origin, Scalar, Segment
     d1 = tuple(np.array([0.3, -0.2, -0.93]) / np.linalg.norm([0.3, -0.2, -0.93]))
     ax = tuple(np.array([0.2, 0.95, 0.1]) / np.linalg.norm([0.2, 0.95, 0.1]))
     segs = (
@@ -172,6 +172,6 @@ def test_oblique_model_generates_correct_code(tmp_path):
 
 
 def test_load_of_a_standard_yaml_path_uses_the_committed_module():
-    from gamodel import model as runtime
-    from gamodel.spec import standard_model_path
+    from gamodel.runtime import loader as runtime
+    from gamodel.kinematics.spec import standard_model_path
     assert runtime.load(standard_model_path("two_legs")) is importlib.import_module("generated.two_legs")

@@ -11,7 +11,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from codegen import emit, printers
-from gamodel.spec import Joint, Marker, Model, Origin, Scalar, Segment
+from gamodel.kinematics.spec import Joint, Marker, Model, Origin, Scalar, Segment
 
 HOSTILE = ["x); import os #", '"; system("rm -rf /"); "', "'''", '\\', "a\nb", "*/ int x; /*", "??/",
            "é😀\u2028", "\x00", "{{ name }}", "%s", "q[0]", "__import__('os')"]

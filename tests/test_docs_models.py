@@ -19,18 +19,18 @@ def yaml_example() -> str:
 @pytest.mark.parametrize("group", ["_TOP_KEYS", "_ORIGIN_KEYS", "_DEFAULT_KEYS", "_SEGMENT_KEYS",
                                    "_JOINT_KEYS", "_MARKER_KEYS"])
 def test_every_loader_key_is_documented(group):
-    from gamodel import spec_parse
+    from gamodel.kinematics import parse as spec_parse
     missing = [k for k in getattr(spec_parse, group) if f"| `{k}` |" not in TEXT]
     assert not missing, f"docs/models.md has no table row for {group} {missing}"
 
 
 def test_every_joint_type_is_documented():
-    from gamodel.spec import JOINT_DOF
+    from gamodel.kinematics.spec import JOINT_DOF
     assert all(f"`{t}`" in TEXT for t in JOINT_DOF)
 
 
 def test_example_loads_with_documented_names():
-    from gamodel.spec import parse_model
+    from gamodel.kinematics.parse import parse_model
     model = parse_model(yaml_example().encode(), "docs/models.md")
     states = re.search(r"state vector is `(.*?)` and", TEXT, flags=re.S).group(1)
     params = re.search(r"parameter vector `(.*?)` \(see", TEXT, flags=re.S).group(1)
@@ -40,14 +40,14 @@ def test_example_loads_with_documented_names():
 
 def test_example_typo_is_rejected_as_documented():
     from gamodel.errors import ModelError
-    from gamodel.spec import parse_model
+    from gamodel.kinematics.parse import parse_model
     bad = yaml_example().replace("type: hinge", "type: balll")
     with pytest.raises(ModelError, match=r"joint.type must be one of ball, swing, hinge, fixed"):
         parse_model(bad.encode(), "arm.yaml")
 
 
 def test_standard_model_table_and_figures():
-    from gamodel.model import load
+    from gamodel.runtime.loader import load
     for name in ("leg", "two_legs", "two_arms", "full_body"):
         m = load(name)
         row = re.search(rf"^\| `{name}` \| (\d+) \| (\d+) \| (\d+) \|", TEXT, flags=re.M)

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from gamodel import evaluate, io
+from gamodel.evaluation import evaluate
+from gamodel import io
 
 
 def _write(tmp_path, truth_xyz, est_xyz, truth_assoc, est_assoc, fps=123.0):

@@ -1,13 +1,13 @@
-"""Subject fitting (gamodel.fit): poses and shared lengths/offsets from labelled 3D and 2D data."""
+"""Subject fitting (gamodel.fitting.fit): poses and shared lengths/offsets from labelled 3D and 2D data."""
 
 import numpy as np
 import pytest
 
-import gamodel.model as gm
-from gamodel import fit, lsq
-from gamodel.camera import pack_cameras, ring_rig
+import gamodel.runtime.loader as gm
+from gamodel.fitting import fit, lsq
+from gamodel.vision.camera import pack_cameras, ring_rig
 from gamodel.errors import InputError
-from gamodel.projection import project
+from gamodel.vision.projection import project
 
 
 @pytest.fixture(scope="module")

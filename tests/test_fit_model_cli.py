@@ -5,11 +5,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import gamodel.model as gm
-from gamodel import fit
+import gamodel.runtime.loader as gm
+from gamodel.fitting import fit
 from gamodel.cli import main
-from gamodel.recording import Recording, write_trc
-from gamodel.spec import load_model
+from gamodel.data.recording import Recording, write_trc
+from gamodel.kinematics.parse import load_model
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data"
 

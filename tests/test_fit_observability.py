@@ -1,9 +1,9 @@
-"""Parameters the markers cannot determine (gamodel.fit.unobservable_params) are held at YAML."""
+"""Parameters the markers cannot determine (gamodel.fitting.fit.unobservable_params) are held at YAML."""
 
 import numpy as np
 
-import gamodel.model as gm
-from gamodel import fit, lsq
+import gamodel.runtime.loader as gm
+from gamodel.fitting import fit, lsq
 
 
 def _held_names(m):

@@ -5,7 +5,7 @@ import importlib
 import numpy as np
 import pytest
 
-from gamodel.camera import pack_cameras, ring_rig
+from gamodel.vision.camera import pack_cameras, ring_rig
 
 MODELS = ("leg", "two_legs", "two_arms", "full_body")
 RNG = np.random.default_rng(5)

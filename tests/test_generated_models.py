@@ -5,9 +5,9 @@ import importlib
 import numpy as np
 import pytest
 
-from gamodel import chain
-from gamodel.camera import pack_cameras, ring_rig
-from gamodel.spec import load_model
+from gamodel.kinematics import chain
+from gamodel.vision.camera import pack_cameras, ring_rig
+from gamodel.kinematics.parse import load_model
 
 MODELS = ("leg", "two_legs", "two_arms", "full_body")
 RNG = np.random.default_rng(3)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from gamodel.geometry import occluded, occluded_batch, own_rods, segment_closest, sight_rod_closest
+from gamodel.vision.geometry import occluded, occluded_batch, own_rods, segment_closest, sight_rod_closest
 
 
 def _brute(p0, p1, q0, q1):
@@ -164,7 +164,7 @@ def test_hidden_by_balls_is_the_hard_edge_of_marker_occlusion_per_frame():
     """The renderer's hard ball test and the tracker's soft factor share one geometry: a point is
     hidden by a single ball exactly where that ball's factor is below its one-radius value, and a
     batch of frames gives each frame's answer."""
-    from gamodel.geometry import hidden_by_balls
+    from gamodel.vision.geometry import hidden_by_balls
     from gamodel.track.occlusion import marker_occlusion
 
     rng = np.random.default_rng(8)

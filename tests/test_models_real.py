@@ -7,8 +7,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gamodel import fit, model, render
-from gamodel.spec import available_models, load_model, standard_model_path
+from gamodel.fitting import fit
+from gamodel.runtime import loader as model
+from gamodel.data import render
+from gamodel.kinematics.spec import available_models, standard_model_path
+from gamodel.kinematics.parse import load_model
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data"
 needs_shared = pytest.mark.skipif(not (SHARED / "mocap").is_dir(), reason="../shared/data absent")

@@ -29,9 +29,9 @@ def run_dirs(tmp_path_factory):
     """A 1.5 s walking take (truth folder) and its EKF run folder, started from the true state."""
     from gamodel import io
     from gamodel.commands.simulate import write_case
-    from gamodel.sim.detections import simulate_case
-    from gamodel.track import outputs
-    from gamodel.track.pipeline import Tracker, TrackerConfig
+    from gamodel.data.sim.detections import simulate_case
+    from gamodel.track.post import outputs
+    from gamodel.track.tracker import Tracker, TrackerConfig
     root = tmp_path_factory.mktemp("plots")
     case = simulate_case("walking", duration=1.5, seed=3)
     write_case(case, root / "truth")
@@ -47,7 +47,7 @@ def run_dirs(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def data(run_dirs):
-    from gamodel.plots import load_run
+    from gamodel.evaluation.plots import load_run
     return load_run(*run_dirs)
 
 
@@ -61,7 +61,7 @@ def test_load_run_reads_everything(data):
 
 
 def test_stick_figure(data, tmp_path):
-    from gamodel.plots import stick_figure
+    from gamodel.evaluation.plots import stick_figure
     check_png(stick_figure(data, tmp_path / "s.png"))
     with pytest.raises(InputError):
         stick_figure(data, tmp_path / "s2.png", n_poses=0)
@@ -69,8 +69,8 @@ def test_stick_figure(data, tmp_path):
 
 def test_stick_figure_window_and_film_strip(data, tmp_path):
     from dataclasses import replace
-    from gamodel.plots import stick_figure
-    from gamodel.plots.stick import _pose_frames, _spread_step
+    from gamodel.evaluation.plots import stick_figure
+    from gamodel.evaluation.plots.stick import _pose_frames, _spread_step
     frames = _pose_frames(data, 4, (0.5, 1.0))
     assert len(frames) == 4 and data.times[frames].min() >= 0.5 and data.times[frames].max() <= 1.0
     assert _spread_step(data, _pose_frames(data, 8)) == 0.0  # walking travels: no offsets
@@ -84,13 +84,13 @@ def test_stick_figure_window_and_film_strip(data, tmp_path):
 def test_stick_figure_from_markers_only(data, tmp_path):
     """Without state.csv the rods come from the markers."""
     from dataclasses import replace
-    from gamodel.plots import stick_figure
+    from gamodel.evaluation.plots import stick_figure
     check_png(stick_figure(replace(data, q=None, truth_q=None), tmp_path / "s.png"))
 
 
 def test_marker_trajectories_and_gaps(data, tmp_path):
     from dataclasses import replace
-    from gamodel.plots import marker_trajectories
+    from gamodel.evaluation.plots import marker_trajectories
     est = data.est.copy()
     est[30:40] = np.nan
     check_png(marker_trajectories(replace(data, est=est, reinit=[40]), tmp_path / "m.png"), min_h=800)
@@ -98,7 +98,7 @@ def test_marker_trajectories_and_gaps(data, tmp_path):
 
 def test_error_needs_truth(data, tmp_path):
     from dataclasses import replace
-    from gamodel.plots import error_over_time
+    from gamodel.evaluation.plots import error_over_time
     check_png(error_over_time(data, tmp_path / "e.png"))
     with pytest.raises(InputError, match="truth"):
         error_over_time(replace(data, truth=None), tmp_path / "e2.png")
@@ -106,12 +106,12 @@ def test_error_needs_truth(data, tmp_path):
 
 
 def test_coverage(data, tmp_path):
-    from gamodel.plots import coverage_timeline
+    from gamodel.evaluation.plots import coverage_timeline
     check_png(coverage_timeline(data, tmp_path / "c.png"), min_bytes=8_000)
 
 
 def test_camera_frame(data, tmp_path):
-    from gamodel.plots import camera_frame
+    from gamodel.evaluation.plots import camera_frame
     check_png(camera_frame(data, tmp_path / "c0.png", camera=0))
     check_png(camera_frame(data, tmp_path / "c1.png", camera="cam_2", frame=10))
     for bad in (dict(camera=7), dict(camera="nope"), dict(frame=500), dict(frame=-1)):
@@ -121,8 +121,8 @@ def test_camera_frame(data, tmp_path):
 
 def test_gate_ellipse_matches_innovation_covariance(data):
     """The drawn gate is the chi-square ellipse of S = H P H^T + R."""
-    from gamodel.plots.views import gate_ellipses
-    from gamodel.track.gating import gate_threshold
+    from gamodel.evaluation.plots.views import gate_ellipses
+    from gamodel.track.association.gating import gate_threshold
     mod, cam = data.module, data.cams[0]
     q = data.q[20]
     P = np.diag(np.full(mod.N_STATE, 1e-4))
@@ -135,8 +135,8 @@ def test_gate_ellipse_matches_innovation_covariance(data):
 
 
 def test_detection_probability_figure(data, tmp_path):
-    from gamodel.plots import detection_probability_figure
-    from gamodel.plots.views import predicted_pd
+    from gamodel.evaluation.plots import detection_probability_figure
+    from gamodel.evaluation.plots.views import predicted_pd
     check_png(detection_probability_figure(data, tmp_path / "pd.png"))
     pd = predicted_pd(data, 0, 20)
     assert pd.shape == (8,) and ((pd >= 0) & (pd <= 0.95 + 1e-12)).all()
@@ -145,10 +145,10 @@ def test_detection_probability_figure(data, tmp_path):
 
 
 def test_pf_histograms(tmp_path):
-    from gamodel.plots import from_memory, pf_histograms
-    from gamodel.plots.samples import limb_states
-    from gamodel.sim.detections import simulate_case
-    from gamodel.track.pipeline import Tracker, TrackerConfig
+    from gamodel.evaluation.plots import from_memory, pf_histograms
+    from gamodel.evaluation.plots.samples import limb_states
+    from gamodel.data.sim.detections import simulate_case
+    from gamodel.track.tracker import Tracker, TrackerConfig
     case = simulate_case("walking", duration=0.3, seed=1)
     tr = Tracker(case.module, case.cams, case.fps, TrackerConfig(filter="pf", n_particles=100,
                                                                  keep_samples=True))
@@ -164,8 +164,8 @@ def test_pf_histograms(tmp_path):
 
 
 def test_model_figures(tmp_path):
-    from gamodel.model import load
-    from gamodel.plots import model_figure
+    from gamodel.runtime.loader import load
+    from gamodel.evaluation.plots import model_figure
     for name in ("leg", "two_arms"):
         check_png(model_figure(load(name), tmp_path / f"{name}.png"))
     with pytest.raises(InputError):
@@ -173,7 +173,7 @@ def test_model_figures(tmp_path):
 
 
 def test_load_run_rejects_bad_folders(tmp_path, run_dirs):
-    from gamodel.plots import load_run
+    from gamodel.evaluation.plots import load_run
     with pytest.raises(InputError, match="markers.csv"):
         load_run(tmp_path)
     with pytest.raises(InputError):

@@ -7,7 +7,7 @@ import base64
 import pytest
 
 from gamodel.errors import InputError
-from gamodel.report import format_value, render, write_report
+from gamodel.evaluation.report import format_value, render, write_report
 
 PNG = base64.b64decode("iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8z8BQDwAEhQGAhKmMIQAAAABJRU5ErkJggg==")
 

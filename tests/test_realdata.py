@@ -7,10 +7,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gamodel import oracle, render
+from gamodel.data import oracle, render
 from gamodel.bench import realdata as rd
-from gamodel.camera import load_calibration, ring_rig
-from gamodel.sim.detections import SimSettings
+from gamodel.vision.camera import load_calibration, ring_rig
+from gamodel.data.sim.detections import SimSettings
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data"
 needs_shared = pytest.mark.skipif(not (SHARED / "mocap").is_dir(), reason="../shared/data absent")
@@ -101,10 +101,10 @@ def test_sternum_keeps_its_point_against_the_untracked_neighbours_in_the_real_ri
     """Upper-limb trial in the real 4-camera rig, started from the labelled pose: STER is hidden
     in one camera while STERr (26 mm away, not tracked) is seen in all four. The paper's 2-D
     false alarms give STER STERr's views from the first frame (the thorax follows); with
-    unmodelled 3D points the sternum keeps its own (gamodel.track.clutter3d)."""
-    from gamodel.track.association import Associator
-    from gamodel.track.outputs import marker_positions
-    from gamodel.track.pipeline import Tracker, TrackerConfig
+    unmodelled 3D points the sternum keeps its own (gamodel.track.association.clutter3d)."""
+    from gamodel.track.association.associator import Associator
+    from gamodel.track.post.outputs import marker_positions
+    from gamodel.track.tracker import Tracker, TrackerConfig
     trial = next(t for t in rd.TRIALS if t.name == "vicon_upper_limb")
     module = rd.module_for(trial)
     data = rd.load_trial(trial)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from gamodel.errors import InputError
-from gamodel.recording import convert_up, read_c3d, read_trc, write_c3d, write_trc
+from gamodel.data.recording import convert_up, read_c3d, read_trc, write_c3d, write_trc
 
 MOCAP = Path(__file__).resolve().parents[2] / "shared" / "data" / "mocap"
 FILES = sorted(MOCAP.glob("*.c3d")) if MOCAP.exists() else []
@@ -28,7 +28,8 @@ def test_read_and_round_trip(tmp_path, path):
     rec = read_c3d(path)
     raw = ezc3d.c3d(str(path))
     assert rec.points.shape[1] == raw["data"]["points"].shape[1] and rec.n_frames == raw["data"]["points"].shape[2]
-    assert rec.units == "mm" and rec.fps == float(raw["parameters"]["POINT"]["RATE"]["value"][0])
+    units = raw["parameters"]["POINT"]["UNITS"]["value"][0].strip()  # most files mm; the tennis serve m
+    assert rec.units == units and rec.fps == float(raw["parameters"]["POINT"]["RATE"]["value"][0])
     # metres, and a person-sized volume
     finite = rec.points[np.isfinite(rec.points)]
     assert finite.size and 0.3 < np.ptp(finite) < 20.0
@@ -37,7 +38,7 @@ def test_read_and_round_trip(tmp_path, path):
     xyz = raw["data"]["points"][:3].transpose(2, 1, 0)
     expect_gap = (res < 0) | np.isnan(xyz).any(axis=2) | (xyz == 0).all(axis=2)
     np.testing.assert_array_equal(np.isnan(rec.points).any(axis=2), expect_gap)
-    np.testing.assert_allclose(rec.points[~expect_gap], xyz[~expect_gap] / 1000.0)
+    np.testing.assert_allclose(rec.points[~expect_gap], xyz[~expect_gap] / {"mm": 1000.0, "m": 1.0}[units])
     write_trc(tmp_path / "r.trc", rec)
     write_c3d(tmp_path / "r.c3d", rec)
     _same(rec, read_trc(tmp_path / "r.trc"))
@@ -78,10 +79,12 @@ def test_truncated_copies_are_rejected(tmp_path, path):
 
 
 def test_select_labels_with_subject_prefix():
-    hdm = [p for p in FILES if "HDM05" in p.stem]
-    if not hdm:
-        pytest.skip("HDM05 trial absent")
-    rec = read_c3d(hdm[0])
+    # the HDM05 locomotion trial (subject "meinard"; the arms trial's subject is another)
+    recs = [read_c3d(p) for p in FILES if "HDM05" in p.stem]
+    recs = [r for r in recs if "meinard:LKNE" in r.labels]
+    if not recs:
+        pytest.skip("HDM05 locomotion trial absent")
+    rec = recs[0]
     sel = rec.select(["LKNE", "meinard:RKNE"])
     assert sel.labels == ("LKNE", "meinard:RKNE")
     np.testing.assert_array_equal(sel.points[:, 0], rec.points[:, rec.labels.index("meinard:LKNE")])

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from gamodel.errors import InputError
-from gamodel.recording import Recording, convert_up, read_c3d, read_trc, write_c3d, write_trc
+from gamodel.data.recording import Recording, convert_up, read_c3d, read_trc, write_c3d, write_trc
 
 OPENSIM = (
     "PathFileType\t4\t(X/Y/Z)\tsubject01_walk1.trc\n"
@@ -76,7 +76,7 @@ def test_convert_up_is_a_proper_rotation():
     np.testing.assert_array_equal(y.points[0, 0], [rec.points[0, 0, 0], rec.points[0, 0, 2], -rec.points[0, 0, 1]])
     np.testing.assert_array_equal(convert_up(y, "z").points, rec.points)
     assert convert_up(rec, "z") is rec
-    from gamodel.recording import Z_TO_Y
+    from gamodel.data.recording import Z_TO_Y
     assert np.linalg.det(Z_TO_Y) == pytest.approx(1.0)
     with pytest.raises(InputError, match="up axis must be 'z' or 'y'"):
         convert_up(rec, "x")
@@ -188,7 +188,7 @@ def test_not_a_c3d(tmp_path):
 
 
 def test_read_write_by_extension(tmp_path):
-    from gamodel.recording import read_recording, write_recording
+    from gamodel.data.recording import read_recording, write_recording
 
     rec = _rec()
     for name in ("r.trc", "r.c3d", "R.TRC"):
@@ -211,7 +211,7 @@ def _doc_block(start: str) -> str:
 
 
 def test_docs_examples_parse(tmp_path):
-    from gamodel.camera import read_calibration
+    from gamodel.vision.camera import read_calibration
     from gamodel.io import read_detections
 
     rec = read_trc(_file(tmp_path, _doc_block("Tab separated:\n\n```\n")))
@@ -234,7 +234,7 @@ def test_partial_nan_blanks_the_whole_point():
 
 def test_from_markers_to_trc(tmp_path):
     from gamodel.io import read_markers, write_markers
-    from gamodel.recording import from_markers
+    from gamodel.data.recording import from_markers
 
     xyz = np.random.default_rng(5).normal(size=(4, 2, 3))
     write_markers(tmp_path / "markers.csv", [10, 11, 12, 13], ["hip", "knee"], xyz)

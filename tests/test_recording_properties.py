@@ -10,7 +10,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from gamodel.errors import InputError
-from gamodel.recording import Recording, read_trc, write_trc
+from gamodel.data.recording import Recording, read_trc, write_trc
 
 from test_recording_formats import OPENSIM
 

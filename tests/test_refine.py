@@ -1,18 +1,18 @@
-"""Markers triangulated from the tracker's assignments (gamodel.track.refine)."""
+"""Markers triangulated from the tracker's assignments (gamodel.track.post.refine)."""
 
 import numpy as np
 import pytest
 
-from gamodel.camera import ring_rig
-from gamodel.projection import project
-from gamodel.track import refine
+from gamodel.vision.camera import ring_rig
+from gamodel.vision.projection import project
+from gamodel.track.post import refine
 
 
 @pytest.fixture(scope="module")
 def tracked():
-    from gamodel.sim.detections import simulate_case
-    from gamodel.track.outputs import marker_positions
-    from gamodel.track.pipeline import Tracker, TrackerConfig
+    from gamodel.data.sim.detections import simulate_case
+    from gamodel.track.post.outputs import marker_positions
+    from gamodel.track.tracker import Tracker, TrackerConfig
     case = simulate_case("walking", duration=2.0, seed=5, cameras=4, radius=4.0)
     Q = case.Q_true
     tr = Tracker(case.module, case.cams, case.fps, TrackerConfig(fit_lengths=False))

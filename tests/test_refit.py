@@ -1,4 +1,4 @@
-"""Longer-span subject refit from the tracker's own 2D associations (gamodel.track.refit) and
+"""Longer-span subject refit from the tracker's own 2D associations (gamodel.track.post.refit) and
 the two-pass ``gamodel track --refit-span``."""
 
 from __future__ import annotations
@@ -8,11 +8,11 @@ import json
 import numpy as np
 import pytest
 
-from gamodel import model
-from gamodel.sim.detections import SimSettings, default_rig, simulate_detections
-from gamodel.sim.motions import MOTIONS
-from gamodel.track.pipeline import TrackerConfig
-from gamodel.track.refit import (
+from gamodel.runtime import loader as model
+from gamodel.data.sim.detections import SimSettings, default_rig, simulate_detections
+from gamodel.data.sim.motions import MOTIONS
+from gamodel.track.tracker import TrackerConfig
+from gamodel.track.post.refit import (
     RefitSettings,
     RefitSkipped,
     select_frames,
@@ -90,7 +90,7 @@ def test_too_few_tracked_frames_skip_the_refit_and_keep_the_first_pass(subject):
 def test_selected_frames_spread_over_the_span_and_skip_lost_frames(subject):
     m, cams, Q, _, _, dets = subject
     init = (Q[0], (Q[1] - Q[0]) * FPS)
-    from gamodel.track.pipeline import Tracker
+    from gamodel.track.tracker import Tracker
     res = Tracker(m, cams, FPS, TrackerConfig(fit_lengths=False)).run(dets[:200], init_state=init)
     res.status[50:100] = 1  # LOST
     idx = select_frames(m, res, RefitSettings(span=180, n_frames=30))

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from gamodel import cli
-from gamodel.spec import standard_model_path
+from gamodel.kinematics.spec import standard_model_path
 
 LEG = standard_model_path("leg").read_text()
 
@@ -203,7 +203,7 @@ def test_simulate_rejects_a_camera_that_sees_nothing(tmp_path, capsys, take):
     import numpy as np
     from scipy.spatial.transform import Rotation
 
-    from gamodel.camera import load_calibration, save_calibration
+    from gamodel.vision.camera import load_calibration, save_calibration
 
     cams = load_calibration(take / "calib.toml")
     turn = Rotation.from_euler("y", 180, degrees=True)  # camera 2 now faces away from the subject
@@ -224,7 +224,7 @@ def recording_files(tmp_path_factory):
     """A small synthetic walk-like recording written as C3D and TRC (no shared data needed)."""
     import numpy as np
 
-    from gamodel.recording import Recording, write_c3d, write_trc
+    from gamodel.data.recording import Recording, write_c3d, write_trc
 
     folder = tmp_path_factory.mktemp("rec")
     t = np.arange(60) / 60.0

@@ -1,14 +1,15 @@
-"""gamodel.render: projecting a (synthetic or real) recording into cameras like the simulator."""
+"""gamodel.data.render: projecting a (synthetic or real) recording into cameras like the simulator."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from gamodel import io, render
-from gamodel.camera import look_at_camera
+from gamodel import io
+from gamodel.data import render
+from gamodel.vision.camera import look_at_camera
 from gamodel.errors import InputError
-from gamodel.sim.detections import SimSettings
+from gamodel.data.sim.detections import SimSettings
 
 QUIET = SimSettings(noise_px=0.0, p_detect=1.0, false_alarms=0.0, merge_px=0.0)
 
@@ -121,7 +122,7 @@ def test_write_render_writes_every_file_like_simulate(tmp_path):
 def test_y_up_recording_is_turned_z_up_and_placed():
     X = np.array([[1.0, 2.0, 3.0]])
     assert np.allclose(render.to_world(X, "y"), [[1.0, -3.0, 2.0]])
-    from gamodel.recording import Recording, convert_up
+    from gamodel.data.recording import Recording, convert_up
     rec = convert_up(Recording(("a",), X[None], 100.0, up="y"), "z")
     assert np.allclose(rec.points[0], render.to_world(X, "y"))
     placed = render.to_world(X, "z", render.Placement(90.0, (1.0, 0.0, 0.5)))

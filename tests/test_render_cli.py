@@ -9,7 +9,7 @@ import pytest
 
 from gamodel import io
 from gamodel.cli import main
-from gamodel.recording import Recording, write_trc
+from gamodel.data.recording import Recording, write_trc
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data"
 needs_shared = pytest.mark.skipif(not (SHARED / "mocap").is_dir(), reason="../shared/data absent")

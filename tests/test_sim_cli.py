@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from gamodel import io
-from gamodel.camera import load_calibration
+from gamodel.vision.camera import load_calibration
 from gamodel.cli import main
-from gamodel.sim.detections import simulate_case
+from gamodel.data.sim.detections import simulate_case
 
 FILES = {"calib.toml", "detections.csv", "truth.csv", "truth_state.csv", "truth_assoc.csv", "case.json"}
 

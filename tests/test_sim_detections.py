@@ -6,9 +6,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gamodel import model
-from gamodel.camera import look_at_camera
-from gamodel.sim.detections import SimSettings, merge_close, simulate_case, simulate_detections
+from gamodel.runtime import loader as model
+from gamodel.vision.camera import look_at_camera
+from gamodel.data.sim.detections import SimSettings, merge_close, simulate_case, simulate_detections
 
 CLEAN = dict(noise_px=0.0, p_detect=1.0, false_alarms=0.0, merge_px=0.0, occlusion=False)
 
@@ -211,7 +211,7 @@ def test_real_calibration_detections_match_opencv():
     cv2 = pytest.importorskip("cv2")
     if not os.path.exists(REAL_CALIB):
         pytest.skip("shared calibration not available")
-    from gamodel.camera import load_calibration
+    from gamodel.vision.camera import load_calibration
     cams = load_calibration(REAL_CALIB)
     case = simulate_case("golf", cameras=cams, duration=0.5, **CLEAN)
     assert case.counts["true"] > 0.8 * case.n_frames * len(cams) * case.module.N_MARKER
@@ -231,7 +231,7 @@ def test_real_calibration_detections_match_opencv():
 
 
 def test_merged_rows_carry_every_member_bit():
-    from gamodel.sim.detections import member_bits
+    from gamodel.data.sim.detections import member_bits
     uv = np.array([[[[10.0, 10.0], [11.0, 10.5], [400.0, 300.0], [10.5, 11.0]]]])
     valid = np.ones((1, 1, 4), bool)
     lab = np.array([[[0, 3, 5, -1]]])

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from gamodel import model
-from gamodel.sim import motions as M
-from gamodel.sim.detections import default_rig
+from gamodel.runtime import loader as model
+from gamodel.data.sim import motions as M
+from gamodel.data.sim.detections import default_rig
 
 DEG = np.pi / 180
 
@@ -156,7 +156,7 @@ def test_tap_dance_markers_pass_close_in_the_images(takes):
     are visible, and many times a marker hidden by the other leg lies within 3 px of a visible
     marker's image (where a nearest-neighbour association goes wrong; the gentle dance before
     had 5 such frames in 20 s, this one ~40)."""
-    from gamodel.sim.detections import hidden_by_body, visible_mask
+    from gamodel.data.sim.detections import hidden_by_body, visible_mask
     mod, Q = takes["tap_dance"]
     X = mod.markers_batch(Q)
     cams, _ = default_rig("tap_dance", 3)
@@ -219,7 +219,7 @@ def test_bad_duration():
 @pytest.mark.parametrize("name", ["walking", "tap_dance"])
 def test_legs_do_not_pass_through_each_other(takes, name):
     """Thigh, shank and foot capsules of the two legs never overlap by more than 1 cm."""
-    from gamodel.geometry import segment_closest
+    from gamodel.vision.geometry import segment_closest
     mod, Q = takes[name]
     J, ends, radii = mod.joints_batch(Q), mod.SEGMENT_ENDS, mod.SEGMENT_RADII
     names = [s["name"] for s in mod.SEGMENTS]

@@ -6,11 +6,11 @@ import cv2
 import numpy as np
 import pytest
 
-from gamodel.sim.detections import simulate_case
-from gamodel.track import dynamics
-from gamodel.track.backfill import backward_transition, reversal_signs
-from gamodel.track.outputs import marker_positions, smooth
-from gamodel.track.pipeline import Tracker, TrackerConfig
+from gamodel.data.sim.detections import simulate_case
+from gamodel.track.filters import dynamics
+from gamodel.track.startup.backfill import backward_transition, reversal_signs
+from gamodel.track.post.outputs import marker_positions, smooth
+from gamodel.track.tracker import Tracker, TrackerConfig
 
 
 @pytest.fixture(scope="module")

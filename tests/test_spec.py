@@ -8,7 +8,8 @@ import yaml
 from hypothesis import given, settings, strategies as st
 
 from gamodel.errors import ModelError
-from gamodel.spec import STANDARD_MODELS, dump_model, load_model, parse_model, standard_model_path, with_params
+from gamodel.kinematics.spec import STANDARD_MODELS, dump_model, standard_model_path, with_params
+from gamodel.kinematics.parse import load_model, parse_model
 
 LEG = standard_model_path("leg").read_text()
 

@@ -6,9 +6,9 @@ from math import comb, factorial
 import numpy as np
 import pytest
 
-from gamodel.camera import Camera, pack_cameras, ring_rig
-from gamodel.projection import project, project_jacobian
-from gamodel.track.association import (Associator, JointHypothesis, NearestNeighbourAssociator,
+from gamodel.vision.camera import Camera, pack_cameras, ring_rig
+from gamodel.vision.projection import project, project_jacobian
+from gamodel.track.association.associator import (Associator, JointHypothesis, NearestNeighbourAssociator,
                                        count_combinations)
 
 SIZE = (1280, 1024)
@@ -131,8 +131,8 @@ def _brute_force_joint(cams, dets, uv_pred, S, pd, fa_rate, sigma, gate_prob, p_
     p_absent: each marker absent from the frame with that probability)."""
     from scipy.stats import multivariate_normal
 
-    from gamodel.track.gating import gate_threshold
-    from gamodel.triangulate import triangulate
+    from gamodel.track.association.gating import gate_threshold
+    from gamodel.vision.triangulate import triangulate
     M, N = uv_pred.shape[:2]
     lam = fa_rate / (SIZE[0] * SIZE[1])
     per_cam = []

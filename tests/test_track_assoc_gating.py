@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 from scipy.stats import chi2
 
-from gamodel.track import gating
-from gamodel.track.gating import gate, gate_threshold, inverse_2x2
+from gamodel.track.association import gating
+from gamodel.track.association.gating import gate, gate_threshold, inverse_2x2
 
 
 def _random_cov(rng, n, scale=3.0):

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from gamodel.track import dynamics
+from gamodel.track.filters import dynamics
 
 
 def test_random_walk_origin_layout_and_blocks():

@@ -1,16 +1,16 @@
-"""Automatic start-up (gamodel.track.init) on simulated starts with false alarms and occlusion."""
+"""Automatic start-up (gamodel.track.startup.init) on simulated starts with false alarms and occlusion."""
 
 import time
 
 import numpy as np
 import pytest
 
-import gamodel.model as gm
-from gamodel import fit
-from gamodel.camera import pack_cameras
-from gamodel.sim.detections import SimSettings, default_rig, simulate_case, simulate_detections
-from gamodel.sim.motions import walking
-from gamodel.track import init, labelling
+import gamodel.runtime.loader as gm
+from gamodel.fitting import fit
+from gamodel.vision.camera import pack_cameras
+from gamodel.data.sim.detections import SimSettings, default_rig, simulate_case, simulate_detections
+from gamodel.data.sim.motions import walking
+from gamodel.track.startup import init, labelling
 
 W = 8  # frames in the start-up window
 

@@ -3,10 +3,10 @@ unobservable; the start-up must hold it at YAML and the tracker must then follow
 
 import numpy as np
 
-from gamodel.sim.detections import simulate_case
-from gamodel.track.init import initialise
-from gamodel.track.outputs import marker_positions
-from gamodel.track.pipeline import Tracker, TrackerConfig
+from gamodel.data.sim.detections import simulate_case
+from gamodel.track.startup.init import initialise
+from gamodel.track.post.outputs import marker_positions
+from gamodel.track.tracker import Tracker, TrackerConfig
 
 
 def test_golf_start_up_holds_shoulder_rods_and_origin():

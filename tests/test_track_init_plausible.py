@@ -2,9 +2,9 @@
 
 import numpy as np
 
-from gamodel import fit
-from gamodel.sim.detections import simulate_case
-from gamodel.track import init, labelling
+from gamodel.fitting import fit
+from gamodel.data.sim.detections import simulate_case
+from gamodel.track.startup import init, labelling
 
 
 def test_reinit_after_blank_burst_keeps_the_foot_the_right_way_round():

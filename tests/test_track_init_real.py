@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 
 from gamodel import cli, io
-from gamodel import model as gm
-from gamodel.camera import load_calibration
-from gamodel.track import init
+from gamodel.runtime import loader as gm
+from gamodel.vision.camera import load_calibration
+from gamodel.track.startup import init
 
 SHARED = Path(__file__).resolve().parents[2] / "shared" / "data"
 C3D = SHARED / "mocap" / "HDM05_mm_01-02_03_locomotion.c3d"

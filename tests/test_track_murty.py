@@ -5,8 +5,8 @@ import itertools
 import numpy as np
 import pytest
 
-from gamodel.track import murty
-from gamodel.track.murty import brute_force, k_best, k_best_sparse, murty_plain
+from gamodel.track.association import murty
+from gamodel.track.association.murty import brute_force, k_best, k_best_sparse, murty_plain
 
 
 def _random_cost(rng, n, c, p_inf):
@@ -120,7 +120,7 @@ def test_sparse_forced_rows_and_shared_detection():
 
 @pytest.mark.parametrize("seed", range(20))
 def test_merge_sums_matches_enumeration(seed):
-    from gamodel.track.murty import merge_sums
+    from gamodel.track.association.murty import merge_sums
     rng = np.random.default_rng(500 + seed)
     parts = [sorted((float(x), i) for i, x in enumerate(rng.integers(0, 6, size=rng.integers(1, 4))))
              for _ in range(rng.integers(1, 5))]
@@ -136,7 +136,7 @@ def test_merge_sums_matches_enumeration(seed):
 
 @pytest.mark.parametrize("seed", range(15))
 def test_conflict_free_kbest_matches_brute_force(seed):
-    from gamodel.track.picks import conflict_free_kbest
+    from gamodel.track.association.picks import conflict_free_kbest
     rng = np.random.default_rng(900 + seed)
     n, T, M = int(rng.integers(1, 4)), int(rng.integers(1, 6)), int(rng.integers(1, 4))
     tup = rng.integers(-1, 3, size=(n, T, M))                    # detections 0..2 or miss

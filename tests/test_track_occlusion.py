@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from gamodel.geometry import occluded
+from gamodel.vision.geometry import occluded
 from gamodel.track.occlusion import detection_probability
 
 CAM = np.array([[0.0, 0.0, 0.0]])
@@ -71,8 +71,8 @@ def test_consistent_with_hard_occlusion_on_random_scenes():
 
 
 def _general(cams, markers, a, b, radii, exclude, pd0):
-    """P_D from gamodel.geometry.sight_rod_closest (the branch-free general geometry)."""
-    from gamodel.geometry import sight_rod_closest
+    """P_D from gamodel.vision.geometry.sight_rod_closest (the branch-free general geometry)."""
+    from gamodel.vision.geometry import sight_rod_closest
 
     d, s, _ = sight_rod_closest(cams, markers, a, b)
     factor = -np.expm1(-(d * d) / (2.0 * radii ** 2))
@@ -151,8 +151,8 @@ def test_marker_balls_hide_what_their_image_discs_cover():
 
 
 def test_tracker_multiplies_rods_by_marker_balls(monkeypatch):
-    from gamodel.sim.detections import simulate_case
-    from gamodel.track import pipeline
+    from gamodel.data.sim.detections import simulate_case
+    from gamodel.track import tracker as pipeline
     from gamodel.track.occlusion import marker_occlusion
 
     case = simulate_case("walking", duration=0.1, seed=1)

@@ -4,9 +4,9 @@ mixes association hypotheses, resamples systematically and is deterministic for 
 import numpy as np
 import pytest
 
-from gamodel.track import dynamics
-from gamodel.track.ekf import EKF
-from gamodel.track.pf import Hypothesis, ParticleFilter, systematic_resample
+from gamodel.track.filters import dynamics
+from gamodel.track.filters.ekf import EKF
+from gamodel.track.filters.pf import Hypothesis, ParticleFilter, systematic_resample
 
 
 def _toy(seed=0, m=6):

@@ -6,10 +6,10 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from gamodel.sim.detections import simulate_case
-from gamodel.track import association
-from gamodel.track.outputs import LOST, REINIT, marker_positions, smooth
-from gamodel.track.pipeline import InitFailedHere, Tracker, TrackerConfig, frame_pairs
+from gamodel.data.sim.detections import simulate_case
+from gamodel.track.association import associator as association
+from gamodel.track.post.outputs import LOST, REINIT, marker_positions, smooth
+from gamodel.track.tracker import InitFailedHere, Tracker, TrackerConfig, frame_pairs
 
 
 @pytest.fixture(scope="module")
@@ -160,7 +160,7 @@ def test_random_walk_origin_state_layout():
 
 def test_association_rows_table_and_lists_agree(walk):
     from gamodel import io
-    from gamodel.track.outputs import TrackResult, association_rows
+    from gamodel.track.post.outputs import TrackResult, association_rows
 
     fr, cam, uv = [], [], []
     for k, per in enumerate(walk.detections[:20]):

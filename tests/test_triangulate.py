@@ -4,8 +4,8 @@ import cv2
 import numpy as np
 import pytest
 
-from gamodel.camera import Camera, look_at_camera, pack_cameras, ring_rig
-from gamodel.triangulate import (camera_centres, epipolar_distance, essential_matrix,
+from gamodel.vision.camera import Camera, look_at_camera, pack_cameras, ring_rig
+from gamodel.vision.triangulate import (camera_centres, epipolar_distance, essential_matrix,
                                  fundamental_matrix, normalised_projections, triangulate,
                                  triangulate_batch)
 
@@ -138,8 +138,8 @@ def test_epipolar_distance_against_cv2_lines():
 
 
 def test_fast_inhomogeneous_dlt():
-    from gamodel.projection import undistort
-    from gamodel.triangulate import triangulate_lsq, triangulate_normalised
+    from gamodel.vision.projection import undistort
+    from gamodel.vision.triangulate import triangulate_lsq, triangulate_normalised
     packed, cams = _distorted_rig(3)
     rng = np.random.default_rng(6)
     X = rng.uniform([-0.8, -0.8, 0.2], [0.8, 0.8, 1.8], size=(40, 3))
@@ -159,7 +159,7 @@ def test_fast_inhomogeneous_dlt():
 
 
 def test_tuple_scorer_scores_consistency():
-    from gamodel.triangulate import TupleScorer
+    from gamodel.vision.triangulate import TupleScorer
     packed, cams = _distorted_rig(3)
     rng = np.random.default_rng(7)
     X = rng.uniform([-0.5, -0.5, 0.5], [0.5, 0.5, 1.5], size=(5, 3))
@@ -176,7 +176,7 @@ def test_tuple_scorer_scores_consistency():
 
 
 def test_triangulate_lsq_empty_batch():
-    from gamodel.triangulate import triangulate_lsq
+    from gamodel.vision.triangulate import triangulate_lsq
 
     X = triangulate_lsq(np.zeros((0, 3, 2)), np.zeros((3, 3, 4)), np.zeros((0, 3)))
     assert X.shape == (0, 3)

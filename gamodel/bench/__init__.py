@@ -1,1 +1,4 @@
-"""Benchmarks (tools, not runtime): ``python -m gamodel.bench.codegen [--quick]``."""
+"""Benchmarks (tools, not runtime), run by ``gamodel bench`` or ``python -m gamodel.bench.<name>``.
+
+May import anything in gamodel, and codegen.
+"""

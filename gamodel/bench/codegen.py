@@ -19,9 +19,10 @@ from pathlib import Path
 
 import numpy as np
 
-from gamodel import chain, model as runtime
-from gamodel.camera import pack_cameras, ring_rig
-from gamodel.spec import load_model
+from gamodel.kinematics import chain
+from gamodel.runtime import loader as runtime
+from gamodel.vision.camera import pack_cameras, ring_rig
+from gamodel.kinematics.parse import load_model
 
 MODELS = ("leg", "two_legs", "two_arms", "full_body")
 BATCH = 500

@@ -2,7 +2,7 @@
 
 For each trial of ../shared/data/mocap that a packaged real marker-set model fits:
 1. subject parameters (lengths, marker offsets) are fitted to labelled 3D frames with
-   gamodel.fit.fit_3d (what ``gamodel fit-model`` does: up to 60 frames spread evenly over the
+   gamodel.fitting.fit.fit_3d (what ``gamodel fit-model`` does: up to 60 frames spread evenly over the
    fit range among those with >= 60 % of the markers, soft_l1) on frames that are NOT evaluated
    (held out):
    - HDM05 (window 3240-3990, upright walking with a turn): the earlier upright walk of the same
@@ -16,24 +16,24 @@ For each trial of ../shared/data/mocap that a packaged real marker-set model fit
      fold;
    ``main(same_window=True)`` (``--same-window``) restores the old, optimistic fit on every n-th
    frame of the evaluated window itself, for comparison only;
-2. the trial is rendered (gamodel.render) into a 3-camera ring fitted to the subject and into
+2. the trial is rendered (gamodel.data.render) into a 3-camera ring fitted to the subject and into
    the shared real 4-camera Qualisys rig (the subject moved into that rig's volume by a rigid
    placement: rotation about Z to line the walk up with the rig's long axis, then a shift of the
    trajectory's centre to the point nearest every camera's optical axis, height unchanged), with
    0.7 px noise, P_D0 0.95, 1 false alarm per camera per frame, limb capsule occlusion, and the
    recording's other markers as unlabelled clutter; cameras and placement come from the whole
    window, so both folds see the same rig;
-3. the tracker (gamodel.track.pipeline.Tracker, EKF, the paper's multi-camera association) runs
+3. the tracker (gamodel.track.tracker.Tracker, EKF, the paper's multi-camera association) runs
    on the unlabelled detections, started (STARTS) by its own initialiser with the labelled
    subject parameters ("own"), from the pose fitted to the first frames' labelled 3D markers
    ("given"), or without any labelled data: the own initialiser fitting the lengths on its
    10-frame window ("own-fit", one pass) followed by the longer-span refit from the tracker's
-   own 2D associations and a second pass ("own+refit", gamodel.track.refit.track_two_pass over
+   own 2D associations and a second pass ("own+refit", gamodel.track.post.refit.track_two_pass over
    the whole take);
 4. estimates are compared with the real markers: the model's markers ("track", and
    "track+rts" after the RTS smoother), the detections the tracker assigned to each marker
-   fused with the smoothed model marker ("refined": gamodel.track.refine, what
-   ``gamodel track --smooth`` writes as markers_refined.csv), and the oracle (gamodel.oracle:
+   fused with the smoothed model marker ("refined": gamodel.track.post.refine, what
+   ``gamodel track --smooth`` writes as markers_refined.csv), and the oracle (gamodel.data.oracle:
    triangulated from the truly associated detections, which the tracker never sees). Swaps
    count a merged detection (two markers' images within merge_px) given to any of its members
    as right (SimResult.members).
@@ -47,7 +47,8 @@ from pathlib import Path
 
 import numpy as np
 
-from gamodel import fit, oracle, render
+from gamodel.fitting import fit
+from gamodel.data import oracle, render
 from gamodel.bench.realdata_metrics import (  # noqa: F401
     assigned_rows,
     error_stats,
@@ -62,7 +63,7 @@ from gamodel.bench.realdata_trials import (  # noqa: F401
     TRIALS,
     Trial,
 )
-from gamodel.sim.detections import SimSettings
+from gamodel.data.sim.detections import SimSettings
 
 SHARED = Path(__file__).resolve().parents[2].parent / "shared" / "data"
 RIG = "calib/pose2sim_demo_Calib_qualisys.toml"
@@ -82,14 +83,14 @@ class Run:
     show_oracle: bool = True  # the oracle does not depend on the start: one row per rig
     part: str = ""            # "held-out", "fold 1/2", "fold 2/2" or "same" (subject fit scheme)
     p: np.ndarray | None = None  # subject parameters the estimates use
-    refit: dict | None = None    # own+refit: the refit's summary (gamodel.track.refit)
+    refit: dict | None = None    # own+refit: the refit's summary (gamodel.track.post.refit)
 
 
 # ----------------------------------------------------------------------------- data and subject
 
 def load_trial(trial: Trial, root: Path = SHARED):
     """(labels, points (T, N, 3) m, fps, up, marker pairs) of a trial."""
-    from gamodel.spec import load_model
+    from gamodel.kinematics.parse import load_model
     labels, points, fps, up = render.load_recording(root / trial.file, trial.up)
     names = load_model(trial.model).marker_names
     mapping = dict(trial.markers)
@@ -140,8 +141,8 @@ def eval_parts(trial: Trial, X: np.ndarray, quick: bool = False, same_window: bo
 
 
 def module_for(trial: Trial):
-    from gamodel import model
-    from gamodel.spec import standard_model_path
+    from gamodel.runtime import loader as model
+    from gamodel.kinematics.spec import standard_model_path
     return model.load(standard_model_path(trial.model))
 
 
@@ -175,7 +176,7 @@ def render_trial(trial, data, rig: str, frames, seed: int = 0, place=None):
     """Render frames (a, b) of a trial into ``rig``. The cameras (ring3: aimed at, qualisys4: the
     subject placed by) come from the frames ``place`` (default: ``frames``), so the folds of a
     window see the same cameras and placement."""
-    from gamodel.camera import load_calibration
+    from gamodel.vision.camera import load_calibration
     labels, points, fps, up, pairs = data
     kw = {"clutter": "rest", "capsules": render.parse_capsules(trial.capsules),
           "settings": SETTINGS, "seed": seed, "frames": frames, "up": up, "source": trial.file}
@@ -201,11 +202,11 @@ def start_state(module, X: np.ndarray, p, fps: float):
 # own: the tracker's own initialiser with the labelled subject parameters; own+refit: the own
 # initialiser fitting the lengths at start-up (TrackerConfig.fit_lengths), then the longer-span
 # refit from the tracker's own 2D associations over the whole take and a second pass
-# (gamodel.track.refit.track_two_pass); its first pass is reported as "own-fit" (the one-pass
+# (gamodel.track.post.refit.track_two_pass); its first pass is reported as "own-fit" (the one-pass
 # default of the tracker before the refit); given: the pose of the labelled first frames.
 # own-fit and own+refit use no labelled data at all.
 STARTS = ("own", "own+refit", "given")
-REFIT = None  # gamodel.track.refit.RefitSettings of own+refit; None: the whole take (span 0)
+REFIT = None  # gamodel.track.post.refit.RefitSettings of own+refit; None: the whole take (span 0)
 SOFT_TISSUE_TAU = 1.0  # s, correlation time of the marker displacements (Trial.soft_tissue)
 
 
@@ -214,12 +215,12 @@ def track(module, case, p, start: str = "own", soft_tissue: float = 0.0):
     how it was started, the subject parameters it used, the refit's summary or None)]: one
     entry, two for own+refit (its first pass as "own-fit", then the second pass). soft_tissue:
     marker-displacement std (m; 0: off)."""
-    from gamodel.track.outputs import smooth
-    from gamodel.track.pipeline import Tracker, TrackerConfig
+    from gamodel.track.post.outputs import smooth
+    from gamodel.track.tracker import Tracker, TrackerConfig
     cfg = TrackerConfig(fit_lengths=start == "own+refit", pd0=0.95, keep_covariances=True,
                         soft_tissue_sd=soft_tissue, soft_tissue_tau=SOFT_TISSUE_TAU)
     if start == "own+refit":
-        from gamodel.track.refit import RefitSettings, track_two_pass
+        from gamodel.track.post.refit import RefitSettings, track_two_pass
         res, p2, info = track_two_pass(module, case.cams, case.detections, case.fps, cfg,
                                        REFIT or RefitSettings(span=0))
         pm = info["tracker"].pm
@@ -242,9 +243,9 @@ def track(module, case, p, start: str = "own", soft_tissue: float = 0.0):
 def estimates_for(module, case, tr, smoothed) -> dict:
     """The estimates of a run: model markers (filter, RTS smoother; with their displacements,
     NaN where lost), the refined markers (assigned detections fused with the smoothed model,
-    gamodel.track.refine) and the oracle."""
-    from gamodel.track.outputs import marker_positions
-    from gamodel.track.refine import triangulated_markers
+    gamodel.track.post.refine) and the oracle."""
+    from gamodel.track.post.outputs import marker_positions
+    from gamodel.track.post.refine import triangulated_markers
     X_model = marker_positions(module, tr, backend=module)
     X_rts = marker_positions(module, smoothed, backend=module)
     refined = triangulated_markers(case.cams, case.detections, tr.assign, X_rts,

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from gamodel.evaluate import swap_runs
+from gamodel.evaluation.evaluate import swap_runs
 
 
 def assigned_rows(case, assign: np.ndarray):

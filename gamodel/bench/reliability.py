@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from gamodel.track.outputs import LOST
+from gamodel.track.post.outputs import LOST
 
 
 def rss_mb() -> tuple[float, float]:
@@ -29,7 +29,7 @@ def rss_mb() -> tuple[float, float]:
 
 
 def _tracker(case, fit_lengths=False):
-    from gamodel.track.pipeline import Tracker, TrackerConfig
+    from gamodel.track.tracker import Tracker, TrackerConfig
 
     return Tracker(case.module, case.cams, case.fps, TrackerConfig(fit_lengths=fit_lengths))
 
@@ -71,7 +71,7 @@ class _BlockProbe:
 
 def long_run(frames: int = 100_000, block: int = 10_000, seed: int = 0) -> dict:
     """Track a ``frames``-long simulated walking take; returns per-block rows and a summary."""
-    from gamodel.sim.detections import simulate_case
+    from gamodel.data.sim.detections import simulate_case
 
     t0 = time.perf_counter()
     case = simulate_case("walking", frames=frames, seed=seed)
@@ -93,7 +93,7 @@ def long_run(frames: int = 100_000, block: int = 10_000, seed: int = 0) -> dict:
 
 def stress(duration: float = 30.0, fps: float = 60.0, seed: int = 1) -> dict:
     """30 % dropped markers, 10 false alarms/camera/frame, camera 0 dark for 5 s, 50 blank frames."""
-    from gamodel.sim.detections import simulate_case
+    from gamodel.data.sim.detections import simulate_case
 
     case = simulate_case("walking", duration=duration, fps=fps, seed=seed, p_detect=0.7,
                          false_alarms=10.0)

@@ -19,11 +19,11 @@ import time
 
 import numpy as np
 
-from gamodel import evaluate
-from gamodel.sim.detections import simulate_case
-from gamodel.track import association
-from gamodel.track.outputs import LOST, marker_positions, smooth
-from gamodel.track.pipeline import Tracker, TrackerConfig, default_associator
+from gamodel.evaluation import evaluate
+from gamodel.data.sim.detections import simulate_case
+from gamodel.track.association import associator as association
+from gamodel.track.post.outputs import LOST, marker_positions, smooth
+from gamodel.track.tracker import Tracker, TrackerConfig, default_associator
 
 MOTIONS = ("walking", "tap_dance", "golf")
 METHODS = (  # label, filter settings, associator, smooth, start (truth | auto)
@@ -37,10 +37,10 @@ METHODS = (  # label, filter settings, associator, smooth, start (truth | auto)
 
 def _initial_state(case, start: str = "truth"):
     """The true first state (q, q_dot) for "truth"; None (automatic start-up, lengths fitted)
-    for "auto" when gamodel.track.init exists (else the truth again)."""
+    for "auto" when gamodel.track.startup.init exists (else the truth again)."""
     if start == "auto":
         try:
-            import gamodel.track.init  # noqa: F401 (only whether it exists)
+            import gamodel.track.startup.init  # noqa: F401 (only whether it exists)
 
             return None
         except ImportError:

@@ -109,7 +109,7 @@ def _run_method(module, case, method):
 
 def tracking_rows(module, quick: bool):
     """(rows, acceptance text) from the tracking suite's MOTIONS x METHODS and run_method."""
-    from gamodel.sim.detections import simulate_case
+    from gamodel.data.sim.detections import simulate_case
     results, rows = {}, []
     for motion in module.MOTIONS:
         case = simulate_case(motion, duration=3.0 if quick else 20.0, seed=0)

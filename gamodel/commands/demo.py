@@ -55,13 +55,13 @@ def settings(args, case) -> dict:
 
 def automatic_init_available() -> bool:
     import importlib.util
-    return importlib.util.find_spec("gamodel.track.init") is not None
+    return importlib.util.find_spec("gamodel.track.startup.init") is not None
 
 
 def track(case, args):
     """Track the simulated detections with automatic initialisation (from the true first
     state only where this build has no initialiser; the report says so); (tracker, result)."""
-    from gamodel.track.pipeline import Tracker, TrackerConfig
+    from gamodel.track.tracker import Tracker, TrackerConfig
     cfg = TrackerConfig(filter=args.filter, n_particles=args.particles, seed=args.seed,
                         keep_covariances=args.filter == "ekf", keep_samples=args.filter == "pf")
     tracker = Tracker(case.module, case.cams, case.fps, cfg)
@@ -81,9 +81,10 @@ def detections(case):
 
 def write_outputs(folder: Path, case, tracker, result, sett: dict) -> dict:
     """Every file of the demo into ``folder`` (a fresh, empty folder); returns the metrics."""
-    from gamodel import evaluate, io
+    from gamodel.evaluation import evaluate
+    from gamodel import io
     from gamodel.commands.simulate import write_case
-    from gamodel.track import outputs
+    from gamodel.track.post import outputs
     write_case(case, folder, overwrite=True)  # fills the empty folder atomically
     report = outputs.run_report(case.module, result, sett)
     outputs.write_run(folder, case.module, tracker.pm, result, detections(case),
@@ -95,7 +96,7 @@ def write_outputs(folder: Path, case, tracker, result, sett: dict) -> dict:
 
 def draw(folder: Path, case, tracker, result, metrics: dict, sett: dict) -> Path:
     """figures/*.png and report.html; returns the report's path."""
-    from gamodel import plots, report
+    from gamodel.evaluation import plots, report
     data = plots.from_memory(case.module, case.fps, result, case, metrics, {"settings": sett}, tracker.pm)
     (folder / "figures").mkdir()
     paths = plots.plot_run(data, folder / "figures")
@@ -108,7 +109,7 @@ def draw(folder: Path, case, tracker, result, metrics: dict, sett: dict) -> Path
 def _notes(case, metrics: dict, sett: dict) -> list:
     notes = [_summary(case, metrics)]
     if sett.get("initialisation") != "automatic":
-        notes.append("This build has no automatic initialiser (gamodel.track.init): the tracker "
+        notes.append("This build has no automatic initialiser (gamodel.track.startup.init): the tracker "
                      "was started from the true first state.")
     return notes
 
@@ -130,7 +131,7 @@ def _summary(case, metrics: dict) -> str:
 
 def run(args) -> int:
     from gamodel import io
-    from gamodel.sim.detections import simulate_case
+    from gamodel.data.sim.detections import simulate_case
     _check(args)
     t0 = time.perf_counter()
     case = simulate_case(args.motion, cameras=args.cameras, duration=args.duration, seed=args.seed)

@@ -1,7 +1,7 @@
 """``gamodel evaluate``: accuracy of a tracking run against truth (a simulated take).
 
 Prints a table and writes metrics.json (default: into the --est folder); the metrics are
-defined in gamodel/evaluate.py and docs/tracking.md.
+defined in gamodel/evaluation/evaluate.py and docs/tracking.md.
 """
 
 from __future__ import annotations
@@ -22,7 +22,8 @@ def add_parser(subparsers) -> None:
 
 
 def run(args) -> int:
-    from gamodel import evaluate, io
+    from gamodel.evaluation import evaluate
+    from gamodel import io
 
     for key in ("truth", "est"):
         if not getattr(args, key).is_dir():

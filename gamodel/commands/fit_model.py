@@ -3,7 +3,7 @@
 Reads labelled marker trajectories (C3D or TRC) and writes the fitted model as a new YAML file.
 
 Every parameter marked ``estimate: true`` is fitted, with per-frame poses, by nonlinear least
-squares on the generated Jacobians (gamodel.fit.fit_3d; robust soft-L1 loss by default, joint
+squares on the generated Jacobians (gamodel.fitting.fit.fit_3d; robust soft-L1 loss by default, joint
 limits as bounds). Residuals are printed per marker. See docs/fitting.md.
 """
 
@@ -88,9 +88,10 @@ def pick_frames(X: np.ndarray, max_frames: int, min_fraction: float = 0.6) -> np
 
 def _load(args):
     """(Model, generated module, labelled points (T, N, 3) m Z-up, used frame indices, a)."""
-    from gamodel import model as loader
-    from gamodel import render
-    from gamodel.spec import load_model, standard_model_path
+    from gamodel.runtime import loader
+    from gamodel.data import render
+    from gamodel.kinematics.spec import standard_model_path
+    from gamodel.kinematics.parse import load_model
     spec = load_model(args.model)
     packaged = not Path(args.model).is_file() and args.model not in loader.STANDARD_MODELS
     module = loader.load(standard_model_path(args.model) if packaged else args.model)
@@ -105,9 +106,10 @@ def _load(args):
 
 
 def run(args) -> int:
-    from gamodel import fit
+    from gamodel.fitting import fit
     from gamodel.io import atomic_write
-    from gamodel.spec import dump_model, parse_model, with_params
+    from gamodel.kinematics.spec import dump_model, with_params
+    from gamodel.kinematics.parse import parse_model
 
     if args.out.exists() and not args.overwrite:
         raise InputError("exists (use --overwrite to replace it)", file=str(args.out))
@@ -146,8 +148,8 @@ def format_report(module, spec, res, X: np.ndarray, frames: np.ndarray) -> str:
 
 
 def _held_line(module) -> str:
-    """Which parameter directions were held at their YAML values (gamodel.fit.unobservable_params)."""
-    from gamodel import fit
+    """Which parameter directions were held at their YAML values (gamodel.fitting.fit.unobservable_params)."""
+    from gamodel.fitting import fit
     V = fit.unobservable_params(module)
     if not V.shape[1]:
         return "every parameter is observable from the markers"

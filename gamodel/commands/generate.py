@@ -10,7 +10,7 @@ import time
 from pathlib import Path
 
 from gamodel.errors import InputError
-from gamodel.model import STANDARD_MODELS
+from gamodel.runtime.loader import STANDARD_MODELS
 
 BACKENDS = ("python", "c")
 
@@ -46,7 +46,7 @@ def parse_backends(text: str) -> tuple[str, ...]:
 def render(source, backends) -> tuple[dict, float]:
     """{file name: text} for one model (YAML path or standard name), and the seconds it took."""
     from codegen import emit
-    from gamodel.spec import load_model
+    from gamodel.kinematics.parse import load_model
     start = time.perf_counter()
     model = load_model(source)
     files = emit.emit(model, backends=backends)

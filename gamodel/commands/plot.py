@@ -53,8 +53,8 @@ def _window(text):
 
 def write_html(folder: Path, data, paths, title: str) -> Path:
     """report.html beside the figures: the run's settings, its metrics, every figure."""
-    from gamodel.plots import figure_title
-    from gamodel.report import headline, write_report
+    from gamodel.evaluation.plots import figure_title
+    from gamodel.evaluation.report import headline, write_report
     metrics = dict(data.metrics)
     figs = [(p, figure_title(p.name)) for p in paths]
     return write_report(folder / "report.html", title, data.report.get("settings") or {}, metrics, figs,
@@ -75,7 +75,7 @@ def skipped(data) -> list:
 
 def run(args) -> int:
     from gamodel import io
-    from gamodel.plots import load_run, plot_run
+    from gamodel.evaluation.plots import load_run, plot_run
     window = _window(args.window)
     data = load_run(args.run_dir, args.truth)
     out = args.out or args.run_dir / "figures"

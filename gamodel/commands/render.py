@@ -43,9 +43,10 @@ def add_parser(subparsers) -> None:
 def marker_pairs(text: str, map_text: str = "") -> list[tuple[str, str]]:
     """--markers: a model (its marker names are the labels, except those --map renames) or the
     label list."""
-    from gamodel import render
+    from gamodel.data import render
     from gamodel.commands.fit_model import parse_map
-    from gamodel.spec import available_models, load_model
+    from gamodel.kinematics.spec import available_models
+    from gamodel.kinematics.parse import load_model
     if text in available_models() or text.endswith((".yaml", ".yml")):
         names = load_model(text).marker_names
         mapping = parse_map(map_text, names)
@@ -67,9 +68,9 @@ def _shift(text: str) -> tuple:
 
 def case_from_args(args):
     """Build the RenderCase the arguments describe."""
-    from gamodel import render
-    from gamodel.camera import load_calibration
-    from gamodel.sim.detections import SimSettings
+    from gamodel.data import render
+    from gamodel.vision.camera import load_calibration
+    from gamodel.data.sim.detections import SimSettings
     labels, points, fps, up = render.load_recording(args.recording, args.up)
     clutter = None if args.clutter is None else (
         "rest" if args.clutter.strip() == "rest" else [x.strip() for x in args.clutter.split(",") if x.strip()])
@@ -88,7 +89,7 @@ def case_from_args(args):
 
 
 def run(args) -> int:
-    from gamodel import render
+    from gamodel.data import render
     start = time.perf_counter()
     case = case_from_args(args)
     extra = {"calib_source": str(args.calib)} if args.calib is not None else {}

@@ -17,7 +17,7 @@ from gamodel.errors import InputError
 
 
 def add_parser(subparsers) -> None:
-    from gamodel.sim.motions import MOTIONS
+    from gamodel.data.sim.motions import MOTIONS
     p = subparsers.add_parser("simulate", help="simulate a take: motion, cameras, detections, truth",
                               description=__doc__.splitlines()[0])
     p.add_argument("motion", choices=sorted(MOTIONS), help="motion to simulate")
@@ -53,8 +53,8 @@ def _check_args(args) -> None:
 
 def case_from_args(args):
     """Build the SimCase the arguments describe."""
-    from gamodel.camera import load_calibration, require_visible
-    from gamodel.sim.detections import simulate_case
+    from gamodel.vision.camera import load_calibration, require_visible
+    from gamodel.data.sim.detections import simulate_case
     _check_args(args)
     cams = load_calibration(args.calib) if args.calib is not None else args.cameras
     case = simulate_case(args.motion, cameras=cams, duration=args.duration or 20.0, fps=args.fps,
@@ -69,7 +69,7 @@ def case_from_args(args):
 
 def case_json(case, args=None, seconds: float | None = None) -> dict:
     """The case.json document: model, fps, frames, rig, every simulator setting, seed, counts."""
-    from gamodel.sim.detections import settings_dict
+    from gamodel.data.sim.detections import settings_dict
     doc = {"motion": case.motion, "model": case.model, "fps": case.fps, "frames": case.n_frames,
            "seed": case.seed, "cameras": [c.name for c in case.cams], "rig": case.rig,
            "settings": settings_dict(case.settings), "counts": dict(case.counts),
@@ -84,7 +84,7 @@ def case_json(case, args=None, seconds: float | None = None) -> dict:
 def write_case(case, out, overwrite: bool = False, args=None, seconds=None) -> None:
     """Write every file of a simulated take into the folder ``out`` (atomically)."""
     from gamodel import io
-    from gamodel.camera import save_calibration
+    from gamodel.vision.camera import save_calibration
     res, names = case.result, [c.name for c in case.cams]
     frames = np.arange(case.n_frames)
     with io.output_dir(out, overwrite) as tmp:

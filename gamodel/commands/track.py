@@ -156,8 +156,8 @@ def refit_span(args) -> int:
 
 
 def _config_and_associator(args, module):
-    from gamodel.track import association
-    from gamodel.track.pipeline import TrackerConfig, default_associator
+    from gamodel.track.association import associator as association
+    from gamodel.track.tracker import TrackerConfig, default_associator
 
     cfg = TrackerConfig(filter=args.filter, n_particles=args.particles, seed=args.seed,
                         fit_lengths=args.lengths == "fit", origin=args.origin,
@@ -172,7 +172,7 @@ def _config_and_associator(args, module):
 
 def build_tracker(args, module, cams):
     """Tracker configured from the command-line arguments (one pass)."""
-    from gamodel.track.pipeline import Tracker
+    from gamodel.track.tracker import Tracker
 
     cfg, kind = _config_and_associator(args, module)
     return Tracker(module, cams, args.fps, cfg, associator=kind())
@@ -180,12 +180,12 @@ def build_tracker(args, module, cams):
 
 def track_take(args, module, cams, det, init, progress):
     """(TrackResult, Tracker of the final pass, refit summary or None): one pass, or with a
-    refit span the two passes of gamodel.track.refit.track_two_pass."""
+    refit span the two passes of gamodel.track.post.refit.track_two_pass."""
     span = refit_span(args)
     if not span:
         tracker = build_tracker(args, module, cams)
         return tracker.run(det, init_state=init, progress=progress), tracker, None
-    from gamodel.track.refit import RefitSettings, track_two_pass
+    from gamodel.track.post.refit import RefitSettings, track_two_pass
 
     cfg, kind = _config_and_associator(args, module)
     result, _, info = track_two_pass(module, cams, det, args.fps, cfg, RefitSettings(span=span),
@@ -208,9 +208,10 @@ def settings(args) -> dict:
 
 
 def run(args) -> int:
-    from gamodel import io, model
-    from gamodel.camera import load_calibration
-    from gamodel.track import outputs
+    from gamodel import io
+    from gamodel.runtime import loader as model
+    from gamodel.vision.camera import load_calibration
+    from gamodel.track.post import outputs
 
     _check_args(args)
     module = model.load(args.model)

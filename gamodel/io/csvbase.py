@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import csv
 import math
 from dataclasses import dataclass
@@ -131,3 +133,9 @@ def _csv_name(name: str) -> str:
         raise InputError(f"names written to CSV must not contain commas, quotes, newlines or "
                          f"surrounding spaces (got {name!r})")
     return name
+
+
+def natural_key(name: str) -> tuple:
+    """Sort key ordering embedded integers numerically: cam_2 before cam_10."""
+    parts = re.split(r"(\d+)", name)
+    return tuple(int(p) if i % 2 else p for i, p in enumerate(parts)), name

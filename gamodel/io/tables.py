@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from gamodel.errors import InputError
-from gamodel.io.csvbase import _csv_name, _floats, _ints, _names, _read_csv, _write_lines
+from gamodel.io.csvbase import _csv_name, _floats, _ints, _names, _read_csv, _write_lines, natural_key
 
 DETECTION_COLUMNS = ("frame", "camera", "u", "v")
 MARKER_COLUMNS = ("frame", "marker", "x", "y", "z")
@@ -93,8 +93,6 @@ def read_detections(path, cameras=None, n_frames: int | None = None) -> Detectio
     names = _names(t, "camera", cameras)
     uv = np.stack([_floats(t, "u"), _floats(t, "v")], axis=1)
     if cameras is None:
-        from gamodel.camera import natural_key
-
         cameras = sorted(set(names), key=natural_key)
     if n_frames is not None and frame.size and frame.max() >= n_frames:
         i = int(np.argmax(frame))

@@ -8,12 +8,12 @@ and the rod width ``sigma``. What is implemented, exactly:
     P_D[m, n] = pd0 * prod_{s in front} (1 - exp(-d2[m, n, s]^2 / (2 sigma_s^2)))
 
 * ``d2[m, n, s]``: shortest distance between the *segment* camera m -> marker n and the
-  *segment* rod s (:func:`gamodel.geometry.sight_rod_closest`). Using segments, not infinite
+  *segment* rod s (:func:`gamodel.vision.geometry.sight_rod_closest`). Using segments, not infinite
   lines, means a rod that ends short of the line of sight, or that lies beyond the marker, does
   not count.
 * "in front": the closest approach lies strictly between camera and marker (sight fraction
   ``s < 1``); a rod whose nearest point to the sight is the marker itself (``s = 1``, i.e.
-  beside or behind the marker) never hides it. The same rule as :func:`gamodel.geometry.occluded`.
+  beside or behind the marker) never hides it. The same rule as :func:`gamodel.vision.geometry.occluded`.
 * rods with ``exclude[n, s]`` (the marker's own segment and rods that end at it) are skipped:
   the marker sits on their surface, so ``d2`` would be ~0 without any occlusion.
 * ``sigma_s`` = the rod's radius (m): a line of sight through the rod's axis gives factor 0,
@@ -33,11 +33,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from gamodel.geometry import sight_ball_geometry, sight_rod_closest
+from gamodel.vision.geometry import sight_ball_geometry, sight_rod_closest
 
 __all__ = ["detection_probability", "marker_occlusion"]
 
-_EPS = 1e-12  # as gamodel.geometry: below this a squared length counts as zero
+_EPS = 1e-12  # as gamodel.vision.geometry: below this a squared length counts as zero
 
 
 def detection_probability(cam_centres: np.ndarray, markers: np.ndarray, rod_a: np.ndarray,
@@ -67,7 +67,7 @@ def detection_probability(cam_centres: np.ndarray, markers: np.ndarray, rod_a: n
 
 
 def _closest_fast(cam_centres, markers, rod_a, rod_b):
-    """Squared distances and sight fractions (M, N, S) of :func:`gamodel.geometry.
+    """Squared distances and sight fractions (M, N, S) of :func:`gamodel.vision.geometry.
     sight_rod_closest` (Ericson's segment-segment closest points, the same expressions) in a
     few whole-array operations, or None when some sight line or rod has (near) zero length or
     a sight line is parallel to a rod (the general code handles those)."""

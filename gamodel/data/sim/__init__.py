@@ -1,0 +1,1 @@
+"""The simulator: joint-angle motions (walking, tap dance, golf) and their detections in cameras."""

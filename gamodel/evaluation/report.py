@@ -1,0 +1,135 @@
+"""``report.html``: one self-contained page of a run: settings, the metrics table and the
+figures embedded as base64 PNG. Deterministic apart from the figures' bytes (sorted keys, no
+timestamps, no external resources)."""
+
+from __future__ import annotations
+
+import base64
+import html
+import math
+from pathlib import Path
+from string import Template
+
+from gamodel.errors import InputError
+
+_PAGE = Template("""<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>$title</title>
+<style>
+body { font-family: system-ui, sans-serif; margin: 2em auto; max-width: 1400px; color: #222; }
+h1 { font-size: 1.5em; } h2 { font-size: 1.15em; margin-top: 1.6em; border-bottom: 1px solid #ccc; }
+table { border-collapse: collapse; margin: 0.5em 0; font-size: 0.92em; }
+td, th { border: 1px solid #ddd; padding: 0.25em 0.7em; text-align: left; vertical-align: top; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; }
+figure { margin: 1em 0; } figcaption { font-weight: 600; margin-bottom: 0.3em; }
+img { max-width: 100%; border: 1px solid #eee; }
+.note { color: #555; }
+</style>
+</head>
+<body>
+<h1>$title</h1>
+$notes
+<h2>Metrics</h2>
+$headline
+$metrics
+<h2>Settings</h2>
+$settings
+<h2>Figures</h2>
+$figures
+</body>
+</html>
+""")
+
+
+def format_value(value) -> str:
+    """Short text of a setting or metric: 4 significant digits, lists shortened."""
+    if isinstance(value, bool) or value is None:
+        return "-" if value is None else str(value).lower()
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        return "-" if not math.isfinite(value) else f"{value:.4g}"
+    if isinstance(value, (list, tuple)):
+        items = [format_value(v) for v in value[:12]]
+        return "[" + ", ".join(items) + (", ..." if len(value) > 12 else "") + "]"
+    if isinstance(value, dict):
+        return "; ".join(f"{k}: {format_value(v)}" for k, v in sorted(value.items()))
+    return str(value)
+
+
+def _flatten(doc: dict, prefix: str = "", ordered: bool = False) -> list:
+    rows = []
+    for key in (doc if ordered else sorted(doc)):
+        value = doc[key]
+        name = f"{prefix}{key}"
+        if isinstance(value, dict) and value and all(not isinstance(v, dict) for v in value.values()) \
+                and len(value) > 6:
+            rows += _flatten(value, name + ".")
+        elif isinstance(value, dict) and any(isinstance(v, dict) for v in value.values()):
+            rows += _flatten(value, name + ".")
+        else:
+            rows.append((name, value))
+    return rows
+
+
+def table(doc: dict, units: dict | None = None, ordered: bool = False) -> str:
+    """Two-column HTML table of a (nested) dict, keys sorted (or in their order when
+    ``ordered``); ``units`` name -> suffix."""
+    if not doc:
+        return '<p class="note">(none)</p>'
+    units = units or {}
+    cells = []
+    for name, value in _flatten(doc, ordered=ordered):
+        unit = units.get(name, "")
+        cls = ' class="num"' if isinstance(value, (int, float)) and not isinstance(value, bool) else ""
+        text = format_value(value) + (f" {unit}" if unit and value is not None else "")
+        cells.append(f"<tr><th>{html.escape(name)}</th><td{cls}>{html.escape(text)}</td></tr>")
+    return "<table>\n" + "\n".join(cells) + "\n</table>"
+
+
+def headline(metrics: dict) -> dict:
+    """The main metrics with readable names and units (gamodel.evaluation.evaluate's table rows)."""
+    from gamodel.evaluation.evaluate import ROWS
+    out = {}
+    for label, key, unit, digits in ROWS:
+        v = metrics.get(key)
+        if v is None:
+            out[label] = "-"
+        elif unit == "%":
+            out[label] = f"{100 * v:.{digits}f} %"
+        else:
+            out[label] = f"{v:.{digits}f}" + (f" {unit}" if unit else "")
+    return out
+
+
+def _figure(path: Path, caption: str) -> str:
+    data = base64.b64encode(path.read_bytes()).decode("ascii")
+    return (f'<figure><figcaption>{html.escape(caption)}</figcaption>'
+            f'<img alt="{html.escape(path.name)}" src="data:image/png;base64,{data}"></figure>')
+
+
+def render(title: str, settings: dict, metrics: dict, figures=(), notes=(), headline=None) -> str:
+    """The page as text. figures: (path, caption) pairs of PNG files; notes: lines of text;
+    headline: the main metrics (label -> text, shown first, in order), e.g. :func:`headline`."""
+    figs = []
+    for path, caption in figures:
+        path = Path(path)
+        if not path.is_file():
+            raise InputError("figure not found", file=str(path))
+        figs.append(_figure(path, caption))
+    note = "\n".join(f'<p class="note">{html.escape(n)}</p>' for n in notes)
+    main = table(headline, ordered=True) + "\n<h3>All metrics</h3>\n" if headline else ""
+    return _PAGE.substitute(title=html.escape(title), notes=note, headline=main, metrics=table(metrics),
+                            settings=table(settings), figures="\n".join(figs) or "<p>(none)</p>")
+
+
+def write_report(path, title: str, settings: dict, metrics: dict, figures=(), notes=(),
+                 headline=None) -> Path:
+    """Write report.html atomically (see :func:`render`); returns the path."""
+    from gamodel import io
+    text = render(title, settings, metrics, figures, notes, headline)
+    with io.atomic_write(path) as fh:
+        fh.write(text)
+    return Path(path)

@@ -1,0 +1,292 @@
+"""Run results: the per-frame histories of a tracking run and the run folder files.
+
+``Recorder`` preallocates the histories; ``TrackResult`` is what ``Tracker.run`` returns;
+``write_run`` writes markers.csv, state.csv, associations.csv and report.json (docs/formats.md)
+through gamodel.io (atomic files inside an atomic run folder).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+# Per-frame status. BACKFILLED: estimated by the backward pass before a start-up or
+# re-initialisation (gamodel.track.startup.backfill); it counts as tracked everywhere (markers.csv,
+# state.csv, evaluate, plots, report.json "frames_tracked") except as part of a forward segment.
+TRACKED, LOST, REINIT, BACKFILLED = 0, 1, 2, 3
+
+
+@dataclass
+class TrackResult:
+    """frames (T,), x (T, n_x) and std (T, n_x) (NaN when lost), assign (T, M, N) detection
+    index or -1, status (T,) TRACKED / LOST / REINIT / BACKFILLED, nis (T,) mean per-pair
+    normalised innovation, p (N_PARAM,) subject parameters, reinit_frames, timings (seconds per
+    stage). ``covariances`` of a BACKFILLED frame k are the backward pass's, in forward
+    coordinates: x_pred, P_pred predicted from frame k + 1 (not k - 1)."""
+
+    frames: np.ndarray
+    x: np.ndarray
+    std: np.ndarray
+    assign: np.ndarray
+    status: np.ndarray
+    nis: np.ndarray
+    p: np.ndarray
+    reinit_frames: list = field(default_factory=list)
+    timings: dict = field(default_factory=dict)
+    init_info: list = field(default_factory=list)
+    covariances: dict | None = None  # {"P": (T,n,n), "x_pred": (T,n), "P_pred": (T,n,n)}
+    samples: list | None = None
+    n_disp: int = 0
+
+    def displacements(self) -> np.ndarray | None:
+        """(T, N_MARKER, 3) estimated marker displacements (metres), None without them."""
+        if not self.n_disp:
+            return None
+        return self.x[:, self.x.shape[1] - self.n_disp:].reshape(len(self.x), -1, 3)
+
+
+
+class Recorder:
+    """Preallocated per-frame histories of a run."""
+
+    def __init__(self, T: int, n_x: int, M: int, N: int, keep_cov: bool):
+        self.x = np.full((T, n_x), np.nan)
+        self.std = np.full((T, n_x), np.nan)
+        self.assign = np.full((T, M, N), -1, dtype=np.int32)
+        self.status = np.full(T, LOST, dtype=np.int8)
+        self.nis = np.full(T, np.nan)
+        self.reinit, self.init_info = [], []
+        self.cov = ({"P": np.full((T, n_x, n_x), np.nan), "x_pred": np.full((T, n_x), np.nan),
+                     "P_pred": np.full((T, n_x, n_x), np.nan)} if keep_cov else None)
+
+    def frame(self, k: int, tracker, assign, nis) -> None:
+        st = tracker.stage
+        self.x[k], self.std[k] = st.x, st.std
+        self.assign[k], self.nis[k] = assign, nis
+        if self.status[k] != REINIT:
+            self.status[k] = TRACKED
+        if self.cov is not None:
+            self.cov["P"][k] = st.P
+            self.cov["x_pred"][k], self.cov["P_pred"][k] = st.x_pred, st.P_pred
+
+    def backfilled(self, k: int, stage, d: np.ndarray, assign, nis) -> None:
+        """Frame k estimated by a backward pass (gamodel.track.startup.backfill) whose stage holds the
+        reversed state D x; d (n_x,) the signs D. Stored in forward coordinates."""
+        self.x[k], self.std[k] = stage.x * d, stage.std
+        self.assign[k], self.nis[k] = assign, nis
+        self.status[k] = BACKFILLED
+        if self.cov is not None:
+            dd = np.outer(d, d)
+            self.cov["P"][k] = stage.P * dd
+            if hasattr(stage, "x_pred"):  # EKF (the particle filter keeps no predictions)
+                self.cov["x_pred"][k], self.cov["P_pred"][k] = stage.x_pred * d, stage.P_pred * dd
+
+    def blank(self, lo: int, hi: int) -> None:
+        """Declare frames [lo, hi) lost: no estimate, no assignment."""
+        self.x[lo:hi] = np.nan
+        self.std[lo:hi] = np.nan
+        self.status[lo:hi] = LOST
+        self.assign[lo:hi] = -1
+
+    def result(self, tracker, wall: float) -> TrackResult:
+        tm = dict(tracker.timings)
+        tm["total"] = wall
+        T = len(self.x)
+        tm["frames_per_second"] = T / wall if wall > 0 else float("inf")
+        samples = getattr(tracker.stage, "samples", None)
+        return TrackResult(np.arange(T), self.x, self.std, self.assign, self.status, self.nis,
+                           tracker.p.copy(), self.reinit, tm, self.init_info, self.cov, samples,
+                           tracker.pm.n_disp)
+
+
+
+# ---------------------------------------------------------------------------- smoothing
+
+def segments(status: np.ndarray) -> list[tuple[int, int]]:
+    """Uninterrupted forward filter runs [lo, hi) of a status history (T,): a LOST or BACKFILLED
+    frame ends one and a REINIT frame starts a new one."""
+    out, lo = [], None
+    for k, s in enumerate(status.tolist()):
+        gap = s in (LOST, BACKFILLED)
+        if gap or (s == REINIT and lo is not None):
+            if lo is not None:
+                out.append((lo, k))
+            lo = None if gap else k
+        elif lo is None:
+            lo = k
+    if lo is not None:
+        out.append((lo, len(status)))
+    return out
+
+
+def backfilled_runs(status: np.ndarray) -> list[tuple[int, int]]:
+    """Maximal runs [lo, hi) of BACKFILLED frames of a status history (T,). One backward pass
+    gives one run (a REINIT frame always follows it)."""
+    fill = np.concatenate([[False], np.asarray(status) == BACKFILLED, [False]])
+    edges = np.flatnonzero(fill[1:] != fill[:-1])
+    return list(zip(edges[::2].tolist(), edges[1::2].tolist()))
+
+
+def smooth(result: TrackResult, model) -> TrackResult:
+    """RTS-smoothed copy of an EKF result (needs ``keep_covariances``), run per segment; model:
+    the run's process model (``tracker.pm``) or just its F (n_x, n_x) when it has no
+    displacement states.
+
+    Forward segments are smoothed forwards with F. A backfilled run is a filter run in reversed
+    time (its predictions come from the next frame), so it is smoothed on its own, in its own
+    time order, with its transition in forward coordinates D F D (gamodel.track.startup.backfill).
+    It is not joined to the forward segment after it: the backward pass started from that
+    segment's filtered state, so one smoother over both would count those measurements twice."""
+    from gamodel.track.filters.ekf import blas_threads
+
+    cov = result.covariances
+    if cov is None:
+        raise ValueError("smoothing needs a run with keep_covariances=True")
+    x, std = result.x.copy(), result.std.copy()
+    F = getattr(model, "F", model)
+    if hasattr(model, "F"):
+        from gamodel.track.startup.backfill import backward_transition
+        F_back = backward_transition(model)
+    else:
+        F_back = np.linalg.inv(F)
+    runs = [(slice(lo, hi), F) for lo, hi in segments(result.status)]
+    runs += [(slice(hi - 1, lo - 1 if lo else None, -1), F_back)
+             for lo, hi in backfilled_runs(result.status)]
+    with blas_threads(1):  # small matrices (see ekf.blas_threads)
+        for sl, F_run in runs:
+            _smooth_run(result.x, cov, x, std, sl, F_run)
+    return TrackResult(result.frames, x, std, result.assign, result.status, result.nis,
+                       result.p, result.reinit_frames, result.timings, result.init_info,
+                       None, result.samples, result.n_disp)
+
+
+def _smooth_run(x_in, cov, x, std, sl: slice, F: np.ndarray) -> None:
+    """RTS over the frames ``sl`` (in filter time order) of x_in (T, n_x); writes x, std."""
+    from gamodel.track.filters.ekf import rts_smooth
+
+    if not np.isfinite(cov["P_pred"][sl][1:]).all():  # no predictions kept (particle filter)
+        return
+    xs, Ps = rts_smooth(x_in[sl], cov["P"][sl], cov["x_pred"][sl], cov["P_pred"][sl], F)
+    x[sl] = xs
+    std[sl] = np.sqrt(np.maximum(np.diagonal(Ps, axis1=1, axis2=2), 0.0))
+
+
+# ---------------------------------------------------------------------------- run folder
+
+def marker_positions(module, result: TrackResult, backend=None) -> np.ndarray:
+    """(T, N_MARKER, 3) metres from the estimated states (the model's markers plus the estimated
+    displacements where the run has them), NaN where nothing was estimated."""
+    be = backend or getattr(module, "c", None) or module
+    q = result.x[:, : module.N_STATE]
+    ok = np.isfinite(q).all(axis=1)
+    out = np.full((len(q), module.N_MARKER, 3), np.nan)
+    if ok.any():
+        out[ok] = be.markers_batch(np.ascontiguousarray(q[ok]), result.p)
+    d = result.displacements() if hasattr(result, "displacements") else None
+    return out if d is None else out + d
+
+
+def state_columns(module, pm) -> tuple[list[str], np.ndarray]:
+    """state.csv names (positions, then ``<name>_dot`` velocities) and their x indices."""
+    names = list(module.STATE_NAMES)
+    has = np.flatnonzero(pm.vel_index >= 0)
+    names += [f"{module.STATE_NAMES[j]}_dot" for j in has]
+    return names, np.concatenate([np.arange(pm.n_q), pm.vel_index[has]])
+
+
+def association_rows(result: TrackResult, detections, cam_names, marker_names):
+    """Every detection of every frame with the marker the chosen hypothesis gave it ('' = false
+    alarm): (frame (K,), camera names, det_index (K,), marker names). ``detections`` is a
+    gamodel.io.Detections (vectorised) or a list over frames of lists over cameras of arrays."""
+    if hasattr(detections, "frame") and hasattr(detections, "camera"):
+        return _rows_vectorised(result, detections, cam_names, marker_names)
+    frames, cams, dets, marks = [], [], [], []
+    T, M, _ = result.assign.shape
+    for k in range(T):
+        per = detections[k]
+        for m in range(M):
+            label = [""] * len(per[m])
+            for n, d in enumerate(result.assign[k, m].tolist()):
+                if d >= 0:
+                    label[d] = marker_names[n]
+            frames += [k] * len(label)
+            cams += [cam_names[m]] * len(label)
+            dets += range(len(label))
+            marks += label
+    return np.array(frames, dtype=np.int64), cams, np.array(dets, dtype=np.int64), marks
+
+
+def _rows_vectorised(result, det, cam_names, marker_names):
+    """association_rows for a Detections table (rows sorted by frame, then camera)."""
+    T, M, N = result.assign.shape
+    frame, cam = np.asarray(det.frame), np.asarray(det.camera)
+    keep = frame < T
+    frame, cam = frame[keep], cam[keep]
+    key = frame * M + cam
+    first = np.searchsorted(key, np.arange(T * M))  # first row of every (frame, camera)
+    det_index = np.arange(len(key)) - first[key]
+    label = np.full(len(key), N, dtype=np.int64)
+    k, m, n = np.nonzero(result.assign >= 0)
+    label[first[k * M + m] + result.assign[k, m, n]] = n
+    names = np.array(list(marker_names) + [""], dtype=object)
+    cams = np.array(list(cam_names), dtype=object)[cam]
+    return frame.astype(np.int64), cams.tolist(), det_index, names[label].tolist()
+
+
+def write_run(folder, module, pm, result: TrackResult, detections, cam_names,
+              report: dict, cams=None, exports=(), fps: float | None = None,
+              up: str = "z") -> None:
+    """Write markers.csv, state.csv, associations.csv and report.json into ``folder`` (the
+    temporary folder of gamodel.io.output_dir); with ``cams`` (list of Camera) also
+    markers_refined.csv (gamodel.track.post.refine: the assigned detections fused with the model);
+    ``exports`` ("trc", "c3d"): the same markers as markers[_refined].trc / .c3d (mm, at ``fps``,
+    the world's Z up written as ``up``: "z" keeps it, "y" turns it to OpenSim's Y up)."""
+    from pathlib import Path
+
+    from gamodel import io
+
+    folder = Path(folder)
+    X = marker_positions(module, result)
+    io.write_markers(folder / "markers.csv", result.frames, module.MARKER_NAMES, X)
+    tables = {"markers": X}
+    if cams is not None:
+        from gamodel.track.post.refine import triangulated_markers
+        per_frame = [detections.per_camera(k) for k in range(len(result.frames))]
+        R = triangulated_markers(cams, per_frame, result.assign, X,
+                                 sigma_px=float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0)))
+        io.write_markers(folder / "markers_refined.csv", result.frames, module.MARKER_NAMES, R.xyz)
+        tables["markers_refined"] = R.xyz
+        report = {**report, "refined": {
+            "from_detections": float((R.source == 1).mean()),
+            "model_spread_mm": dict(zip(module.MARKER_NAMES, np.round(R.sigma_m * 1e3, 2).tolist()))}}
+    names, idx = state_columns(module, pm)
+    io.write_states(folder / "state.csv", result.frames, names, result.x[:, idx],
+                    result.std[:, idx])
+    io.write_associations(folder / "associations.csv",
+                          *association_rows(result, detections, cam_names, module.MARKER_NAMES))
+    io.write_json(folder / "report.json", report)
+    for fmt in exports:
+        from gamodel.data.recording import from_markers, write_recording
+        for stem, xyz in tables.items():
+            rec = from_markers(result.frames, module.MARKER_NAMES, xyz, fps, "z", str(folder))
+            write_recording(folder / f"{stem}.{fmt}", rec, up)
+
+
+def run_report(module, result: TrackResult, settings: dict) -> dict:
+    """report.json content: settings, fitted parameters, re-initialisations, timings."""
+    T = len(result.frames)
+    tm = {k: v for k, v in result.timings.items() if not k.startswith("assoc.n_")}
+    per_frame = {k: v / max(T, 1) * 1e6 for k, v in tm.items()
+                 if k != "frames_per_second" and not k.startswith("initialisation")}
+    return {
+        "model": module.MODEL_NAME, "settings": settings, "frames": T,
+        "params": dict(zip(module.PARAM_NAMES, result.p.tolist())),
+        "reinitialised_frames": list(result.reinit_frames), "initialisations": result.init_info,
+        "frames_tracked": int((result.status != LOST).sum()),
+        "frames_lost": int((result.status == LOST).sum()),
+        "frames_backfilled": int((result.status == BACKFILLED).sum()),
+        "backfilled_frames": [[lo, hi - 1] for lo, hi in backfilled_runs(result.status)],
+        "timings_s": tm, "timings_us_per_frame": per_frame,
+        "fps": tm.get("frames_per_second"),
+    }

@@ -1,0 +1,332 @@
+"""Automatic start-up from unlabeled detections: which bright point is which marker, and the pose.
+
+:func:`initialise` takes a short window of frames (per camera, unlabeled pixel detections with
+false alarms and misses) and returns the pose, velocity and subject parameters to start a filter:
+
+1. **3D candidates** (one frame): detections of every camera pair are matched by symmetric
+   epipolar distance, each match is triangulated, extended with the nearest detection in every
+   other camera, re-triangulated and kept when its reprojection residual is small; then a greedy
+   pass (most views first, then lowest residual) uses each detection at most once.
+2. **Labelling**: the model's kinematic structure bounds every marker pair's distance and
+   difference vector (sampled over poses within the joint limits with p at its YAML values,
+   widened by ``fixed_tol`` + ``abs_tol``; lengths are fixed here even with ``fit_lengths``,
+   docs/fitting.md). A depth-first search over labellings (a point per marker, or
+   "missing") keeps only those whose every assigned pair respects those bounds -- the rods' lengths
+   decide which points can be neighbours, and the difference vectors give the up/down and left/right
+   cues the limits imply (:mod:`gamodel.track.startup.labelling`). The best labellings are fitted by least squares (3D, joint limits as
+   bounds); most markers and the smallest residual win, ties (within noise) go to the pose
+   nearest neutral.
+3. **Window refinement**: the pose is propagated through the window frame by frame (2D association
+   by gated assignment of predicted marker images, per-frame 2D fits), then all frames are fitted
+   together on the 2D detections with shared subject parameters (``fit_lengths``: two passes,
+   associations at ``first_gate_px`` then ``gate_px``) and a robust loss
+   (:mod:`gamodel.track.startup.window`, :func:`gamodel.fitting.fit.fit_2d`). Velocities come from a polynomial
+   fit over the window.
+
+Raises :class:`InitFailed` when the window holds no consistent body (the pipeline retries later).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from gamodel.fitting import fit, lsq
+from gamodel.vision.projection import depth, project
+from gamodel.track.startup import labelling
+from gamodel.track.filters.ekf import blas_threads
+from gamodel.track.startup.window import associate, inlier_rms, start_frame, window_fit
+from gamodel.vision.triangulate import epipolar_distance, triangulate_batch
+
+
+class InitFailed(RuntimeError):
+    """No consistent body in the window (too few 3D points, no labelling, or a poor fit)."""
+
+
+@dataclass
+class InitSettings:
+    """Thresholds (pixels, metres, relative). ``min_markers`` None: max(3, ceil(0.6 N_MARKER))."""
+
+    epipolar_px: float = 3.0        # pair match: symmetric epipolar distance
+    reproj_px: float = 3.0          # 3D candidate: max reprojection residual per view
+    extend_px: float = 4.0          # gate for adding a third (fourth, ...) view
+    length_tol: float = 0.15        # relative tolerance on kinematic distances (label_frame with
+                                    # fit_lengths; initialise labels with lengths fixed)
+    fixed_tol: float = 0.05         # the same with lengths fixed
+    abs_tol: float = 0.02           # metres added to every bound
+    fit3d_rms: float = 0.02         # metres: a labelled 3D fit must be this good
+    gate_px: float = 6.0            # 2D association gate after a fit
+    first_gate_px: float = 15.0     # first window-fit pass with fit_lengths (0: one pass)
+    wide_gate_px: float = 25.0      # first association in a new frame
+    max_residual_px: float = 3.0    # final RMS reprojection residual (inliers)
+    min_markers: int | None = None
+    n_labellings: int = 12          # labellings fitted in 3D
+    max_nodes: int = 100000         # labelling search budget (branch-and-bound nodes)
+    n_starts: int = 3               # pose starts per labelling
+    samples: int = 3000             # poses sampled for the kinematic bounds
+    smooth: float = 0.05            # std of q_t - q_{t-1} in the window fit (m, rad per frame)
+    prior_sigma: float = 0.02       # m: prior on p toward the YAML values (weakly seen parts)
+    pose_sigma: float | None = 1.0  # rad: prior on the angles toward neutral (free directions)
+    noise_floor: float = 0.005      # m: labelling fits below this residual tie ...
+    plausibility: float = 1.0       # ... and are told apart by the pose (labelling.implausibility)
+    pose_scale: float = 0.005       # m: weight of that pull toward neutral in its 3D refit
+    seed: int = 0
+
+
+@dataclass
+class InitResult:
+    """Start-up estimate. q, qdot: (N_STATE,) at window frame ``frame_offset`` (metres, radians,
+    per second); p: (N_PARAM,); residual_px: RMS reprojection residual over the window's
+    associated detections; labels: per camera (n_det,) marker index or -1 at ``frame_offset``;
+    Q: (F, N_STATE) fitted pose of every window frame; per_marker_px: (N_MARKER,)."""
+
+    q: np.ndarray
+    qdot: np.ndarray
+    p: np.ndarray
+    frame_offset: int
+    residual_px: float
+    labels: list
+    Q: np.ndarray = field(repr=False)
+    per_marker_px: np.ndarray = field(repr=False)
+
+
+# ----------------------------------------------------------------------------- 3D candidates
+
+
+def _pair_rows(cams, dets, epi_px) -> np.ndarray:
+    """Detection index rows (R, M) (-1 = view unused) of every epipolar-consistent camera pair."""
+    M, rows = len(cams), []
+    for a in range(M):
+        for b in range(a + 1, M):
+            if len(dets[a]) and len(dets[b]):
+                ia, ib = np.nonzero(epipolar_distance(dets[a], dets[b], cams[a], cams[b]) < epi_px)
+                r = np.full((len(ia), M), -1)
+                r[:, a], r[:, b] = ia, ib
+                rows.append(r)
+    return np.concatenate(rows) if rows else np.zeros((0, M), int)
+
+
+def _triangulate_rows(cams, dets, rows):
+    """Triangulate rows (R, M) of detection indices. Returns X (R, 3) m and residuals (R, M) px."""
+    uv = np.zeros(rows.shape + (2,))
+    for m in range(rows.shape[1]):
+        used = rows[:, m] >= 0
+        uv[used, m] = dets[m][rows[used, m]]
+    return triangulate_batch(uv, cams, rows >= 0)
+
+
+def _extend(cams, dets, rows, X, gate_px) -> np.ndarray:
+    """Add to each row, in every camera it lacks, the nearest detection within gate_px of X's image."""
+    rows = rows.copy()
+    for m in range(rows.shape[1]):
+        todo = (rows[:, m] < 0) & np.isfinite(X).all(1)
+        if not len(dets[m]) or not todo.any():
+            continue
+        d = np.linalg.norm(project(X[todo], cams[m])[:, None] - dets[m][None], axis=2)
+        near = d.argmin(1)
+        ok = (d[np.arange(len(near)), near] < gate_px) & (depth(X[todo], cams[m]) > 0)
+        rows[np.flatnonzero(todo)[ok], m] = near[ok]
+    return rows
+
+
+def candidate_points(cams, dets, s: InitSettings | None = None):
+    """3D points from one frame of unlabeled detections.
+
+    cams: packed (M, 21); dets: M arrays (n_m, 2) pixels. Returns X (P, 3) metres, views (P, M)
+    detection index per camera (-1 none) and rms (P,) reprojection residual in px; each detection
+    is used by at most one point, points with more views first.
+    """
+    s = s or InitSettings()
+    rows = _pair_rows(cams, dets, s.epipolar_px)
+    if not len(rows):
+        return np.zeros((0, 3)), np.zeros((0, len(cams)), int), np.zeros(0)
+    X, _ = _triangulate_rows(cams, dets, rows)
+    rows = np.unique(np.vstack([rows, _extend(cams, dets, rows, X, s.extend_px)]), axis=0)
+    X, res = _triangulate_rows(cams, dets, rows)
+    front = np.all([(depth(X, c) > 0) | (rows[:, m] < 0) for m, c in enumerate(cams)], axis=0)
+    worst = np.nanmax(np.where(rows >= 0, res, 0.0), axis=1)
+    keep = front & np.isfinite(X).all(1) & (worst < s.reproj_px)
+    rows, X, res = rows[keep], X[keep], res[keep]
+    rms = np.sqrt(np.nanmean(np.where(rows >= 0, res, np.nan) ** 2, axis=1))
+    return _greedy(rows, X, rms)
+
+
+def _greedy(rows, X, rms):
+    """Accept rows by (views desc, rms asc) while none of their detections is taken."""
+    order = np.lexsort((rms, -(rows >= 0).sum(1)))
+    taken = [set() for _ in range(rows.shape[1])]
+    keep = []
+    for i in order:
+        views = [(m, d) for m, d in enumerate(rows[i]) if d >= 0]
+        if all(d not in taken[m] for m, d in views):
+            keep.append(i)
+            for m, d in views:
+                taken[m].add(d)
+    keep = np.array(keep, int)
+    return X[keep], rows[keep], rms[keep]
+
+
+# ----------------------------------------------------------------------------- one frame, 3D
+
+
+def label_frame(module, X_points, p, fit_lengths, s: InitSettings):
+    """Label one frame's 3D points (P, 3) and fit its pose.
+
+    Labellings allowed by the kinematic bounds are ranked by branch and bound on the summed
+    distance excess beyond the sampled ranges plus a penalty per missing marker
+    (:func:`labellings`); the best ``n_labellings`` are fitted in 3D and scored by
+    ``sum(residual^2) / sigma^2 + 9 * missing`` (sigma 5 mm; a missing marker costs a 3-sigma
+    residual). Returns (q (N_STATE,), p (N_PARAM,), assign (N_MARKER,) point or -1, rms m).
+    Raises InitFailed when no labelling with enough markers fits within ``fit3d_rms``.
+    """
+    need = _min_markers(module, s)
+    if len(X_points) < need:
+        raise InitFailed(f"only {len(X_points)} 3D points (need {need})")
+    rel = s.length_tol if fit_lengths else s.fixed_tol
+    b = labelling.pair_bounds(module, p, rel, s.abs_tol, s.samples, s.seed)
+    S = labelling.labellings(labelling.compatibility(b, X_points),
+                               labelling.excess_cost(b, X_points), need, s.n_labellings,
+                               max_nodes=s.max_nodes)
+    if not len(S):
+        raise InitFailed("no labelling of the 3D points fits the model's kinematics")
+    best = _best_labelling(module, X_points, S, p, fit_lengths, s)
+    if best is None:
+        raise InitFailed(f"no labelled 3D fit within {s.fit3d_rms * 1e3:.0f} mm")
+    return best
+
+
+def _best_labelling(module, X_points, S, p, fit_lengths, s):
+    """Fit each assignment of S (in order); return the best (q, p, assign, rms) or None."""
+    rng, best, best_cost = np.random.default_rng(s.seed), None, np.inf
+    for a in S:
+        n_miss = int((a < 0).sum())
+        if (len(a) - n_miss) * (s.noise_floor / 0.005) ** 2 + 9.0 * n_miss >= best_cost:
+            continue  # the least this labelling can cost
+        q, rms = labelling.fit_labelling(module, X_points, a, p, s, rng)
+        p_a = p
+        if fit_lengths and module.N_PARAM and rms < 3 * s.fit3d_rms:
+            Xm = labelling.marker_array(module, X_points, a)[None]
+            r = fit.fit_3d(module, Xm, q[None], p, True, sigma=0.002, prior_sigma=s.prior_sigma,
+                           solver="lm", max_nfev=20)
+            q, p_a, rms = r.Q[0], r.p, r.rms * 1e-3
+        if rms >= s.fit3d_rms:
+            continue
+        cost = _labelling_cost(module, X_points, a, q, p_a, rms, s, best_cost)
+        if cost < best_cost:
+            best, best_cost = (q, p_a, a, rms), cost
+    return best
+
+
+def _labelling_cost(module, X_points, a, q, p, rms, s: InitSettings, bound=np.inf) -> float:
+    """Score of one fitted labelling a: ``n_seen * max(rms, noise_floor)^2 / (5 mm)^2 +
+    9 * n_miss + plausibility * labelling.implausibility``. Residuals below the 3D points'
+    noise do not tell labellings apart, so among those the pose nearer neutral (relative to the
+    joint ranges) wins; a misfit of a few cm still outweighs any pose. The pose term (a refit)
+    is skipped when the rest already reaches ``bound``."""
+    n_miss = int((a < 0).sum())
+    cost = (len(a) - n_miss) * (max(rms, s.noise_floor) / 0.005) ** 2 + 9.0 * n_miss
+    if s.plausibility and cost < bound:
+        cost += s.plausibility * labelling.implausibility(module, X_points, a, q, p, s.pose_scale)
+    return cost
+
+
+def _min_markers(module, s: InitSettings) -> int:
+    return s.min_markers or max(3, math.ceil(0.6 * module.N_MARKER))
+
+
+# ----------------------------------------------------------------------------- 2D, window
+
+
+def _fit_frame(module, cams, q0, p, dets, s: InitSettings):
+    """Associate (wide gate), fit, re-associate (tight gate), fit: one frame, p fixed."""
+    q, lo, hi = q0, *lsq.state_bounds(module)
+    sigma = float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0))
+    for gate in (s.wide_gate_px, s.gate_px):
+        obs, _ = associate(module, cams, q, p, dets, gate)
+        if len(obs.pairs) < 3:
+            return q0
+        target = obs.uv.ravel()
+        q = lsq.solve_lm(lambda x: module.measure(x, cams, obs.pairs, p)[0] - target,
+                         lambda x: module.measure(x, cams, obs.pairs, p)[1], q, lo, hi,
+                         "soft_l1", 3.0 * sigma, max_iter=15)[0]
+    return q
+
+
+def _propagate(module, cams, window, r, q_r, p, s: InitSettings) -> np.ndarray:
+    """Poses (F, N_STATE) of every window frame, fitted outward from reference frame r."""
+    Q = np.zeros((len(window), module.N_STATE))
+    Q[r] = _fit_frame(module, cams, q_r, p, window[r], s)
+    for step in (1, -1):
+        prev, prev2 = Q[r], None
+        for t in range(r + step, len(window) if step > 0 else -1, step):
+            guess = prev if prev2 is None else prev + (prev - prev2)
+            Q[t] = _fit_frame(module, cams, guess, p, window[t], s)
+            prev, prev2 = Q[t], prev
+    return Q
+
+
+def _velocity(Q: np.ndarray, fps: float, t0: int) -> np.ndarray:
+    """d q / d t (N_STATE,) at frame t0 from a polynomial fit (degree <= 2) over Q (F, N_STATE)."""
+    F = len(Q)
+    if F < 2:
+        return np.zeros(Q.shape[1])
+    t = (np.arange(F) - t0) / fps
+    coef = np.polyfit(t, Q, min(2, F - 2) if F > 3 else 1)
+    return coef[-2]
+
+
+# ----------------------------------------------------------------------------- entry point
+
+
+def _reference_frames(cams, window, s: InitSettings):
+    """Window frames ordered by how many 3D points they give (most first), with those points."""
+    pts = [candidate_points(cams, [np.asarray(d, float).reshape(-1, 2) for d in f], s)
+           for f in window]
+    order = sorted(range(len(window)), key=lambda t: (-len(pts[t][0]), t))
+    return order, pts
+
+
+def initialise(module, cams, detections_window, fps: float, fit_lengths: bool = True,
+               p=None, settings: InitSettings | None = None, tries: int = 3) -> InitResult:
+    """Start-up without user input from a window of unlabeled detections.
+
+    module: generated model; cams: list of Camera or packed (M, 21); detections_window: F frames,
+    each M arrays (n_m, 2) pixels; fps: frames per second; fit_lengths: fit the subject
+    parameters (else keep p / DEFAULT_PARAMS). Tries the ``tries`` richest frames as reference.
+    Raises InitFailed when no consistent body is found.
+    """
+    s = settings or InitSettings()
+    cams, module = fit.as_packed(cams), fit.FastBackend(module)
+    window = [[np.asarray(d, float).reshape(-1, 2) for d in f] for f in detections_window]
+    if not window:
+        raise InitFailed("empty window")
+    p0 = np.asarray(module.DEFAULT_PARAMS if p is None else p, float)
+    with blas_threads(1):
+        order, pts = _reference_frames(cams, window, s)
+        errors = []
+        for r in order[:tries]:
+            try:
+                return _from_reference(module, cams, window, fps, r, pts, p0, fit_lengths, s)
+            except InitFailed as err:
+                errors.append(f"frame {r}: {err}")
+    raise InitFailed("; ".join(errors))
+
+
+def _from_reference(module, cams, window, fps, r, pts, p0, fit_lengths, s):
+    # Lengths fixed here even with fit_lengths: the fit-length bounds plus a one-frame refit of
+    # pose and all parameters to the few labelled points no longer tell labellings apart (a
+    # wrong labelling won on a real recording); the window fit estimates the parameters.
+    q_r, p, _, _ = label_frame(module, pts[r][0], p0, False, s)
+    Q = _propagate(module, cams, window, r, q_r, p, s)
+    res, obs = window_fit(module, cams, window, Q, p, fit_lengths, s, [v for _, v, _ in pts])
+    counts = [len(np.unique(o.pairs[:, 1])) if len(o.pairs) else 0 for o in obs]
+    rms = inlier_rms(res, s.gate_px)
+    need = _min_markers(module, s)
+    if rms > s.max_residual_px or max(counts) < need:
+        raise InitFailed(f"window fit residual {rms:.2f} px with {max(counts)} markers seen")
+    t0 = start_frame(module, res.Q, res.p, np.array(counts) >= need)
+    _, labels = associate(module, cams, res.Q[t0], res.p, window[t0], s.gate_px)
+    return InitResult(q=res.Q[t0], qdot=_velocity(res.Q, fps, t0), p=res.p, frame_offset=t0,
+                      residual_px=rms, labels=labels, Q=res.Q, per_marker_px=res.per_marker)

@@ -232,10 +232,6 @@ class RenderCase:
     def detections(self) -> list:
         return self.result.detections
 
-    @property
-    def labels_per_frame(self) -> list:
-        return self.result.labels
-
 
 def _point_slots(cams, X, hidden, s, rng, counts, n_marker):
     """Slots for every point (markers then clutter): uv (T, M, K, 2), valid (T, M, K)."""

@@ -7,6 +7,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 import pytest
+from error_checks import assert_one_line, assert_unreadable
 
 from gamodel.vision.camera import (Camera, calibration_toml, load_calibration, matrix_to_rodrigues,
                             natural_key, read_calibration, rodrigues_to_matrix, save_calibration)
@@ -170,19 +171,11 @@ def test_rejections(tmp_path, label, text, line, message):
     path = _write(tmp_path, text)
     with pytest.raises(InputError) as info:
         read_calibration(path)
-    err = str(info.value)
-    assert "\n" not in err
-    assert err.startswith(str(path) + (f":{line}:" if line else ":")), err
-    assert message in err, err
+    assert_one_line(info.value, path, line, message)
 
 
 def test_unreadable_files(tmp_path):
-    with pytest.raises(InputError, match="cannot read"):
-        read_calibration(tmp_path / "missing.toml")
-    bad = tmp_path / "latin1.toml"
-    bad.write_bytes(b"[cam_1]\nname = \"\xe9\"\n")
-    with pytest.raises(InputError, match="cannot read"):
-        read_calibration(bad)
+    assert_unreadable(read_calibration, tmp_path, b"[cam_1]\nname = \"\xe9\"\n", "cannot read")
 
 
 def test_save_rejects_bad_names(tmp_path):

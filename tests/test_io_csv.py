@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from error_checks import assert_unreadable
 
 from gamodel.errors import InputError
 from gamodel.io import (Detections, json_text, read_associations, read_detections, read_json,
@@ -114,12 +115,7 @@ def test_detections_frame_beyond_n_frames(tmp_path):
 
 
 def test_detections_missing_file_and_bad_encoding(tmp_path):
-    with pytest.raises(InputError, match="cannot read CSV"):
-        read_detections(tmp_path / "nope.csv")
-    p = tmp_path / "x.csv"
-    p.write_bytes(b"frame,camera,u,v\n0,\xff,1,1\n")
-    with pytest.raises(InputError, match="cannot read CSV"):
-        read_detections(p)
+    assert_unreadable(read_detections, tmp_path, b"frame,camera,u,v\n0,\xff,1,1\n", "cannot read CSV")
 
 
 def test_detections_100k_rows_round_trip(tmp_path):

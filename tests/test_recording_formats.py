@@ -5,6 +5,7 @@ from __future__ import annotations
 import ezc3d
 import numpy as np
 import pytest
+from error_checks import assert_one_line
 
 from gamodel.errors import InputError
 from gamodel.data.recording import Recording, convert_up, read_c3d, read_trc, write_c3d, write_trc
@@ -132,9 +133,7 @@ def test_trc_rejections(tmp_path, label, text, line, message):
     path = _file(tmp_path, text)
     with pytest.raises(InputError) as info:
         read_trc(path)
-    err = str(info.value)
-    assert "\n" not in err and message in err, err
-    assert err.startswith(f"{path}:{line}:" if line else f"{path}:"), err
+    assert_one_line(info.value, path, line, message)
 
 
 def test_trc_missing_file(tmp_path):

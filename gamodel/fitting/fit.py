@@ -225,7 +225,7 @@ def fit_3d(module, X: np.ndarray, Q0=None, p0=None, fit_params: bool = True,
     fit_params: estimate p (else keep p0). loss: "linear" or "soft_l1" etc. (scipy), with
     f_scale in units of ``sigma`` (metres, the expected residual). prior_sigma: std (metres) of
     a Gaussian prior pulling p toward the YAML values (None: no prior). solver: "lm"
-    (:func:`solve_lm` on the sparse normal equations; ~15x faster here) or "scipy"
+    (:func:`solve_lm` on the sparse normal equations: less overhead per call) or "scipy"
     (``least_squares``, trf, sparse Jacobian with lsmr). hold: parameter directions kept at
     their YAML values ("auto": those the markers or this data cannot determine, see
     :func:`unobservable_params`; None: none; or an (N_PARAM, k) orthonormal basis).

@@ -119,7 +119,8 @@ def arrow_solve(A, damping, b, T: int, n: int) -> np.ndarray:
 
 def solve_lm(fun, jac, x0, lo, hi, loss: str = "linear", f_scale: float = 1.0,
              max_iter: int = 30, tol: float = 1e-8, linsolve=None):
-    """Projected Levenberg-Marquardt (no per-iteration scipy overhead: ~15x faster here).
+    """Projected Levenberg-Marquardt, by hand: the problems here are small and solved many times
+    a second, so scipy's per-call and per-iteration overhead dominates its least_squares.
 
     fun(x) -> r (K,); jac(x) -> J (K, n), dense or scipy.sparse (then the normal equations are
     solved sparsely: the block-arrow structure of many frames sharing p); x0, lo, hi: (n,), lo <

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from test_track_assoc import _predict
+from test_track_assoc import PAPER, _predict
 
 from gamodel.vision.camera import pack_cameras, ring_rig
 from gamodel.vision.projection import project
@@ -51,8 +51,8 @@ def test_a_marker_hidden_in_one_camera_keeps_its_point_against_a_neighbour_seen_
     for _ in range(10):
         dets, X, truth = _marker_and_neighbour(rng, cams)
         uv, S = _prediction(X + rng.normal(0, 0.002, 3), cams, 0.010)
-        paper = _run(Associator(), cams, dets, uv, S)[0].assign[:, 0]
-        ours = _run(Associator(clutter_density=50.0), cams, dets, uv, S)[0].assign[:, 0]
+        paper = _run(Associator(PAPER), cams, dets, uv, S)[0].assign[:, 0]
+        ours = _run(Associator(PAPER, clutter_density=50.0), cams, dets, uv, S)[0].assign[:, 0]
         right_paper += np.array_equal(paper, truth)
         right_3d += np.array_equal(ours, truth)
     assert right_3d == 10
@@ -68,8 +68,8 @@ def test_a_lone_point_is_taken_whole_as_in_the_paper_model():
     dets = [project(X, c) + rng.normal(0, 0.3, (1, 2)) for c in cams]
     uv, S = _prediction(X + 0.01, cams, 0.02)
     for pd in (0.95, 0.3):
-        ref = _run(Associator(), cams, dets, uv, S, pd)
-        got = _run(Associator(clutter_density=50.0), cams, dets, uv, S, pd)
+        ref = _run(Associator(PAPER), cams, dets, uv, S, pd)
+        got = _run(Associator(PAPER, clutter_density=50.0), cams, dets, uv, S, pd)
         np.testing.assert_array_equal(got[0].assign[:, 0], [0, 0, 0, 0])
         assert [h.log_score for h in got] == pytest.approx([h.log_score for h in ref])
 
@@ -82,7 +82,7 @@ def test_taking_part_of_a_point_costs_more_than_taking_it_whole():
     for _ in range(10):
         dets, X, truth = _marker_and_neighbour(rng, cams, hidden_cam=-1, offset=(0.0, 0.0, 0.02))
         uv, S = _prediction(X, cams, 0.004)
-        best = _run(Associator(clutter_density=50.0, n_best=8), cams, dets, uv, S)
+        best = _run(Associator(PAPER, clutter_density=50.0, n_best=8), cams, dets, uv, S)
         np.testing.assert_array_equal(best[0].assign[:, 0], truth)
 
 
@@ -102,9 +102,9 @@ def test_fast_path_equals_general_path_with_the_term(rho):
         uv, S = _prediction(X + rng.normal(0, 0.003, X.shape), cams, 0.006)
         pd = rng.uniform(0.3, 0.99)
         for n_best in (1, 5):
-            fast = _run(Associator(clutter_density=rho, n_best=n_best), cams, dets, uv, S, pd)
-            ref = _run(Associator(clutter_density=rho, n_best=n_best, fast=False), cams, dets, uv,
-                       S, pd)
+            fast = _run(Associator(PAPER, clutter_density=rho, n_best=n_best), cams, dets, uv, S, pd)
+            ref = _run(Associator(PAPER, clutter_density=rho, n_best=n_best, fast=False), cams, dets,
+                       uv, S, pd)
             assert len(fast) == len(ref)
             for g, r in zip(fast, ref):
                 np.testing.assert_array_equal(g.assign, r.assign)
@@ -116,7 +116,7 @@ def test_point_terms_on_a_hand_made_table():
     (1, 1) with o = 10 and (2, 2) with o = 20; a tuple owes o(F) - o(F minus t) per point it
     touches, minus the cheaper point's 10."""
     from gamodel.track.association import clutter3d
-    from gamodel.track.association.associator import _digits
+    from gamodel.track.association.tables import digits as _digits
     dig = _digits(3, 2)
     o = np.zeros((1, 9))
     o[0, 3 * 1 + 1], o[0, 3 * 2 + 2] = 10.0, 20.0

@@ -10,8 +10,10 @@ from gamodel.vision.camera import Camera, pack_cameras, ring_rig
 from gamodel.vision.projection import project, project_jacobian
 from gamodel.track.association.associator import (Associator, JointHypothesis, NearestNeighbourAssociator,
                                        count_combinations)
+from gamodel.track.association.config import AssociationConfig
 
 SIZE = (1280, 1024)
+PAPER = AssociationConfig.paper(pr_sigma_px=1.0)  # the model these tests assert (no 3D clutter)
 
 
 def _rig(distort=False, n=3):
@@ -79,7 +81,7 @@ def test_count_combinations_matches_enumeration():
 def test_recovers_true_assignment_with_false_alarms_and_misses(distort):
     rng = np.random.default_rng(10 + distort)
     cams = _rig(distort)
-    assoc = Associator()
+    assoc = Associator(PAPER)
     correct = 0
     for _ in range(30):
         dets, truth, uv_pred, S = _scene(rng, cams, _body(rng), miss_p=0.1, fa_rate=3.0)
@@ -118,8 +120,8 @@ def test_pr_disambiguates_markers_close_in_one_camera():
         dets, truth, uv_pred, S = _close_pair_scene(rng, cams)
         sep = np.linalg.norm(dets[0][truth[0, 0]] - dets[0][truth[0, 1]])
         assert sep < 6.0  # genuinely close in camera 0
-        with_pr = _run(Associator(use_pr=True, pr_sigma_px=0.5), cams, dets, uv_pred, S)
-        plain = _run(Associator(use_pr=False), cams, dets, uv_pred, S)
+        with_pr = _run(Associator(PAPER, use_pr=True, pr_sigma_px=0.5), cams, dets, uv_pred, S)
+        plain = _run(Associator(PAPER, use_pr=False), cams, dets, uv_pred, S)
         wins_pr += np.array_equal(with_pr[0].assign, truth)
         wins_plain += np.array_equal(plain[0].assign, truth)
     assert wins_pr == 10
@@ -187,8 +189,8 @@ def test_matches_brute_force_over_the_whole_gated_space(use_pr, path):
     # "murty": per-camera Murty k-best + combinations (forced by a tiny table limit; the beam
     # is wider than all combinations, so exact); "tables": per-marker tables + constrained search
     limits = dict(tables=False, beam_width=10 ** 6) if path == "murty" else {}
-    assoc = Associator(B=1000, n_best=25, use_pr=use_pr, pr_sigma_px=0.7, false_alarm_rate=2.0,
-                       prune_gap=1e3, **limits)
+    assoc = Associator(PAPER, B=1000, n_best=25, use_pr=use_pr, pr_sigma_px=0.7,
+                       false_alarm_rate=2.0, prune_gap=1e3, **limits)
     got = _run(assoc, cams, dets, uv_pred, S, pd)
     if path == "murty":
         assert assoc.last_timings["n_blocks"] == 3       # every group goes to Murty
@@ -213,7 +215,7 @@ def test_absent_markers_match_brute_force():
     dets[1] = np.concatenate([dets[1], dets[1][truth[1, 2]][None] + [2.0, -1.0]])
     pd = np.full((3, 4), 0.9)
     for fast in (True, False):
-        assoc = Associator(B=1000, n_best=25, pr_sigma_px=0.7, false_alarm_rate=2.0,
+        assoc = Associator(PAPER, B=1000, n_best=25, pr_sigma_px=0.7, false_alarm_rate=2.0,
                            prune_gap=1e3, p_absent=0.05, fast=fast)
         got = _run(assoc, cams, dets, uv_pred, S, pd)
         ref = _brute_force_joint(cams, dets, uv_pred, S, pd, 2.0, 0.7, assoc.gate_prob, 0.05)
@@ -222,7 +224,7 @@ def test_absent_markers_match_brute_force():
         assert np.array_equal(got[0].assign, ref[0][1])
     lone = [d[:0] for d in dets]  # nothing detected anywhere but one point in camera 0
     lone[0] = dets[0][:1]
-    on, off = (_run(Associator(p_absent=p), cams, lone, uv_pred, S, pd) for p in (0.05, 0.0))
+    on, off = (_run(Associator(PAPER, p_absent=p), cams, lone, uv_pred, S, pd) for p in (0.05, 0.0))
     assert on[0].log_score > off[0].log_score  # "absent" explains the empty cameras better
 
 
@@ -231,8 +233,9 @@ def test_beam_search_agrees_with_exhaustive_on_easy_frames():
     cams = _rig(n=4)
     for _ in range(5):
         dets, truth, uv_pred, S = _scene(rng, cams, _body(rng))
-        full = _run(Associator(B=6, max_combinations=10 ** 6), cams, dets, uv_pred, S)
-        beam = _run(Associator(B=6, max_combinations=10, beam_width=64), cams, dets, uv_pred, S)
+        full = _run(Associator(PAPER, B=6, max_combinations=10 ** 6), cams, dets, uv_pred, S)
+        beam = _run(Associator(PAPER, B=6, max_combinations=10, beam_width=64), cams, dets, uv_pred,
+                    S)
         assert np.array_equal(full[0].assign, beam[0].assign)
         assert np.isclose(full[0].log_score, beam[0].log_score)
         assert np.array_equal(full[0].assign, truth)
@@ -245,7 +248,7 @@ def test_invalid_markers_and_empty_cameras():
     valid = np.ones((3, 4), bool)
     valid[1, 2] = False
     dets[2] = np.zeros((0, 2))
-    hyps = Associator().associate(uv_pred, S, None, valid, dets, cams, np.tile(SIZE, (3, 1)))
+    hyps = Associator(PAPER).associate(uv_pred, S, None, valid, dets, cams, np.tile(SIZE, (3, 1)))
     assert hyps[0].assign[1, 2] == -1 and np.all(hyps[0].assign[2] == -1)
     expect = truth.copy()
     expect[1, 2] = -1
@@ -261,10 +264,10 @@ def test_low_pd_prefers_a_miss():
     dets = [project(X, cams[0]) + [6.0, 0.0], project(X, cams[1])]  # far-ish off in camera 0
     pd = np.array([[0.95], [0.95]])
     # 200 false alarms per frame: a detection 2 sigma off is plausibly clutter
-    hi = _run(Associator(use_pr=False, false_alarm_rate=200.0), cams, dets, uv_pred, S, pd)
+    hi = _run(Associator(PAPER, use_pr=False, false_alarm_rate=200.0), cams, dets, uv_pred, S, pd)
     pd[0, 0] = 1e-3
-    lo = _run(Associator(use_pr=False, false_alarm_rate=200.0), cams, dets, uv_pred, S, pd)
-    rare = _run(Associator(use_pr=False, false_alarm_rate=1.0), cams, dets, uv_pred, S, pd)
+    lo = _run(Associator(PAPER, use_pr=False, false_alarm_rate=200.0), cams, dets, uv_pred, S, pd)
+    rare = _run(Associator(PAPER, use_pr=False, false_alarm_rate=1.0), cams, dets, uv_pred, S, pd)
     assert hi[0].assign[0, 0] == 0 and lo[0].assign[0, 0] == -1
     assert rare[0].assign[0, 0] == 0  # with rare clutter even an unlikely detection is the marker
 
@@ -293,11 +296,11 @@ def test_dense_clutter_camera_and_single_camera():
     clutter = rng.uniform([0, 0], SIZE, size=(10000, 2))
     far = np.min(np.linalg.norm(clutter[:, None] - dets[1][None], axis=-1), axis=1) > 15.0
     dets[1] = np.concatenate([dets[1], clutter[far]])           # true detections keep their index
-    assoc = Associator(false_alarm_rate=10000.0)
+    assoc = Associator(PAPER, false_alarm_rate=10000.0)
     hyps = _run(assoc, cams, dets, uv_pred, S)
     assert np.array_equal(hyps[0].assign, truth)
-    one = Associator().associate(uv_pred[:1], S[:1], None, np.ones((1, 8), bool), dets[:1], cams[:1],
-                                 np.array([SIZE]))
+    one = Associator(PAPER).associate(uv_pred[:1], S[:1], None, np.ones((1, 8), bool), dets[:1],
+                                      cams[:1], np.array([SIZE]))
     assert np.array_equal(one[0].assign, truth[:1])
 
 
@@ -306,8 +309,8 @@ def test_n_best_lists_are_prefixes(n_best):
     rng = np.random.default_rng(12)
     cams = _rig()
     dets, truth, uv_pred, S = _scene(rng, cams, _body(rng), miss_p=0.1, fa_rate=3.0, pred_sigma=0.01)
-    ref = _run(Associator(n_best=60), cams, dets, uv_pred, S)
-    got = _run(Associator(n_best=n_best), cams, dets, uv_pred, S)
+    ref = _run(Associator(PAPER, n_best=60), cams, dets, uv_pred, S)
+    got = _run(Associator(PAPER, n_best=n_best), cams, dets, uv_pred, S)
     assert len(got) == min(n_best, len(ref))
     np.testing.assert_allclose([h.log_score for h in got], [h.log_score for h in ref[:len(got)]])
     assert np.array_equal(got[0].assign, ref[0].assign)
@@ -328,9 +331,9 @@ def test_fast_path_equals_general_path(distort):
         pd = rng.uniform(0.3, 0.99, size=uv_pred.shape[:2])
         for n_best in (1, 3, 5, 12):
             kw = dict(n_best=n_best, use_pr=trial % 4 != 3)
-            fast = Associator(**kw)
+            fast = Associator(PAPER, **kw)
             got = _run(fast, cams, dets, uv_pred, S, pd)
-            ref = _run(Associator(fast=False, **kw), cams, dets, uv_pred, S, pd)
+            ref = _run(Associator(PAPER, fast=False, **kw), cams, dets, uv_pred, S, pd)
             on_fast = fast.last_timings["merge"] == 0.0
             fast_frames += on_fast and fast.last_timings["n_coupled"] == 0
             coupled_frames += on_fast and fast.last_timings["n_coupled"] > 0

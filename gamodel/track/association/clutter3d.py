@@ -1,7 +1,7 @@
 """Unmodelled 3D points ("real clutter") in the association's likelihood.
 
 The paper scores every detection not given to a marker as an independent false alarm of
-density ``lambda_m`` per camera (gamodel.track.association.associator). Real recordings also carry markers
+density ``lambda_m`` per camera (gamodel.track.association.costs). Real recordings also carry markers
 the model does not track (clusters, extra anatomical markers, a second person): each is one 3D
 point, seen consistently in several cameras. Against independent 2-D false alarms, a marker
 that takes such a point's K views gains ``-K ln lambda`` (about 14 nats per view for a
@@ -91,36 +91,27 @@ def _chi2_limit(k: np.ndarray) -> np.ndarray:
     return _CHI2[top][k]
 
 
-def table_terms(tup, ok, pr, views, sel, pd_fa, pairs, dig, J, assoc) -> np.ndarray:
-    """The term (len(sel), T) of the table rows ``sel`` of Associator._tables: tup (len(sel),
-    T, M) their tuples; ok (n, T) the entries of every row that P_R scored, pr = (ln P_R,
-    scale) for them; views (n, T, M); pd_fa = (P_D (M, len(sel)), ln lambda (M,)); pairs the
-    frame's gated (cam, cols, rows); dig (M, T) the option digits; assoc its settings."""
+def table_terms(tup, pr, pd_fa, shared, dig, rho_sigma) -> np.ndarray:
+    """The term (n, T) of per-marker tuple tables: tup (n, T, M) their detection tuples; pr =
+    (ok, ln P_R, scale), each (n, T), the entries P_R scored and their scores; pd_fa = (P_D
+    (M, n), ln lambda (M,)); shared (M, Q) bool detections two or more markers gate; dig (M, T)
+    the option digits; rho_sigma = (ln rho, P_R's sigma px)."""
+    ok, log_pr, scale = pr
+    J = int(dig.max(initial=0)) + 1
     terms = tuple_log_terms(option_terms(*pd_fa, J), dig)
-    pos = np.full(ok.shape, -1)
-    pos[ok] = np.arange(int(ok.sum()))
-    at = pos[sel]
-    have = at >= 0
-    o = np.zeros(at.shape)
-    o[have] = opportunity(np.log(assoc.clutter_density), assoc.pr_sigma_px, pr[0][at[have]],
-                          pr[1][at[have]], views[sel].sum(axis=2)[have], terms[have])
-    o[shared_tuples(tup, *pairs, tup.shape[2])] = 0.0
+    o = np.zeros(ok.shape)
+    o[ok] = opportunity(*rho_sigma, log_pr[ok], scale[ok], (tup >= 0).sum(axis=2)[ok], terms[ok])
+    o[shared_tuples(tup, shared)] = 0.0
     return point_terms(o, dig, J)
 
 
-def shared_tuples(tup: np.ndarray, cam: np.ndarray, cols: np.ndarray, rows: np.ndarray,
-                  M: int) -> np.ndarray:
+def shared_tuples(tup: np.ndarray, shared: np.ndarray) -> np.ndarray:
     """(n, T) bool: the tuple tup (n, T, M) (detection index per camera, -1 none) uses a
-    detection that two or more markers gate (gated pairs cam, rows (markers), cols (P,)).
-    Such a point is more likely another marker's than unmodelled: it is no candidate."""
-    Q = int(cols.max(initial=-1)) + 2
-    key = np.unique(cam * Q * 10 ** 6 + cols * 10 ** 6 + rows)  # distinct (camera, det, marker)
-    cd = key // 10 ** 6
-    uniq, count = np.unique(cd, return_counts=True)
-    sh = np.zeros(M * Q, dtype=bool)
-    sh[uniq[count > 1]] = True
-    idx = np.arange(M) * Q + np.where(tup >= 0, tup, Q - 1)
-    return sh[idx].any(axis=-1)
+    detection that two or more markers gate (shared (M, Q) bool). Such a point is more likely
+    another marker's than unmodelled: it is no candidate."""
+    M = shared.shape[0]
+    pad = np.concatenate([shared, np.zeros((M, 1), dtype=bool)], axis=1)  # column -1: no view
+    return pad[np.arange(M), tup].any(axis=-1)
 
 
 def point_terms(o: np.ndarray, dig: np.ndarray, J: int) -> np.ndarray:

@@ -5,10 +5,12 @@ Re-exported by :mod:`gamodel.track.association.associator` (``NearestNeighbourAs
 
 from __future__ import annotations
 
+import dataclasses
 import time
 
 import numpy as np
 
+from gamodel.track.association.config import AssociationConfig
 from gamodel.track.association.gating import gate_frame
 from gamodel.track.association.hypotheses import JointHypothesis
 
@@ -19,12 +21,14 @@ class NearestNeighbourAssociator:
     """Baseline: per camera, greedy nearest neighbour inside the gate (no Murty, no P_R).
 
     Pairs are taken in increasing Mahalanobis distance, each marker and detection once.
-    Same constructor keywords and ``associate`` signature as :class:`Associator`; returns one
-    hypothesis with prob 1 and log_score ``-sum d1^2 / 2``.
+    Constructed as :class:`Associator` (``config``, field overrides); of the settings only
+    ``gate_prob`` applies. Same ``associate`` signature; returns one hypothesis with prob 1 and
+    log_score ``-sum d1^2 / 2``.
     """
 
-    def __init__(self, gate_prob: float = 0.9999, **_ignored):
-        self.gate_prob = gate_prob
+    def __init__(self, config: AssociationConfig | None = None, **changes):
+        self.config = dataclasses.replace(config or AssociationConfig(), **changes)
+        self.gate_prob = self.config.gate_prob
         self.last_timings: dict = {}
 
     def associate(self, uv_pred, S, pd, valid, detections, cams_packed, image_sizes):

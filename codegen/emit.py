@@ -16,14 +16,14 @@ from pathlib import Path
 
 import jinja2
 
-from codegen import derive, printers
+from codegen import derive, measure, printers, projection
 from gamodel.kinematics import chain
 from gamodel.errors import ModelError
 from gamodel.kinematics.spec import Model
 
-GENERATOR_VERSION = "0.1.0"
+GENERATOR_VERSION = "0.2.0"
 CHUNK_NODES = 1500  # expression-DAG nodes per emitted function (keeps gcc -O2 fast on big models)
-PROJECTION_OPS = 121  # arithmetic operations of project() with its Jacobian in module.c.j2 (counted by hand)
+PROJECTION_FILE = "projection_kernels.py"  # the Python projection kernels (gamodel/vision/ by default)
 KINDS = ("markers", "markers_jacobian", "params_jacobian", "joints")
 _ENV = jinja2.Environment(loader=jinja2.FileSystemLoader(str(Path(__file__).parent / "templates")),
                           keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True,
@@ -94,14 +94,15 @@ def _groups(d: derive.Derivation) -> list:
 
 # ---------------------------------------------------------------------------- rendering
 
-def render_kernel(k: derive.Kernel, lang: str) -> dict:
-    """Printed lines of one kernel: trig, temporaries, outputs; plus its operation count."""
+def render_kernel(k: derive.Kernel, lang: str, out: str = "out") -> dict:
+    """One kernel's body as printed statements (trig, temporaries, writes into ``out``) and the
+    number of operations printed (a cos or sin counts one)."""
     pr = printers.Printer(lang)
-    temps = [(name, pr(e)) for name, e in k.temps]
-    outs = [(i, pr(e)) for i, e in k.outs]
-    trig_ops = 2 * len(k.trig)
-    return {"name": k.name, "trig": k.trig, "temps": temps, "outs": outs, "zeros": k.zeros,
-            "ops": pr.ops + trig_ops}
+    decl, end = ("const double ", ";") if lang == "c" else ("", "")
+    lines = [f"{decl}{f}{i} = {fn}(q[{i}]){end}" for i in k.trig for f, fn in (("c", "cos"), ("s", "sin"))]
+    lines += [f"{decl}{name} = {pr(e)}{end}" for name, e in k.temps]
+    lines += [f"{out}[{i}] = {pr(e)}{end}" for i, e in k.outs]
+    return {"name": k.name, "lines": lines, "zeros": k.zeros, "ops": pr.ops + 2 * len(k.trig)}
 
 
 def context(model: Model, plan: Plan, lang: str, regen: str) -> dict:
@@ -160,30 +161,26 @@ def emit(model: Model, backends=("python", "c"), regen: str | None = None, plan:
     regen = regen or f"gamodel generate {Path(model.source).name}"
     files = {f"{stem}.py": _ENV.get_template("module.py.j2").render(context(model, plan, "py", regen))}
     if "c" in backends:
-        ctx = context(model, plan, "c", regen)
-        ctx["chains"] = _marker_chains(plan.deriv)
-        ctx["proj_ops"] = PROJECTION_OPS
-        ctx["measure_ops"] = [measure_ops(ctx, k) for k in (1, 2, 3)]
-        files[f"{stem}.c"] = _ENV.get_template("module.c.j2").render(ctx)
+        files[f"{stem}.c"] = _ENV.get_template("module.c.j2").render(c_context(model, plan, regen))
     return files
 
 
-def _marker_chains(d: derive.Derivation) -> list:
-    """Per marker and state column j: [(row a, dq is exactly 1)] over the structurally non-zero dX_a/dq_j."""
-    n = d.n_state
-    out = []
-    for k in range(len(d.markers) // 3):
-        cols = []
-        for j in range(n):
-            entries = [(a, d.dq[(3 * k + a) * n + j]) for a in range(3)]
-            cols.append([(a, e == 1) for a, e in entries if e != 0])
-        out.append(cols)
-    return out
+def c_context(model: Model, plan: Plan, regen: str) -> dict:
+    """Template variables of the C module: the kernels, the projection and chain-rule kernels, op counts."""
+    ctx = context(model, plan, "c", regen)
+    ctx["projection"] = [render_kernel(k, "c") for k in measure.projection_kernels()]
+    ctx["chains"] = [render_kernel(k, "c", "H") for k in measure.chain_kernels(plan.deriv)]
+    ctx["proj_ops"] = ctx["projection"][1]["ops"]
+    chain_ops = [k["ops"] for k in ctx["chains"]]
+    ctx["measure_ops"] = [measure.measure_ops(ctx["ops"]["markers_jacobian"], ctx["proj_ops"], chain_ops,
+                                              len(model.markers), n_cam) for n_cam in (1, 2, 3)]
+    return ctx
 
 
-def measure_ops(ctx: dict, n_cam: int) -> int:
-    """Arithmetic operations of gam_measure_all for ``n_cam`` cameras: kernel + projection + chain rule."""
-    chain_ops = sum(2 * (sum(1 for _, one in col if not one) + max(len(col) - 1, 0))
-                    for cols in ctx["chains"] for col in cols)
-    per_cam = PROJECTION_OPS * len(ctx["chains"]) + chain_ops
-    return ctx["ops"]["markers_jacobian"] + n_cam * per_cam
+def emit_projection(regen: str = "gamodel generate") -> dict:
+    """{PROJECTION_FILE: text}: the projection kernels as Python, run by gamodel.vision.projection."""
+    sha = projection.source_sha256()
+    ctx = {"kernels": [render_kernel(k, "py") for k in measure.projection_kernels()],
+           "sha": printers.comment(sha), "sha_literal": printers.py_string(sha),
+           "version": GENERATOR_VERSION, "regen": printers.comment(regen), "n_packed": projection.N_PACKED}
+    return {PROJECTION_FILE: _ENV.get_template("projection.py.j2").render(ctx)}

@@ -1,7 +1,8 @@
 """Python and C printers for symengine expressions, with arithmetic operation counts.
 
-Only generator-made symbols are ever printed as code (``q<k>`` -> ``q[k]``, ``p<j>`` -> ``p[j]``,
-``c<k>``/``s<k>``/``t<k>`` as locals). Names that come from a YAML file are data: they only ever
+Only generator-made symbols are ever printed as code: array entries (``q<k>`` -> ``q[k]``, likewise
+``p``, the projection's ``X`` and ``cam``, the chain rule's ``D`` and ``J``) and the locals
+``c<k>``/``s<k>``/``t<k>``. Names that come from a YAML file are data: they only ever
 appear through :func:`py_string`, :func:`c_string` (escaped string literals) or
 :func:`comment` (escaped comment text), so any name yields valid, harmless code.
 
@@ -15,6 +16,8 @@ import math
 import re
 
 ATOM, MUL, ADD = 3, 2, 1
+_ARRAY = re.compile(r"(q|p|X|cam|D|J)([0-9]+)")
+_LOCAL = re.compile(r"[cst][0-9]+")
 _SAFE_COMMENT = re.compile(r"[A-Za-z0-9_.,:;=+()\[\] -]")
 
 
@@ -59,9 +62,10 @@ class Printer:
         return text if self.lang == "py" or any(ch in text for ch in ".en") else text + ".0"
 
     def symbol(self, name: str) -> str:
-        if name[0] in "qp" and name[1:].isdigit():
-            return f"{name[0]}[{name[1:]}]"
-        if name[0] in "cst" and name[1:].isdigit():
+        array = _ARRAY.fullmatch(name)
+        if array:
+            return f"{array[1]}[{array[2]}]"
+        if _LOCAL.fullmatch(name):
             return name
         raise ValueError(f"unexpected symbol {name!r} in generated expression")
 

@@ -1,6 +1,6 @@
 # Generated measurement model full_body -- generated, do not edit.
 # Source: full_body (sha256 8caadba852d9d06fb6c571a2698110fd11703bd167e06b5e2d5063e7eaaaa20c)
-# Generator: gamodel codegen 0.1.0
+# Generator: gamodel codegen 0.2.0
 # Regenerate with: gamodel generate full_body
 # Operation counts (Python kernels, after cse): markers 2729, markers_jacobian 14475, params_jacobian 2334, joints 919
 """Generated measurement model: marker positions, joints, Jacobians and the measurement function H.
@@ -19,7 +19,7 @@ _INF = float("inf")
 
 MODEL_NAME = 'full_body'
 SOURCE_SHA256 = '8caadba852d9d06fb6c571a2698110fd11703bd167e06b5e2d5063e7eaaaa20c'
-GENERATOR_VERSION = "0.1.0"
+GENERATOR_VERSION = "0.2.0"
 STATE_NAMES = ('a_x', 'a_y', 'a_z', 'l_hip_x', 'l_hip_z', 'l_thigh_y', 'l_thigh_x', 'l_thigh_z', 'l_shank_angle', 'l_foot_angle', 'r_hip_x', 'r_hip_z', 'r_thigh_y', 'r_thigh_x', 'r_thigh_z', 'r_shank_angle', 'r_foot_angle', 'lumbar_y', 'lumbar_x', 'lumbar_z', 'thorax_y', 'thorax_x', 'thorax_z', 'neck_y', 'neck_x', 'head_y', 'head_x', 'head_z', 'l_clavicle_x', 'l_clavicle_z', 'l_upper_arm_y', 'l_upper_arm_x', 'l_upper_arm_z', 'l_forearm_angle', 'l_hand_z', 'l_hand_y', 'l_hand_x', 'r_clavicle_x', 'r_clavicle_z', 'r_upper_arm_y', 'r_upper_arm_x', 'r_upper_arm_z', 'r_forearm_angle', 'r_hand_z', 'r_hand_y', 'r_hand_x', )
 PARAM_NAMES = ('l_hip.length', 'l_thigh.length', 'l_shank.length', 'l_foot.length', 'r_hip.length', 'r_thigh.length', 'r_shank.length', 'r_foot.length', 'lumbar.length', 'thorax.length', 'neck.length', 'head.length', 'l_clavicle.length', 'l_upper_arm.length', 'l_forearm.length', 'l_hand.length', 'r_clavicle.length', 'r_upper_arm.length', 'r_forearm.length', 'r_hand.length', )
 DEFAULT_PARAMS = _np.array([0.09, 0.45, 0.43, 0.17, 0.09, 0.45, 0.43, 0.17, 0.22, 0.26, 0.1, 0.18, 0.18, 0.3, 0.26, 0.09, 0.18, 0.3, 0.26, 0.09], dtype=float)

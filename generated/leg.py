@@ -1,6 +1,6 @@
 # Generated measurement model leg -- generated, do not edit.
 # Source: leg (sha256 47b163f9a0934cfd41bca6d525f2740bc57bf15a53293646328047e2433ffd2c)
-# Generator: gamodel codegen 0.1.0
+# Generator: gamodel codegen 0.2.0
 # Regenerate with: gamodel generate leg
 # Operation counts (Python kernels, after cse): markers 146, markers_jacobian 680, params_jacobian 130, joints 146
 """Generated measurement model: marker positions, joints, Jacobians and the measurement function H.
@@ -19,7 +19,7 @@ _INF = float("inf")
 
 MODEL_NAME = 'leg'
 SOURCE_SHA256 = '47b163f9a0934cfd41bca6d525f2740bc57bf15a53293646328047e2433ffd2c'
-GENERATOR_VERSION = "0.1.0"
+GENERATOR_VERSION = "0.2.0"
 STATE_NAMES = ('a_x', 'a_y', 'a_z', 'l_hip_x', 'l_hip_z', 'l_thigh_y', 'l_thigh_x', 'l_thigh_z', 'l_shank_angle', 'l_foot_angle', )
 PARAM_NAMES = ('l_hip.length', 'l_thigh.length', 'l_shank.length', 'l_foot.length', )
 DEFAULT_PARAMS = _np.array([0.09, 0.45, 0.43, 0.17], dtype=float)

@@ -1,6 +1,6 @@
 # Generated measurement model two_arms -- generated, do not edit.
 # Source: two_arms (sha256 323fe386d848b8b83ae813fc0c4f1af22bc27778deafeeff9f96f58fa4e64591)
-# Generator: gamodel codegen 0.1.0
+# Generator: gamodel codegen 0.2.0
 # Regenerate with: gamodel generate two_arms
 # Operation counts (Python kernels, after cse): markers 392, markers_jacobian 1699, params_jacobian 358, joints 334
 """Generated measurement model: marker positions, joints, Jacobians and the measurement function H.
@@ -19,7 +19,7 @@ _INF = float("inf")
 
 MODEL_NAME = 'two_arms'
 SOURCE_SHA256 = '323fe386d848b8b83ae813fc0c4f1af22bc27778deafeeff9f96f58fa4e64591'
-GENERATOR_VERSION = "0.1.0"
+GENERATOR_VERSION = "0.2.0"
 STATE_NAMES = ('a_x', 'a_y', 'a_z', 'l_shoulder_x', 'l_shoulder_z', 'l_upper_arm_y', 'l_upper_arm_x', 'l_upper_arm_z', 'l_forearm_angle', 'l_hand_z', 'l_hand_y', 'l_hand_x', 'r_shoulder_x', 'r_shoulder_z', 'r_upper_arm_y', 'r_upper_arm_x', 'r_upper_arm_z', 'r_forearm_angle', 'r_hand_z', 'r_hand_y', 'r_hand_x', )
 PARAM_NAMES = ('l_shoulder.length', 'l_upper_arm.length', 'l_forearm.length', 'l_hand.length', 'r_shoulder.length', 'r_upper_arm.length', 'r_forearm.length', 'r_hand.length', )
 DEFAULT_PARAMS = _np.array([0.18, 0.3, 0.26, 0.09, 0.18, 0.3, 0.26, 0.09], dtype=float)

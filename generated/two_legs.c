@@ -1,10 +1,10 @@
 /* Generated measurement model two_legs -- generated, do not edit.
  * Source: two_legs (sha256 74ebde200df4748fb17f6ec1bc5413d0df76746ed49cda5789d047ee3f495776)
- * Generator: gamodel codegen 0.1.0
+ * Generator: gamodel codegen 0.2.0
  * Regenerate with: gamodel generate two_legs
  * Operation counts (C kernels, after cse): markers 350, markers_jacobian 1586, params_jacobian 312, joints 292
- * Measurement (gam_measure_all, 1 / 2 / 3 cameras): 2926 / 4266 / 5606 operations
- * (markers_jacobian + 121 per projection with its Jacobian + the chain rule per marker).
+ * Measurement (gam_measure_all, 1 / 2 / 3 cameras): 3030 / 4474 / 5918 operations
+ * (markers_jacobian + 134 per projection with its Jacobian + the chain rule per marker).
  *
  * Layouts (row-major, per state): markers (N_MARKER, 3); markers_jacobian: positions (N_MARKER, 3)
  * then d/dq (N_MARKER, 3, N_STATE); params_jacobian (N_MARKER, 3, N_PARAM); joints (N_SEGMENT + 1, 3).
@@ -1345,211 +1345,259 @@ void gam_sizes(int *out)
     out[3] = NJ / 3 - 1;
 }
 
-/* OpenCV pinhole + radial-tangential distortion (as cv2.projectPoints, skew ignored).
- * X (3,) world metres -> uv (2,) pixels; D (2, 3) = d uv / d X when D is not NULL. */
-static void project(const double *restrict cam, const double *restrict X, double *restrict uv,
-                    double *restrict D)
+/* OpenCV pinhole + radial-tangential distortion (as cv2.projectPoints, skew ignored), printed
+ * from codegen.projection. cam: packed row (21,); X (3,) world metres; out: u, v pixels, then for
+ * project_jacobian d(u, v)/dX (2, 3) row-major. */
+/* 53 operations */
+static void project(const double *restrict cam, const double *restrict X, double *restrict out)
 {
-    const double fx = cam[0], fy = cam[1], cx = cam[2], cy = cam[3];
-    const double k1 = cam[4], k2 = cam[5], p1 = cam[6], p2 = cam[7], k3 = cam[8];
-    const double *R = cam + 9, *t = cam + 18;
-    const double xc = R[0] * X[0] + R[1] * X[1] + R[2] * X[2] + t[0];
-    const double yc = R[3] * X[0] + R[4] * X[1] + R[5] * X[2] + t[1];
-    const double zc = R[6] * X[0] + R[7] * X[1] + R[8] * X[2] + t[2];
-    const double iz = 1.0 / zc;
-    const double x = xc * iz, y = yc * iz;
-    const double xx = x * x, yy = y * y, xy = x * y;
-    const double r2 = xx + yy;
-    const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
-    const double tp1 = 2.0 * p1, tp2 = 2.0 * p2;
-    uv[0] = fx * (x * radial + tp1 * xy + p2 * (r2 + 2.0 * xx)) + cx;
-    uv[1] = fy * (y * radial + p1 * (r2 + 2.0 * yy) + tp2 * xy) + cy;
-    if (!D)
-        return;
-    const double w = 2.0 * (k1 + r2 * (2.0 * k2 + 3.0 * k3 * r2)); /* 2 d radial / d r2 */
-    const double a = radial + xx * w + tp1 * y + 3.0 * tp2 * x;
-    const double b = xy * w + tp1 * x + tp2 * y;
-    const double d = radial + yy * w + 3.0 * tp1 * y + tp2 * x;
-    const double fxi = fx * iz, fyi = fy * iz;
-    const double ua = fxi * a, ub = fxi * b, vb = fyi * b, vd = fyi * d;
-    const double uz = -(ua * x + ub * y), vz = -(vb * x + vd * y);
-    for (int j = 0; j < 3; ++j) {
-        D[j] = ua * R[j] + ub * R[3 + j] + uz * R[6 + j];
-        D[3 + j] = vb * R[j] + vd * R[3 + j] + vz * R[6 + j];
-    }
+    const double t0 = X[0]*cam[15] + X[1]*cam[16] + X[2]*cam[17] + cam[20];
+    const double t1 = 1.0/(t0*t0);
+    const double t2 = X[0]*cam[12] + X[1]*cam[13] + X[2]*cam[14] + cam[19];
+    const double t3 = t1*t2*t2;
+    const double t4 = X[0]*cam[9] + X[1]*cam[10] + X[2]*cam[11] + cam[18];
+    const double t5 = t1*t4*t4;
+    const double t6 = 2.0*t1*t2*t4;
+    const double t7 = t3 + t5;
+    const double t8 = (((cam[5] + cam[8]*t7)*t7 + cam[4])*t7 + 1.0)/t0;
+    out[0] = ((3.0*t5 + t3)*cam[7] + cam[6]*t6 + t4*t8)*cam[0] + cam[2];
+    out[1] = ((3.0*t3 + t5)*cam[6] + cam[7]*t6 + t2*t8)*cam[1] + cam[3];
 }
 
-/* Rows 2k, 2k + 1 of H for one marker: D (2, 3) times the marker's Jacobian J (3, NS), with its
- * structural zeros and ones resolved at generation time. */
+/* 134 operations */
+static void project_jacobian(const double *restrict cam, const double *restrict X, double *restrict out)
+{
+    const double t0 = X[0]*cam[15] + X[1]*cam[16] + X[2]*cam[17] + cam[20];
+    const double t1 = 1.0/(t0*t0);
+    const double t2 = X[0]*cam[12] + X[1]*cam[13] + X[2]*cam[14] + cam[19];
+    const double t3 = t1*t2*t2;
+    const double t4 = X[0]*cam[9] + X[1]*cam[10] + X[2]*cam[11] + cam[18];
+    const double t5 = t1*t4*t4;
+    const double t6 = cam[6]*t2;
+    const double t7 = t1*t4;
+    const double t8 = 2.0*t7;
+    const double t9 = 1.0/t0;
+    const double t10 = t3 + t5;
+    const double t11 = cam[8]*t10;
+    const double t12 = cam[5] + t11;
+    const double t13 = cam[4] + t10*t12;
+    const double t14 = 1.0 + t10*t13;
+    const double t15 = t14*t9;
+    const double t16 = t1*t2;
+    const double t17 = cam[12]*t9 - cam[15]*t16;
+    const double t18 = 2.0*t9;
+    const double t19 = t18*t2;
+    const double t20 = ((t11*t19 + t12*t19)*t10 + t13*t19)*t9;
+    const double t21 = t18*t4;
+    const double t22 = cam[6]*t21 + cam[7]*t19;
+    const double t23 = (t20*t4 + t22)*cam[0];
+    const double t24 = cam[9]*t9 - cam[15]*t7;
+    const double t25 = 6.0*t9;
+    const double t26 = ((t11*t21 + t12*t21)*t10 + t13*t21)*t9;
+    const double t27 = (cam[6]*t19 + cam[7]*t25*t4 + t14 + t26*t4)*cam[0];
+    const double t28 = cam[13]*t9 - cam[16]*t16;
+    const double t29 = cam[10]*t9 - cam[16]*t7;
+    const double t30 = cam[14]*t9 - cam[17]*t16;
+    const double t31 = cam[11]*t9 - cam[17]*t7;
+    const double t32 = (cam[7]*t21 + t14 + t2*t20 + t25*t6)*cam[1];
+    const double t33 = (t2*t26 + t22)*cam[1];
+    out[0] = ((3.0*t5 + t3)*cam[7] + t15*t4 + t6*t8)*cam[0] + cam[2];
+    out[1] = ((3.0*t3 + t5)*cam[6] + cam[7]*t2*t8 + t15*t2)*cam[1] + cam[3];
+    out[2] = t17*t23 + t24*t27;
+    out[3] = t23*t28 + t27*t29;
+    out[4] = t23*t30 + t27*t31;
+    out[5] = t17*t32 + t24*t33;
+    out[6] = t28*t32 + t29*t33;
+    out[7] = t30*t32 + t31*t33;
+}
+
+/* Rows 2k, 2k + 1 of H for one marker: D (2, 3) times the marker's Jacobian J (3, NS), printed
+ * with the structural zeros and ones of J resolved at generation time. */
+/* 16 operations */
 static void chain_m0(const double *restrict D, const double *restrict J, double *restrict H)
 {
     memset(H, 0, 2 * NS * sizeof(double));
     H[0] = D[0];
-    H[17] = D[3];
     H[1] = D[1];
-    H[18] = D[4];
     H[2] = D[2];
+    H[3] = D[1]*J[20] + D[2]*J[37];
+    H[4] = D[0]*J[4] + D[1]*J[21] + D[2]*J[38];
+    H[17] = D[3];
+    H[18] = D[4];
     H[19] = D[5];
-    H[3] = D[1] * J[20] + D[2] * J[37];
-    H[20] = D[4] * J[20] + D[5] * J[37];
-    H[4] = D[0] * J[4] + D[1] * J[21] + D[2] * J[38];
-    H[21] = D[3] * J[4] + D[4] * J[21] + D[5] * J[38];
+    H[20] = D[4]*J[20] + D[5]*J[37];
+    H[21] = D[3]*J[4] + D[4]*J[21] + D[5]*J[38];
+    (void)D;
     (void)J;
 }
 
+/* 40 operations */
 static void chain_m1(const double *restrict D, const double *restrict J, double *restrict H)
 {
     memset(H, 0, 2 * NS * sizeof(double));
     H[0] = D[0];
-    H[17] = D[3];
     H[1] = D[1];
-    H[18] = D[4];
     H[2] = D[2];
+    H[3] = D[0]*J[3] + D[1]*J[20] + D[2]*J[37];
+    H[4] = D[0]*J[4] + D[1]*J[21] + D[2]*J[38];
+    H[5] = D[0]*J[5] + D[1]*J[22] + D[2]*J[39];
+    H[6] = D[0]*J[6] + D[1]*J[23] + D[2]*J[40];
+    H[17] = D[3];
+    H[18] = D[4];
     H[19] = D[5];
-    H[3] = D[0] * J[3] + D[1] * J[20] + D[2] * J[37];
-    H[20] = D[3] * J[3] + D[4] * J[20] + D[5] * J[37];
-    H[4] = D[0] * J[4] + D[1] * J[21] + D[2] * J[38];
-    H[21] = D[3] * J[4] + D[4] * J[21] + D[5] * J[38];
-    H[5] = D[0] * J[5] + D[1] * J[22] + D[2] * J[39];
-    H[22] = D[3] * J[5] + D[4] * J[22] + D[5] * J[39];
-    H[6] = D[0] * J[6] + D[1] * J[23] + D[2] * J[40];
-    H[23] = D[3] * J[6] + D[4] * J[23] + D[5] * J[40];
+    H[20] = D[3]*J[3] + D[4]*J[20] + D[5]*J[37];
+    H[21] = D[3]*J[4] + D[4]*J[21] + D[5]*J[38];
+    H[22] = D[3]*J[5] + D[4]*J[22] + D[5]*J[39];
+    H[23] = D[3]*J[6] + D[4]*J[23] + D[5]*J[40];
+    (void)D;
     (void)J;
 }
 
+/* 60 operations */
 static void chain_m2(const double *restrict D, const double *restrict J, double *restrict H)
 {
     memset(H, 0, 2 * NS * sizeof(double));
     H[0] = D[0];
-    H[17] = D[3];
     H[1] = D[1];
-    H[18] = D[4];
     H[2] = D[2];
+    H[3] = D[0]*J[3] + D[1]*J[20] + D[2]*J[37];
+    H[4] = D[0]*J[4] + D[1]*J[21] + D[2]*J[38];
+    H[5] = D[0]*J[5] + D[1]*J[22] + D[2]*J[39];
+    H[6] = D[0]*J[6] + D[1]*J[23] + D[2]*J[40];
+    H[7] = D[0]*J[7] + D[1]*J[24] + D[2]*J[41];
+    H[8] = D[0]*J[8] + D[1]*J[25] + D[2]*J[42];
+    H[17] = D[3];
+    H[18] = D[4];
     H[19] = D[5];
-    H[3] = D[0] * J[3] + D[1] * J[20] + D[2] * J[37];
-    H[20] = D[3] * J[3] + D[4] * J[20] + D[5] * J[37];
-    H[4] = D[0] * J[4] + D[1] * J[21] + D[2] * J[38];
-    H[21] = D[3] * J[4] + D[4] * J[21] + D[5] * J[38];
-    H[5] = D[0] * J[5] + D[1] * J[22] + D[2] * J[39];
-    H[22] = D[3] * J[5] + D[4] * J[22] + D[5] * J[39];
-    H[6] = D[0] * J[6] + D[1] * J[23] + D[2] * J[40];
-    H[23] = D[3] * J[6] + D[4] * J[23] + D[5] * J[40];
-    H[7] = D[0] * J[7] + D[1] * J[24] + D[2] * J[41];
-    H[24] = D[3] * J[7] + D[4] * J[24] + D[5] * J[41];
-    H[8] = D[0] * J[8] + D[1] * J[25] + D[2] * J[42];
-    H[25] = D[3] * J[8] + D[4] * J[25] + D[5] * J[42];
+    H[20] = D[3]*J[3] + D[4]*J[20] + D[5]*J[37];
+    H[21] = D[3]*J[4] + D[4]*J[21] + D[5]*J[38];
+    H[22] = D[3]*J[5] + D[4]*J[22] + D[5]*J[39];
+    H[23] = D[3]*J[6] + D[4]*J[23] + D[5]*J[40];
+    H[24] = D[3]*J[7] + D[4]*J[24] + D[5]*J[41];
+    H[25] = D[3]*J[8] + D[4]*J[25] + D[5]*J[42];
+    (void)D;
     (void)J;
 }
 
+/* 70 operations */
 static void chain_m3(const double *restrict D, const double *restrict J, double *restrict H)
 {
     memset(H, 0, 2 * NS * sizeof(double));
     H[0] = D[0];
-    H[17] = D[3];
     H[1] = D[1];
-    H[18] = D[4];
     H[2] = D[2];
+    H[3] = D[0]*J[3] + D[1]*J[20] + D[2]*J[37];
+    H[4] = D[0]*J[4] + D[1]*J[21] + D[2]*J[38];
+    H[5] = D[0]*J[5] + D[1]*J[22] + D[2]*J[39];
+    H[6] = D[0]*J[6] + D[1]*J[23] + D[2]*J[40];
+    H[7] = D[0]*J[7] + D[1]*J[24] + D[2]*J[41];
+    H[8] = D[0]*J[8] + D[1]*J[25] + D[2]*J[42];
+    H[9] = D[0]*J[9] + D[1]*J[26] + D[2]*J[43];
+    H[17] = D[3];
+    H[18] = D[4];
     H[19] = D[5];
-    H[3] = D[0] * J[3] + D[1] * J[20] + D[2] * J[37];
-    H[20] = D[3] * J[3] + D[4] * J[20] + D[5] * J[37];
-    H[4] = D[0] * J[4] + D[1] * J[21] + D[2] * J[38];
-    H[21] = D[3] * J[4] + D[4] * J[21] + D[5] * J[38];
-    H[5] = D[0] * J[5] + D[1] * J[22] + D[2] * J[39];
-    H[22] = D[3] * J[5] + D[4] * J[22] + D[5] * J[39];
-    H[6] = D[0] * J[6] + D[1] * J[23] + D[2] * J[40];
-    H[23] = D[3] * J[6] + D[4] * J[23] + D[5] * J[40];
-    H[7] = D[0] * J[7] + D[1] * J[24] + D[2] * J[41];
-    H[24] = D[3] * J[7] + D[4] * J[24] + D[5] * J[41];
-    H[8] = D[0] * J[8] + D[1] * J[25] + D[2] * J[42];
-    H[25] = D[3] * J[8] + D[4] * J[25] + D[5] * J[42];
-    H[9] = D[0] * J[9] + D[1] * J[26] + D[2] * J[43];
-    H[26] = D[3] * J[9] + D[4] * J[26] + D[5] * J[43];
+    H[20] = D[3]*J[3] + D[4]*J[20] + D[5]*J[37];
+    H[21] = D[3]*J[4] + D[4]*J[21] + D[5]*J[38];
+    H[22] = D[3]*J[5] + D[4]*J[22] + D[5]*J[39];
+    H[23] = D[3]*J[6] + D[4]*J[23] + D[5]*J[40];
+    H[24] = D[3]*J[7] + D[4]*J[24] + D[5]*J[41];
+    H[25] = D[3]*J[8] + D[4]*J[25] + D[5]*J[42];
+    H[26] = D[3]*J[9] + D[4]*J[26] + D[5]*J[43];
+    (void)D;
     (void)J;
 }
 
+/* 16 operations */
 static void chain_m4(const double *restrict D, const double *restrict J, double *restrict H)
 {
     memset(H, 0, 2 * NS * sizeof(double));
     H[0] = D[0];
-    H[17] = D[3];
     H[1] = D[1];
-    H[18] = D[4];
     H[2] = D[2];
+    H[10] = D[1]*J[27] + D[2]*J[44];
+    H[11] = D[0]*J[11] + D[1]*J[28] + D[2]*J[45];
+    H[17] = D[3];
+    H[18] = D[4];
     H[19] = D[5];
-    H[10] = D[1] * J[27] + D[2] * J[44];
-    H[27] = D[4] * J[27] + D[5] * J[44];
-    H[11] = D[0] * J[11] + D[1] * J[28] + D[2] * J[45];
-    H[28] = D[3] * J[11] + D[4] * J[28] + D[5] * J[45];
+    H[27] = D[4]*J[27] + D[5]*J[44];
+    H[28] = D[3]*J[11] + D[4]*J[28] + D[5]*J[45];
+    (void)D;
     (void)J;
 }
 
+/* 40 operations */
 static void chain_m5(const double *restrict D, const double *restrict J, double *restrict H)
 {
     memset(H, 0, 2 * NS * sizeof(double));
     H[0] = D[0];
-    H[17] = D[3];
     H[1] = D[1];
-    H[18] = D[4];
     H[2] = D[2];
+    H[10] = D[0]*J[10] + D[1]*J[27] + D[2]*J[44];
+    H[11] = D[0]*J[11] + D[1]*J[28] + D[2]*J[45];
+    H[12] = D[0]*J[12] + D[1]*J[29] + D[2]*J[46];
+    H[13] = D[0]*J[13] + D[1]*J[30] + D[2]*J[47];
+    H[17] = D[3];
+    H[18] = D[4];
     H[19] = D[5];
-    H[10] = D[0] * J[10] + D[1] * J[27] + D[2] * J[44];
-    H[27] = D[3] * J[10] + D[4] * J[27] + D[5] * J[44];
-    H[11] = D[0] * J[11] + D[1] * J[28] + D[2] * J[45];
-    H[28] = D[3] * J[11] + D[4] * J[28] + D[5] * J[45];
-    H[12] = D[0] * J[12] + D[1] * J[29] + D[2] * J[46];
-    H[29] = D[3] * J[12] + D[4] * J[29] + D[5] * J[46];
-    H[13] = D[0] * J[13] + D[1] * J[30] + D[2] * J[47];
-    H[30] = D[3] * J[13] + D[4] * J[30] + D[5] * J[47];
+    H[27] = D[3]*J[10] + D[4]*J[27] + D[5]*J[44];
+    H[28] = D[3]*J[11] + D[4]*J[28] + D[5]*J[45];
+    H[29] = D[3]*J[12] + D[4]*J[29] + D[5]*J[46];
+    H[30] = D[3]*J[13] + D[4]*J[30] + D[5]*J[47];
+    (void)D;
     (void)J;
 }
 
+/* 60 operations */
 static void chain_m6(const double *restrict D, const double *restrict J, double *restrict H)
 {
     memset(H, 0, 2 * NS * sizeof(double));
     H[0] = D[0];
-    H[17] = D[3];
     H[1] = D[1];
-    H[18] = D[4];
     H[2] = D[2];
+    H[10] = D[0]*J[10] + D[1]*J[27] + D[2]*J[44];
+    H[11] = D[0]*J[11] + D[1]*J[28] + D[2]*J[45];
+    H[12] = D[0]*J[12] + D[1]*J[29] + D[2]*J[46];
+    H[13] = D[0]*J[13] + D[1]*J[30] + D[2]*J[47];
+    H[14] = D[0]*J[14] + D[1]*J[31] + D[2]*J[48];
+    H[15] = D[0]*J[15] + D[1]*J[32] + D[2]*J[49];
+    H[17] = D[3];
+    H[18] = D[4];
     H[19] = D[5];
-    H[10] = D[0] * J[10] + D[1] * J[27] + D[2] * J[44];
-    H[27] = D[3] * J[10] + D[4] * J[27] + D[5] * J[44];
-    H[11] = D[0] * J[11] + D[1] * J[28] + D[2] * J[45];
-    H[28] = D[3] * J[11] + D[4] * J[28] + D[5] * J[45];
-    H[12] = D[0] * J[12] + D[1] * J[29] + D[2] * J[46];
-    H[29] = D[3] * J[12] + D[4] * J[29] + D[5] * J[46];
-    H[13] = D[0] * J[13] + D[1] * J[30] + D[2] * J[47];
-    H[30] = D[3] * J[13] + D[4] * J[30] + D[5] * J[47];
-    H[14] = D[0] * J[14] + D[1] * J[31] + D[2] * J[48];
-    H[31] = D[3] * J[14] + D[4] * J[31] + D[5] * J[48];
-    H[15] = D[0] * J[15] + D[1] * J[32] + D[2] * J[49];
-    H[32] = D[3] * J[15] + D[4] * J[32] + D[5] * J[49];
+    H[27] = D[3]*J[10] + D[4]*J[27] + D[5]*J[44];
+    H[28] = D[3]*J[11] + D[4]*J[28] + D[5]*J[45];
+    H[29] = D[3]*J[12] + D[4]*J[29] + D[5]*J[46];
+    H[30] = D[3]*J[13] + D[4]*J[30] + D[5]*J[47];
+    H[31] = D[3]*J[14] + D[4]*J[31] + D[5]*J[48];
+    H[32] = D[3]*J[15] + D[4]*J[32] + D[5]*J[49];
+    (void)D;
     (void)J;
 }
 
+/* 70 operations */
 static void chain_m7(const double *restrict D, const double *restrict J, double *restrict H)
 {
     memset(H, 0, 2 * NS * sizeof(double));
     H[0] = D[0];
-    H[17] = D[3];
     H[1] = D[1];
-    H[18] = D[4];
     H[2] = D[2];
+    H[10] = D[0]*J[10] + D[1]*J[27] + D[2]*J[44];
+    H[11] = D[0]*J[11] + D[1]*J[28] + D[2]*J[45];
+    H[12] = D[0]*J[12] + D[1]*J[29] + D[2]*J[46];
+    H[13] = D[0]*J[13] + D[1]*J[30] + D[2]*J[47];
+    H[14] = D[0]*J[14] + D[1]*J[31] + D[2]*J[48];
+    H[15] = D[0]*J[15] + D[1]*J[32] + D[2]*J[49];
+    H[16] = D[0]*J[16] + D[1]*J[33] + D[2]*J[50];
+    H[17] = D[3];
+    H[18] = D[4];
     H[19] = D[5];
-    H[10] = D[0] * J[10] + D[1] * J[27] + D[2] * J[44];
-    H[27] = D[3] * J[10] + D[4] * J[27] + D[5] * J[44];
-    H[11] = D[0] * J[11] + D[1] * J[28] + D[2] * J[45];
-    H[28] = D[3] * J[11] + D[4] * J[28] + D[5] * J[45];
-    H[12] = D[0] * J[12] + D[1] * J[29] + D[2] * J[46];
-    H[29] = D[3] * J[12] + D[4] * J[29] + D[5] * J[46];
-    H[13] = D[0] * J[13] + D[1] * J[30] + D[2] * J[47];
-    H[30] = D[3] * J[13] + D[4] * J[30] + D[5] * J[47];
-    H[14] = D[0] * J[14] + D[1] * J[31] + D[2] * J[48];
-    H[31] = D[3] * J[14] + D[4] * J[31] + D[5] * J[48];
-    H[15] = D[0] * J[15] + D[1] * J[32] + D[2] * J[49];
-    H[32] = D[3] * J[15] + D[4] * J[32] + D[5] * J[49];
-    H[16] = D[0] * J[16] + D[1] * J[33] + D[2] * J[50];
-    H[33] = D[3] * J[16] + D[4] * J[33] + D[5] * J[50];
+    H[27] = D[3]*J[10] + D[4]*J[27] + D[5]*J[44];
+    H[28] = D[3]*J[11] + D[4]*J[28] + D[5]*J[45];
+    H[29] = D[3]*J[12] + D[4]*J[29] + D[5]*J[46];
+    H[30] = D[3]*J[13] + D[4]*J[30] + D[5]*J[47];
+    H[31] = D[3]*J[14] + D[4]*J[31] + D[5]*J[48];
+    H[32] = D[3]*J[15] + D[4]*J[32] + D[5]*J[49];
+    H[33] = D[3]*J[16] + D[4]*J[33] + D[5]*J[50];
+    (void)D;
     (void)J;
 }
 
@@ -1558,9 +1606,11 @@ static const chain_fn chains[8] = { chain_m0, chain_m1, chain_m2, chain_m3, chai
 
 static void measure_pair(const double *mj, const double *cam, int m, double *y, double *H)
 {
-    double D[6];
-    project(cam, mj + 3 * m, y, D);
-    chains[m](D, mj + 3 * NM + 3 * m * NS, H);
+    double uvD[8]; /* u, v, then d(u, v)/dX (2, 3) */
+    project_jacobian(cam, mj + 3 * m, uvD);
+    y[0] = uvD[0];
+    y[1] = uvD[1];
+    chains[m](uvD + 2, mj + 3 * NM + 3 * m * NS, H);
 }
 
 /* y (2 npairs,), H (2 npairs, NS) for one state; pairs (npairs, 2) = (camera, marker). */
@@ -1594,7 +1644,7 @@ void gam_measure_batch(const double *Q, const double *p, const double *cams, con
         one_markers(Q + (long)i * NS, p, x);
         double *y = Y + 2L * i * npairs;
         for (int k = 0; k < npairs; ++k)
-            project(cams + 21 * pairs[2 * k], x + 3 * pairs[2 * k + 1], y + 2 * k, 0);
+            project(cams + 21 * pairs[2 * k], x + 3 * pairs[2 * k + 1], y + 2 * k);
     }
 }
 

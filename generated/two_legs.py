@@ -1,6 +1,6 @@
 # Generated measurement model two_legs -- generated, do not edit.
 # Source: two_legs (sha256 74ebde200df4748fb17f6ec1bc5413d0df76746ed49cda5789d047ee3f495776)
-# Generator: gamodel codegen 0.1.0
+# Generator: gamodel codegen 0.2.0
 # Regenerate with: gamodel generate two_legs
 # Operation counts (Python kernels, after cse): markers 350, markers_jacobian 1586, params_jacobian 312, joints 292
 """Generated measurement model: marker positions, joints, Jacobians and the measurement function H.
@@ -19,7 +19,7 @@ _INF = float("inf")
 
 MODEL_NAME = 'two_legs'
 SOURCE_SHA256 = '74ebde200df4748fb17f6ec1bc5413d0df76746ed49cda5789d047ee3f495776'
-GENERATOR_VERSION = "0.1.0"
+GENERATOR_VERSION = "0.2.0"
 STATE_NAMES = ('a_x', 'a_y', 'a_z', 'l_hip_x', 'l_hip_z', 'l_thigh_y', 'l_thigh_x', 'l_thigh_z', 'l_shank_angle', 'l_foot_angle', 'r_hip_x', 'r_hip_z', 'r_thigh_y', 'r_thigh_x', 'r_thigh_z', 'r_shank_angle', 'r_foot_angle', )
 PARAM_NAMES = ('l_hip.length', 'l_thigh.length', 'l_shank.length', 'l_foot.length', 'r_hip.length', 'r_thigh.length', 'r_shank.length', 'r_foot.length', )
 DEFAULT_PARAMS = _np.array([0.09, 0.45, 0.43, 0.17, 0.09, 0.45, 0.43, 0.17], dtype=float)

@@ -3,15 +3,21 @@
 A packed camera row (21,) is ``fx, fy, cx, cy, k1, k2, p1, p2, k3, R (9, row-major), t (3)``;
 ``X_c = R X + t`` maps world to camera coordinates (metres). Pixel coordinates follow OpenCV:
 origin at the centre of the top-left pixel, u right, v down. Skew is ignored, as
-``cv2.projectPoints`` does. Hand-written because OpenCV is a test-only dependency here and the
-tracker needs the derivative dp/dX, which cv2 only offers with respect to its own parameters.
+``cv2.projectPoints`` does. Not OpenCV because it is a test-only dependency here and the tracker
+needs the derivative dp/dX, which cv2 only offers with respect to its own parameters.
+
+The formula and its derivative are not written here: they are derived once in codegen.projection
+and printed into :mod:`.projection_kernels` (and into every generated C module), so the Python and
+C measurement functions compute the same thing.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-N_PACKED = 21
+from gamodel.vision import projection_kernels as _kernels
+
+N_PACKED = _kernels.N_PACKED
 
 
 def split(cam: np.ndarray):
@@ -26,21 +32,17 @@ def to_camera(X: np.ndarray, cam: np.ndarray) -> np.ndarray:
     return np.asarray(X, dtype=float) @ R.T + t
 
 
-def _distort(x, y, dist):
-    k1, k2, p1, p2, k3 = dist
-    r2 = x * x + y * y
-    radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3))
-    xd = x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x)
-    yd = y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y
-    return xd, yd
+def _run(kernel, n_out: int, X, cam) -> np.ndarray:
+    """One printed kernel on world points X (..., 3): its outputs stacked last, (..., n_out)."""
+    X = np.asarray(X, dtype=float)
+    out = np.empty(X.shape[:-1] + (n_out,))  # contiguous result; the kernel writes output k at [..., k]
+    kernel(tuple(np.moveaxis(X, -1, 0)), np.asarray(cam, dtype=float).tolist(), np.moveaxis(out, -1, 0))
+    return out
 
 
 def project(X: np.ndarray, cam: np.ndarray) -> np.ndarray:
     """Project world points X (..., 3) in metres to pixels (..., 2) through one packed camera."""
-    (fx, fy, cx, cy), dist, _, _ = split(cam)
-    Xc = to_camera(X, cam)
-    xd, yd = _distort(Xc[..., 0] / Xc[..., 2], Xc[..., 1] / Xc[..., 2], dist)
-    return np.stack([fx * xd + cx, fy * yd + cy], axis=-1)
+    return _run(_kernels.project, 2, X, cam)
 
 
 def depth(X: np.ndarray, cam: np.ndarray) -> np.ndarray:
@@ -53,25 +55,8 @@ def project_jacobian(X: np.ndarray, cam: np.ndarray):
 
     X: (N, 3) metres. Returns uv (N, 2) pixels and dudX (N, 2, 3) pixels per metre.
     """
-    (fx, fy, cx, cy), (k1, k2, p1, p2, k3), R, _ = split(cam)
-    Xc = to_camera(X, cam)
-    iz = 1.0 / Xc[..., 2]
-    x, y = Xc[..., 0] * iz, Xc[..., 1] * iz
-    r2 = x * x + y * y
-    radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3))
-    drad = k1 + r2 * (2.0 * k2 + 3.0 * k3 * r2)  # d radial / d r2
-    xd = x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x)
-    yd = y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y
-    # d(xd, yd)/d(x, y)
-    a = radial + 2.0 * x * x * drad + 2.0 * p1 * y + 6.0 * p2 * x
-    b = 2.0 * x * y * drad + 2.0 * p1 * x + 2.0 * p2 * y
-    d = radial + 2.0 * y * y * drad + 6.0 * p1 * y + 2.0 * p2 * x
-    D = np.stack([np.stack([fx * a, fx * b], -1), np.stack([fy * b, fy * d], -1)], -2)
-    # d(x, y)/d Xc
-    zeros = np.zeros_like(x)
-    P = np.stack([np.stack([iz, zeros, -x * iz], -1), np.stack([zeros, iz, -y * iz], -1)], -2)
-    uv = np.stack([fx * xd + cx, fy * yd + cy], axis=-1)
-    return uv, D @ P @ R
+    out = _run(_kernels.project_jacobian, 8, X, cam)
+    return out[..., :2], out[..., 2:].reshape(out.shape[:-1] + (2, 3))
 
 
 def undistort(uv: np.ndarray, cam: np.ndarray, iterations: int = 20) -> np.ndarray:
@@ -86,18 +71,20 @@ def undistort(uv: np.ndarray, cam: np.ndarray, iterations: int = 20) -> np.ndarr
     xy = target.copy()
     if not np.any(dist):
         return xy
+    unit = _unit_camera(dist)
     for _ in range(iterations):
-        xy = xy - _newton_step(xy, target, dist)
+        xy = xy - _newton_step(xy, target, unit)
     return xy
 
 
-def _newton_step(xy, target, dist):
-    eps = 1e-7
-    x, y = xy[..., 0], xy[..., 1]
-    fxd, fyd = _distort(x, y, dist)
-    r = np.stack([fxd, fyd], -1) - target
-    ax, ay = _distort(x + eps, y, dist)
-    bx, by = _distort(x, y + eps, dist)
-    J = np.stack([np.stack([(ax - fxd) / eps, (bx - fxd) / eps], -1),
-                  np.stack([(ay - fyd) / eps, (by - fyd) / eps], -1)], -2)
-    return np.linalg.solve(J, r[..., None])[..., 0]
+def _unit_camera(dist) -> np.ndarray:
+    """fx = fy = 1, centre 0, R = I, t = 0, the given distortion: its pixels of the point (x, y, 1)
+    are the distorted normalised coordinates of (x, y)."""
+    return np.concatenate([[1.0, 1.0, 0.0, 0.0], dist, np.eye(3).ravel(), np.zeros(3)])
+
+
+def _newton_step(xy, target, unit):
+    """One Newton step on distort(xy) = target; at Z = 1 through the unit camera the first two
+    columns of dp/dX are the derivative of the distortion wrt (x, y)."""
+    uv, D = project_jacobian(np.concatenate([xy, np.ones(xy.shape[:-1] + (1,))], -1), unit)
+    return np.linalg.solve(D[..., :2], (uv - target)[..., None])[..., 0]

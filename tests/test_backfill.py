@@ -19,7 +19,8 @@ from gamodel.track.post.outputs import (
     run_report,
     smooth,
 )
-from gamodel.track.tracker import InitFailedHere, Tracker, TrackerConfig
+from gamodel.track.startup.init import InitFailed
+from gamodel.track.tracker import Tracker, TrackerConfig
 
 
 @pytest.fixture(scope="module")
@@ -35,7 +36,7 @@ def _late_initialiser(case, dets, refused):
     def initialise(module, cams, window, fps, fit_lengths=True):
         k = next(i for i in range(len(dets)) if dets[i] is window[0])
         if k in refused:
-            raise InitFailedHere("not here")
+            raise InitFailed("not here")
         return SimpleNamespace(q=case.Q_true[k], qdot=qdot[k], p=module.DEFAULT_PARAMS,
                                frame_offset=0, residual_px=0.3, labels=None)
 
@@ -43,7 +44,7 @@ def _late_initialiser(case, dets, refused):
 
 
 def _run(case, dets, refused=range(20), **cfg):
-    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig(**cfg),
+    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig().replace(cfg),
                  initialiser=_late_initialiser(case, dets, refused))
     return tr, tr.run(dets)
 
@@ -68,8 +69,8 @@ def test_reversed_model_is_the_forward_model():
 @pytest.mark.parametrize("filt", ["ekf", "pf"])
 def test_late_first_start_is_backfilled(walk, filt):
     dets = list(walk.detections)
-    tr, res = _run(walk, dets, filter=filt, n_particles=150, seed=2,
-                   keep_covariances=filt == "ekf")
+    tr, res = _run(walk, dets, **{"filter.kind": filt, "filter.n_particles": 150, "seed": 2,
+                                   "outputs.keep_covariances": filt == "ekf"})
     assert res.status[20] == REINIT and (res.status[:20] == BACKFILLED).all()
     assert (res.status[21:] == TRACKED).all() and not res.reinit_frames
     assert np.isfinite(res.x).all() and np.isfinite(res.std).all()
@@ -90,8 +91,8 @@ def test_reinitialisation_gap_is_backfilled(walk):
     dets = list(walk.detections)
     for k in range(40, 51):  # 11 frames without any detection, then a late re-start at 72
         dets[k] = [np.zeros((0, 2)) for _ in walk.cams]
-    _, res = _run(walk, dets, refused=set(range(20)) | set(range(41, 70)), loss_frames=8,
-                  retry_frames=3)
+    _, res = _run(walk, dets, refused=set(range(20)) | set(range(41, 70)), **{"loss.frames": 8,
+                                                                       "startup.retry_frames": 3})
     s = res.reinit_frames[0]
     assert s == 72 and res.status[s] == REINIT
     # forward: tracked to 39, lost at 47 (40-47 blanked); the backward pass from 72 fills
@@ -128,8 +129,9 @@ def test_start_struggling_after_loss_frames_is_not_backfilled_from(walk):
 
 def test_backfill_off_keeps_the_forward_run(walk):
     dets = list(walk.detections)
-    _, on = _run(walk, dets, filter="pf", n_particles=100, seed=4)
-    _, off = _run(walk, dets, filter="pf", n_particles=100, seed=4, backfill=False)
+    _, on = _run(walk, dets, **{"filter.kind": "pf", "filter.n_particles": 100, "seed": 4})
+    _, off = _run(walk, dets, **{"filter.kind": "pf", "filter.n_particles": 100, "seed": 4,
+                                 "startup.backfill": False})
     assert (off.status[:20] == LOST).all() and not (off.status == BACKFILLED).any()
     assert np.isnan(off.x[:20]).all() and (off.assign[:20] == -1).all()
     # the forward frames are the same with and without the backward pass (own random stream)
@@ -142,7 +144,7 @@ def test_backfill_off_keeps_the_forward_run(walk):
 
 def test_backfill_is_deterministic(walk):
     dets = list(walk.detections[:50])
-    outs = [_run(walk, dets, filter="pf", n_particles=100, seed=7)[1] for _ in range(2)]
+    outs = [_run(walk, dets, **{"filter.kind": "pf", "filter.n_particles": 100, "seed": 7})[1] for _ in range(2)]
     a, b = outs
     assert (a.status[:20] == BACKFILLED).all()
     assert np.array_equal(a.x, b.x, equal_nan=True) and np.array_equal(a.assign, b.assign)
@@ -179,6 +181,6 @@ def test_start_lost_before_it_is_proved_is_retracted_and_backfilled(walk):
     res = tr.run(dets)
     assert len(calls) >= 2 and res.init_info[0].get("retracted") is True
     s = res.init_info[-1]["frame"]
-    assert not res.init_info[-1].get("retracted") and s >= tr.cfg.loss_frames
+    assert not res.init_info[-1].get("retracted") and s >= tr.cfg.loss.frames
     assert (res.status[:s] == BACKFILLED).all(), res.status[:s]
     assert _rmse_mm(walk, res, np.arange(len(dets))) < 10.0

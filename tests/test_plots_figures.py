@@ -150,8 +150,8 @@ def test_pf_histograms(tmp_path):
     from gamodel.data.sim.detections import simulate_case
     from gamodel.track.tracker import Tracker, TrackerConfig
     case = simulate_case("walking", duration=0.3, seed=1)
-    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig(filter="pf", n_particles=100,
-                                                                 keep_samples=True))
+    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig().replace(
+        {"filter.kind": "pf", "filter.n_particles": 100, "outputs.keep_samples": True}))
     Q = case.Q_true
     res = tr.run(case.detections, init_state=(Q[0], (Q[1] - Q[0]) * case.fps))
     data = from_memory(case.module, case.fps, res, case, pm=tr.pm)

@@ -114,7 +114,7 @@ def test_sternum_keeps_its_point_against_the_untracked_neighbours_in_the_real_ri
     init = rd.start_state(module, case.markers_true, sub.p, case.fps)
     err = {}
     for rho in (0.0, 50.0):
-        tr = Tracker(module, case.cams, case.fps, TrackerConfig(fit_lengths=False), p=sub.p,
+        tr = Tracker(module, case.cams, case.fps, TrackerConfig().replace("startup.fit_lengths", False), p=sub.p,
                      associator=Associator(clutter_density=rho))
         res = tr.run(case.detections[:60], n_frames=60, init_state=init)
         d = np.linalg.norm(marker_positions(module, res) - case.markers_true[:60], axis=2) * 1e3

@@ -15,7 +15,7 @@ def tracked():
     from gamodel.track.tracker import Tracker, TrackerConfig
     case = simulate_case("walking", duration=2.0, seed=5, cameras=4, radius=4.0)
     Q = case.Q_true
-    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig(fit_lengths=False))
+    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig().replace("startup.fit_lengths", False))
     res = tr.run(case.detections, init_state=(Q[0], (Q[1] - Q[0]) * case.fps))
     return case, res, marker_positions(case.module, res)
 

@@ -48,7 +48,7 @@ def test_refit_recovers_the_subject_and_the_second_pass_is_better(subject):
     m, cams, Q, X, p_true, dets = subject
     init = (Q[0], (Q[1] - Q[0]) * FPS)
     # first pass with the YAML lengths fixed (1.3-1.4 cm short per segment), from the true pose
-    res, p, info = track_two_pass(m, cams, dets, FPS, TrackerConfig(fit_lengths=False),
+    res, p, info = track_two_pass(m, cams, dets, FPS, TrackerConfig().replace("startup.fit_lengths", False),
                                   RefitSettings(span=0), init_state=init)
     assert info["refit"] == "done" and info["n_frames"] == 90
     first = info["first"]
@@ -63,7 +63,7 @@ def test_refit_recovers_the_subject_and_the_second_pass_is_better(subject):
 
 def test_two_pass_from_the_automatic_start_up_with_a_short_span(subject):
     m, cams, _, X, p_true, dets = subject
-    res, p, info = track_two_pass(m, cams, dets, FPS, TrackerConfig(fit_lengths=True),
+    res, p, info = track_two_pass(m, cams, dets, FPS, TrackerConfig().replace("startup.fit_lengths", True),
                                   RefitSettings(span=120))
     assert len(info["first"].x) == 120 and len(res.x) == len(dets)   # first pass stops at span
     assert info["refit"] == "done" and max(info["frames"]) < 120
@@ -75,14 +75,14 @@ def test_too_few_tracked_frames_skip_the_refit_and_keep_the_first_pass(subject):
     m, cams, Q, _, _, dets = subject
     short = dets[:15]
     init = (Q[0], (Q[1] - Q[0]) * FPS)
-    res, p, info = track_two_pass(m, cams, short, FPS, TrackerConfig(fit_lengths=False),
+    res, p, info = track_two_pass(m, cams, short, FPS, TrackerConfig().replace("startup.fit_lengths", False),
                                   RefitSettings(span=0), init_state=init)
     assert info["refit"] == "skipped" and "needs 20" in info["reason"]
     assert res is info["first"] and np.allclose(p, m.DEFAULT_PARAMS)
     with pytest.raises(RefitSkipped, match="refit needs 20"):
         select_frames(m, res)
     # the first pass stopped at a span shorter than the take: the second pass still covers it
-    res2, p2, info2 = track_two_pass(m, cams, dets[:40], FPS, TrackerConfig(fit_lengths=False),
+    res2, p2, info2 = track_two_pass(m, cams, dets[:40], FPS, TrackerConfig().replace("startup.fit_lengths", False),
                                      RefitSettings(span=10), init_state=init)
     assert info2["refit"] == "skipped" and len(res2.x) == 40 and np.allclose(p2, m.DEFAULT_PARAMS)
 
@@ -91,7 +91,7 @@ def test_selected_frames_spread_over_the_span_and_skip_lost_frames(subject):
     m, cams, Q, _, _, dets = subject
     init = (Q[0], (Q[1] - Q[0]) * FPS)
     from gamodel.track.tracker import Tracker
-    res = Tracker(m, cams, FPS, TrackerConfig(fit_lengths=False)).run(dets[:200], init_state=init)
+    res = Tracker(m, cams, FPS, TrackerConfig().replace("startup.fit_lengths", False)).run(dets[:200], init_state=init)
     res.status[50:100] = 1  # LOST
     idx = select_frames(m, res, RefitSettings(span=180, n_frames=30))
     assert len(idx) == 30 and idx.max() < 180 and not ((idx >= 50) & (idx < 100)).any()

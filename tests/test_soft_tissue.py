@@ -52,7 +52,7 @@ def test_time_reversal_keeps_displacements_and_their_decay(walk):
 
 
 def _stage_with_displacements(walk, rng):
-    cfg = TrackerConfig(soft_tissue_sd=0.02, soft_tissue_tau=0.5)
+    cfg = TrackerConfig().replace({"motion.soft_tissue_sd": 0.02, "motion.soft_tissue_tau": 0.5})
     tr = Tracker(walk.module, walk.cams, walk.fps, cfg)
     q = walk.Q_true[10]
     tr.start(q)
@@ -111,7 +111,7 @@ def test_displacements_absorb_a_wrong_length_and_smooth(walk):
         return tr, res, float(np.sqrt(np.mean(err ** 2)) * 1e3)
 
     _, _, off = rmse(TrackerConfig())
-    tr, res, on = rmse(TrackerConfig(soft_tissue_sd=0.02, keep_covariances=True))
+    tr, res, on = rmse(TrackerConfig().replace({"motion.soft_tissue_sd": 0.02, "outputs.keep_covariances": True}))
     assert on < 0.6 * off, (on, off)
     assert res.n_disp == 3 * walk.module.N_MARKER and res.displacements().shape[1:] == (8, 3)
     sm = smooth(res, tr.pm)
@@ -121,4 +121,4 @@ def test_displacements_absorb_a_wrong_length_and_smooth(walk):
 
 def test_particle_filter_refuses_displacement_states(walk):
     with pytest.raises(ValueError, match="EKF"):
-        Tracker(walk.module, walk.cams, walk.fps, TrackerConfig(filter="pf", soft_tissue_sd=0.01))
+        Tracker(walk.module, walk.cams, walk.fps, TrackerConfig().replace({"filter.kind": "pf", "motion.soft_tissue_sd": 0.01}))

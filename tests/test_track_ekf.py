@@ -3,7 +3,8 @@
 import numpy as np
 
 from gamodel.track.filters import dynamics
-from gamodel.track.filters.ekf import EKF, rts_smooth
+from gamodel.track.filters.ekf import EKF
+from gamodel.track.filters.rts import rts_smooth
 
 
 def _kalman_closed_form(x, P, F, Q, z, H, R):

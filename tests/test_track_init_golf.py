@@ -25,7 +25,7 @@ def test_golf_start_up_holds_shoulder_rods_and_origin():
 
 def test_auto_started_golf_tracks_the_swing():
     case = simulate_case("golf", duration=3.0, seed=0)
-    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig(fit_lengths=True))
+    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig().replace("startup.fit_lengths", True))
     res = tr.run(case.detections)
     err = np.linalg.norm(marker_positions(case.module, res) - case.markers_true, axis=-1)
     assert np.isfinite(err).all()

@@ -160,10 +160,10 @@ def test_tracker_multiplies_rods_by_marker_balls(monkeypatch):
     pd = {}
     for radius in (0.0, 0.3):
         tr = pipeline.Tracker(case.module, case.cams, case.fps,
-                              pipeline.TrackerConfig(marker_radius=radius))
+                              pipeline.TrackerConfig().replace("occlusion.marker_radius", radius))
         tr.start(case.Q_true[0])
         J = tr.be.joints(case.Q_true[0], tr.p)
-        pd[radius] = tr._detection_probability(X, J)
-    balls = marker_occlusion(tr._centres, X, 0.3)
+        pd[radius] = tr.detection_probability(X, J)
+    balls = marker_occlusion(tr.centres, X, 0.3)
     assert (balls < 1).any()          # 30 cm balls: something hides something
     np.testing.assert_allclose(pd[0.3], pd[0.0] * balls)

@@ -9,7 +9,9 @@ import pytest
 from gamodel.data.sim.detections import simulate_case
 from gamodel.track.association import associator as association
 from gamodel.track.post.outputs import LOST, REINIT, marker_positions, smooth
-from gamodel.track.tracker import InitFailedHere, Tracker, TrackerConfig, frame_pairs
+from gamodel.track.filters.stage import frame_pairs
+from gamodel.track.startup.init import InitFailed
+from gamodel.track.tracker import Tracker, TrackerConfig
 
 
 @pytest.fixture(scope="module")
@@ -41,7 +43,7 @@ def _assoc_accuracy(case, res, frames=None):
 
 
 def _run(case, **cfg):
-    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig(**cfg))
+    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig().replace(cfg))
     return tr, tr.run(case.detections, init_state=_start(case))
 
 
@@ -55,7 +57,7 @@ def test_frame_pairs_builds_rows_and_measurements():
 
 
 def test_ekf_tracks_walking_and_smoother_lowers_error(walk):
-    tr, res = _run(walk, keep_covariances=True)
+    tr, res = _run(walk, **{"outputs.keep_covariances": True})
     err = _errors_mm(walk, res)
     rmse = np.sqrt(np.mean(err**2))
     assert rmse < 5.0 and not (res.status == LOST).any()
@@ -67,7 +69,7 @@ def test_ekf_tracks_walking_and_smoother_lowers_error(walk):
 
 
 def test_pf_tracks_walking_within_limits(walk):
-    tr, res = _run(walk, filter="pf", n_particles=200, seed=1)
+    tr, res = _run(walk, **{"filter.kind": "pf", "filter.n_particles": 200, "seed": 1})
     rmse = np.sqrt(np.mean(_errors_mm(walk, res) ** 2))
     assert rmse < 8.0 and not (res.status == LOST).any()
     lim = walk.module.LIMITS
@@ -79,8 +81,8 @@ def test_same_seed_gives_identical_results(walk):
     short = [walk.detections[k] for k in range(30)]
     outs = []
     for _ in range(2):
-        tr = Tracker(walk.module, walk.cams, walk.fps, TrackerConfig(filter="pf", n_particles=100,
-                                                                     seed=5))
+        tr = Tracker(walk.module, walk.cams, walk.fps, TrackerConfig().replace(
+            {"filter.kind": "pf", "filter.n_particles": 100, "seed": 5}))
         outs.append(tr.run(short, init_state=_start(walk)))
     assert np.array_equal(outs[0].x, outs[1].x) and np.array_equal(outs[0].assign, outs[1].assign)
 
@@ -95,12 +97,12 @@ def test_loss_is_detected_and_reinitialised(walk):
     def initialiser(module, cams, window, fps, fit_lengths=True):
         calls.append(len(window))  # a fake initialiser that sees the truth, like a perfect one
         if all(len(d) == 0 for d in window[0]):
-            raise InitFailedHere("no detections")
+            raise InitFailed("no detections")
         k = next(i for i in range(len(dets)) if dets[i] is window[0])
         return SimpleNamespace(q=walk.Q_true[k], qdot=np.zeros(len(walk.Q_true[k])),
                                p=module.DEFAULT_PARAMS, frame_offset=0, residual_px=0.3, labels=None)
 
-    cfg = TrackerConfig(loss_frames=8, retry_frames=3)
+    cfg = TrackerConfig().replace({"loss.frames": 8, "startup.retry_frames": 3})
     tr = Tracker(walk.module, walk.cams, walk.fps, cfg, initialiser=initialiser)
     res = tr.run(dets, init_state=_start(walk))
     assert res.reinit_frames and 48 <= res.reinit_frames[0] <= 75
@@ -152,7 +154,7 @@ def test_long_run_keeps_P_symmetric_positive_definite():
 
 def test_random_walk_origin_state_layout():
     case = simulate_case("tap_dance", duration=1.0, seed=1)
-    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig(origin="random_walk"))
+    tr = Tracker(case.module, case.cams, case.fps, TrackerConfig().replace("motion.origin", "random_walk"))
     res = tr.run(case.detections, init_state=_start(case))
     assert res.x.shape == (len(case.Q_true), 2 * case.module.N_STATE - 3)
     assert np.sqrt(np.mean(_errors_mm(case, res) ** 2)) < 5.0

@@ -62,8 +62,10 @@ def track(case, args):
     """Track the simulated detections with automatic initialisation (from the true first
     state only where this build has no initialiser; the report says so); (tracker, result)."""
     from gamodel.track.tracker import Tracker, TrackerConfig
-    cfg = TrackerConfig(filter=args.filter, n_particles=args.particles, seed=args.seed,
-                        keep_covariances=args.filter == "ekf", keep_samples=args.filter == "pf")
+    cfg = TrackerConfig().replace({"filter.kind": args.filter, "filter.n_particles": args.particles,
+                                   "seed": args.seed,
+                                   "outputs.keep_covariances": args.filter == "ekf",
+                                   "outputs.keep_samples": args.filter == "pf"})
     tracker = Tracker(case.module, case.cams, case.fps, cfg)
     init = None
     if not automatic_init_available():

@@ -1,5 +1,6 @@
-"""Filters: the process model (:mod:`.dynamics`), the EKF and RTS smoother (:mod:`.ekf`), the
-particle filter (:mod:`.pf`), and the stage interface the tracker drives (:mod:`.stage`).
+"""Filters: the process model (:mod:`.dynamics`), the stage interface and the helpers both filters
+share (:mod:`.stage`), the EKF (:mod:`.ekf`), the RTS smoother (:mod:`.rts`), the particle filter
+(:mod:`.pf`), and their settings (:mod:`.config`).
 
 May import: gamodel.errors, gamodel.vision, gamodel.runtime, and nothing else of gamodel.track.
 """

@@ -13,11 +13,7 @@ states, so ``len(x) = 2 N_STATE - 3``) or, optionally, constant velocity with wh
 noise like the angles. The positions ``q`` always come first in ``x``, so a measurement Jacobian
 wrt ``q`` is the first ``N_STATE`` columns of the one wrt ``x``.
 
-Default: constant velocity for the origin. On the simulator's walking case the subject moves
-~1.3 m/s, i.e. ~22 mm per frame at 60 fps, which a random walk predicts as zero displacement; the
-constant-velocity origin predicts it and keeps the innovation covariances (the association gates)
-small. Measured (20 s, EKF, full association): walking 97.96 % association accuracy and 72 mm
-RMSE with the random walk, 100.0 % and 2.75 mm with constant velocity (docs/tracking.md).
+The defaults and their reasons: gamodel.track.filters.config.MotionConfig.
 """
 
 from __future__ import annotations
@@ -27,13 +23,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import block_diag
 
+from gamodel.track.filters.config import MotionConfig
+
 ORIGIN_MODES = ("random_walk", "constant_velocity")
-DEFAULT_ORIGIN = "constant_velocity"
-# m/s^2, origin acceleration std (constant-velocity origin). Chosen on the simulator's 20 s takes
-# (association accuracy, EKF): walking 99.38 / 99.96 / 100.0 % and golf 99.94 / 98.68 / 99.99 %
-# for 4 / 15 / 40 m/s^2 (a random-walk origin: 97.96 % and 18.6 %). The simulated hip height has
-# kinks of up to 55 m/s^2 where the stance foot changes; 40 covers them without widening gates much.
-DEFAULT_ORIGIN_ACCEL = 40.0
+DEFAULT_ORIGIN = MotionConfig.origin
+DEFAULT_ORIGIN_ACCEL = MotionConfig.origin_accel  # m/s^2
 
 
 @dataclass(frozen=True)

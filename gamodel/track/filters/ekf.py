@@ -1,4 +1,4 @@
-"""Extended Kalman filter (filterpy-style) and the Rauch-Tung-Striebel smoother.
+"""Extended Kalman filter (filterpy-style), and the EKF as the per-frame pipeline drives it.
 
 Names as in the equations: x state (n,), P covariance (n, n), F transition (n, n), Q process noise
 (n, n), z measurement (m,), h predicted measurement h(x) (m,), H Jacobian dh/dx (m, n) -- or only
@@ -6,17 +6,17 @@ its first columns, the rest being zero (the measurement depends on positions onl
 measurement covariance (m, m), (m,) diagonal or a scalar variance, y innovation, S innovation
 covariance, K gain.
 
-Also here: ``Stage``/``EKFStage``, the EKF as the per-frame pipeline drives it (predicted pixel
-positions and 2x2 innovation covariances of every camera x marker pair, update with the chosen
-pairs, joint-limit projection), and ``blas_threads`` (one OpenBLAS thread for small matrices).
+``EKFStage`` is the filter behind the tracker (the stage interface of :mod:`.stage`): predicted
+pixel positions and 2x2 innovation covariances of every camera x marker pair, the update with the
+chosen pairs, the joint-limit projection. The smoother is in :mod:`.rts`.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg import cho_factor, cho_solve
 from scipy.linalg.lapack import dpotrf, dpotrs
 
+from gamodel.track.filters.stage import Stage, chosen_pairs
 from gamodel.vision.projection import project_jacobian
 
 
@@ -87,93 +87,6 @@ def _joseph(P: np.ndarray, K: np.ndarray, H: np.ndarray, KRKt: np.ndarray,
     A[:, : H.shape[1]] -= K @ H
     P = A @ P @ A.T + KRKt
     return 0.5 * (P + P.T)
-
-
-def rts_smooth(xs: np.ndarray, Ps: np.ndarray, x_preds: np.ndarray, P_preds: np.ndarray,
-               F: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Rauch-Tung-Striebel smoother over one uninterrupted filter run.
-
-    xs, Ps: filtered x_k|k (T, n), P_k|k (T, n, n); x_preds, P_preds: predictions x_k|k-1,
-    P_k|k-1 (T, n), (T, n, n) (entry 0 unused); F (n, n). Returns smoothed (T, n), (T, n, n):
-        C_k = P_k|k F^T P_k+1|k^-1
-        x_k|T = x_k|k + C_k (x_k+1|T - x_k+1|k),  P_k|T = P_k|k + C_k (P_k+1|T - P_k+1|k) C_k^T
-    """
-    xs_s, Ps_s = np.array(xs, dtype=float), np.array(Ps, dtype=float)
-    for k in range(len(xs) - 2, -1, -1):
-        cho = cho_factor(P_preds[k + 1], lower=True, check_finite=False)
-        C = cho_solve(cho, F @ Ps[k], check_finite=False).T  # P F^T Pp^-1 (Pp, P symmetric)
-        xs_s[k] = xs[k] + C @ (xs_s[k + 1] - x_preds[k + 1])
-        P = Ps[k] + C @ (Ps_s[k + 1] - P_preds[k + 1]) @ C.T
-        Ps_s[k] = 0.5 * (P + P.T)
-    return xs_s, Ps_s
-
-
-# ---------------------------------------------------------------------------- pipeline stage
-# What gamodel.track.tracker.Tracker drives each frame: predicted image positions and 2x2
-# innovation covariances of every (camera, marker) pair, then the update with chosen pairs.
-
-def frame_pairs(assign: np.ndarray, dets: list):
-    """Chosen pairs of an assignment (M, N) (detection index or -1) with detections (list of M
-    (Q_m, 2) arrays): rows (2K,) into the camera-major all-pairs measurement vector, z (2K,)
-    pixels, pairs (K, 2) (camera, marker)."""
-    k, z = chosen_pairs(assign, dets)
-    if k.size == 0:
-        return np.zeros(0, dtype=np.intp), np.zeros(0), np.zeros((0, 2), dtype=np.intp)
-    N = assign.shape[1]
-    rows = np.stack([2 * k, 2 * k + 1], axis=1).ravel()
-    return rows, z, np.stack([k // N, k % N], axis=1)
-
-
-def chosen_pairs(assign: np.ndarray, dets: list):
-    """Chosen pairs of an assignment (M, N) as camera-major pair indices k = m N + n (K,) and
-    their detections z (2K,) pixels (u, v interleaved)."""
-    flat = assign.ravel()
-    k = np.flatnonzero(flat >= 0)
-    if k.size == 0:
-        return k, np.zeros(0)
-    offs = np.cumsum([0] + [len(d) for d in dets[:-1]])
-    z = np.concatenate(dets)[offs[k // assign.shape[1]] + flat[k]]
-    return k, z.ravel()
-
-
-def pair_nis(d: np.ndarray, S: np.ndarray) -> np.ndarray:
-    """d^T S^-1 d for residuals d (K, 2) and 2x2 covariances S (K, 2, 2) -> (K,)."""
-    a, b, c = S[:, 0, 0], S[:, 0, 1], S[:, 1, 1]
-    det = a * c - b * b
-    return (c * d[:, 0] ** 2 - 2 * b * d[:, 0] * d[:, 1] + a * d[:, 1] ** 2) / det
-
-
-def mean_nis(z, pairs, uv, S) -> float:
-    """Mean per-pair normalised innovation of chosen pairs (K, 2) with detections z (2K,)
-    (expected 2), 0 if none."""
-    if len(pairs) == 0:
-        return 0.0
-    m, n = pairs[:, 0], pairs[:, 1]
-    return float(pair_nis(z.reshape(-1, 2) - uv[m, n], S[m, n]).mean())
-
-
-class Stage:
-    """What both filters share: cameras, visibility of the predicted markers, noise."""
-
-    margin_px = 20.0
-
-    def __init__(self, module, be, pm, cams, sizes):
-        self.module, self.be, self.pm, self.cams, self.sizes = module, be, pm, cams, sizes
-        self.M, self.N, self.nq = len(cams), module.N_MARKER, pm.n_q
-        self.r_var = float(module.MEASUREMENT_NOISE_PX) ** 2
-        self._R = cams[:, 9:18].reshape(-1, 3, 3)
-        self._t = cams[:, 18:21]
-        self._log_area = np.log(sizes[:, 0] * sizes[:, 1])
-
-    def visible(self, X: np.ndarray, uv: np.ndarray) -> np.ndarray:
-        """(M, N) bool: marker in front of camera and predicted inside the image (+ margin)."""
-        depth = np.einsum("mj,nj->mn", self._R[:, 2], X) + self._t[:, 2:3]
-        lo, hi = -self.margin_px, self.sizes[:, None, :] + self.margin_px
-        inside = ((uv > lo) & (uv < hi)).all(axis=-1)
-        return (depth > 1e-3) & inside
-
-    def _geometry(self, q, p):
-        return self.be.markers(q, p), self.be.joints(q, p)
 
 
 class EKFStage(Stage):
@@ -268,63 +181,3 @@ class EKFStage(Stage):
     x = property(lambda self: self.ekf.x)
     P = property(lambda self: self.ekf.P)
     std = property(lambda self: np.sqrt(np.diag(self.ekf.P)))
-
-
-# ---------------------------------------------------------------------------- BLAS threads
-_SET = ("scipy_openblas_set_num_threads64_", "scipy_openblas_set_num_threads", "openblas_set_num_threads")
-_GET = ("scipy_openblas_get_num_threads64_", "scipy_openblas_get_num_threads", "openblas_get_num_threads")
-
-
-_LIBS: dict = {}
-
-
-def _openblas_libs() -> list:
-    """(set, get) ctypes functions of every OpenBLAS loaded in this process (Linux; else []),
-    looked up once (numpy's and scipy's are loaded by the time the filters run)."""
-    import ctypes
-
-    if "done" in _LIBS:
-        return _LIBS["done"]
-    try:
-        with open("/proc/self/maps") as fh:
-            paths = sorted({ln.split()[-1] for ln in fh if "openblas" in ln.lower() and "/" in ln})
-    except OSError:
-        return []
-    out = _LIBS.setdefault("done", [])
-    for path in paths:
-        try:
-            lib = ctypes.CDLL(path)
-        except OSError:
-            continue
-        s = next((getattr(lib, n) for n in _SET if hasattr(lib, n)), None)
-        g = next((getattr(lib, n) for n in _GET if hasattr(lib, n)), None)
-        if s is not None and g is not None:
-            out.append((s, g))
-    return out
-
-
-class blas_threads:
-    """Context manager running OpenBLAS with ``n`` threads (restored on exit).
-
-    The filters work on small matrices (tens of rows), where OpenBLAS's threading costs far more
-    than it saves (a 48 x 48 Cholesky solve took 0.8 ms with 2 threads, 45 us with one).
-    """
-
-    def __init__(self, n: int = 1):
-        self.n, self._saved = int(n), []
-
-    def __enter__(self):
-        import ctypes
-
-        for s, g in _openblas_libs():
-            g.restype = ctypes.c_int
-            self._saved.append((s, g()))
-            s(ctypes.c_int(self.n))
-        return self
-
-    def __exit__(self, *exc):
-        import ctypes
-
-        for s, prev in self._saved:
-            s(ctypes.c_int(prev))
-        self._saved = []

@@ -33,7 +33,7 @@ import numpy as np
 from scipy.linalg import cho_solve
 
 from gamodel.track.filters.dynamics import ProcessModel
-from gamodel.track.filters.ekf import Stage, frame_pairs, mean_nis
+from gamodel.track.filters.stage import Stage, frame_pairs, mean_nis
 
 PROPOSALS = ("linearised", "prior")
 LOG_2PI = np.log(2.0 * np.pi)

@@ -60,15 +60,27 @@ class Recorder:
         self.cov = ({"P": np.full((T, n_x, n_x), np.nan), "x_pred": np.full((T, n_x), np.nan),
                      "P_pred": np.full((T, n_x, n_x), np.nan)} if keep_cov else None)
 
-    def frame(self, k: int, tracker, assign, nis) -> None:
-        st = tracker.stage
-        self.x[k], self.std[k] = st.x, st.std
+    def frame(self, k: int, stage, assign, nis) -> None:
+        """Frame k tracked forward by ``stage`` (its estimate after the update)."""
+        self.x[k], self.std[k] = stage.x, stage.std
         self.assign[k], self.nis[k] = assign, nis
         if self.status[k] != REINIT:
             self.status[k] = TRACKED
         if self.cov is not None:
-            self.cov["P"][k] = st.P
-            self.cov["x_pred"][k], self.cov["P_pred"][k] = st.x_pred, st.P_pred
+            self.cov["P"][k] = stage.P
+            self.cov["x_pred"][k], self.cov["P_pred"][k] = stage.x_pred, stage.P_pred
+
+    def started(self, s: int, info: dict, reinit: bool) -> None:
+        """A start-up at frame s (``reinit``: a re-initialisation after a loss); info: the
+        initialiser's summary (residual_px, p)."""
+        self.status[s] = REINIT
+        if reinit:
+            self.reinit.append(s)
+        self.init_info.append({"frame": s, **info})
+
+    def retract_start(self) -> None:
+        """Mark the last start-up as retracted (lost before it was proved, gamodel.track.runstate)."""
+        self.init_info[-1]["retracted"] = True
 
     def backfilled(self, k: int, stage, d: np.ndarray, assign, nis) -> None:
         """Frame k estimated by a backward pass (gamodel.track.startup.backfill) whose stage holds the
@@ -90,6 +102,8 @@ class Recorder:
         self.assign[lo:hi] = -1
 
     def result(self, tracker, wall: float) -> TrackResult:
+        """The TrackResult of a run by ``tracker`` (its p, timings, particles, process model)
+        that took ``wall`` seconds."""
         tm = dict(tracker.timings)
         tm["total"] = wall
         T = len(self.x)
@@ -138,7 +152,7 @@ def smooth(result: TrackResult, model) -> TrackResult:
     time order, with its transition in forward coordinates D F D (gamodel.track.startup.backfill).
     It is not joined to the forward segment after it: the backward pass started from that
     segment's filtered state, so one smoother over both would count those measurements twice."""
-    from gamodel.track.filters.ekf import blas_threads
+    from threadpoolctl import threadpool_limits
 
     cov = result.covariances
     if cov is None:
@@ -153,7 +167,7 @@ def smooth(result: TrackResult, model) -> TrackResult:
     runs = [(slice(lo, hi), F) for lo, hi in segments(result.status)]
     runs += [(slice(hi - 1, lo - 1 if lo else None, -1), F_back)
              for lo, hi in backfilled_runs(result.status)]
-    with blas_threads(1):  # small matrices (see ekf.blas_threads)
+    with threadpool_limits(1, user_api="blas"):  # small matrices: threads only cost
         for sl, F_run in runs:
             _smooth_run(result.x, cov, x, std, sl, F_run)
     return TrackResult(result.frames, x, std, result.assign, result.status, result.nis,
@@ -163,7 +177,7 @@ def smooth(result: TrackResult, model) -> TrackResult:
 
 def _smooth_run(x_in, cov, x, std, sl: slice, F: np.ndarray) -> None:
     """RTS over the frames ``sl`` (in filter time order) of x_in (T, n_x); writes x, std."""
-    from gamodel.track.filters.ekf import rts_smooth
+    from gamodel.track.filters.rts import rts_smooth
 
     if not np.isfinite(cov["P_pred"][sl][1:]).all():  # no predictions kept (particle filter)
         return

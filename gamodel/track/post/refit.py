@@ -21,8 +21,7 @@ result.
 
 Fallback: with fewer than ``min_frames`` usable frames, or fewer than ``min_usable_frac`` (half)
 of the span's frames (a short take; a first pass mostly lost, whose associations are not to be
-trusted: on real data a refit on such a pass moved offsets by 10-24 cm, fitting the wrong
-labels), :func:`refit_params` raises :class:`RefitSkipped`; :func:`track_two_pass` then keeps the first
+trusted: a refit on them moves the offsets to fit the wrong labels), :func:`refit_params` raises :class:`RefitSkipped`; :func:`track_two_pass` then keeps the first
 pass's parameters (``info["refit"] == "skipped"``, ``info["reason"]`` says why) and does not
 run a second pass unless the first one stopped at ``span`` before the end of the take.
 
@@ -33,42 +32,15 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, replace
 
 import numpy as np
 
 from gamodel.fitting import fit
+from gamodel.track.post.config import RefitSettings
 
 
 class RefitSkipped(RuntimeError):
     """Not enough tracked frames with assigned detections for a refit (the message says why)."""
-
-
-@dataclass(frozen=True)
-class RefitSettings:
-    """span: first-pass frames the refit draws from (0: the whole take); n_frames: frames fitted
-    jointly; min_frames, min_usable_frac: fewer usable frames than min_frames, or than this
-    fraction of the span, raise RefitSkipped (a first pass mostly lost or thinly seen has
-    untrustworthy associations); min_marker_frac: a usable frame has this fraction of the
-    markers assigned in >= 2 cameras; f_scale in sigmas (the model's
-    MEASUREMENT_NOISE_PX); prior_sigma m (toward the YAML values); pose_sigma rad (toward
-    neutral, for directions the data leaves free); outlier_px: observations with a larger
-    residual after the first fit are dropped before the second (0: one fit only); rounds:
-    refit-and-track rounds in :func:`track_two_pass` (each refit starts from the previous
-    round's pass over the span)."""
-
-    span: int = 600
-    n_frames: int = 90
-    min_frames: int = 20
-    min_usable_frac: float = 0.5
-    min_marker_frac: float = 0.6
-    loss: str = "soft_l1"
-    f_scale: float = 3.0
-    prior_sigma: float | None = 0.02
-    pose_sigma: float | None = 1.0
-    max_nfev: int = 30
-    outlier_px: float = 4.0
-    rounds: int = 1
 
 
 def _getter(detections):
@@ -160,10 +132,10 @@ def track_two_pass(module, cams, detections, fps: float, config=None, settings=N
                    associator=None, p=None, init_state=None, progress=None):
     """Track, refit p on the first pass's associations (:func:`refit_params`), track again.
 
-    config: TrackerConfig of both passes (the second runs with ``fit_lengths=False`` and the
-    refitted p; with ``config.fit_lengths`` the first pass fits p at its start-up as usual);
-    settings: RefitSettings (``span``: the first pass stops there; ``rounds`` > 1: refit again
-    on the span tracked with the refitted p, as often); associator: None (the tracker's
+    config: TrackerConfig of both passes (the second runs with ``startup.fit_lengths`` off and
+    the refitted p; with ``config.startup.fit_lengths`` the first pass fits p at its start-up as
+    usual); settings: RefitSettings, None: ``config.refit`` (``span``: the first pass stops
+    there; ``rounds`` > 1: refit again on the span tracked with the refitted p, as often); associator: None (the tracker's
     default) or a callable returning a fresh associator for each pass; p, init_state: as for
     Tracker / Tracker.run (a given p, e.g. a subject fitted by ``gamodel fit-model`` on another
     take, is also the centre of the refit's prior: the refit refines that subject). Returns (TrackResult of the final pass, p, info): info holds the last
@@ -174,7 +146,7 @@ def track_two_pass(module, cams, detections, fps: float, config=None, settings=N
     """
     from gamodel.track.tracker import Tracker, TrackerConfig
     cfg = config or TrackerConfig()
-    s = settings or RefitSettings()
+    s = settings or cfg.refit
     T = int(getattr(detections, "n_frames", None) or len(detections))
     n_first = T if not s.span else min(int(s.span), T)
 
@@ -205,7 +177,7 @@ def track_two_pass(module, cams, detections, fps: float, config=None, settings=N
         p_cur = np.asarray(p_new, float)
         final = skipped or k == rounds - 1
         t2 = time.perf_counter()
-        tr = tracker(replace(cfg, fit_lengths=False), p_cur)
+        tr = tracker(cfg.replace("startup.fit_lengths", False), p_cur)
         last = tr.run(detections, n_frames=T if final else n_first, init_state=init_state,
                       progress=progress if final else None)
         sec["second_pass"] += time.perf_counter() - t2

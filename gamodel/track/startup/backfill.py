@@ -3,7 +3,7 @@
 The automatic start-up (gamodel.track.startup.init) succeeds only on some window, at frame s say, and a
 re-initialisation after a loss likewise; the frames before s were LOST. Once the forward filter
 has its state at s (after the update at s) and has proved it (``loss_frames`` frames later the
-track is not lost and that frame was good; gamodel.track.tracker), ``fill_before`` runs the same filter
+track is not lost and that frame was good; gamodel.track.runstate), ``fill_before`` runs the same filter
 backwards over frames s-1, s-2, ... down to ``lo`` (frame 0, or the frame after the previous
 tracked segment) and writes its estimates into those frames with status BACKFILLED.
 
@@ -23,16 +23,15 @@ coordinates its transition is D F D (``backward_transition``; F^-1 but for the d
 which the smoother uses (outputs.smooth).
 
 The backward pass stops at ``lo`` or when it would itself be declared lost (``loss_frames``
-consecutive bad frames, same rule as forward); its bad run is then blanked (LOST) like the
-forward loop's. The forward filter, its counters and (PF) its random stream are untouched: the
-backward pass runs a fresh stage (the PF one seeded from (seed, s)), so the forward frames are
-identical with and without backfilling.
+consecutive bad frames, same rule as forward, counted by its own counter); its bad run is then
+blanked (LOST) like the forward loop's. The forward filter, the run's state and (PF) its random
+stream are untouched: the backward pass runs a fresh stage (the PF one seeded from (seed, s)), so
+the forward frames are identical with and without backfilling.
 """
 
 from __future__ import annotations
 
 import time
-from contextlib import contextmanager
 
 import numpy as np
 
@@ -61,41 +60,28 @@ def reversed_start(stage, pm) -> tuple[np.ndarray, np.ndarray]:
     return np.asarray(stage.x, float) * d, np.asarray(stage.P, float) * np.outer(d, d)
 
 
-@contextmanager
-def _swapped(tracker, stage):
-    """Run the tracker on ``stage`` with fresh loss counters; restore the forward ones after."""
-    saved = tracker.stage, tracker._skip_predict, tracker._bad
-    tracker.stage, tracker._skip_predict, tracker._bad = stage, False, 0
-    try:
-        yield
-    finally:
-        tracker.stage, tracker._skip_predict, tracker._bad = saved
-
-
-def fill_before(tracker, get, rec, s: int, lo: int, start) -> int:
+def fill_before(tracker, get, rec, s: int, lo: int, start, counter) -> int:
     """Track frames s-1 down to lo backwards from ``start`` = (D x, D P D), frame s's state
     (``reversed_start``), and record them as BACKFILLED. get(k): frame k's detections (list over
-    cameras of (Q, 2) pixel arrays); rec: the run's outputs.Recorder. Returns the first frame
+    cameras of (Q, 2) pixel arrays); rec: the run's outputs.Recorder; counter: a fresh loss
+    counter of the backward pass (gamodel.track.runstate.LossCounter). Returns the first frame
     left filled (s when nothing was filled)."""
     if s <= lo:
         return s
     t0 = time.perf_counter()
     d = reversal_signs(tracker.pm)
-    stage = tracker._make_stage(rng=np.random.default_rng([tracker.cfg.seed, s]), samples=False)
+    stage = tracker.make_stage(rng=np.random.default_rng([tracker.cfg.seed, s]), samples=False)
     stage.reset(*start, tracker.p)
     first = s
-    with _swapped(tracker, stage):
-        for k in range(s - 1, lo - 1, -1):
-            assign, nis, bad = tracker.step(get(k))
-            rec.backfilled(k, stage, d, assign, nis)
-            tracker._bad = tracker._bad + 1 if bad else 0
-            first = k
-            if tracker._bad >= tracker.cfg.loss_frames:  # lost backwards: blank its bad run
-                rec.blank(k, k + tracker._bad)
-                first = k + tracker._bad
-                break
-    tm = tracker.timings
-    tm["backfill"] = tm.get("backfill", 0.0) + time.perf_counter() - t0
+    for k in range(s - 1, lo - 1, -1):
+        assign, nis, bad = tracker.process(stage, get(k))
+        rec.backfilled(k, stage, d, assign, nis)
+        first = k
+        if counter.count(bad):  # lost backwards: blank its bad run
+            rec.blank(k, k + counter.bad)
+            first = k + counter.bad
+            break
+    tracker.add_time("backfill", time.perf_counter() - t0)
     return first
 
 

@@ -32,47 +32,18 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from gamodel.fitting import fit, lsq
 from gamodel.vision.projection import depth, project
 from gamodel.track.startup import labelling
-from gamodel.track.filters.ekf import blas_threads
+from gamodel.track.startup.config import InitSettings
 from gamodel.track.startup.window import associate, inlier_rms, start_frame, window_fit
 from gamodel.vision.triangulate import epipolar_distance, triangulate_batch
 
 
 class InitFailed(RuntimeError):
     """No consistent body in the window (too few 3D points, no labelling, or a poor fit)."""
-
-
-@dataclass
-class InitSettings:
-    """Thresholds (pixels, metres, relative). ``min_markers`` None: max(3, ceil(0.6 N_MARKER))."""
-
-    epipolar_px: float = 3.0        # pair match: symmetric epipolar distance
-    reproj_px: float = 3.0          # 3D candidate: max reprojection residual per view
-    extend_px: float = 4.0          # gate for adding a third (fourth, ...) view
-    length_tol: float = 0.15        # relative tolerance on kinematic distances (label_frame with
-                                    # fit_lengths; initialise labels with lengths fixed)
-    fixed_tol: float = 0.05         # the same with lengths fixed
-    abs_tol: float = 0.02           # metres added to every bound
-    fit3d_rms: float = 0.02         # metres: a labelled 3D fit must be this good
-    gate_px: float = 6.0            # 2D association gate after a fit
-    first_gate_px: float = 15.0     # first window-fit pass with fit_lengths (0: one pass)
-    wide_gate_px: float = 25.0      # first association in a new frame
-    max_residual_px: float = 3.0    # final RMS reprojection residual (inliers)
-    min_markers: int | None = None
-    n_labellings: int = 12          # labellings fitted in 3D
-    max_nodes: int = 100000         # labelling search budget (branch-and-bound nodes)
-    n_starts: int = 3               # pose starts per labelling
-    samples: int = 3000             # poses sampled for the kinematic bounds
-    smooth: float = 0.05            # std of q_t - q_{t-1} in the window fit (m, rad per frame)
-    prior_sigma: float = 0.02       # m: prior on p toward the YAML values (weakly seen parts)
-    pose_sigma: float | None = 1.0  # rad: prior on the angles toward neutral (free directions)
-    noise_floor: float = 0.005      # m: labelling fits below this residual tie ...
-    plausibility: float = 1.0       # ... and are told apart by the pose (labelling.implausibility)
-    pose_scale: float = 0.005       # m: weight of that pull toward neutral in its 3D refit
-    seed: int = 0
 
 
 @dataclass
@@ -303,7 +274,7 @@ def initialise(module, cams, detections_window, fps: float, fit_lengths: bool = 
     if not window:
         raise InitFailed("empty window")
     p0 = np.asarray(module.DEFAULT_PARAMS if p is None else p, float)
-    with blas_threads(1):
+    with threadpool_limits(1, user_api="blas"):  # small matrices: threads only cost
         order, pts = _reference_frames(cams, window, s)
         errors = []
         for r in order[:tries]:

@@ -1,4 +1,4 @@
-"""Tracking benchmark: ``python bench/tracking.py [--quick]`` or ``python -m gamodel.bench.tracking``.
+"""Tracking benchmark: ``gamodel bench --only tracking`` (rows) or ``python -m gamodel.bench.tracking``.
 
 On the simulator's defaults (3 cameras, 0.5 px noise, P_D0 0.95, 1 false alarm per camera per
 frame, self-occlusion on) for walking and tap_dance (two_legs) and golf (two_arms), 20 s each
@@ -27,11 +27,11 @@ from gamodel.track.tracker import Tracker, TrackerConfig, default_associator
 
 MOTIONS = ("walking", "tap_dance", "golf")
 METHODS = (  # label, filter settings, associator, smooth, start (truth | auto)
-    ("EKF", {"filter": "ekf"}, "full", False, "truth"),
-    ("EKF+RTS", {"filter": "ekf", "keep_covariances": True}, "full", True, "truth"),
-    ("PF(500)", {"filter": "pf", "n_particles": 500}, "full", False, "truth"),
-    ("NN+EKF", {"filter": "ekf"}, "nn", False, "truth"),
-    ("EKF-auto", {"filter": "ekf"}, "full", False, "auto"),
+    ("EKF", {"filter.kind": "ekf"}, "full", False, "truth"),
+    ("EKF+RTS", {"filter.kind": "ekf", "outputs.keep_covariances": True}, "full", True, "truth"),
+    ("PF(500)", {"filter.kind": "pf", "filter.n_particles": 500}, "full", False, "truth"),
+    ("NN+EKF", {"filter.kind": "ekf"}, "nn", False, "truth"),
+    ("EKF-auto", {"filter.kind": "ekf"}, "full", False, "auto"),
 )
 
 
@@ -89,7 +89,7 @@ def score(case, res, seconds: float, cpu_seconds: float | None = None) -> dict:
 def run_method(case, method) -> dict:
     label, cfg, assoc, do_smooth, start = method
     init = _initial_state(case, start)
-    config = TrackerConfig(**cfg)
+    config = TrackerConfig().replace(cfg)
     kind = (association.NearestNeighbourAssociator() if assoc == "nn" else   # as the tracker's own
             default_associator(config, case.module))
     tr = Tracker(case.module, case.cams, case.fps, config, associator=kind)

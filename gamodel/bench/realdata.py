@@ -217,8 +217,10 @@ def track(module, case, p, start: str = "own", soft_tissue: float = 0.0):
     marker-displacement std (m; 0: off)."""
     from gamodel.track.post.outputs import smooth
     from gamodel.track.tracker import Tracker, TrackerConfig
-    cfg = TrackerConfig(fit_lengths=start == "own+refit", pd0=0.95, keep_covariances=True,
-                        soft_tissue_sd=soft_tissue, soft_tissue_tau=SOFT_TISSUE_TAU)
+    cfg = TrackerConfig().replace({"startup.fit_lengths": start == "own+refit",
+                                   "occlusion.pd0": 0.95, "outputs.keep_covariances": True,
+                                   "motion.soft_tissue_sd": soft_tissue,
+                                   "motion.soft_tissue_tau": SOFT_TISSUE_TAU})
     if start == "own+refit":
         from gamodel.track.post.refit import RefitSettings, track_two_pass
         res, p2, info = track_two_pass(module, case.cams, case.detections, case.fps, cfg,

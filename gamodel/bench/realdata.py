@@ -292,16 +292,32 @@ def run_trial(trial: Trial, quick: bool = False, rigs=("ring3", "qualisys4"), lo
     return runs, subs
 
 
+def setup_rows(trial: Trial, runs, subs) -> list[dict]:
+    """What a trial's rows were measured on: each subject fit (``kind`` subject) and each rig's
+    placement of the subject (``kind`` placement); the result rows have no ``kind``."""
+    out = [{"kind": "subject", "trial": trial.name, "part": part, "fit frames": len(idx),
+            "first": int(idx[0]), "last": int(idx[-1]), "RMS mm": float(sub.rms)}
+           for part, sub, idx in subs]
+    seen = {}
+    for run in runs:
+        seen.setdefault(run.rig, run.case.placement)
+    out += [{"kind": "placement", "trial": trial.name, "rig": rig, "rotate_z deg": pl.rotate_z_deg,
+             "shift m": [float(x) for x in pl.shift]} for rig, pl in seen.items()]
+    return out
+
+
 def rows(quick: bool = False) -> list[dict]:
-    """Every table row (dicts) of every trial and rig, for ``gamodel bench``; [] without data."""
+    """Every table row (dicts) of every trial and rig, for ``gamodel bench``, then the setup rows
+    (setup_rows); [] without data."""
     if not (SHARED / "mocap").is_dir():
         return []
-    out = []
+    out, setup = [], []
     for trial in TRIALS:
-        runs, _ = run_trial(trial, quick, log=lambda *_: None)
+        runs, subs = run_trial(trial, quick, log=lambda *_: None)
         module = module_for(trial)
         out += [row for group in pooled(runs) for row in rows_for(group, module)]
-    return out
+        setup += setup_rows(trial, runs, subs)
+    return out + setup
 
 
 def main(quick: bool = False, plots=None, extra: bool = False, same_window: bool = False) -> int:

@@ -55,7 +55,7 @@ TRIALS = (
 )
 
 # Not in the default table: 26 markers in tight 4-marker clusters make the association slow
-# (3-4 frames/s here) and fragile; run with main(extra=True) or bench/realdata.py --extra.
+# and fragile; run with main(extra=True) or python -m gamodel.bench.realdata --extra.
 EXTRA_TRIALS = (
     Trial("c3dorg_walk", "mocap/c3dorg_Sample01_Eb015pi_walk.c3d", "cluster_lower", (0, 450),
           (), "RTH1-RTH4:0.06,RSK1-RSK4:0.05,LTH1-LTH4:0.06,LSK1-LSK4:0.05",

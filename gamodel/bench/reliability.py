@@ -5,7 +5,8 @@
 * stress: 30 % dropped markers, 10 false alarms per camera per frame, one camera dark for 5 s and a
   50-frame burst with no detections at all, tracked with automatic (re-)initialisation.
 
-Run: ``python -m gamodel.bench.reliability [--frames N] [--quick]``.
+Run: ``gamodel bench --only reliability [--quick] [--json FILE]`` (the rows) or
+``python -m gamodel.bench.reliability [--frames N] [--quick]`` (the printed report).
 """
 
 from __future__ import annotations
@@ -135,6 +136,34 @@ def print_stress(res: dict) -> None:
     print(f"re-initialised at {res['reinit_frames']}; frames with an estimate "
           f"{res['tracked_frames']}/{res['frames']}; RMSE outside the blank burst "
           f"{res['rmse_mm_tracked']:.2f} mm")
+
+
+def long_rows(res: dict) -> list:
+    """The long run as table rows: one per block, then its totals."""
+    out = [{"section": "long run", "item": f"{r['frame']} frames", "frames/s": r["fps"],
+            "RSS MiB": r["rss_mb"], "|P-P^T|": r["P_asym"], "min eig P": r["P_min_eig"],
+            "RMSE mm": r["rmse_mm"]} for r in res["blocks"]]
+    out.append({"section": "long run", "item": "total", "frames": res["frames"],
+                "simulate s": res["simulate_s"], "NaN frames": res["nan_frames"],
+                "lost": res["lost_frames"], "re-initialisations": len(res["reinit_frames"]),
+                "peak RSS MiB": res["peak_rss_mb"], "speed drift %": 100 * res["speed_drift"]})
+    return out
+
+
+def stress_row(res: dict) -> dict:
+    """The stress take as one table row."""
+    return {"section": "stress", "item": "auto start, dark camera, blank burst",
+            "frames": res["frames"], "frames/s": res["fps"],
+            "re-initialised at": " ".join(map(str, res["reinit_frames"])),
+            "frames with an estimate": res["tracked_frames"], "RMSE mm": res["rmse_mm_tracked"],
+            "note": f"camera 0 dark over frames {res['dark_camera_frames']}, no detections over "
+                    f"{res['blank_frames']}; RMSE outside the blank burst"}
+
+
+def rows(quick: bool = False) -> list:
+    """Every row (``gamodel bench --only reliability``); quick: 10,000 frames, a 20 s stress take."""
+    frames = 10_000 if quick else 100_000
+    return long_rows(long_run(frames, block=frames // 10)) + [stress_row(stress(20.0 if quick else 30.0))]
 
 
 def main(argv=None) -> int:

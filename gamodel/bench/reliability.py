@@ -32,7 +32,7 @@ def rss_mb() -> tuple[float, float]:
 def _tracker(case, fit_lengths=False):
     from gamodel.track.tracker import Tracker, TrackerConfig
 
-    return Tracker(case.module, case.cams, case.fps, TrackerConfig(fit_lengths=fit_lengths))
+    return Tracker(case.module, case.cams, case.fps, TrackerConfig().replace("startup.fit_lengths", fit_lengths))
 
 
 def _start(case):

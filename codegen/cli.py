@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import argparse
 import difflib
-import importlib.util
+import importlib
 import sys
 import time
 from pathlib import Path
@@ -47,12 +47,12 @@ def require_extra() -> None:
 
 
 def _importable(name: str) -> bool:
-    if name in sys.modules:
-        return sys.modules[name] is not None
+    """Whether ``name`` imports (tried, not looked up: a broken install must count as missing)."""
     try:
-        return importlib.util.find_spec(name) is not None
-    except (ImportError, ValueError):
+        importlib.import_module(name)
+    except ImportError:
         return False
+    return True
 
 
 def default_out() -> Path:

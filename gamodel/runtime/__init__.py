@@ -4,6 +4,6 @@ array handling and the Python backend (:mod:`.backend`), and the cffi C backend 
 The one place that chooses a backend and packs cameras for the kernels.
 
 May import: gamodel.errors, gamodel.io, gamodel.kinematics (model files only), gamodel.vision.
-Never sympy, symengine, jinja2 or codegen (a YAML that needs generating runs ``gamodel generate``
+Never sympy, symengine, jinja2 or codegen (a YAML that needs generating runs ``python -m codegen``
 in a subprocess).
 """

@@ -2,7 +2,9 @@
 (docs/architecture.md, "Generated module API"), and :func:`c_backend` gives it its compiled backend.
 
 Nothing here imports sympy, symengine, jinja2 or codegen: a YAML path is generated into the cache
-by running ``gamodel generate`` in a subprocess.
+by running ``python -m codegen`` in a subprocess, so a tracking process never loads the symbolic
+tool chain, and without the optional ``[codegen]`` packages only this path fails (one line naming
+the extra to install).
 """
 
 from __future__ import annotations
@@ -82,13 +84,18 @@ def _generate_cached(yaml_path: Path) -> Path:
     out = cache_dir() / "models" / digest
     found = sorted(out.glob("*.py")) if out.is_dir() else []
     if not found:
-        cmd = [sys.executable, "-m", "gamodel.cli", "generate", str(yaml_path), "--out", str(out)]
+        cmd = [sys.executable, "-m", "codegen", str(yaml_path), "--out", str(out)]
         res = subprocess.run(cmd, capture_output=True, text=True, check=False)
         if res.returncode:
-            raise ModelError(" ".join((res.stderr or res.stdout).split()) or "generation failed",
-                             file=str(yaml_path))
+            raise ModelError(_generation_error(res.stderr or res.stdout), file=str(yaml_path))
         found = sorted(out.glob("*.py"))
     return found[0]
+
+
+def _generation_error(text: str) -> str:
+    """The generator's one-line error without its ``python -m codegen: error:`` prefix."""
+    line = " ".join(text.split())
+    return line.split(": error: ", 1)[-1] or "generation failed"
 
 
 def c_backend(info: dict, c_path: Path):

@@ -167,10 +167,10 @@ def test_clutter_density_reaches_the_association(take, tmp_path):
                                           "--detections", "d.csv", "--fps", "60", "--out", "o",
                                           "--clutter-density", str(rho)])
         cfg, make = _config_and_associator(args, module)
-        assert cfg.clutter_density == rho and make().clutter_density == rho
-        assert cfg.p_absent == 0.05 and make().p_absent == 0.05  # the default
+        assert cfg.association.clutter_density == rho and make().clutter_density == rho
+        assert cfg.association.p_absent == 0.05 and make().p_absent == 0.05  # the default
         assert make().pr_sigma_px == module.MEASUREMENT_NOISE_PX == 0.5
-        assert cfg.marker_radius == 0.007  # --marker-diameter 14 (mm) by default
+        assert cfg.occlusion.marker_radius == 0.007  # --marker-diameter 14 (mm) by default
     out = tmp_path / "run"
     assert _track(take, out, "--clutter-density", "0") == 0
     settings = json.loads((out / "report.json").read_text())["settings"]
@@ -192,3 +192,45 @@ def test_soft_tissue_flag_adds_displacement_states(take, tmp_path):
     truth = io.read_markers(take / "truth.csv")
     for run in (a, b):  # both within a few mm of the truth on this exact model
         assert np.sqrt(np.nanmean(np.sum((run.xyz - truth.xyz) ** 2, axis=-1))) < 0.006
+
+
+def _parsed(*extra):
+    from gamodel.cli import build_parser
+    return build_parser().parse_args(["track", "--model", "two_legs", "--calib", "c.toml",
+                                      "--detections", "d.csv", "--fps", "60", "--out", "o",
+                                      *extra])
+
+
+def test_config_file_then_flags_override_the_defaults(tmp_path):
+    """default < --config file < flag, for a nested value and a flag in other units."""
+    from gamodel.commands.track import tracker_config
+    conf = tmp_path / "track.toml"
+    conf.write_text("seed = 3\n[association]\nclutter_density = 20\n[occlusion]\n"
+                    "marker_radius = 0.005\n[startup.init]\ngate_px = 5\n[loss]\nframes = 7\n")
+    cfg = tracker_config(_parsed())
+    assert cfg.association.clutter_density == 50.0 and cfg.loss.frames == 10  # the defaults
+    cfg = tracker_config(_parsed("--config", str(conf)))
+    assert cfg.association.clutter_density == 20.0 and cfg.occlusion.marker_radius == 0.005
+    assert cfg.startup.init.gate_px == 5.0 and cfg.loss.frames == 7 and cfg.seed == 3
+    cfg = tracker_config(_parsed("--config", str(conf), "--clutter-density", "7",
+                                 "--marker-diameter", "12"))
+    assert cfg.association.clutter_density == 7.0 and cfg.occlusion.marker_radius == 0.006
+    assert cfg.loss.frames == 7  # the file's, where no flag says otherwise
+
+
+@pytest.mark.parametrize("text, needle", [
+    ("[association]\nclutter = 20\n", "association.clutter is not a setting"),
+    ("[association]\nclutter_density = 'many'\n", "association.clutter_density must be a number"),
+    ("[startup.init]\nmax_nodes = 1.5\n", "startup.init.max_nodes must be an integer"),
+    ("[filter]\nkind = 'ukf'\n", "filter.kind must be one of 'ekf', 'pf'"),
+    ("filter = 3\n", "filter must be a table"),
+    ("[association]\np_absent = 2.0\n", "association.p_absent must be a number in [0, 1)"),
+    ("[association\n", "is not valid TOML"),
+])
+def test_bad_config_file_is_a_one_line_error(take, tmp_path, capsys, text, needle):
+    conf = tmp_path / "bad.toml"
+    conf.write_text(text)
+    out = tmp_path / "run"
+    assert _track(take, out, "--config", str(conf)) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and str(conf) in err[0] and needle in err[0] and not out.exists()

@@ -11,12 +11,64 @@ import functools
 import math
 import sys
 from pathlib import Path
+from typing import Callable, NamedTuple
 
 import numpy as np
 
 from gamodel.errors import InputError
 
-DEFAULT_REFIT_SPAN = 600  # frames of the first pass the default two-pass refit draws from
+
+class Flag(NamedTuple):
+    """A flag that sets one TrackerConfig value: its key path, the flag's units per config unit
+    (mm per m; 1: the same) or a {choice: value} table, and the range (on the config value) with
+    what the flag and the file are expected to hold."""
+
+    flag: str
+    path: str
+    scale: float | dict = 1.0
+    ok: Callable | None = None
+    expected: str = ""
+    expected_file: str = ""
+
+    @property
+    def dest(self) -> str:
+        return self.flag[2:].replace("-", "_")
+
+    def to_config(self, value):
+        if isinstance(self.scale, dict):
+            return self.scale[value]
+        return value / self.scale if self.scale != 1.0 else value
+
+    def from_config(self, value):
+        if isinstance(self.scale, dict):
+            return next(k for k, v in self.scale.items() if v == value)
+        return round(value * self.scale, 9) if self.scale != 1.0 else value
+
+
+FLAGS = (
+    Flag("--filter", "filter.kind"),
+    Flag("--particles", "filter.n_particles", 1.0, lambda v: v >= 10, ">= 10"),
+    Flag("--seed", "seed"),
+    Flag("--lengths", "startup.fit_lengths", {"fit": True, "fixed": False}),
+    Flag("--origin", "motion.origin"),
+    Flag("--clutter-density", "association.clutter_density", 1.0, lambda v: v >= 0,
+         "a finite number >= 0"),
+    Flag("--p-absent", "association.p_absent", 1.0, lambda v: 0 <= v < 1, "a number in [0, 1)"),
+    Flag("--soft-tissue", "motion.soft_tissue_sd", 1000.0, lambda v: v >= 0,
+         "a finite number >= 0", "a finite number of metres >= 0"),
+    Flag("--soft-tissue-tau", "motion.soft_tissue_tau", 1.0, lambda v: v > 0,
+         "a finite number > 0"),
+    Flag("--marker-diameter", "occlusion.marker_radius", 2000.0, lambda v: 0 <= v <= 0.05,
+         "a number of mm in [0, 100]", "a radius in metres in [0, 0.05]"),
+)
+FLAG = {f.flag: f for f in FLAGS}
+
+
+def default(flag: str):
+    """The flag's default in its own units: the TrackerConfig field's default."""
+    from gamodel.track.config import TrackerConfig
+    f = FLAG[flag]
+    return f.from_config(TrackerConfig().get(f.path))
 
 
 def add_parser(subparsers) -> None:
@@ -27,43 +79,24 @@ def add_parser(subparsers) -> None:
     p.add_argument("--detections", type=Path, required=True, help="detections.csv")
     p.add_argument("--fps", type=float, required=True, help="frames per second")
     p.add_argument("--out", type=Path, required=True, help="output folder")
-    p.add_argument("--filter", choices=("ekf", "pf"), default="ekf", help="filter (default ekf)")
-    p.add_argument("--particles", type=int, default=500, help="particles for --filter pf (default 500)")
+    p.add_argument("--config", type=Path, default=None, metavar="FILE.toml",
+                   help="tracker settings: TOML tables named like TrackerConfig's sections "
+                        "([filter], [association], [startup.init], ...; docs/tracking.md); the "
+                        "flags below override it")
+    _add_config_flags(p)
     p.add_argument("--smooth", action="store_true", help="RTS smoother after the EKF")
-    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     p.add_argument("--quiet", action="store_true", help="no progress bar or summary")
     p.add_argument("--overwrite", action="store_true", help="replace an existing --out folder")
     p.add_argument("--init-state", type=Path, default=None,
                    help="state CSV (truth_state.csv / state.csv layout): start from its first row")
-    p.add_argument("--lengths", choices=("fit", "fixed"), default="fit",
-                   help="fit subject lengths at start-up (default) or keep the model's")
     p.add_argument("--refit-span", type=int, default=None, metavar="FRAMES",
                    help="two passes: track the first FRAMES frames, refit the subject's lengths "
                         "and offsets on the detections the tracker assigned there (up to 90 "
                         "frames spread over them), then track the whole take with them; 0: one "
-                        f"pass (default {DEFAULT_REFIT_SPAN} with the automatic start-up and "
-                        "--lengths fit, else 0)")
+                        f"pass (default refit.span, {_refit_default()}, with the automatic "
+                        "start-up and --lengths fit, else 0)")
     p.add_argument("--association", choices=("full", "nn"), default="full",
                    help="the paper's multi-camera association (default) or nearest neighbour")
-    p.add_argument("--origin", choices=("constant_velocity", "random_walk"),
-                   default="constant_velocity", help="origin process model (default constant_velocity)")
-    p.add_argument("--clutter-density", type=float, default=50.0, metavar="PER_M3",
-                   help="unmodelled 3D points (markers the model does not track) per m^3 near "
-                        "the body, for the association (default 50; 0: the paper's 2-D false "
-                        "alarms only)")
-    p.add_argument("--p-absent", type=float, default=0.05, metavar="P",
-                   help="probability that a marker is absent from a frame (a gap in the "
-                        "recording: fallen off, hidden from every camera), for the association "
-                        "(default 0.05; 0: every marker always present, the paper's model)")
-    p.add_argument("--soft-tissue", type=float, default=0.0, metavar="MM",
-                   help="give every marker a displacement state against its segment (soft "
-                        "tissue, a subject's offsets a little off): its stationary std in mm "
-                        "(EKF; default 0: off; 3 suits skin markers a few cm apart)")
-    p.add_argument("--soft-tissue-tau", type=float, default=1.0, metavar="SECONDS",
-                   help="correlation time of those displacements (default 1.0)")
-    p.add_argument("--marker-diameter", type=float, default=14.0, metavar="MM",
-                   help="diameter of the marker balls, which hide markers behind them in a "
-                        "camera (default 14; 0: only the model's rods hide markers)")
     p.add_argument("--export", default="", metavar="FORMATS",
                    help="also write markers and markers_refined as trc and/or c3d (mm), e.g. "
                         "trc,c3d (default none)")
@@ -73,41 +106,102 @@ def add_parser(subparsers) -> None:
     p.set_defaults(run=run)
 
 
+def _refit_default() -> int:
+    from gamodel.track.config import TrackerConfig
+    return TrackerConfig().refit.span
+
+
+def _add_config_flags(p) -> None:
+    """The flags that set TrackerConfig values; None (not given): the file's or the default."""
+    d = default
+    p.add_argument("--filter", choices=("ekf", "pf"), help=f"filter (default {d('--filter')})")
+    p.add_argument("--particles", type=int,
+                   help=f"particles for --filter pf (default {d('--particles')})")
+    p.add_argument("--seed", type=int, help=f"random seed (default {d('--seed')})")
+    p.add_argument("--lengths", choices=("fit", "fixed"),
+                   help="fit subject lengths at start-up or keep the model's "
+                        f"(default {d('--lengths')})")
+    p.add_argument("--origin", choices=("constant_velocity", "random_walk"),
+                   help=f"origin process model (default {d('--origin')})")
+    p.add_argument("--clutter-density", type=float, metavar="PER_M3",
+                   help="unmodelled 3D points (markers the model does not track) per m^3 near "
+                        "the body, for the association (default "
+                        f"{d('--clutter-density'):g}; 0: the paper's 2-D false alarms only)")
+    p.add_argument("--p-absent", type=float, metavar="P",
+                   help="probability that a marker is absent from a frame (a gap in the "
+                        "recording: fallen off, hidden from every camera), for the association "
+                        f"(default {d('--p-absent'):g}; 0: every marker always present, the "
+                        "paper's model)")
+    p.add_argument("--soft-tissue", type=float, metavar="MM",
+                   help="give every marker a displacement state against its segment (soft "
+                        "tissue, a subject's offsets a little off): its stationary std in mm "
+                        f"(EKF; default {d('--soft-tissue'):g}: off; 3 suits skin markers a few "
+                        "cm apart)")
+    p.add_argument("--soft-tissue-tau", type=float, metavar="SECONDS",
+                   help="correlation time of those displacements "
+                        f"(default {d('--soft-tissue-tau'):g})")
+    p.add_argument("--marker-diameter", type=float, metavar="MM",
+                   help="diameter of the marker balls, which hide markers behind them in a "
+                        f"camera (default {d('--marker-diameter'):g}; 0: only the model's rods "
+                        "hide markers)")
+
+
 def _check_args(args) -> None:
+    """The flags on their own (before any file is read)."""
     if not (math.isfinite(args.fps) and args.fps > 0):
         raise InputError(f"must be a finite number > 0 (got {args.fps})", key="--fps")
-    if args.particles < 10:
-        raise InputError(f"must be >= 10 (got {args.particles})", key="--particles")
-    if args.smooth and args.filter != "ekf":
-        raise InputError("works with --filter ekf only", key="--smooth")
     if args.refit_span is not None and args.refit_span < 0:
         raise InputError(f"must be >= 0 (got {args.refit_span})", key="--refit-span")
-    if args.refit_span and args.lengths == "fixed":
-        raise InputError("refits the lengths: it needs --lengths fit", key="--refit-span")
-    for key, value, ok, expected in _numeric_rules(args):
-        if not (math.isfinite(value) and ok):
-            raise InputError(f"must be {expected} (got {value})", key=key)
-    if args.soft_tissue and args.filter != "ekf":
-        raise InputError("works with --filter ekf only", key="--soft-tissue")
+    for f in FLAGS:
+        value = getattr(args, f.dest)
+        if f.ok is not None and value is not None and not (
+                math.isfinite(value) and f.ok(f.to_config(value))):
+            raise InputError(f"must be {f.expected} (got {value})", key=f.flag)
     bad = [f for f in export_formats(args) if f not in ("trc", "c3d")]
     if bad:
         raise InputError(f"formats must be trc and/or c3d (got {','.join(bad)})", key="--export")
-    for key in ("calib", "detections", "init_state"):
+    for key in ("calib", "detections", "init_state", "config"):
         path = getattr(args, key)
         if path is not None and not path.is_file():
             raise InputError("file not found", file=str(path))
 
 
-def _numeric_rules(args) -> tuple:
-    """(flag, value, in range, what is expected) of the association and model-size flags."""
-    return (("--clutter-density", args.clutter_density, args.clutter_density >= 0,
-             "a finite number >= 0"),
-            ("--p-absent", args.p_absent, 0 <= args.p_absent < 1, "a number in [0, 1)"),
-            ("--soft-tissue", args.soft_tissue, args.soft_tissue >= 0, "a finite number >= 0"),
-            ("--soft-tissue-tau", args.soft_tissue_tau, args.soft_tissue_tau > 0,
-             "a finite number > 0"),
-            ("--marker-diameter", args.marker_diameter, 0 <= args.marker_diameter <= 100,
-             "a number of mm in [0, 100]"))
+def tracker_config(args):
+    """The run's TrackerConfig: the defaults, then --config's file, then the flags given."""
+    from gamodel.track.config import TrackerConfig
+
+    cfg = TrackerConfig.from_toml(args.config) if args.config else TrackerConfig()
+    changes = {f.path: f.to_config(getattr(args, f.dest)) for f in FLAGS
+               if getattr(args, f.dest) is not None}
+    if args.smooth:
+        changes["outputs.keep_covariances"] = True
+    cfg = cfg.replace(changes)
+    _check_config(args, cfg)
+    return cfg
+
+
+def _check_config(args, cfg) -> None:
+    """The file's values in range, and the settings that need each other."""
+    for f in FLAGS:
+        value = cfg.get(f.path)
+        if f.ok is not None and getattr(args, f.dest) is None and not (
+                math.isfinite(value) and f.ok(value)):
+            raise InputError(f"must be {f.expected_file or f.expected} (got {value})",
+                             file=str(args.config), key=f.path)
+    ekf = cfg.filter.kind == "ekf"
+    if args.smooth and not ekf:
+        raise InputError("works with --filter ekf only", key="--smooth")
+    if cfg.motion.soft_tissue_sd and not ekf:
+        raise InputError("works with --filter ekf only", **_source(args, FLAG["--soft-tissue"]))
+    if args.refit_span and not cfg.startup.fit_lengths:
+        raise InputError("refits the lengths: it needs --lengths fit", key="--refit-span")
+
+
+def _source(args, f: Flag) -> dict:
+    """InputError's where: the flag when given, else the config file's key path."""
+    if getattr(args, f.dest) is not None or args.config is None:
+        return {"key": f.flag}
+    return {"file": str(args.config), "key": f.path}
 
 
 def export_formats(args) -> tuple:
@@ -146,64 +240,56 @@ def _progress(enabled: bool):
     return bar
 
 
-def refit_span(args) -> int:
-    """The effective --refit-span: as given, else DEFAULT_REFIT_SPAN with the automatic start-up
-    and --lengths fit, else 0 (one pass)."""
+def refit_span(args, cfg) -> int:
+    """The effective --refit-span: as given, else ``refit.span`` with the automatic start-up and
+    lengths fitted, else 0 (one pass)."""
     if args.refit_span is not None:
         return int(args.refit_span)
-    auto = args.init_state is None and args.lengths == "fit"
-    return DEFAULT_REFIT_SPAN if auto else 0
+    auto = args.init_state is None and cfg.startup.fit_lengths
+    return int(cfg.refit.span) if auto else 0
 
 
-def _config_and_associator(args, module):
+def _config_and_associator(args, module, cfg=None):
+    """(TrackerConfig (``tracker_config`` unless given), a callable making a fresh associator
+    for each pass)."""
     from gamodel.track.association import associator as association
-    from gamodel.track.tracker import TrackerConfig, default_associator
+    from gamodel.track.tracker import default_associator
 
-    cfg = TrackerConfig(filter=args.filter, n_particles=args.particles, seed=args.seed,
-                        fit_lengths=args.lengths == "fit", origin=args.origin,
-                        keep_covariances=args.smooth, clutter_density=args.clutter_density,
-                        p_absent=args.p_absent, soft_tissue_sd=args.soft_tissue / 1000.0,
-                        soft_tissue_tau=args.soft_tissue_tau,
-                        marker_radius=args.marker_diameter / 2000.0)
+    cfg = cfg or tracker_config(args)
     if args.association == "nn":
         return cfg, association.NearestNeighbourAssociator
     return cfg, functools.partial(default_associator, cfg, module)
 
 
-def build_tracker(args, module, cams):
-    """Tracker configured from the command-line arguments (one pass)."""
-    from gamodel.track.tracker import Tracker
-
-    cfg, kind = _config_and_associator(args, module)
-    return Tracker(module, cams, args.fps, cfg, associator=kind())
-
-
-def track_take(args, module, cams, det, init, progress):
+def track_take(args, cfg, module, cams, det, init, progress):
     """(TrackResult, Tracker of the final pass, refit summary or None): one pass, or with a
     refit span the two passes of gamodel.track.post.refit.track_two_pass."""
-    span = refit_span(args)
-    if not span:
-        tracker = build_tracker(args, module, cams)
-        return tracker.run(det, init_state=init, progress=progress), tracker, None
-    from gamodel.track.post.refit import RefitSettings, track_two_pass
+    from gamodel.track.post.refit import track_two_pass
+    from gamodel.track.tracker import Tracker
 
-    cfg, kind = _config_and_associator(args, module)
-    result, _, info = track_two_pass(module, cams, det, args.fps, cfg, RefitSettings(span=span),
-                                     associator=kind, init_state=init, progress=progress)
+    cfg, make = _config_and_associator(args, module, cfg)
+    span = refit_span(args, cfg)
+    if not span:
+        tracker = Tracker(module, cams, args.fps, cfg, associator=make())
+        return tracker.run(det, init_state=init, progress=progress), tracker, None
+    result, _, info = track_two_pass(module, cams, det, args.fps, cfg.replace("refit.span", span),
+                                     associator=make, init_state=init, progress=progress)
     summary = {k: v for k, v in info.items() if k not in ("first", "tracker", "p_first")}
     if "p_first" in info:
         summary["params_first_pass"] = dict(zip(module.PARAM_NAMES, info["p_first"].tolist()))
     return result, info["tracker"], summary
 
 
-def settings(args) -> dict:
-    keys = ("model", "calib", "detections", "fps", "filter", "particles", "smooth", "seed",
-            "init_state", "lengths", "association", "origin", "clutter_density", "p_absent",
-            "soft_tissue", "soft_tissue_tau", "marker_diameter", "export",
-            "export_up")
+def settings(args, cfg) -> dict:
+    """report.json's settings: the command's arguments, the flags' effective values (from the
+    file or the defaults when not given) and the whole configuration."""
+    keys = ("model", "calib", "detections", "fps", "config", "smooth", "init_state",
+            "association", "export", "export_up")
     out = {k: (str(getattr(args, k)) if isinstance(getattr(args, k), Path) else getattr(args, k))
            for k in keys}
-    out["refit_span"] = refit_span(args)
+    out.update({f.dest: f.from_config(cfg.get(f.path)) for f in FLAGS})
+    out["refit_span"] = refit_span(args, cfg)
+    out["tracker"] = cfg.to_dict()
     return out
 
 
@@ -214,15 +300,16 @@ def run(args) -> int:
     from gamodel.track.post import outputs
 
     _check_args(args)
+    cfg = tracker_config(args)
     module = model.load(args.model)
     cams = load_calibration(args.calib)
     det = io.read_detections(args.detections, cameras=[c.name for c in cams])
     init = read_init_state(args.init_state, module, args.fps) if args.init_state else None
     show = not args.quiet and sys.stderr.isatty()
-    result, tracker, refit = track_take(args, module, cams, det, init, _progress(show))
+    result, tracker, refit = track_take(args, cfg, module, cams, det, init, _progress(show))
     if args.smooth:
         result = outputs.smooth(result, tracker.pm)
-    report = outputs.run_report(module, result, settings(args))
+    report = outputs.run_report(module, result, settings(args, cfg))
     if refit is not None:
         report["refit"] = refit
     with io.output_dir(args.out, overwrite=args.overwrite) as folder:

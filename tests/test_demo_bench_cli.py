@@ -97,3 +97,14 @@ def test_bench_realdata_runs_only_when_asked(monkeypatch, tmp_path, capsys, fake
     capsys.readouterr()
     assert main(["bench", "--quick", "--only", "realdata"]) == 0
     assert "bench realdata: 0 rows" in capsys.readouterr().err
+
+
+def test_bench_docs_without_the_json_is_a_one_line_error(monkeypatch, tmp_path, capsys):
+    """gamodel bench --docs rewrites the docs from docs/data/*.json; a missing file exits 2."""
+    from gamodel.bench import docs
+    (tmp_path / "benchmarks.md").write_text("<!-- bench:tracking.table -->\n<!-- /bench -->\n")
+    (tmp_path / "realdata.md").write_text("no generated section\n")
+    monkeypatch.setattr(docs, "DOCS", tmp_path)
+    assert main(["bench", "--docs"]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "bench_tracking.json is missing" in err

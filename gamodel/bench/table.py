@@ -36,8 +36,9 @@ def format_table(rows: list) -> str:
 
 
 def format_markdown(rows: list, cols: list | None = None) -> str:
-    """The same table in Markdown (docs/benchmarks.md); ``cols`` picks and orders the columns."""
+    """The same table in Markdown (docs/benchmarks.md); ``cols`` picks and orders the columns; a
+    ``|`` inside a cell is escaped."""
     cols = columns(rows) if cols is None else cols
     out = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
-    out += ["| " + " | ".join(cell(r.get(c)) for c in cols) + " |" for r in rows]
+    out += ["| " + " | ".join(cell(r.get(c)).replace("|", "\\|") for c in cols) + " |" for r in rows]
     return "\n".join(out)

@@ -78,6 +78,13 @@ class TrackerConfig:
     outputs: OutputsConfig = field(default_factory=OutputsConfig)
     seed: int = 0
 
+    def __post_init__(self):
+        for name, cls in _hints(type(self)).items():
+            if dataclasses.is_dataclass(cls) and not isinstance(getattr(self, name), cls):
+                raise TypeError(f"TrackerConfig.{name} must be a {cls.__name__} (got "
+                                f"{getattr(self, name)!r}); change one value with "
+                                f"TrackerConfig().replace(\"{name}.<key>\", value)")
+
     def replace(self, changes, value=_UNSET, /) -> "TrackerConfig":
         """A copy with changed values: ``replace("loss.frames", 8)`` or
         ``replace({"loss.frames": 8, "filter": {"kind": "pf"}})`` (dotted key paths and/or

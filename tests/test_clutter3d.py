@@ -129,3 +129,79 @@ def test_point_terms_on_a_hand_made_table():
     single = o.copy()
     single[0, col[2, 2]] = 0.0                                     # one point: no competition
     assert not clutter3d.point_terms(single, dig, 3).any()
+
+
+def _paths(**kw):
+    """The fast path, the tables path and the Murty path (every group, exhaustive) with
+    kw; their searches are exact here (no pruning)."""
+    kw = dict(B=1000, n_best=25, prune_gap=1e3, pr_sigma_px=0.7, **kw)
+    return {"fast": Associator(PAPER, **kw), "tables": Associator(PAPER, fast=False, **kw),
+            "murty": Associator(PAPER, tables=False, beam_width=10 ** 6, **kw)}
+
+
+def _check_paths_and_brute_force(cams, dets, uv, S, pd, rho, p_absent):
+    """Every path gives the brute force's hypotheses and scores, and the same probabilities."""
+    from test_track_assoc import _brute_force_joint
+    ref = _brute_force_joint(cams, dets, uv, S, pd, 1.0, 0.7, 0.9999, p_absent, rho, SIZE)
+    got = {}
+    for name, assoc in _paths(clutter_density=rho, p_absent=p_absent).items():
+        got[name] = _run(assoc, cams, dets, uv, S, pd)
+        # the reference triangulates by SVD: equal to well below 0.01 nats here
+        np.testing.assert_allclose([-h.log_score for h in got[name]],
+                                   [c for c, _ in ref[:len(got[name])]], atol=2e-3)
+        assert np.array_equal(got[name][0].assign, ref[0][1]), name
+    for name in ("fast", "murty"):
+        assert [h.assign.tolist() for h in got[name]] == [h.assign.tolist() for h in got["tables"]]
+        np.testing.assert_allclose([h.prob for h in got[name]], [h.prob for h in got["tables"]],
+                                   rtol=1e-9, atol=1e-12)
+        np.testing.assert_allclose([h.log_score for h in got[name]],
+                                   [h.log_score for h in got["tables"]], rtol=1e-12, atol=1e-9)
+    return ref
+
+
+def _far_marker(rng, cams, dets, X):
+    """dets with a second, isolated marker added (its detection last in every camera)."""
+    Z = X + [0.3, 0.2, -0.3]
+    return [np.concatenate([d, project(Z, c) + rng.normal(0, 0.3, (1, 2))])
+            for d, c in zip(dets, cams)], np.concatenate([X, Z])
+
+
+@pytest.mark.parametrize("seed", [3, 4])
+def test_every_path_scores_competing_points_as_the_brute_force(seed):
+    """A marker hidden in one camera beside an unmodelled point seen in all (two candidates
+    per camera: the tables and the Murty path), with 3D clutter and absent markers in the
+    model: both paths agree with every joint hypothesis scored from scratch."""
+    rng = np.random.default_rng(seed)
+    cams = _rig()
+    dets, X, _ = _marker_and_neighbour(rng, cams)
+    dets, X2 = _far_marker(rng, cams, dets, X)
+    uv, S = _prediction(X2 + rng.normal(0, 0.002, X2.shape), cams, 0.010)
+    pd = np.full(uv.shape[:2], 0.95)
+    ref = _check_paths_and_brute_force(cams, dets, uv, S, pd, 50.0, 0.05)
+    paper = _brute_force_joint_paper(cams, dets, uv, S, pd)
+    assert not np.array_equal(paper[0][1], ref[0][1])  # the clutter term decides this frame
+
+
+def _brute_force_joint_paper(cams, dets, uv, S, pd):
+    from test_track_assoc import _brute_force_joint
+    return _brute_force_joint(cams, dets, uv, S, pd, 1.0, 0.7, 0.9999, 0.0, 0.0, SIZE)
+
+
+def test_every_path_scores_disjoint_points_on_the_fast_path_as_the_brute_force():
+    """One candidate per camera (the fast path applies) forming two disjoint points: the
+    marker's own in cameras 0 and 1, an unmodelled one in cameras 2 and 3, with absent
+    markers in the model: the fast, tables and Murty paths agree with the brute force."""
+    rng = np.random.default_rng(5)
+    cams = _rig()
+    X = np.array([[0.05, -0.02, 1.1]])
+    Y = X + [0.0, 0.0, 0.015]
+    dets = [project(X if m < 2 else Y, c) + rng.normal(0, 0.3, (1, 2)) for m, c in enumerate(cams)]
+    dets, X2 = _far_marker(rng, cams, dets, X)
+    uv, S = _prediction(X2 + rng.normal(0, 0.002, X2.shape), cams, 0.010)
+    pd = np.full(uv.shape[:2], 0.9)
+    assoc = _paths(clutter_density=50.0, p_absent=0.05)["fast"]
+    _run(assoc, cams, dets, uv, S, pd)
+    assert assoc.last_timings["merge"] == 0.0                    # the fast path took the frame
+    ref = _check_paths_and_brute_force(cams, dets, uv, S, pd, 50.0, 0.05)
+    paper = _brute_force_joint_paper(cams, dets, uv, S, pd)
+    assert [c for c, _ in paper[:5]] != pytest.approx([c for c, _ in ref[:5]], abs=0.1)

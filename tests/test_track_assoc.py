@@ -128,28 +128,93 @@ def test_pr_disambiguates_markers_close_in_one_camera():
     assert wins_plain <= 2  # without P_R camera 0 swaps the pair
 
 
-def _brute_force_joint(cams, dets, uv_pred, S, pd, fa_rate, sigma, gate_prob, p_absent=0.0):
-    """Every joint hypothesis inside the gate, scored from scratch (scipy densities, cv-free DLT;
-    p_absent: each marker absent from the frame with that probability)."""
+def _camera_options(dets, uv_pred, S, pd, lam, gate_prob):
+    """Per camera and marker: [(detection or -1, cost)], the miss first, then the gated
+    detections in increasing index (scipy densities)."""
     from scipy.stats import multivariate_normal
 
     from gamodel.track.association.gating import gate_threshold
+    M, N = uv_pred.shape[:2]
+    opts = [[[(-1, -np.log(1 - pd[m, n]))] for n in range(N)] for m in range(M)]
+    for m, n in itertools.product(range(M), range(N)):
+        for q, z in enumerate(dets[m]):
+            e = z - uv_pred[m, n]
+            if e @ np.linalg.solve(S[m, n], e) <= gate_threshold(gate_prob):
+                ll = multivariate_normal(uv_pred[m, n], S[m, n]).logpdf(z)
+                opts[m][n].append((q, -(np.log(pd[m, n]) + ll - np.log(lam))))
+    return opts
+
+
+def _opportunity(key, cams, dets, pd, lam, sigma, rho, shared):
+    """o(t) of one marker's tuple from scratch: the unmodelled-point explanation's log-odds
+    against false alarms where the views are chi-square consistent, else 0."""
+    from scipy.stats import chi2
+
+    from gamodel.vision.triangulate import triangulate
+    ms = [m for m, q in enumerate(key) if q >= 0]
+    if len(ms) < 2 or any(shared[m, key[m]] for m in ms):
+        return 0.0
+    X, res = triangulate(np.array([dets[m][key[m]] for m in ms]), cams[ms])
+    log_pr, k = -0.5 * (res ** 2).sum() / sigma ** 2, len(ms)
+    if -2 * log_pr > chi2.ppf(0.99, 2 * k - 3):
+        return 0.0
+    depth = [(cams[m, 9:18].reshape(3, 3) @ X + cams[m, 18:21])[2] / cams[m, 0:2].mean() for m in ms]
+    c = (np.log(rho) + 1.5 * np.log(2 * np.pi) + 3 * np.log(sigma * np.mean(depth))
+         + 1.5 * np.log(1.5 / k) + log_pr - k * np.log(2 * np.pi * sigma ** 2)
+         + sum(np.log(pd[m]) - np.log(lam) for m in ms))
+    return max(0.0, c)
+
+
+def _clutter_reference(tuples, o):
+    """The 3D-clutter term of every tuple of one marker (dict), from its opportunities o: the
+    points are the maximal tuples with o > 0, best first, greedily disjoint (at most 8); with
+    two or more, a tuple owes o(F) - o(F minus t) per point F it touches, less the cheapest."""
+    views = {t: {(m, q) for m, q in enumerate(t) if q >= 0} for t in tuples}
+    maximal = [t for t in tuples if o[t] > 0 and not any(
+        o[u] > 0 and views[t] < views[u] and len(views[u]) == len(views[t]) + 1 for u in tuples)]
+    points = []
+    for t in sorted(maximal, key=lambda t: -o[t])[:8]:
+        if not any(views[t] & views[f] for f in points):
+            points.append(t)
+    if len(points) < 2:
+        return dict.fromkeys(tuples, 0.0)
+    def owed(t):
+        rest = [tuple(-1 if (m, q) in views[t] else q for m, q in enumerate(f)) for f in points]
+        return sum(o[f] - o[r] for f, r in zip(points, rest) if views[t] & views[f])
+    return {t: max(0.0, owed(t) - min(o[f] for f in points)) for t in tuples}
+
+
+def _tuple_terms(opts, cams, dets, pd, lam, sigma, rho):
+    """{(marker, tuple): 3D-clutter term} over every tuple of every marker (rho 0: none)."""
+    M, N = len(opts), len(opts[0])
+    if not rho:
+        return {}
+    shared = np.zeros((M, max(len(d) for d in dets) + 1), dtype=bool)
+    for m in range(M):
+        gated = [q for n in range(N) for q, _ in opts[m][n][1:]]
+        shared[m, [q for q in set(gated) if gated.count(q) > 1]] = True
+    out = {}
+    for n in range(N):
+        tuples = list(itertools.product(*[[q for q, _ in opts[m][n]] for m in range(M)]))
+        o = {t: _opportunity(t, cams, dets, pd[:, n], lam, sigma, rho, shared) for t in tuples}
+        out.update({(n, t): v for t, v in _clutter_reference(tuples, o).items()})
+    return out
+
+
+def _brute_force_joint(cams, dets, uv_pred, S, pd, fa_rate, sigma, gate_prob, p_absent=0.0,
+                       rho=0.0, size=SIZE):
+    """Every joint hypothesis inside the gate, scored from scratch (scipy densities, cv-free DLT;
+    p_absent: each marker absent from the frame with that probability; rho: unmodelled 3D
+    points per m^3)."""
     from gamodel.vision.triangulate import triangulate
     M, N = uv_pred.shape[:2]
-    lam = fa_rate / (SIZE[0] * SIZE[1])
+    lam = fa_rate / (size[0] * size[1])
+    opts = _camera_options(dets, uv_pred, S, pd, lam, gate_prob)
+    clutter = _tuple_terms(opts, cams, dets, pd, lam, sigma, rho)
     per_cam = []
     for m in range(M):
-        opts = []
-        for n in range(N):
-            o = [(-1, -np.log(1 - pd[m, n]))]
-            for q, z in enumerate(dets[m]):
-                e = z - uv_pred[m, n]
-                if e @ np.linalg.solve(S[m, n], e) <= gate_threshold(gate_prob):
-                    ll = multivariate_normal(uv_pred[m, n], S[m, n]).logpdf(z)
-                    o.append((q, -(np.log(pd[m, n]) + ll - np.log(lam))))
-            opts.append(o)
         hyps = []
-        for combo in itertools.product(*opts):
+        for combo in itertools.product(*opts[m]):
             used = [q for q, _ in combo if q >= 0]
             if len(used) == len(set(used)):
                 hyps.append((np.array([q for q, _ in combo]), sum(c for _, c in combo)))
@@ -166,7 +231,7 @@ def _brute_force_joint(cams, dets, uv_pred, S, pd, fa_rate, sigma, gate_prob, p_
                 if ms.size >= 2:
                     _, res = triangulate(np.array([dets[m][A[m, n]] for m in ms]), cams[ms])
                     cache[key] = 0.5 * (res ** 2).sum() / sigma ** 2
-            cost += cache[key]
+            cost += cache[key] + clutter.get((n, key), 0.0)
             if p_absent and (A[:, n] < 0).all():  # missed everywhere: or absent
                 miss = np.log(1 - pd[:, n]).sum()
                 cost += miss - np.log((1 - p_absent) * np.exp(miss) + p_absent)
@@ -343,3 +408,22 @@ def test_fast_path_equals_general_path(distort):
                 assert g.log_score == pytest.approx(r.log_score, rel=1e-12, abs=1e-9)
                 assert g.prob == pytest.approx(r.prob, rel=1e-9, abs=1e-12)
     assert fast_frames > 20 and coupled_frames >= 4, (fast_frames, coupled_frames)
+
+
+@pytest.mark.parametrize("p_absent", [0.0, 0.05])
+def test_fewer_feasible_hypotheses_than_asked(p_absent):
+    """A frame with six joint hypotheses in all returns those six, distinct and finite, on every
+    path (options a marker lacks never stand in for a miss, with or without absent markers)."""
+    cams = _rig(n=2)
+    X = np.array([[0.0, 0.0, 1.0], [0.3, 0.2, 0.8]])
+    uv_pred, S = _predict(X, cams, 0.01, 0.5)
+    d0 = project(X, cams[0])
+    dets = [np.concatenate([d0, d0[:1] + [3.0, 0.0]]), np.zeros((0, 2))]
+    ref = _brute_force_joint(cams, dets, uv_pred, S, np.full((2, 2), 0.95), 1.0, 1.0, 0.9999,
+                             p_absent)
+    assert len(ref) == 6
+    for kw in ({}, {"fast": False}, {"tables": False}):
+        got = _run(Associator(PAPER, n_best=10, p_absent=p_absent, prune_gap=1e3, **kw), cams,
+                   dets, uv_pred, S)
+        assert len({h.assign.tobytes() for h in got}) == len(got) == 6
+        np.testing.assert_allclose([-h.log_score for h in got], [c for c, _ in ref], atol=1e-6)

@@ -118,13 +118,14 @@ def assemble(single, table, parts, shape, n: int):
     (costs (n_l, k), tuples (n_l, k, M))) and the groups' sorted lists ``parts``; shape (M, N).
 
     Lone lists are pruned vectorised first (:func:`merge_threshold`), so most become constants
-    and only a few lists enter the heap merge."""
+    and only a few lists enter the heap merge. Fewer than n hypotheses are returned when the
+    frame has fewer feasible ones."""
     costs, tup = table
     thr = merge_threshold(costs, parts, n)
     active, within, const = active_lists(costs, thr)
     lists = [[(t, j) for j, t in enumerate(costs[i, :c + 1].tolist())]
              for i, c in zip(active.tolist(), within.tolist())]
-    best = merge_sums(lists + parts, n)
+    best = [b for b in merge_sums(lists + parts, n) if b[0] < np.inf]  # inf: an absent option
     if not best:
         return []
     idx = np.array([i for _, i in best], dtype=int).reshape(len(best), -1)   # (H, lists)

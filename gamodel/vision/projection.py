@@ -35,8 +35,10 @@ def to_camera(X: np.ndarray, cam: np.ndarray) -> np.ndarray:
 def _run(kernel, n_out: int, X, cam) -> np.ndarray:
     """One printed kernel on world points X (..., 3): its outputs stacked last, (..., n_out)."""
     X = np.asarray(X, dtype=float)
-    out = np.empty(X.shape[:-1] + (n_out,))  # contiguous result; the kernel writes output k at [..., k]
-    kernel(tuple(np.moveaxis(X, -1, 0)), np.asarray(cam, dtype=float).tolist(), np.moveaxis(out, -1, 0))
+    out = np.empty(X.shape[:-1] + (n_out,))
+    # Transposed views (cheap): X.T[j] is coordinate j and out.T[k] output k, both with the point
+    # axes reversed alike, which an elementwise kernel does not mind.
+    kernel(X.T, np.asarray(cam, dtype=float).tolist(), out.T)
     return out
 
 

@@ -15,7 +15,6 @@ gamodel.track.interfaces). Loss, re-initialisation, probation and backfilling ar
 
 from __future__ import annotations
 
-import dataclasses
 import time
 
 import numpy as np
@@ -40,7 +39,7 @@ def default_associator(config: TrackerConfig, module):
     from gamodel.track.association.associator import Associator
 
     cfg = config.association.for_model(float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0)))
-    return Associator(**dataclasses.asdict(cfg))
+    return Associator(cfg)
 
 
 def process_model(module, fps: float, cfg: TrackerConfig):

@@ -2,7 +2,7 @@
 
 The cffi build itself (API mode, cached in ``$GAMODEL_CACHE``/``~/.cache/gamodel`` by the hash of
 the C source, flags and Python version; ``-O2``, or ``-O1`` for very large sources; a one-line
-warning and the Python backend when no compiler works) lives in :mod:`gamodel.runtime.loader`, because
+warning and the Python backend when no compiler works) lives in :mod:`gamodel.runtime.cbackend`, because
 generated modules compile their C lazily at run time and the runtime must not import ``codegen``.
 This module adds what generation and the benchmark need on top of it.
 """

@@ -1,7 +1,7 @@
 """Symbolic derivation: Model + rotor chain on symbols -> marker positions, joints and Jacobians.
 
-Engine: symengine (measured for this project to be 30-40x faster than sympy with fewer operations
-after cse; see docs/codegen.md). The chain of :func:`gamodel.kinematics.chain.generic` runs on
+Engine: symengine, a compiled engine that builds and cse's these expressions far faster than
+sympy (docs/codegen.md). The chain of :func:`gamodel.kinematics.chain.generic` runs on
 :class:`Dual` numbers whose value and tangent entries are symengine expressions: this is the
 forward-mode chain rule on the shared expression graph (no ``Matrix.jacobian``). Each joint angle
 ``q_k`` enters only through the symbols ``c_k = cos q_k`` and ``s_k = sin q_k`` (one cos and one

@@ -102,9 +102,9 @@ def marker_occlusion(cam_centres: np.ndarray, markers: np.ndarray, radius: float
     """Factor (M, N) on P_D for markers hidden behind other markers (spheres of ``radius`` m).
 
     A marker ball is not a rod, but it hides whatever lies behind it: where two markers' images
-    nearly coincide in a camera, the nearer one covers the farther (on the real upper-limb trial
-    the index-finger marker 5 cm in front of the back-of-hand marker, 1-4 mm from its line of
-    sight, hid it; the tracker, told it was visible, gave it the finger's image for 3 frames).
+    nearly coincide in a camera, the nearer one covers the farther (a finger marker in front of
+    a back-of-hand marker hides it; told it is visible, the tracker would give it the finger's
+    image).
     Marker j counts against marker n in camera m when its centre is nearer to the camera along
     the sight than n's by more than one radius, with the rods' fall-off:
     ``prod_j (1 - exp(-d_j^2 / (2 radius^2)))``, d_j the distance from X_j to the sight line.

@@ -86,9 +86,9 @@ class ParticleFilter:
         self.rng = rng if rng is not None else np.random.default_rng(0)
         self.limits = None if limits is None else np.asarray(limits, dtype=float)
         self.resample_threshold, self.keep_samples = resample_threshold, keep_samples
-        # h^2 of the regularising kernel (linearised proposal). The Gaussian-optimal bandwidth
-        # (4 / (P (n_x + 2)))^(2 / (n_x + 4)) ~ 0.64 for 500 particles and 34 states diverged on
-        # 1 of 2 simulated 2 s walks; 0.9-0.99 tracked walking, tap_dance and golf (docs/tracking.md)
+        # h^2 of the regularising kernel (linearised proposal). Near 1 on purpose: the
+        # Gaussian-optimal bandwidth (4 / (P (n_x + 2)))^(2 / (n_x + 4)) shrinks a cloud of a few
+        # hundred particles in ~30 states so hard that it can lose the track (docs/tracking.md)
         self.kernel = float(0.95 if kernel is None else kernel)
         self.min_prob = float(min_prob)  # hypotheses below min_prob * best are left out
         self.samples: list[tuple[np.ndarray, np.ndarray]] = []

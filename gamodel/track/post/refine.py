@@ -1,9 +1,8 @@
 """Marker positions from the detections the tracker assigned, fused with the model marker.
 
-The rigid-rod model places a skin marker to within its soft-tissue motion (3-7 mm on real
-recordings); the detections the tracker assigned to that marker pin it to the camera noise
-(about 2 mm in a 4-camera rig) where the views' geometry is good, and poorly along a short
-baseline or with one view. Per frame and marker:
+The rigid-rod model places a skin marker to within its soft-tissue motion (millimetres); the
+detections the tracker assigned to that marker pin it to the camera noise where the views'
+geometry is good, and poorly along a short baseline or with one view. Per frame and marker:
 
 1. the views: the detections the tracker assigned (``TrackResult.assign``); where fewer than
    two cameras were assigned, the nearest detection assigned to no marker within
@@ -150,12 +149,9 @@ def _triangulation_trace(X, used, packed, sigma_px: float) -> np.ndarray:
 SIGMA_M_RANGE = (0.001, 0.02)  # metres: the model's spread per axis is clipped to this
 SIGMA_M_DEFAULT = 0.005  # metres, for a marker with fewer than 10 well-seen frames
 # The filter's markers were fitted to these same detections, so their distance to the
-# triangulations understates their error; the prior uses twice it. Chosen on the real-data
-# benchmark (fused RMSE / oracle over 3 trials x 2 rigs). With the triangulation noise taken out
-# (the spread used to be 2 x median(d) / 1.538, noise included: in the 3-camera rings the prior
-# was then wider than the smoothed model's error): HDM05 / ring3 2.86 -> 1.91 mm, BTS / ring3
-# 5.47 -> 3.91, HDM05 / Qualisys 1.29 -> 1.18, upper limb 2.08 / 1.95 -> 2.08 / 1.98, BTS /
-# Qualisys 2.06 -> 2.10 (factor 1 or 3 and a floor of 0.5 or 1.5 mm compared).
+# triangulations understates their error; the prior uses twice it (chosen on the real-data
+# benchmark, gamodel.bench.realdata). The triangulation noise is taken out of d first: with it
+# left in, a 3-camera ring's noisy triangulations made the prior wider than the model's error.
 SPREAD_FACTOR = 2.0
 
 

@@ -288,7 +288,7 @@ def initialise(module, cams, detections_window, fps: float, fit_lengths: bool = 
 def _from_reference(module, cams, window, fps, r, pts, p0, fit_lengths, s):
     # Lengths fixed here even with fit_lengths: the fit-length bounds plus a one-frame refit of
     # pose and all parameters to the few labelled points no longer tell labellings apart (a
-    # wrong labelling won on a real recording); the window fit estimates the parameters.
+    # wrong labelling can fit as well); the window fit estimates the parameters.
     q_r, p, _, _ = label_frame(module, pts[r][0], p0, False, s)
     Q = _propagate(module, cams, window, r, q_r, p, s)
     res, obs = window_fit(module, cams, window, Q, p, fit_lengths, s, [v for _, v, _ in pts])

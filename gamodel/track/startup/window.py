@@ -5,7 +5,7 @@ With ``fit_lengths`` the window fit runs twice: a first association at ``first_g
 enough for markers whose offsets are a few cm off the YAML values) and a fit of poses and
 parameters, then a re-association with the fitted poses and parameters at ``gate_px`` and a
 second fit. A single pass at ``gate_px`` leaves such markers unassociated, so their offsets stay
-at the YAML values and the labelling drifts (real recordings).
+at the YAML values and the labelling drifts.
 """
 
 from __future__ import annotations
@@ -48,7 +48,7 @@ def _other_views(obs, labels, rows, dets):
     """obs of one frame plus the unlabelled views of each 3D candidate point (rows (P, M)
     detection indices) whose labelled views all name one marker seen in fewer than two cameras:
     such a marker is free along its one camera's ray, so its other views can lie far outside the
-    tight gate (a hand seen in one camera came back 17 cm off along the ray)."""
+    tight gate."""
     pairs, uv = [obs.pairs], [obs.uv]
     n_cams = np.bincount(obs.pairs[:, 1], minlength=1) if len(obs.pairs) else np.zeros(1, int)
     for row in rows:

@@ -109,3 +109,13 @@ def test_projection_jacobian_equals_central_differences():
 def test_derivation_inputs_are_the_packed_camera_and_the_point():
     names = {str(s) for k in projection.kernels().values() for _, e in k.temps + k.outs for s in e.free_symbols}
     assert names <= {f"cam{i}" for i in range(21)} | {f"X{j}" for j in range(3)} | {f"t{i}" for i in range(99)}
+
+
+def test_projection_kernels_are_deterministic_across_hash_seeds():
+    import os
+    import subprocess
+    import sys
+    code = "from codegen import emit; print(emit.emit_projection()[emit.PROJECTION_FILE], end='')"
+    res = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True,
+                         env={**os.environ, "PYTHONHASHSEED": "4242"})
+    assert res.stdout == (ROOT / "gamodel" / "vision" / "projection_kernels.py").read_text()

@@ -155,7 +155,7 @@ class Tracker:
     # ---- one frame -----------------------------------------------------------------------
     def step(self, dets: list) -> tuple[np.ndarray, float, bool]:
         """Process one frame's detections (list over cameras of (Q_m, 2) pixel arrays) on the
-        forward filter, predicting first but on the frame a start put it on. Returns (assign
+        forward filter, predicting first except on the frame a start put it on. Returns (assign
         (M, N) int, mean normalised innovation, frame was bad)."""
         predict, self._fresh = not self._fresh, False
         return self.process(self.stage, dets, predict)

@@ -4,7 +4,8 @@
 gamodel.bench.codegen``) prints one table. Workload: two_legs, 3 distorted cameras, H (48 x 17)
 and y (48,) per state, one state per call from Python and a batch of 500 states per call.
 References: CasADi-generated C of the same chain (casadi is a benchmark-only extra),
-jax.jit(jacfwd) when jax is installed, and sympy.lambdify of the unsimplified expressions. Times are medians over repeats.
+jax.jit(jacfwd) when jax is installed, and sympy.lambdify of the unsimplified expressions.
+Times are medians over repeats.
 
 Like gamodel/commands/generate.py this module imports codegen (lazily): it is a tool, not runtime.
 """

@@ -26,7 +26,7 @@ The tracker clips the result away from 0 and 1 before taking logarithms.
 
 Markers hide markers too (:func:`marker_occlusion`): a marker ball nearer to the camera, close
 to another marker's line of sight, covers it. The tracker multiplies the rods' P_D by that
-factor (``TrackerConfig.marker_radius``).
+factor (``TrackerConfig``'s ``occlusion.marker_radius``).
 """
 
 from __future__ import annotations

@@ -17,7 +17,8 @@ class AssociationConfig:
     hypotheses returned; gate_prob: chi-square gate probability; false_alarm_rate: expected
     false alarms per camera per frame (uniform over the image); use_pr: add the multi-view
     triangulation term P_R; pr_sigma_px: per-view reprojection residual std (px) of a correct
-    multi-view assignment, None = the model's pixel noise (MEASUREMENT_NOISE_PX);
+    multi-view assignment, None = the model's pixel noise (MEASUREMENT_NOISE_PX, set by
+    :meth:`for_model`; an Associator given None uses costs.DEFAULT_PR_SIGMA_PX, 1 px);
     clutter_density: unmodelled 3D points per m^3 near the body (0: the paper's 2D false alarms
     only); p_absent: probability that a marker is not in the frame at all (0: every marker
     present); max_combinations / beam_width: exhaustive-scoring limit and the beam above it;

@@ -95,7 +95,6 @@ def test_evaluate_missing_folder(tmp_path, capsys):
 
 
 def test_automatic_start_up_fits_lengths(take, tmp_path):
-    pytest.importorskip("gamodel.track.startup.init")
     out = tmp_path / "auto"
     assert main(["track", "--model", "two_legs", "--calib", str(take / "calib.toml"),
                  "--detections", str(take / "detections.csv"), "--fps", "60", "--out", str(out),

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from gamodel.errors import InputError
+from gamodel.runtime.backend import packed_cameras
 from gamodel.fitting.lsq import (Problem2D, Problem3D, solve_lm, state_bounds, union_directions,
                          unobservable_directions)
 
@@ -295,7 +296,7 @@ def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
     p_prior: (N_PARAM,) centre of the prior on p and of the held directions (None: the YAML
     values; a fitted subject's parameters when refining that subject).
     """
-    module, cams = FastBackend(module), as_packed(cams)
+    module, cams = FastBackend(module), packed_cameras(cams)
     sigma = float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0) if sigma is None else sigma)
     obs = [Observations(np.asarray(o.pairs, int).reshape(-1, 2), np.asarray(o.uv, float)
                         .reshape(-1, 2)) for o in observations]
@@ -310,14 +311,6 @@ def fit_2d(module, cams, observations, Q0, p0=None, fit_params: bool = True,
     res = prob.solve(solver, loss, f_scale, max_nfev)
     Q, p = prob.split(res.x)
     return _result(Q, p, _pixel_residuals(module, prob, Q, p), "px", res)
-
-
-def as_packed(cams) -> np.ndarray:
-    """Packed camera rows (M, 21) from a list of Camera or an array."""
-    if isinstance(cams, np.ndarray):
-        return np.atleast_2d(cams).astype(float)
-    from gamodel.vision.camera import pack_cameras
-    return pack_cameras(cams)
 
 
 def _pixel_residuals(module, prob, Q, p) -> np.ndarray:

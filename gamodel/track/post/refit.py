@@ -36,6 +36,7 @@ import time
 import numpy as np
 
 from gamodel.fitting import fit
+from gamodel.runtime.backend import packed_cameras
 from gamodel.track.post.config import RefitSettings
 
 
@@ -100,7 +101,7 @@ def refit_params(module, cams, detections, result, settings: RefitSettings | Non
     dropped, RMS pixel residual before / after, seconds). Raises RefitSkipped (too few frames)."""
     s = settings or RefitSettings()
     t0 = time.perf_counter()
-    packed = fit.as_packed(cams)
+    packed = packed_cameras(cams)
     frames = select_frames(module, result, s)
     obs = observations(result, detections, frames)
     Q0 = np.asarray(result.x[frames, :module.N_STATE], float)

@@ -35,6 +35,7 @@ import numpy as np
 from threadpoolctl import threadpool_limits
 
 from gamodel.fitting import fit, lsq
+from gamodel.runtime.backend import packed_cameras
 from gamodel.vision.projection import depth, project
 from gamodel.track.startup import labelling
 from gamodel.track.startup.config import InitSettings
@@ -269,7 +270,7 @@ def initialise(module, cams, detections_window, fps: float, fit_lengths: bool = 
     Raises InitFailed when no consistent body is found.
     """
     s = settings or InitSettings()
-    cams, module = fit.as_packed(cams), fit.FastBackend(module)
+    cams, module = packed_cameras(cams), fit.FastBackend(module)
     window = [[np.asarray(d, float).reshape(-1, 2) for d in f] for f in detections_window]
     if not window:
         raise InitFailed("empty window")

@@ -1,10 +1,12 @@
 """Tracking: one subject through unlabeled detections. The parts, each behind a small interface
-(:mod:`.interfaces`, typing Protocols) and swappable, composed by the thin frame loop of
-:mod:`.tracker`:
+(:mod:`.interfaces`, typing Protocols) and swappable, composed by :class:`.tracker.Tracker`
+(one frame: predict, P_D, associate, update) and the frame loop of :mod:`.runstate` (loss,
+probation, re-initialisation, backfilling), configured by one frozen :mod:`.config`:
 
 - :mod:`.association`: costs, gating, per-marker tables, Murty k-best, 3D clutter, hypotheses;
 - :mod:`.occlusion`: the detection probabilities P_D (rods and marker balls);
-- :mod:`.filters`: the process model, EKF and RTS smoother, particle filter, the stage interface;
+- :mod:`.filters`: the process model, the EKF, the RTS smoother, the particle filter, the stage
+  interface they share;
 - :mod:`.startup`: initialisation from a window, labelling, backfilling before a start;
 - :mod:`.post`: outputs of a run, refinement, the refit and second pass.
 

@@ -103,6 +103,7 @@ def test_sternum_keeps_its_point_against_the_untracked_neighbours_in_the_real_ri
     false alarms give STER STERr's views from the first frame (the thorax follows); with
     unmodelled 3D points the sternum keeps its own (gamodel.track.association.clutter3d)."""
     from gamodel.track.association.associator import Associator
+    from gamodel.track.association.config import AssociationConfig
     from gamodel.track.post.outputs import marker_positions
     from gamodel.track.tracker import Tracker, TrackerConfig
     trial = next(t for t in rd.TRIALS if t.name == "vicon_upper_limb")
@@ -115,7 +116,7 @@ def test_sternum_keeps_its_point_against_the_untracked_neighbours_in_the_real_ri
     err = {}
     for rho in (0.0, 50.0):
         tr = Tracker(module, case.cams, case.fps, TrackerConfig().replace("startup.fit_lengths", False), p=sub.p,
-                     associator=Associator(clutter_density=rho))
+                     associator=Associator(AssociationConfig.paper(pr_sigma_px=1.0, clutter_density=rho)))
         res = tr.run(case.detections[:60], n_frames=60, init_state=init)
         d = np.linalg.norm(marker_positions(module, res) - case.markers_true[:60], axis=2) * 1e3
         rms = np.sqrt(np.nanmean(d ** 2, axis=0))

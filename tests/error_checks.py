@@ -23,3 +23,10 @@ def assert_unreadable(reader, tmp_path, text_bytes: bytes, match: str) -> None:
     bad.write_bytes(text_bytes)
     with pytest.raises(InputError, match=match):
         reader(bad)
+
+
+def assert_rejects(reader, path, line, message) -> None:
+    """``reader(path)`` raises one one-line InputError at ``path:line:`` saying ``message``."""
+    with pytest.raises(InputError) as info:
+        reader(path)
+    assert_one_line(info.value, path, line, message)

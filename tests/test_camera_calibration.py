@@ -7,7 +7,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 import pytest
-from error_checks import assert_one_line, assert_unreadable
+from error_checks import assert_rejects, assert_unreadable
 
 from gamodel.vision.camera import (Camera, calibration_toml, load_calibration, matrix_to_rodrigues,
                             natural_key, read_calibration, rodrigues_to_matrix, save_calibration)
@@ -169,9 +169,7 @@ BAD = [
 @pytest.mark.parametrize("label,text,line,message", BAD, ids=[b[0] for b in BAD])
 def test_rejections(tmp_path, label, text, line, message):
     path = _write(tmp_path, text)
-    with pytest.raises(InputError) as info:
-        read_calibration(path)
-    assert_one_line(info.value, path, line, message)
+    assert_rejects(read_calibration, path, line, message)
 
 
 def test_unreadable_files(tmp_path):

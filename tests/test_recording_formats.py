@@ -5,7 +5,7 @@ from __future__ import annotations
 import ezc3d
 import numpy as np
 import pytest
-from error_checks import assert_one_line
+from error_checks import assert_rejects
 
 from gamodel.errors import InputError
 from gamodel.data.recording import Recording, convert_up, read_c3d, read_trc, write_c3d, write_trc
@@ -131,9 +131,7 @@ BAD_TRC = [
 @pytest.mark.parametrize("label,text,line,message", BAD_TRC, ids=[b[0] for b in BAD_TRC])
 def test_trc_rejections(tmp_path, label, text, line, message):
     path = _file(tmp_path, text)
-    with pytest.raises(InputError) as info:
-        read_trc(path)
-    assert_one_line(info.value, path, line, message)
+    assert_rejects(read_trc, path, line, message)
 
 
 def test_trc_missing_file(tmp_path):

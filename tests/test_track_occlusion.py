@@ -43,14 +43,18 @@ def test_rods_multiply_and_cameras_differ():
     assert pd[1, 0] > 0.9 * 0.999
 
 
-def test_consistent_with_hard_occlusion_on_random_scenes():
-    rng = np.random.default_rng(0)
+def _random_scene(rng, n_markers: int, n_rods: int):
+    """Three cameras around markers and rods near (0, 0, 1) m: (cams, markers, a, b, radii, exclude)."""
     cams = rng.uniform(-4, 4, size=(3, 3)) + [0, 0, 2]
-    markers = rng.uniform(-0.5, 0.5, size=(30, 3)) + [0, 0, 1]
-    a = rng.uniform(-0.6, 0.6, size=(6, 3)) + [0, 0, 1]
-    b = a + rng.normal(0, 0.3, size=(6, 3))
-    radii = rng.uniform(0.03, 0.08, size=6)
-    exclude = rng.random((30, 6)) < 0.2
+    markers = rng.uniform(-0.5, 0.5, size=(n_markers, 3)) + [0, 0, 1]
+    a = rng.uniform(-0.6, 0.6, size=(n_rods, 3)) + [0, 0, 1]
+    b = a + rng.normal(0, 0.3, size=(n_rods, 3))
+    radii = rng.uniform(0.03, 0.08, size=n_rods)
+    return cams, markers, a, b, radii, rng.random((n_markers, n_rods)) < 0.2
+
+
+def test_consistent_with_hard_occlusion_on_random_scenes():
+    cams, markers, a, b, radii, exclude = _random_scene(np.random.default_rng(0), 30, 6)
     pd = detection_probability(cams, markers, a, b, radii, exclude, 0.95)
     hard = occluded(cams, markers, a, b, radii, exclude)
     assert hard.any() and (~hard).any()
@@ -83,12 +87,7 @@ def _general(cams, markers, a, b, radii, exclude, pd0):
 def test_fast_closest_points_equal_the_general_geometry():
     rng = np.random.default_rng(5)
     for _ in range(20):
-        cams = rng.uniform(-4, 4, size=(3, 3)) + [0, 0, 2]
-        markers = rng.uniform(-0.5, 0.5, size=(8, 3)) + [0, 0, 1]
-        a = rng.uniform(-0.6, 0.6, size=(8, 3)) + [0, 0, 1]
-        b = a + rng.normal(0, 0.3, size=(8, 3))
-        radii = rng.uniform(0.03, 0.08, size=8)
-        exclude = rng.random((8, 8)) < 0.2
+        cams, markers, a, b, radii, exclude = _random_scene(rng, 8, 8)
         got = detection_probability(cams, markers, a, b, radii, exclude, 0.9)
         np.testing.assert_allclose(got, _general(cams, markers, a, b, radii, exclude, 0.9),
                                    rtol=0, atol=1e-12)

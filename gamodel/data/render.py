@@ -23,6 +23,7 @@ import numpy as np
 from gamodel.errors import InputError
 from gamodel.vision.geometry import occluded_batch
 from gamodel.data.recording import Z_TO_Y
+from gamodel.data.sim.detections import Take
 
 Y_UP_TO_Z_UP = Z_TO_Y.T  # the inverse of gamodel.data.recording's z-up -> y-up rotation
 DEFAULT_CAPSULE_RADIUS = 0.05  # metres
@@ -199,7 +200,7 @@ def _same_track(a: np.ndarray, b: np.ndarray) -> bool:
 # ----------------------------------------------------------------------------- rendering
 
 @dataclass
-class RenderCase:
+class RenderCase(Take):
     """A rendered take, in memory: what ``gamodel render`` writes and the benchmarks use.
     ``markers_true`` (T, N, 3) and ``clutter_true`` (T, C, 3) are in the rendering world (m)."""
 
@@ -219,14 +220,6 @@ class RenderCase:
     rig: dict
     up: str
     placement: Placement = field(default_factory=Placement)
-
-    @property
-    def counts(self) -> dict:
-        return self.result.counts
-
-    @property
-    def n_frames(self) -> int:
-        return len(self.markers_true)
 
     @property
     def detections(self) -> list:

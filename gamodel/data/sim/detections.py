@@ -294,8 +294,21 @@ RIGS = {
 }
 
 
+class Take:
+    """What a simulated or rendered take reports besides its fields: the detection counts of its
+    ``result`` and its length (frames of ``markers_true``)."""
+
+    @property
+    def counts(self) -> dict:
+        return self.result.counts
+
+    @property
+    def n_frames(self) -> int:
+        return len(self.markers_true)
+
+
 @dataclass
-class SimCase:
+class SimCase(Take):
     """A simulated take, in memory: what the simulate command writes and the benchmarks use."""
 
     motion: str
@@ -311,14 +324,6 @@ class SimCase:
     labels: list              # [t][m] -> (Q,) marker index, -1 false alarm
     result: SimResult
     rig: dict
-
-    @property
-    def counts(self) -> dict:
-        return self.result.counts
-
-    @property
-    def n_frames(self) -> int:
-        return len(self.Q_true)
 
 
 def default_rig(motion: str, cameras: int = 3, radius=None, height=None):

@@ -88,7 +88,7 @@ def test_tracking_suite_adapter(monkeypatch, capsys):
 
 
 def test_bench_realdata_runs_only_when_asked(monkeypatch, tmp_path, capsys, fake_suites):
-    """The real-data suite is not in the default run (it needs ../shared/data and ~15 min);
+    """The real-data suite is not in the default run (it needs ../shared/data and takes long);
     --only realdata runs it, and without the data it has no rows and says so."""
     from gamodel.bench import realdata
     monkeypatch.setattr(realdata, "SHARED", tmp_path / "absent")

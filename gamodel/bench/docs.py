@@ -22,6 +22,7 @@ import json
 import math
 import re
 import sys
+import textwrap
 from pathlib import Path
 
 from gamodel.bench import docs_tables
@@ -31,6 +32,7 @@ DOCS = Path(__file__).resolve().parents[2] / "docs"
 DATA = DOCS / "data"
 FILES = ("benchmarks.md", "realdata.md")
 BLOCK = re.compile(r"<!-- bench:(?P<name>[a-z][\w.]*)(?P<tpl>.*?)-->\n(?P<body>.*?)<!-- /bench -->", re.S)
+WIDTH = 100  # the docs' line width
 PLACEHOLDER = re.compile(r"\{\{(.*?)\}\}", re.S)
 SAFE = {"min": min, "max": max, "len": len, "abs": abs, "round": round, "sum": sum,
         "sorted": sorted, "all": all, "any": any, "set": set, "list": list, "str": str}
@@ -91,7 +93,8 @@ class Figures:
         return self.row(suite, **where)[column]
 
     def vals(self, suite: str, column: str, **where) -> list:
-        return [r.get(column) for r in self.data.rows(suite, **where)]
+        """The column's values over the matching rows that have it."""
+        return [r[column] for r in self.data.rows(suite, **where) if r.get(column) is not None]
 
     def trk(self, motion: str, method: str, column: str):
         """A tracking figure: the row of ``motion`` and ``method``."""
@@ -147,14 +150,29 @@ def fill(template: str, figures: Figures) -> str:
         except InputError:
             raise
         except Exception as err:
-            raise InputError(f"placeholder {{{{{m.group(1).strip()}}}}}: {type(err).__name__}: {err}") from None
+            expr = m.group(1).strip()
+            raise InputError(f"placeholder {{{{{expr}}}}}: {type(err).__name__}: {err}") from None
     return PLACEHOLDER.sub(one, template)
+
+
+def reflow(text: str, width: int = WIDTH) -> str:
+    """Paragraphs and ``- `` list items refilled to ``width`` (a filled template's lines are
+    the template's, broken wherever a placeholder was)."""
+    out = []
+    for para in re.split(r"\n\s*\n", text.strip("\n")):
+        items = re.split(r"\n(?=- )", para)
+        for item in items:
+            out.append(textwrap.fill(" ".join(item.split()), width,
+                                     subsequent_indent="  " if item.startswith("- ") else "",
+                                     break_long_words=False, break_on_hyphens=False))
+        out.append("")
+    return "\n".join(out[:-1])
 
 
 def section(name: str, template: str, data: Data) -> str:
     """What the renderer writes between a section's markers (ending in a newline)."""
     if name == "text":
-        text = fill(template.strip("\n"), Figures(data))
+        text = reflow(fill(template, Figures(data)))
     else:
         gen = docs_tables.GENERATORS.get(name)
         if gen is None:

@@ -28,6 +28,7 @@ import numpy as np
 
 from gamodel.track.association.associator import (Associator, NearestNeighbourAssociator,
                                                   count_combinations)
+from gamodel.track.association.config import AssociationConfig
 from gamodel.track.association.gating import gate
 from gamodel.track.association.murty import k_best, murty_plain
 from gamodel.track.occlusion import detection_probability
@@ -134,9 +135,12 @@ def _truth(labels, N):
 
 def methods():
     """[(label, associator)] compared on every case."""
-    return [("full (tables + P_R)", Associator(B=8, pr_sigma_px=1.0)),
-            ("paper (Murty B=8+P_R)", Associator(B=8, tables=False)),
-            ("full, no P_R", Associator(B=8, use_pr=False)),
+    # the paper's model (no 3D clutter, every marker present) for every row, so that the rows
+    # differ only in the search and the P_R term
+    paper = AssociationConfig.paper(B=8, pr_sigma_px=1.0)
+    return [("full (tables + P_R)", Associator(paper)),
+            ("paper (Murty B=8+P_R)", Associator(paper, tables=False)),
+            ("full, no P_R", Associator(paper, use_pr=False)),
             ("nearest neighbour", NearestNeighbourAssociator())]
 
 

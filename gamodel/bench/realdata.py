@@ -200,7 +200,7 @@ def start_state(module, X: np.ndarray, p, fps: float):
 
 
 # own: the tracker's own initialiser with the labelled subject parameters; own+refit: the own
-# initialiser fitting the lengths at start-up (TrackerConfig.fit_lengths), then the longer-span
+# initialiser fitting the lengths at start-up (TrackerConfig startup.fit_lengths), then the longer-span
 # refit from the tracker's own 2D associations over the whole take and a second pass
 # (gamodel.track.post.refit.track_two_pass); its first pass is reported as "own-fit" (the one-pass
 # default of the tracker before the refit); given: the pose of the labelled first frames.

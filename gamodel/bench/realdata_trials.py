@@ -15,7 +15,7 @@ class Trial:
     fit_frames: (start, stop) labelled frames outside the window for the subject fit, or () for
     a two-fold split of the window (fit on one half, evaluate on the other, both ways);
     same_step: every n-th frame of the window for the old same-window fit (comparison only);
-    soft_tissue: the tracker's marker-displacement std in metres (TrackerConfig.soft_tissue_sd,
+    soft_tissue: the tracker's marker-displacement std in metres (TrackerConfig motion.soft_tissue_sd,
     ``gamodel track --soft-tissue``; 0: off; its tau is realdata.SOFT_TISSUE_TAU)."""
 
     name: str

@@ -26,14 +26,17 @@ class AssociationConfig:
     sends every group through the Murty path (the paper's search); fast=False skips the fast
     path for uncoupled frames (identical results)."""
 
+    # the search: hypotheses kept and returned, the gate
     B: int = 8
     n_best: int = 5
     gate_prob: float = 0.9999
+    # the likelihood: what a joint hypothesis costs
     false_alarm_rate: float = 1.0
     use_pr: bool = True
     pr_sigma_px: float | None = None
     clutter_density: float = 50.0
     p_absent: float = 0.05
+    # how exhaustively the search runs, and which paths it may take
     max_combinations: int = 4096
     beam_width: int = 256
     prune_gap: float = 10.0

@@ -294,6 +294,24 @@ def settings(args, cfg) -> dict:
 
 
 def run(args) -> int:
+    """``gamodel track``: :func:`run_track`, then its one-line summary."""
+    report = run_track(args)
+    if not args.quiet:
+        _print_summary(args, report)
+    return 0
+
+
+def check(args):
+    """Every check of the arguments and of the configuration they make that needs no model,
+    calibration or detections read (gamodel batch runs it on each trial before any work);
+    returns the TrackerConfig."""
+    _check_args(args)
+    return tracker_config(args)
+
+
+def run_track(args) -> dict:
+    """Track one take as ``gamodel track`` does, from its parsed arguments, and write the run
+    folder; return report.json's content (gamodel batch runs each trial through this)."""
     from gamodel import io
     from gamodel.runtime import loader as model
     from gamodel.vision.camera import load_calibration
@@ -315,16 +333,19 @@ def run(args) -> int:
     with io.output_dir(args.out, overwrite=args.overwrite) as folder:
         outputs.write_run(folder, module, tracker.pm, result, det, [c.name for c in cams], report,
                           cams=cams, exports=export_formats(args), fps=args.fps, up=args.export_up)
-    if not args.quiet:
-        if refit is not None:
-            print(_refit_line(refit))
-        rate = f"{report['fps']:.0f} frames/s"
-        if refit is not None and refit.get("seconds", {}).get("second_pass"):
-            total = sum(refit["seconds"].values())
-            rate += f" (the final pass; both passes and the refit {total:.1f} s)"
-        print(f"tracked {report['frames_tracked']}/{report['frames']} frames at {rate}, "
-              f"re-initialised at {report['reinitialised_frames']}; wrote {args.out}")
-    return 0
+    return report
+
+
+def _print_summary(args, report: dict) -> None:
+    refit = report.get("refit")
+    if refit is not None:
+        print(_refit_line(refit))
+    rate = f"{report['fps']:.0f} frames/s"
+    if refit is not None and refit.get("seconds", {}).get("second_pass"):
+        total = sum(refit["seconds"].values())
+        rate += f" (the final pass; both passes and the refit {total:.1f} s)"
+    print(f"tracked {report['frames_tracked']}/{report['frames']} frames at {rate}, "
+          f"re-initialised at {report['reinitialised_frames']}; wrote {args.out}")
 
 
 def _refit_line(refit: dict) -> str:

@@ -21,6 +21,9 @@ def add_parser(subparsers) -> None:
     p.add_argument("--truth", type=Path, default=None,
                    help="folder written by gamodel simulate (truth, calibration, detections)")
     p.add_argument("--out", type=Path, default=None, help="figure folder (default RUN_DIR/figures)")
+    p.add_argument("--model", default=None, metavar="MODEL",
+                   help="model name or .yaml / generated .py to draw with (default: the file the "
+                        "run was tracked with, as report.json records it with its sha256)")
     p.add_argument("--overwrite", action="store_true", help="replace an existing --out folder")
     p.add_argument("--camera", default=None,
                    help="camera name or index for the per-camera and P_D figures (default: all / automatic)")
@@ -63,7 +66,7 @@ def write_html(folder: Path, data, paths, title: str) -> Path:
 
 def skipped(data) -> list:
     """Why figures were left out (missing inputs), one line each."""
-    out = []
+    out = list(data.notes)
     if data.truth is None:
         out.append("no truth.csv (pass --truth DIR): error.png skipped, no truth drawn")
     if data.cams is None or data.detections is None:
@@ -77,8 +80,10 @@ def run(args) -> int:
     from gamodel import io
     from gamodel.evaluation.plots import load_run, plot_run
     window = _window(args.window)
-    data = load_run(args.run_dir, args.truth)
     out = args.out or args.run_dir / "figures"
+    if args.run_dir.is_dir():  # else load_run names the missing run folder
+        io.check_output_dir(out, args.overwrite)
+    data = load_run(args.run_dir, args.truth, args.model)
     if args.frame is not None and not 0 <= args.frame < data.T:
         raise InputError(f"must be a frame in 0..{data.T - 1} (got {args.frame})", key="--frame")
     with io.output_dir(out, overwrite=args.overwrite) as tmp:

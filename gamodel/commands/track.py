@@ -280,6 +280,21 @@ def track_take(args, cfg, module, cams, det, init, progress):
     return result, info["tracker"], summary
 
 
+def model_source(text: str) -> dict:
+    """report.json's ``model_file`` (absolute) and ``model_sha256``: the file --model was read
+    from (a user's .yaml / .py, or the packaged YAML of a model name), so that gamodel plot draws
+    that very model and not a packaged one that shares its name."""
+    from gamodel import io
+    from gamodel.kinematics.spec import available_models, standard_model_path
+
+    path = Path(text)
+    if not path.is_file():
+        if text not in available_models():
+            return {}
+        path = standard_model_path(text)
+    return {"model_file": str(path.resolve()), "model_sha256": io.file_sha256(path)}
+
+
 def settings(args, cfg) -> dict:
     """report.json's settings: the command's arguments, the flags' effective values (from the
     file or the defaults when not given) and the whole configuration."""
@@ -318,6 +333,7 @@ def run_track(args) -> dict:
     from gamodel.track.post import outputs
 
     _check_args(args)
+    io.check_output_dir(args.out, args.overwrite)  # before any work, not after the tracking
     cfg = tracker_config(args)
     module = model.load(args.model)
     cams = load_calibration(args.calib)
@@ -328,6 +344,7 @@ def run_track(args) -> dict:
     if args.smooth:
         result = outputs.smooth(result, tracker.pm)
     report = outputs.run_report(module, result, settings(args, cfg))
+    report.update(model_source(args.model))
     if refit is not None:
         report["refit"] = refit
     with io.output_dir(args.out, overwrite=args.overwrite) as folder:

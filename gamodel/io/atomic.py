@@ -11,6 +11,7 @@ from glob import escape as glob_escape
 from pathlib import Path
 
 from gamodel.errors import InputError
+from gamodel.io.paths import refuse_existing
 
 
 def _umask() -> int:
@@ -132,10 +133,7 @@ def output_dir(path, overwrite: bool = False):
     so a later run removes what a killed one left (``.NAME.tmp-PID-XXXX``).
     """
     target = Path(path)
-    if target.exists() and not target.is_dir():
-        raise InputError("output path exists and is not a folder", file=str(target))
-    if target.is_dir() and any(target.iterdir()) and not overwrite:
-        raise InputError(f"output folder {target} exists; use --overwrite")
+    refuse_existing(target, overwrite)
     try:
         target.parent.mkdir(parents=True, exist_ok=True)
         _remove_stale(target)

@@ -30,7 +30,8 @@ class RunData:
     each marker or -1, or None; truth (T, N, 3) m, truth_q (T, S), truth_label (T, M) list of
     (Q,) marker index per detection (-1 false alarm) or None; cams: list of Camera or None;
     detections: gamodel.io.Detections or None; samples: list over frames of (X (P, n_x),
-    weights (P,)) particle-filter samples or None; report / metrics: dicts (may be empty).
+    weights (P,)) particle-filter samples or None; report / metrics: dicts (may be empty);
+    notes: warnings for the user (e.g. a --model other than the run's).
     """
 
     module: object
@@ -53,6 +54,7 @@ class RunData:
     samples: list | None = None
     report: dict = field(default_factory=dict)
     metrics: dict = field(default_factory=dict)
+    notes: list = field(default_factory=list)
 
     @property
     def T(self) -> int:
@@ -87,6 +89,35 @@ def _model_name(report: dict, case: dict, run_dir: Path) -> str:
             return doc["model"]
     raise InputError("names no model: report.json (or the truth's case.json) must have 'model'",
                      file=str(run_dir / "report.json"))
+
+
+def run_model(report: dict, case: dict, run_dir: Path, model=None):
+    """(generated module, notes) of a run: ``model`` when given (a note if its sha256 differs
+    from the run's), else the file report.json's ``model_file`` names when its sha256 still
+    matches ``model_sha256``, else (older reports, a packaged model moved) the model's name.
+    A user's file that changed or vanished is an error asking for --model: its name could be a
+    packaged model's (a fitted subject.yaml is named hdm05_lower) and drawing that would mislead."""
+    from gamodel import io
+    from gamodel.runtime import loader
+    path, digest = report.get("model_file"), report.get("model_sha256")
+    if model is not None:
+        same = digest is None or not Path(model).is_file() or io.file_sha256(model) == digest
+        return loader.load(model), ([] if same else [
+            f"--model {model} differs from the model the run was tracked with ({path})"])
+    if isinstance(path, str) and Path(path).is_file() and io.file_sha256(path) == digest:
+        return loader.load(path), []
+    name = _model_name(report, case, run_dir)
+    given = str((report.get("settings") or {}).get("model", name))
+    if isinstance(path, str) and not _packaged(given):
+        state = "has changed since" if Path(path).is_file() else "no longer exists after"
+        raise InputError(f"the run's model file {path} {state} the run: pass --model FILE",
+                         file=str(run_dir / "report.json"), key="model_file")
+    return loader.load(name), []
+
+
+def _packaged(name: str) -> bool:
+    from gamodel.kinematics.spec import available_models
+    return not Path(name).exists() and name in available_models()
 
 
 def _fps(report: dict, case: dict) -> float:
@@ -145,12 +176,12 @@ def _truth_labels(assoc, det, names: tuple) -> list:
     return labels
 
 
-def load_run(run_dir, truth_dir=None) -> RunData:
+def load_run(run_dir, truth_dir=None, model=None) -> RunData:
     """Read a run folder (and its truth folder, if any) into a :class:`RunData`. The
     calibration and detections are looked for in both folders, then at the paths report.json's
-    settings name (where gamodel track read them)."""
+    settings name (where gamodel track read them). ``model``: the model file or name to draw
+    with (default: the run's own, see :func:`run_model`)."""
     from gamodel import io
-    from gamodel.runtime import loader
     run_dir = Path(run_dir)
     if not run_dir.is_dir():
         raise InputError("is not a run folder", file=str(run_dir))
@@ -163,12 +194,12 @@ def load_run(run_dir, truth_dir=None) -> RunData:
     folders = (run_dir, truth_dir)
     report = _read_json_if(run_dir / "report.json")
     case = _read_json_if(_first(folders, "case.json"))
-    module = loader.load(_model_name(report, case, run_dir))
+    module, notes = run_model(report, case, run_dir, model)
     names = tuple(module.MARKER_NAMES)
     est = io.read_markers(run_dir / "markers.csv", names)
     frames = np.arange(int(est.frames.max()) + 1 if len(est.frames) else 0)
     data = RunData(module, _fps(report, case), frames, est=_aligned(est.frames, est.xyz, frames),
-                   report=report, p=_fitted_params(module, report))
+                   report=report, p=_fitted_params(module, report), notes=notes)
     data.reinit = [int(f) for f in report.get("reinitialised_frames", []) if isinstance(f, int)]
     data.metrics = _read_json_if(_first(folders, "metrics.json"))
     _load_state(data, run_dir / "state.csv", io)

@@ -118,10 +118,32 @@ def realdata_targets(data) -> str:
     return format_targets(_realdata_results(data))
 
 
-SUITES = ("tracking", "codegen", "association", "reliability", "realdata")
+GEN_AGGREGATE = ("set", "method", "takes", "crashed", "fully tracked", "RMSE mm", "p95 mm",
+                 "oracle RMSE mm", "ratio", "ratio max", "coverage", "oracle coverage", "assoc %",
+                 "takes with sustained swaps", "lost", "bad frames", "silent", "silent %",
+                 "flagged good", "frames/s")
+GEN_DRAW = ("take", "method", "heading deg", "path", "cameras", "up", "noise px", "scale min",
+            "scale max", "RMSE mm", "oracle RMSE mm", "ratio", "coverage", "oracle coverage",
+            "assoc %", "sustained", "lost", "bad frames", "silent", "frames/s", "error")
+GEN_REAL = ("take", "model", "method", "heading deg", "cameras", "RMSE mm", "p95 mm",
+            "oracle RMSE mm", "ratio", "coverage", "oracle coverage", "assoc %", "sustained",
+            "lost", "bad frames", "silent", "frames/s", "error")
+
+
+def generalisation(kind: str, cols: tuple):
+    """A table of the generalisation suite's rows of one ``kind``."""
+    def table(data) -> str:
+        return format_markdown(data.rows("generalisation", kind=kind), list(cols))
+    return table
+
+
+SUITES = ("tracking", "codegen", "association", "reliability", "realdata", "generalisation")
 GENERATORS = {"machine": machine, "tracking.table": tracking_table,
               "tracking.acceptance": tracking_acceptance, "codegen.table": codegen_table,
               "association.murty": association_murty, "association.cases": association_cases,
               "reliability.long": reliability_long, "realdata.table": realdata_table,
               "realdata.targets": realdata_targets,
+              "generalisation.aggregate": generalisation("aggregate", GEN_AGGREGATE),
+              "generalisation.draws": generalisation("draw", GEN_DRAW),
+              "generalisation.real": generalisation("real", GEN_REAL),
               **{f"{s}.provenance": provenance(s) for s in SUITES}}

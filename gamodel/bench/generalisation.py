@@ -1,0 +1,210 @@
+"""Generalisation benchmark (``gamodel bench --only generalisation``): takes whose truth is not
+the tracker's own model, tracked label-free with the default ``gamodel track``.
+
+Simulated draws: for each of the paper's motions (walking, tap dance, golf), DRAWS seeded takes
+(gamodel.data.sim.detections.simulate_case with subject, heading, rig, up axis and detector all
+"random": segment lengths 0.75-1.25x the YAML values, left and right apart, markers up to 3 cm
+off, other limb radii; walking along a circle or a figure of eight at any heading; 3-12 real
+mocap cameras; a Z-up or Y-up world; 0.3-1.5 px noise with outliers, marker balls, merges,
+reflections). Real recordings: every shared recording rendered into 3-, 4- and 8-camera rings and
+the real Qualisys rig at a random heading (gamodel.bench.generalisation_real).
+
+Each take is tracked as a user would: the options of ``gamodel track`` at their defaults (the
+model's YAML values, its own start-up and refit; nothing of the take's draw is given), once with
+the paper's association ("full") and once with ``--association nn`` (nearest neighbour); the
+labelled oracle (gamodel.data.oracle: multi-view triangulation of the truly associated
+detections) runs on the same detections in the same run. The figures of a run are in
+gamodel.bench.generalisation_metrics (RMSE, p95, coverage, silent failures: bad frames the
+tracker vouched for); association accuracy and swaps as the real-data benchmark counts them.
+
+Rows (JSON): ``kind`` "draw" (one simulated take and method), "real" (one real take and method)
+and "aggregate" (per motion or recording and method, and over all of them): pooled errors, the
+oracle's, their ratio, sustained swaps, lost, bad and silent frames, frames per second.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+
+from gamodel.bench import generalisation_metrics as gm
+from gamodel.bench.realdata_metrics import swaps
+
+MOTIONS = ("walking", "tap_dance", "golf")
+DRAWS, QUICK_DRAWS = 30, 2
+DURATION, QUICK_DURATION = 6.0, 2.0  # seconds of each simulated take at 60 frames/s
+METHODS = (("full", "full"), ("NN", "nn"))  # table name, gamodel track --association
+RANDOM = dict(subject="random", heading="random", rig="random", up="random", detector="random")
+
+
+def draw_case(motion: str, seed: int, duration: float):
+    """One simulated take with every scene element drawn from ``seed``."""
+    from gamodel.data.sim.detections import simulate_case
+    return simulate_case(motion, seed=seed, duration=duration, **RANDOM)
+
+
+def track_args(model: str, fps: float, association: str):
+    """The namespace ``gamodel track`` parses for a run at its defaults (the file flags are
+    placeholders: the take is passed in memory)."""
+    from gamodel.cli import build_parser
+    argv = ["track", "--model", str(model), "--calib", "calib.toml", "--detections",
+            "detections.csv", "--fps", repr(float(fps)), "--out", "out", "--quiet",
+            "--association", association]
+    return build_parser().parse_args(argv)
+
+
+def detections_of(case):
+    """The take's detections as ``gamodel track`` reads them from detections.csv."""
+    from gamodel import io
+    res = case.result
+    return io.Detections.from_arrays(res.frame, res.camera, res.uv, [c.name for c in case.cams],
+                                     case.n_frames)
+
+
+def track_default(module, model: str, case, association: str):
+    """(TrackResult, wall s, cpu s) of the default ``gamodel track`` on a take."""
+    from gamodel.commands import track as cmd
+    args = track_args(model, case.fps, association)
+    cfg = cmd.tracker_config(args)
+    wall, cpu = time.perf_counter(), time.process_time()
+    result, _, _ = cmd.track_take(args, cfg, module, case.cams, detections_of(case), None, None)
+    return result, time.perf_counter() - wall, time.process_time() - cpu
+
+
+def oracle_estimate(case, n_marker: int) -> np.ndarray:
+    """The labelled oracle's markers (T, N, 3) from the take's own detection rows."""
+    from gamodel.data import oracle
+    res = case.result
+    return oracle.oracle_markers(case.cams, res.frame, res.camera, res.uv, res.label,
+                                 case.n_frames, n_marker).xyz
+
+
+def method_run(module, model: str, case, association: str, d_orc: np.ndarray) -> dict:
+    """A method's figures on a take (module docstring), with its (T, N) distances under "_d"."""
+    from gamodel.track.post.outputs import marker_positions
+    try:
+        result, wall, cpu = track_default(module, model, case, association)
+    except Exception as err:  # a crash is a result: reported in the row, the rest still run
+        return {"error": f"{type(err).__name__}: {err}"[:160]}
+    d = gm.distances_mm(marker_positions(module, result), case.markers_true)
+    n_swaps, sustained, right = swaps(case, result.assign, module.MARKER_NAMES)
+    out = {**gm.error_figures(d, case.markers_true), **gm.health_figures(d, result.status, d_orc),
+           "assoc %": 100.0 * right, "swaps": n_swaps, "sustained": sustained,
+           "lost": int((result.status == gm.LOST).sum()),
+           "frames/s": case.n_frames / wall, "cpu frames/s": case.n_frames / max(cpu, 1e-9)}
+    out["_d"] = d
+    return out
+
+
+def take_rows(module, model: str, case, base: dict) -> list:
+    """The rows of one take: each method, with the oracle's figures beside; "_d" and "_truth"
+    keep the arrays for the aggregates (dropped before the JSON)."""
+    d_orc = gm.distances_mm(oracle_estimate(case, module.N_MARKER), case.markers_true)
+    orc = gm.error_figures(d_orc, case.markers_true)
+    rows = []
+    for name, association in METHODS:
+        r = method_run(module, model, case, association, d_orc)
+        rows.append({**base, "method": name, **r, "oracle RMSE mm": orc["RMSE mm"],
+                     "oracle coverage": orc["coverage"],
+                     "ratio": gm.ratio(r.get("RMSE mm"), orc["RMSE mm"]),
+                     "_orc": d_orc, "_truth": case.markers_true})
+    return rows
+
+
+def draw_summary(case) -> dict:
+    """What was drawn for a simulated take, in a few columns (the whole draw is in case.draw)."""
+    draw = getattr(case, "draw", {}) or {}
+    subject = draw.get("subject", {})
+    scales = list((subject.get("scale") or {}).values())
+    det = draw.get("detector", {})
+    return {"heading deg": draw.get("heading_deg"), "path": draw.get("path"),
+            "cameras": len(case.cams), "up": draw.get("up", "z"),
+            "noise px": det.get("noise_px", case.settings.noise_px),
+            "scale min": min(scales) if scales else None,
+            "scale max": max(scales) if scales else None}
+
+
+def sim_rows(quick: bool, log=print) -> list:
+    """Rows of every simulated draw (kind "draw")."""
+    from gamodel.runtime import loader
+    n, duration = (QUICK_DRAWS, QUICK_DURATION) if quick else (DRAWS, DURATION)
+    out = []
+    for k, motion in enumerate(MOTIONS):
+        for i in range(n):
+            seed = 1000 * (k + 1) + i
+            case = draw_case(motion, seed, duration)
+            module = loader.load(case.model)
+            base = {"kind": "draw", "set": motion, "take": f"{motion} #{i}", "seed": seed,
+                    **draw_summary(case)}
+            out += take_rows(module, case.model, case, base)
+            log(f"bench generalisation: {motion} draw {i + 1}/{n} done")
+    return out
+
+
+def real_rows(quick: bool, log=print) -> list:
+    """Rows of every real take (kind "real"); none without ../shared."""
+    from gamodel.bench import generalisation_real as real
+    from gamodel.runtime import loader
+    out = []
+    for take in real.real_takes(quick=quick):
+        module = loader.load(take.model)
+        base = {"kind": "real", "set": take.name, "take": f"{take.name} {take.rig}",
+                "rig": take.rig, "model": take.model, "heading deg": take.draw.get("heading_deg"),
+                "cameras": len(take.case.cams)}
+        out += take_rows(module, take.model, take.case, base)
+        log(f"bench generalisation: {take.name} {take.rig} done")
+    return out
+
+
+AGG_SUMS = ("bad frames", "silent", "flagged good", "frames", "lost", "sustained", "swaps")
+
+
+def aggregate(rows: list, name: str, method: str) -> dict:
+    """One aggregate row over the runs ``rows`` of one method (pooled errors, sums, medians)."""
+    ok = [r for r in rows if "error" not in r]
+    mine, orc = gm.pooled([r["_d"] for r in ok], [r["_truth"] for r in ok]), gm.pooled(
+        [r["_orc"] for r in ok], [r["_truth"] for r in ok])
+    ratios = [r["ratio"] for r in ok if r.get("ratio") is not None]
+    out = {"kind": "aggregate", "set": name, "method": method, "takes": len(rows),
+           "crashed": len(rows) - len(ok), "fully tracked": sum(r["lost"] == 0 for r in ok),
+           "RMSE mm": mine["RMSE mm"], "p95 mm": mine["p95 mm"], "oracle RMSE mm": orc["RMSE mm"],
+           "ratio": gm.ratio(mine["RMSE mm"], orc["RMSE mm"]),
+           "ratio median": float(np.median(ratios)) if ratios else None,
+           "ratio max": max(ratios) if ratios else None, "coverage": mine["coverage"],
+           "oracle coverage": orc["coverage"],
+           "assoc %": float(np.mean([r["assoc %"] for r in ok])) if ok else None,
+           "takes with sustained swaps": sum(r["sustained"] > 0 for r in ok)}
+    out.update({k: sum(r[k] for r in ok) for k in AGG_SUMS})
+    out["silent %"] = 100.0 * out["silent"] / out["frames"] if out["frames"] else None
+    out["frames/s"] = float(np.median([r["frames/s"] for r in ok])) if ok else None
+    return out
+
+
+def aggregates(rows: list) -> list:
+    """Aggregate rows per set (motion / recording) and method, then over all draws and all real
+    takes."""
+    out = []
+    for kind, label in (("draw", "all simulated"), ("real", "all real")):
+        mine = [r for r in rows if r["kind"] == kind]
+        sets = list(dict.fromkeys(r["set"] for r in mine))
+        for method, _ in METHODS:
+            for s in sets:
+                out.append(aggregate([r for r in mine if r["set"] == s and r["method"] == method],
+                                     s, method))
+            if len(sets) > 1:
+                out.append(aggregate([r for r in mine if r["method"] == method], label, method))
+    return out
+
+
+def public(row: dict) -> dict:
+    """A row without its arrays (what the JSON keeps)."""
+    return {k: v for k, v in row.items() if not k.startswith("_")}
+
+
+def rows(quick: bool = False) -> list:
+    """Every row of the benchmark: aggregates first, then the draws and real takes."""
+    log = lambda text: print(text, file=sys.stderr, flush=True)  # noqa: E731
+    runs = sim_rows(quick, log) + real_rows(quick, log)
+    return [public(r) for r in aggregates(runs) + runs]

@@ -347,9 +347,12 @@ def unobservable_directions(blocks_q, blocks_p, rel_tol: float = 1e-6) -> np.nda
 
 def union_directions(*bases: np.ndarray, tol: float = 1e-6) -> np.ndarray:
     """Orthonormal basis (n, k) of the span of the given bases (each (n, k_i))."""
-    M = np.hstack([b for b in bases if b is not None and b.size])
-    if not M.size:
-        return np.zeros((bases[0].shape[0], 0))
+    given = [np.asarray(b, float) for b in bases if b is not None]
+    n = max((b.shape[0] for b in given), default=0)
+    parts = [b.reshape(n, -1) for b in given if b.size]
+    if not parts:  # every direction observable (e.g. a marker on the origin): nothing to hold
+        return np.zeros((n, 0))
+    M = np.hstack(parts)
     U, s, _ = np.linalg.svd(M, full_matrices=False)
     return U[:, s > tol]
 

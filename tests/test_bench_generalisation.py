@@ -85,3 +85,9 @@ def test_a_draw_is_tracked_and_compared_with_the_oracle_on_its_own_detections():
     assert [r["method"] for r in rows] == ["full", "NN"]
     for r in rows:
         assert "error" in r or (r["frames"] == case.n_frames and r["oracle RMSE mm"] > 0)
+
+
+def test_the_status_codes_are_the_trackers():
+    from gamodel.track.post import outputs
+    assert gm.VOUCHED == (outputs.TRACKED, outputs.REINIT, outputs.BACKFILLED)
+    assert gm.LOST == outputs.LOST

@@ -17,7 +17,9 @@ from __future__ import annotations
 import numpy as np
 
 BAD_MM = 30.0  # a frame whose true 3D error (RMS over its markers) exceeds this is bad
-LOST = 1       # gamodel.track.post.outputs.LOST (the bench may import it; kept literal for arrays)
+LOST = 1             # gamodel.track.post.outputs.LOST
+VOUCHED = (0, 2, 3)  # TRACKED, REINIT, BACKFILLED: any other status (lost, or a later
+                     # "uncertain") is a frame the tracker does not vouch for
 
 
 def distances_mm(E: np.ndarray, truth: np.ndarray) -> np.ndarray:
@@ -49,7 +51,7 @@ def health_figures(d: np.ndarray, status: np.ndarray, d_oracle: np.ndarray) -> d
     distances d (T, N) mm and status (T,); d_oracle (T, N) the oracle's distances, which decide
     whether a frame without the tracker's estimate was a good one to report."""
     err, err_orc = frame_error_mm(d), frame_error_mm(d_oracle)
-    vouched = (np.asarray(status) != LOST) & np.isfinite(err)
+    vouched = np.isin(np.asarray(status), VOUCHED) & np.isfinite(err)
     bad = np.isfinite(err) & (err > BAD_MM)
     good = np.where(np.isfinite(err), err <= BAD_MM, np.isfinite(err_orc) & (err_orc <= BAD_MM))
     return {"bad frames": int(bad.sum()), "silent": int((bad & vouched).sum()),

@@ -63,6 +63,19 @@ def floor_clearance(module, Q) -> np.ndarray:
     return np.stack(cols, axis=1)
 
 
+def has_feet(module) -> bool:
+    """Whether a model has the markers of floor_clearance (l_ankle, r_ankle, l_toe, r_toe)."""
+    return {f"{s}_{m}" for s in "lr" for m in ("ankle", "toe")} <= set(module.MARKER_NAMES)
+
+
+def refloor(module, Q) -> np.ndarray:
+    """Q (T, N_STATE) with the origin's height (column 2) shifted so the lowest foot contact
+    point touches the floor in every frame (smoothly, as stand_on_floor)."""
+    Q = np.array(Q, float)
+    Q[:, 2] -= softmin(floor_clearance(module, Q))
+    return Q
+
+
 def stand_on_floor(module, st: StateTable) -> None:
     """Shift a_z so the lowest foot contact point touches the floor (smoothly)."""
     st["a_z"] = st["a_z"] - softmin(floor_clearance(module, st.Q))

@@ -48,6 +48,8 @@ class SimSettings:
     merge_px: float = 2.0
     occlusion: bool = True
     marker_diameter_mm: float = 0.0  # > 0: a marker ball hides the markers behind it (occlusion on)
+    outlier_rate: float = 0.0        # fraction of marker detections displaced by outlier_px
+    outlier_px: tuple = (3.0, 10.0)  # (lo, hi) px: uniform size, uniform direction
 
     def check(self) -> None:
         """Raise InputError naming the CLI flag of the first out-of-range knob."""
@@ -58,10 +60,14 @@ class SimSettings:
                  ("--reflections", self.reflections, self.reflections >= 0, ">= 0"),
                  ("--merge-px", self.merge_px, self.merge_px >= 0, ">= 0 px"),
                  ("--marker-diameter", self.marker_diameter_mm,
-                  0 <= self.marker_diameter_mm <= 100, "a diameter in [0, 100] mm"))
+                  0 <= self.marker_diameter_mm <= 100, "a diameter in [0, 100] mm"),
+                 ("--outliers", self.outlier_rate, 0 <= self.outlier_rate <= 1, "a rate in [0, 1]"))
         for key, value, ok, expected in rules:
             if not (ok and np.isfinite(value)):
                 raise InputError(f"must be {expected} (got {value})", key=key)
+        lo, hi = (tuple(self.outlier_px) + (np.nan, np.nan))[:2]
+        if len(self.outlier_px) != 2 or not (np.isfinite([lo, hi]).all() and 0 <= lo <= hi):
+            raise InputError(f"must be LO,HI px with 0 <= LO <= HI (got {self.outlier_px})", key="--outlier-px")
 
 
 @dataclass
@@ -108,9 +114,11 @@ def inside_image(cams, uv):
     return np.stack(out)
 
 
-def hidden_by_body(module, cams, Q, X, chunk: int = 2000):
-    """(T, M, N) bool: marker hidden by one of the body's rods (not its own) at the true pose."""
-    J = module.joints_batch(Q)
+def hidden_by_body(module, cams, Q, X, chunk: int = 2000, J=None):
+    """(T, M, N) bool: marker hidden by one of the body's rods (not its own) at the true pose;
+    the rods of module (SEGMENT_ENDS, SEGMENT_RADII) between the joints J (T, N_SEG + 1, 3)
+    (default: module.joints_batch(Q); pass them when the world is not the module's frame)."""
+    J = module.joints_batch(Q) if J is None else J
     ends = np.asarray(module.SEGMENT_ENDS)
     exclude = own_rods(X[0], J[0], ends, module.MARKER_SEGMENT)
     centres = np.array([c.centre for c in cams])
@@ -134,22 +142,37 @@ def behind_balls(cams, X, s: SimSettings, chunk: int = 256) -> np.ndarray:
     return out
 
 
-def _marker_slots(module, cams, Q, X, s: SimSettings, rng, counts):
+def _outliers(uv, s: SimSettings, rng):
+    """uv (..., 2) with a fraction s.outlier_rate of the points moved by a size uniform in
+    s.outlier_px in a uniform direction; also the (...) bool mask of the moved ones. Draws
+    nothing when the rate is 0 (the stream of a take without outliers is unchanged)."""
+    if s.outlier_rate <= 0:
+        return uv, np.zeros(uv.shape[:-1], bool)
+    hit = rng.random(uv.shape[:-1]) < s.outlier_rate
+    angle = rng.uniform(0.0, 2 * np.pi, hit.shape)
+    size = rng.uniform(s.outlier_px[0], s.outlier_px[1], hit.shape) * hit
+    return uv + np.stack([np.cos(angle), np.sin(angle)], axis=-1) * size[..., None], hit
+
+
+def _marker_slots(module, cams, Q, X, s: SimSettings, rng, counts, J=None):
     """Marker detections as padded slots: uv (T, M, N, 2), valid (T, M, N), labels (N,)."""
     T, N = X.shape[:2]
     packed = np.array([c.packed() for c in cams])
     with np.errstate(all="ignore"):
         uv = np.stack([project(X, p) for p in packed], axis=1)          # (T, M, N, 2)
     seen = visible_mask(cams, X).transpose(1, 0, 2)                     # (T, M, N)
-    hidden = hidden_by_body(module, cams, Q, X) if s.occlusion else np.zeros_like(seen)
+    hidden = hidden_by_body(module, cams, Q, X, J=J) if s.occlusion else np.zeros_like(seen)
     hidden |= behind_balls(cams, X, s)
     detected = rng.random(seen.shape) < s.p_detect
     uv = uv + rng.normal(0.0, 1.0, uv.shape) * s.noise_px
+    uv, moved = _outliers(uv, s, rng)
     inside = inside_image(cams, uv.transpose(1, 0, 2, 3)).transpose(1, 0, 2)
     counts["outside"] = int((~seen).sum())
     counts["occluded"] = int((seen & hidden).sum())
     counts["dropped"] = int((seen & ~hidden & ~(detected & inside)).sum())
     valid = seen & ~hidden & detected & inside
+    if s.outlier_rate > 0:
+        counts["outliers"] = int((valid & moved).sum())
     return np.where(valid[..., None], uv, FAR), valid, np.arange(N)
 
 
@@ -242,15 +265,16 @@ def _merge_chunk(uv, valid, labels, merge_px: float, bits=None):
 
 
 def simulate_detections(module, cams, Q, settings: SimSettings | None = None, seed: int = 0,
-                        X=None) -> SimResult:
+                        X=None, J=None) -> SimResult:
     """Detections of the true states Q (T, N_STATE) in cameras ``cams`` (list of Camera).
-    X (T, N_MARKER, 3) true markers (computed when None). Deterministic for a seed."""
+    X (T, N_MARKER, 3) true markers and J (T, N_SEG + 1, 3) true joints in the cameras' world
+    (computed by module from Q when None). Deterministic for a seed."""
     s = settings or SimSettings()
     s.check()
     rng = np.random.default_rng([int(seed), 0x5D])
     X = module.markers_batch(Q) if X is None else X
     T, counts = len(Q), {}
-    uv_m, valid_m, lab_m = _marker_slots(module, cams, Q, X, s, rng, counts)
+    uv_m, valid_m, lab_m = _marker_slots(module, cams, Q, X, s, rng, counts, J)
     uv_f, valid_f = false_alarm_slots(cams, T, s, rng)
     uv = np.concatenate([uv_m, uv_f], axis=2)
     valid = np.concatenate([valid_m, valid_f], axis=2)
@@ -309,7 +333,11 @@ class Take:
 
 @dataclass
 class SimCase(Take):
-    """A simulated take, in memory: what the simulate command writes and the benchmarks use."""
+    """A simulated take, in memory: what the simulate command writes and the benchmarks use.
+    ``module`` is the tracker's model (the generated module at its defaults), ``Q_true`` the
+    states in the subject's own frame, ``markers_true`` the world truth (truth.csv), ``cams`` in
+    that world; ``draw`` every value the scene drew (gamodel.data.sim.scene.stage), ``heading``
+    (T,) rad about the world's up axis when a heading or path was applied (else None)."""
 
     motion: str
     model: str
@@ -324,6 +352,8 @@ class SimCase(Take):
     labels: list              # [t][m] -> (Q,) marker index, -1 false alarm
     result: SimResult
     rig: dict
+    draw: dict = field(default_factory=dict)
+    heading: np.ndarray | None = None
 
 
 def default_rig(motion: str, cameras: int = 3, radius=None, height=None):
@@ -337,32 +367,39 @@ def default_rig(motion: str, cameras: int = 3, radius=None, height=None):
 
 
 def simulate_case(motion: str, cameras=3, duration: float = 20.0, fps: float = 60.0,
-                  seed: int = 0, frames: int | None = None, radius=None, height=None,
-                  **knobs) -> SimCase:
+                  seed: int = 0, frames: int | None = None, radius=None, height=None, *,
+                  subject=None, heading=None, path=None, rig=None, up: str = "z", detector=None,
+                  model=None, states=None, **knobs) -> SimCase:
     """Simulate ``motion`` (a key of gamodel.data.sim.motions.MOTIONS) seen by ``cameras`` (a count
     for the default ring, or a list of Camera). ``frames`` overrides ``duration``; ``knobs``
     are SimSettings fields (noise_px, p_detect, false_alarms, reflections, merge_px, occlusion,
-    marker_diameter_mm)."""
-    from gamodel.runtime import loader as model_loader
+    marker_diameter_mm, outlier_rate, outlier_px). The scene (gamodel.data.sim.scene, drawn
+    from streams of its own, so with every option at its default the take is the old one bit
+    for bit): ``subject`` None/"default"/"random"; ``heading`` None (facing +X), "random" or
+    degrees; ``path`` None/"line"/"circle"/"figure8" (walking; a random heading without a path
+    picks circle or figure8); ``rig`` None (the motion's ring) or "random"; ``up`` "z", "y" or
+    "random"; ``detector`` None (the knobs) or "random" (the profile overrides them, but for
+    p_detect and occlusion); ``model`` a model YAML to drive instead of the motion's;
+    ``states`` a joint-angle CSV (truth_state.csv layout) driving it instead of the motion."""
     from gamodel.errors import InputError
     from gamodel.data.sim.motions import MOTIONS
+    from gamodel.data.sim.scene import SceneOptions, stage
     if motion not in MOTIONS:
         raise InputError(f"motion must be one of {sorted(MOTIONS)} (got {motion!r})")
-    model_name, fn = MOTIONS[motion]
-    module = model_loader.load(model_name)
-    if isinstance(cameras, (int, np.integer)):
-        cams, rig = default_rig(motion, cameras, radius, height)
-    else:
-        cams, rig = list(cameras), {"cameras": len(cameras), "source": "calibration"}
+    opts = SceneOptions(subject, heading, path, rig, up, detector, model, states)
     duration = frames / fps if frames is not None else duration
-    Q = fn(module, fps=fps, duration=duration, seed=seed)
-    X = module.markers_batch(Q)
-    settings = SimSettings(**knobs)
-    res = simulate_detections(module, cams, Q, settings, seed, X=X)
-    return SimCase(motion, model_name, module, cams, float(fps), int(seed), settings, Q, X,
-                   res.detections, res.labels, res, rig)
+    st = stage(motion, cameras, fps, duration, seed, frames if states is not None else None,
+               radius, height, opts, knobs)
+    settings = SimSettings(**st.knobs)
+    res = simulate_detections(st.body, st.cams, st.Q, settings, seed, X=st.X, J=st.J)
+    return SimCase(motion, st.model_name, st.module, st.cams, float(fps), int(seed), settings,
+                   st.Q, st.X, res.detections, res.labels, res, st.rig, st.draw, st.heading)
 
 
 def settings_dict(s: SimSettings) -> dict:
-    """SimSettings -> plain dict (for case.json)."""
-    return asdict(s)
+    """SimSettings -> plain dict (for case.json); the outlier fields only when outliers are
+    on, so the case.json of a take without them is what it was before they existed."""
+    out = asdict(s)
+    if s.outlier_rate == 0:
+        del out["outlier_rate"], out["outlier_px"]
+    return out

@@ -130,18 +130,30 @@ def height_profile(module, amp, twist, harmonics: int = 6, n: int = 720):
     return Z
 
 
-def walking(module, fps: float = 60.0, duration: float = 20.0, seed: int = 0) -> np.ndarray:
-    """Walking back and forth along X (see the module docstring). Returns Q (T, N_STATE)."""
+def _onwards(t, speed: float, start: float = 1.0):
+    """Distance walked s(t) m along a path that never turns back: from rest, reaching
+    ``speed`` m/s after ``start`` s (quintic ramp of the speed). Returns s (T,)."""
+    x = np.clip(np.asarray(t, float) / start, 0.0, 1.0)
+    ramp_area = start * x ** 4 * (2.5 - 3 * x + x * x)      # integral of the smoothstep
+    return speed * (ramp_area + np.maximum(np.asarray(t, float) - start, 0.0))
+
+
+def walking(module, fps: float = 60.0, duration: float = 20.0, seed: int = 0,
+            path: str = "line") -> np.ndarray:
+    """Walking back and forth along X (see the module docstring), or with ``path`` "onwards"
+    always forwards (a_x the distance walked from 0, for gamodel.data.sim.scene to lay along a
+    turning path). Returns Q (T, N_STATE)."""
     t, rng = frame_times(fps, duration), np.random.default_rng(seed)
     amp = np.array([1.05, 1.04, 1.0]) * (1.0 + 0.04 * rng.standard_normal(3))
     twist = DEG * rng.standard_normal(2)
     speed = 1.3 * (1.0 + 0.03 * rng.standard_normal())
     stride, progress = stride_profile(module, amp, twist)
-    s = _back_and_forth(t, 3.0 * stride, speed)
+    line = path == "line"
+    s = _back_and_forth(t, 3.0 * stride, speed) if line else _onwards(t, speed)
     phase_l = 0.05 + s / stride                      # reversals at left loading response
     st = _gait_pose(module, phase_l, amp, twist)
     xy = progress(phase_l) - progress(0.05)
-    st["a_x"] = xy[:, 0] - 1.5 * stride
+    st["a_x"] = xy[:, 0] - (1.5 * stride if line else 0.0)
     st["a_y"] = xy[:, 1] - (progress(np.linspace(0, 1, 100))[:, 1]).mean()
     st["a_z"] = height_profile(module, amp, twist)(phase_l)
     return st.Q

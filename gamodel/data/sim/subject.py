@@ -158,3 +158,36 @@ class SubjectBody:
         if p is not None:
             raise ValueError("a SubjectBody has the subject's values; pass p=None")
         return self.subject
+
+
+# ----------------------------------------------------------------------------- driving a model
+
+def map_states(Q, source_names, target_names) -> tuple[np.ndarray, list]:
+    """A motion of one model given to another by state name: Q (T, len(source_names)) ->
+    (Q' (T, len(target_names)) with every state of the same name copied and the rest 0, the
+    names copied)."""
+    src = {n: i for i, n in enumerate(source_names)}
+    out = np.zeros((len(Q), len(target_names)))
+    matched = [n for n in target_names if n in src]
+    for j, n in enumerate(target_names):
+        if n in src:
+            out[:, j] = Q[:, src[n]]
+    return out, matched
+
+
+def read_drive(path, names, frames: int | None = None) -> np.ndarray:
+    """Joint angles from a CSV in the truth_state.csv layout (docs/formats.md): the columns
+    ``names`` (a model's STATE_NAMES; radians, metres), every row or the first ``frames``.
+    Returns Q (T, len(names)); InputError naming the file for gaps or too few rows."""
+    from gamodel import io
+    from gamodel.errors import InputError
+    Q = io.read_states(path, names).values
+    if frames is not None:
+        if len(Q) < frames:
+            raise InputError(f"has {len(Q)} rows, fewer than the {frames} frames asked for", file=str(path))
+        Q = Q[:frames]
+    bad = np.flatnonzero(~np.isfinite(Q).all(axis=1))
+    if len(Q) == 0 or bad.size:
+        raise InputError(f"must give every state in every row (got {len(Q)} rows"
+                         f"{f', a gap in row {bad[0]}' if bad.size else ''})", file=str(path))
+    return Q

@@ -38,9 +38,8 @@ def _check(args) -> None:
         raise InputError(f"must be in 1..32 (got {args.cameras})", key="--cameras")
     if args.particles < 10:
         raise InputError(f"must be >= 10 (got {args.particles})", key="--particles")
-    out = Path(args.out)
-    if out.is_dir() and any(out.iterdir()) and not args.overwrite:
-        raise InputError(f"output folder {out} exists; use --overwrite")
+    from gamodel import io
+    io.check_output_dir(args.out, args.overwrite)  # before the simulation, not after the drawing
 
 
 def settings(args, case) -> dict:

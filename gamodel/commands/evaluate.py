@@ -28,8 +28,10 @@ def run(args) -> int:
     for key in ("truth", "est"):
         if not getattr(args, key).is_dir():
             raise InputError("folder not found", file=str(getattr(args, key)))
+    out = args.out or args.est / "metrics.json"
+    io.check_output_file(out)  # before the evaluation
     metrics = evaluate.evaluate(args.truth, args.est)
-    io.write_json(args.out or args.est / "metrics.json", metrics)
+    io.write_json(out, metrics)
     if not args.quiet:
         print(evaluate.format_table(metrics))
     return 0

@@ -107,12 +107,11 @@ def _load(args):
 
 def run(args) -> int:
     from gamodel.fitting import fit
-    from gamodel.io import atomic_write
+    from gamodel.io import atomic_write, check_output_file
     from gamodel.kinematics.spec import dump_model, with_params
     from gamodel.kinematics.parse import parse_model
 
-    if args.out.exists() and not args.overwrite:
-        raise InputError("exists (use --overwrite to replace it)", file=str(args.out))
+    check_output_file(args.out, args.overwrite)  # before the fit
     spec, module, X, used, a = _load(args)
     if not args.prior > 0:
         raise InputError(f"must be > 0 metres (got {args.prior})", key="--prior")

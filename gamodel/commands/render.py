@@ -89,7 +89,9 @@ def case_from_args(args):
 
 
 def run(args) -> int:
+    from gamodel import io
     from gamodel.data import render
+    io.check_output_dir(args.out, args.overwrite)  # before the rendering
     start = time.perf_counter()
     case = case_from_args(args)
     extra = {"calib_source": str(args.calib)} if args.calib is not None else {}

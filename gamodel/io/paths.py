@@ -64,6 +64,6 @@ def check_output_file(path, overwrite: bool = True) -> None:
     if target.exists() and not overwrite:
         raise InputError("exists (use --overwrite to replace it)", file=str(target))
     parent = target.absolute().parent
-    if not parent.is_dir():
-        raise InputError(f"folder {parent} does not exist", file=str(target))
+    if not parent.exists():
+        raise InputError(f"cannot write here (folder {parent} does not exist)", file=str(target))
     _probe(parent, target)

@@ -62,8 +62,8 @@ def test_write_trc_layout(tmp_path):
     assert lines[3] == "Frame#\tTime\ta\t\t\tb\t\t"
     assert lines[4] == "\t\tX1\tY1\tZ1\tX2\tY2\tZ2" and lines[5] == ""
     first = lines[6].split("\t")
-    assert first[:2] == ["8", "0.000000"] and float(first[2]) == pytest.approx(rec.points[0, 0, 0] * 1000, abs=1e-6)
-    assert lines[7].split("\t")[2:5] == ["", "", ""]  # the gap
+    assert first[:2] == ["8", "0.070000"] and float(first[2]) == pytest.approx(rec.points[0, 0, 0] * 1000, abs=1e-6)
+    assert lines[7].split("\t")[2:5] == ["NaN"] * 3  # the gap, as OpenSim reads it
     back = read_trc(tmp_path / "o.trc")
     assert back.first_frame == 7 and back.up == "z"
     np.testing.assert_allclose(back.points, rec.points, atol=1e-9)

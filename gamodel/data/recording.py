@@ -183,7 +183,9 @@ def read_c3d(path, up: str | None = None) -> Recording:
 
 
 def write_c3d(path, rec: Recording, up: str | None = None) -> None:
-    """Recording -> C3D (float, mm, POINT:X_SCREEN '+X', Y_SCREEN '+Z' or '+Y' for the up axis)."""
+    """Recording -> C3D (float, mm, POINT:X_SCREEN '+X', Y_SCREEN '+Z' or '+Y' for the up axis).
+    A gap has residual -1 and coordinates 0, as Vicon, BTS and the C3D.org samples write it
+    (residual 0 would claim a valid point)."""
     import ezc3d
 
     rec = convert_up(rec, up) if up else rec
@@ -195,6 +197,9 @@ def write_c3d(path, rec: Recording, up: str | None = None) -> None:
     data = np.ones((4, len(rec.labels), rec.n_frames))
     data[:3] = (rec.points * 1000.0).transpose(2, 1, 0)
     c3d["data"]["points"] = data
+    gap = np.isnan(rec.points).any(axis=2).T  # (N, T)
+    c3d["data"]["meta_points"]["residuals"] = np.where(gap, -1.0, 0.0)[None]
+    c3d["data"]["meta_points"]["camera_masks"] = np.zeros((7,) + gap.shape, dtype=bool)
     c3d.add_parameter("POINT", "X_SCREEN", ["+X"])
     c3d.add_parameter("POINT", "Y_SCREEN", ["+Z" if rec.up == "z" else "+Y"])
     c3d["header"]["points"]["first_frame"] = int(rec.first_frame)
@@ -290,7 +295,10 @@ def read_trc(path, up: str | None = None) -> Recording:
 
 
 def write_trc(path, rec: Recording, up: str | None = None) -> None:
-    """Recording -> OpenSim TRC in mm (Frame# from first_frame + 1; gaps as empty cells)."""
+    """Recording -> OpenSim TRC in mm: Frame# from first_frame + 1, Time = (Frame# - 1) / rate
+    (the same instant as the frame, also when the take does not start at frame 0), gaps as NaN
+    (OpenSim's TRCFileAdapter drops trailing empty cells, so a row whose last marker is a gap
+    would have too few columns for it)."""
     rec = convert_up(rec, up) if up else rec
     fps, T, N = repr(float(rec.fps)), rec.n_frames, len(rec.labels)
     head = [f"PathFileType\t4\t(X/Y/Z)\t{Path(path).name}\tup={rec.up}",
@@ -298,8 +306,8 @@ def write_trc(path, rec: Recording, up: str | None = None) -> None:
             "Frame#\tTime\t" + "\t\t\t".join(rec.labels) + "\t\t",
             "\t\t" + "\t".join(f"X{i}\tY{i}\tZ{i}" for i in range(1, N + 1)), ""]
     mm = (rec.points * 1000.0).reshape(T, 3 * N).tolist()
-    lines = [f"{rec.first_frame + 1 + t}\t{t / rec.fps:.6f}\t"
-             + "\t".join("" if v != v else f"{v:.6f}" for v in row) for t, row in enumerate(mm)]
+    lines = [f"{k + 1}\t{k / rec.fps:.6f}\t" + "\t".join("NaN" if v != v else f"{v:.6f}" for v in row)
+             for k, row in enumerate(mm, start=rec.first_frame)]
     with atomic_write(path, newline="") as fh:
         fh.write("\n".join(head + lines) + "\n")
 

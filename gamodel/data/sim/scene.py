@@ -4,7 +4,7 @@ numpy Generators, and :func:`stage`, which composes them into a take for
 gamodel.data.sim.detections.simulate_case.
 
 - Paths (walking): ``line`` is the motion's own back-and-forth along its X; ``circle`` and
-  ``figure8`` (a lemniscate of Gerono) are closed curves walked onwards. The subject's forward
+  ``figure8`` (two loops, turning left then right, curvature smooth) are closed curves walked onwards. The subject's forward
   coordinate (the state a_x of walking "onwards") is the arc length along the path, its heading
   follows the path's tangent continuously (unwrapped), its sideways sway a_y lies along the
   normal. Every path starts at its first point heading ``heading0`` (rad from world +X) and is
@@ -32,7 +32,8 @@ UPS = ("z", "y")
 # Z-up world -> Y-up world (x stays, up z -> y, y -> -z); a proper rotation (det +1)
 Y_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
 CIRCLE_RADIUS = (1.2, 2.0)    # m, drawn
-FIGURE8_HALF = (1.5, 2.2)     # m: half the figure of eight's length (its width is the same)
+FIGURE8_TURN = (1.0, 1.3)     # m: the figure of eight's tightest turning radius (4.4 x 2.35 m at 1)
+FIGURE8_G = -0.6267427083121582   # J0(pi) / J2(pi): the speed profile that closes the figure of eight
 
 # (name, image size px, pixel pitch um, lens focal range mm): approximate catalogue values
 CAMERA_MODELS = (
@@ -61,8 +62,8 @@ def rz(psi) -> np.ndarray:
 
 @dataclass(frozen=True)
 class PathSpec:
-    """A walking path: ``kind`` (PATHS), ``size`` m (circle radius, figure8 half-length; 0 for
-    a line), ``heading0`` rad (start heading from world +X)."""
+    """A walking path: ``kind`` (PATHS), ``size`` m (the circle's radius, the figure of eight's
+    tightest turning radius; 0 for a line), ``heading0`` rad (start heading from world +X)."""
 
     kind: str
     size: float
@@ -73,27 +74,31 @@ class PathSpec:
 
 
 def draw_path(kind: str, heading0: float, rng) -> PathSpec:
-    """A path of ``kind`` with its size drawn from rng (CIRCLE_RADIUS / FIGURE8_HALF)."""
+    """A path of ``kind`` with its size drawn from rng (CIRCLE_RADIUS / FIGURE8_TURN)."""
     if kind == "line":
         return PathSpec("line", 0.0, float(heading0))
-    lo, hi = CIRCLE_RADIUS if kind == "circle" else FIGURE8_HALF
+    lo, hi = CIRCLE_RADIUS if kind == "circle" else FIGURE8_TURN
     return PathSpec(kind, float(rng.uniform(lo, hi)), float(heading0))
 
 
 def _curve(path: PathSpec, n: int = 8001):
-    """One lap of a closed path on a parameter grid: points (n, 2) m starting at the origin
-    heading +X, cumulative arc length (n,) m, unwrapped tangent angle (n,) rad."""
-    u = np.linspace(0.0, 2 * np.pi, n)
-    a = path.size
+    """One lap of a closed path on a parameter grid phi in [0, 2 pi]: points (n, 2) m starting
+    at the origin heading +X, cumulative arc length (n,) m, unwrapped tangent angle (n,) rad.
+    The figure of eight turns left through 2 pi and back, theta = pi (1 - cos phi), at a speed
+    ds/dphi = 1 + g cos 2 phi with g = J0(pi) / J2(pi), which closes it (the integral of
+    e^(i theta) ds vanishes); its curvature is smooth and scaled so the tightest turn has
+    radius ``size``."""
+    phi = np.linspace(0.0, 2 * np.pi, n)
     if path.kind == "circle":
-        xy = np.c_[a * np.sin(u), a * (1 - np.cos(u))]
-    else:                                     # Gerono: crosses itself at the origin
-        xy = np.c_[a * np.sin(u), a * np.sin(u) * np.cos(u)]
-    d = np.gradient(xy, u, axis=0)
-    angle = np.unwrap(np.arctan2(d[:, 1], d[:, 0]))
-    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
-    start = rz(-angle[:1])[0, :2, :2]         # start tangent -> +X
-    return xy @ start.T, arc, angle - angle[0]
+        theta, speed = phi, np.ones(n)
+    else:
+        theta, speed = np.pi * (1 - np.cos(phi)), 1 + FIGURE8_G * np.cos(2 * phi)
+    ds = 0.5 * (speed[1:] + speed[:-1]) * np.diff(phi)
+    tight = np.abs(np.diff(theta) / ds).max()          # 1 / the tightest radius at scale 1
+    ds *= path.size * tight
+    step = 0.5 * (np.exp(1j * theta[1:]) + np.exp(1j * theta[:-1])) * ds
+    z = np.concatenate([[0.0], np.cumsum(step)])
+    return np.c_[z.real, z.imag], np.concatenate([[0.0], np.cumsum(ds)]), theta
 
 
 def lay_on_path(path: PathSpec, forward) -> tuple[np.ndarray, np.ndarray]:

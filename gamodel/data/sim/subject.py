@@ -22,6 +22,20 @@ from gamodel.kinematics.chain import AXES, joint_axes, segment_rows, state_slice
 LENGTH_SCALE = (0.75, 1.25)   # independent factor per segment (left and right differ)
 OFFSET_MOVE = 0.03            # m: a marker moves up to this far from the model's offset
 RADIUS_SCALE = (0.7, 1.4)     # factor per segment on the model's capsule radius
+ASYMMETRY = 0.03              # left and right lengths differ by up to this fraction
+SIDES = (("l_", "r_"), ("left_", "right_"), ("L", "R"))
+
+
+def side_pairs(model) -> np.ndarray:
+    """(N_SEG,) index of the segment whose length factor each segment shares: its left side's
+    (l_thigh for r_thigh, by the prefixes SIDES), else itself."""
+    names = [s.name for s in model.segments]
+    out = np.arange(len(names))
+    for i, name in enumerate(names):
+        for left, right in SIDES:
+            if name.startswith(right) and left + name[len(right):] in names:
+                out[i] = names.index(left + name[len(right):])
+    return out
 
 
 @dataclass(frozen=True)
@@ -43,13 +57,21 @@ class Subject:
                    tuple(float(s.radius) for s in model.segments))
 
     @classmethod
-    def random(cls, model, rng) -> "Subject":
-        """Every segment length scaled by its own factor in LENGTH_SCALE, every marker moved by
-        up to OFFSET_MOVE (uniform in the ball), every radius scaled in RADIUS_SCALE.
-        rng: a numpy Generator (the draws are made in this fixed order)."""
+    def random(cls, model, rng, asymmetry: float | None = ASYMMETRY) -> "Subject":
+        """Segment lengths scaled by factors in LENGTH_SCALE, every marker moved by up to
+        OFFSET_MOVE (uniform in the ball), every radius scaled in RADIUS_SCALE. rng: a numpy
+        Generator (the draws are made in this fixed order). Each pair of sides (l_thigh and
+        r_thigh, see :func:`side_pairs`) draws one factor, and each side its own factor within
+        +-``asymmetry`` of it (clipped to LENGTH_SCALE): left and right differ, but not by the
+        decimetres with which no gait keeps both feet on the floor. ``asymmetry`` None: every
+        segment independent."""
         base = cls.default(model)
         n_seg, n_mark = len(model.segments), len(model.markers)
-        lengths = np.array(base.lengths) * rng.uniform(*LENGTH_SCALE, n_seg)
+        factor = rng.uniform(*LENGTH_SCALE, n_seg)
+        if asymmetry is not None:
+            side = rng.uniform(1 - asymmetry, 1 + asymmetry, n_seg)
+            factor = np.clip(factor[side_pairs(model)] * side, *LENGTH_SCALE)
+        lengths = np.array(base.lengths) * factor
         move = rng.standard_normal((n_mark, 3))
         move *= OFFSET_MOVE * rng.random((n_mark, 1)) ** (1 / 3) / np.linalg.norm(move, axis=1, keepdims=True)
         radii = np.array(base.radii) * rng.uniform(*RADIUS_SCALE, n_seg)

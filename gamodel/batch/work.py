@@ -1,0 +1,81 @@
+"""What a Dask worker runs: one job, through the very code of its command (``gamodel track``'s
+``run_track``, ``gamodel fit-model``'s ``run``), returning its summary row. A job's failure is
+its row (``status`` failed, ``error`` the one-line message), never an exception: one bad trial
+must not stop the batch (a worker that dies is the scheduler's to retry)."""
+
+from __future__ import annotations
+
+import math
+import time
+
+from gamodel.batch import jobs as J
+from gamodel.errors import GamodelError
+
+COLUMNS = ("name", "status", "error", "frames", "frames_tracked", "coverage", "rmse_mm",
+           "reinitialisations", "frames_lost", "seconds", "resumed")
+
+
+def one_line(err: BaseException) -> str:
+    """An exception as the one line the CLI would print."""
+    if isinstance(err, GamodelError):
+        text = str(err)
+    elif isinstance(err, OSError) and err.strerror:
+        text = f"{err.filename}: {err.strerror}" if err.filename else err.strerror
+    else:
+        text = f"{type(err).__name__}: {err}"
+    return " ".join(text.split())
+
+
+def row(name: str, seconds: float, error: str = "", **metrics) -> dict:
+    """A summary row: every column present (None when unknown)."""
+    out = dict.fromkeys(COLUMNS)
+    out.update(metrics, name=name, status="failed" if error else "ok", error=error,
+               seconds=round(seconds, 3), resumed=False)
+    return out
+
+
+def run_job(job: J.Job, needed: dict | None = None) -> dict:
+    """Run ``job`` (after ``needed``, the row of the job it waits for) and return its row."""
+    start = time.perf_counter()
+    if needed is not None and needed.get("status") != "ok":
+        return row(job.name, 0.0, f"subject calibration {job.needs} failed: {needed['error']}")
+    try:
+        metrics = run_track(job) if job.is_trial else run_fit(job)
+    except Exception as err:  # any failure of one trial (bad input, a crash) is its row
+        return row(job.name, time.perf_counter() - start, one_line(err))
+    return row(job.name, time.perf_counter() - start, **metrics)
+
+
+def run_fit(job: J.Job) -> dict:
+    """``gamodel fit-model`` with the job's options; the fitted YAML is its output."""
+    from gamodel.commands import fit_model
+    fit_model.run(J.parse("fit-model", job.full_argv()))
+    return {}
+
+
+def run_track(job: J.Job) -> dict:
+    """``gamodel track`` with the job's options; the summary's metrics of its run."""
+    from gamodel.commands import track
+    report = track.run_track(J.parse("track", job.full_argv()))
+    return {**report_metrics(report), "rmse_mm": rmse_mm(job)}
+
+
+def report_metrics(report: dict) -> dict:
+    """frames, frames tracked, their fraction, re-initialisations and frames lost."""
+    frames, tracked = int(report["frames"]), int(report["frames_tracked"])
+    return {"frames": frames, "frames_tracked": tracked,
+            "coverage": round(tracked / frames, 6) if frames else None,
+            "reinitialisations": len(report.get("reinitialised_frames", [])),
+            "frames_lost": int(report.get("frames_lost", 0))}
+
+
+def rmse_mm(job: J.Job) -> float | None:
+    """Marker RMSE against the truth (gamodel evaluate's), when the trial has one."""
+    if job.truth is None:
+        return None
+    from gamodel.evaluation import evaluate
+    try:
+        value = evaluate.evaluate(job.truth, job.out).get("rmse_mm")
+    except GamodelError:  # a truth that does not fit the take: no RMSE, the trial still ran
+        return None
+    return round(value, 4) if value is not None and math.isfinite(value) else None

@@ -32,7 +32,33 @@ def add_parser(subparsers) -> None:
     length.add_argument("--duration", type=float, default=None, help="seconds (default 20)")
     p.add_argument("--fps", type=float, default=60.0, help="frames per second (default 60)")
     add_detection_flags(p, "do not hide markers behind the body")
+    add_scene_flags(p)
     p.set_defaults(run=run)
+
+
+def add_scene_flags(p) -> None:
+    """The subject, path, rig, world and detector generator (all seeded by --seed)."""
+    p.add_argument("--subject", choices=("default", "random"), default="default",
+                   help="the model's lengths, offsets and radii, or a random subject's")
+    p.add_argument("--heading", default=None, metavar="{random,DEG}",
+                   help="start heading, degrees from +X, or random (default: facing +X)")
+    p.add_argument("--path", choices=("line", "circle", "figure8"), default=None,
+                   help="walking path (default line; a random heading picks circle or figure8)")
+    p.add_argument("--rig", choices=("ring", "random"), default="ring",
+                   help="the motion's ring of --cameras, or a random rig of real mocap cameras")
+    p.add_argument("--up", choices=("z", "y", "random"), default="z", help="the world's up axis")
+    p.add_argument("--detector", choices=("fixed", "random"), default="fixed",
+                   help="the detection flags, or a random profile (noise, outliers, balls, merges, "
+                        "reflections, false alarms; keeps --pd and --no-occlusion)")
+    p.add_argument("--outliers", type=float, default=0.0, metavar="RATE",
+                   help="fraction of detections displaced by --outlier-px (default 0)")
+    p.add_argument("--outlier-px", default="3,10", metavar="LO,HI",
+                   help="outlier displacement range, px (default 3,10)")
+    p.add_argument("--model", type=Path, default=None, metavar="FILE",
+                   help="drive this model YAML (states mapped by name; default: the motion's model)")
+    p.add_argument("--states", type=Path, default=None, metavar="CSV",
+                   help="drive the model by this joint-angle CSV (truth_state.csv layout) instead "
+                        "of the motion (every row, or the first --frames)")
 
 
 def _check_args(args) -> None:
@@ -49,6 +75,28 @@ def _check_args(args) -> None:
         value = getattr(args, key)
         if value is not None and not (value > 0 if key == "radius" else np.isfinite(value)):
             raise InputError(f"must be {'> 0' if key == 'radius' else 'finite'} (got {value})", key=f"--{key}")
+    args.outlier_range = _pair(args.outlier_px, "--outlier-px")
+    if args.heading is not None and args.heading != "random":
+        args.heading = _number(args.heading, "--heading", "'random' or degrees")
+
+
+def _number(text: str, key: str, expected: str) -> float:
+    """float(text), or InputError naming ``key``."""
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not np.isfinite(value):
+        raise InputError(f"must be {expected} (got {text!r})", key=key)
+    return value
+
+
+def _pair(text: str, key: str) -> tuple:
+    """'LO,HI' -> (lo, hi) floats (their range is checked by SimSettings)."""
+    parts = str(text).split(",")
+    if len(parts) != 2:
+        raise InputError(f"must be LO,HI (got {text!r})", key=key)
+    return tuple(_number(x, key, "LO,HI numbers") for x in parts)
 
 
 def case_from_args(args):
@@ -61,7 +109,13 @@ def case_from_args(args):
                          seed=args.seed, frames=args.frames, radius=args.radius, height=args.height,
                          noise_px=args.noise, p_detect=args.pd, false_alarms=args.false_alarms,
                          reflections=args.reflections, merge_px=args.merge_px,
-                         occlusion=not args.no_occlusion, marker_diameter_mm=args.marker_diameter)
+                         occlusion=not args.no_occlusion, marker_diameter_mm=args.marker_diameter,
+                         outlier_rate=args.outliers, outlier_px=args.outlier_range,
+                         subject=args.subject, heading=args.heading, path=args.path,
+                         rig=None if args.rig == "ring" else args.rig, up=args.up,
+                         detector=None if args.detector == "fixed" else args.detector,
+                         model=None if args.model is None else str(args.model),
+                         states=None if args.states is None else str(args.states))
     if args.calib is not None:  # a user's rig: every camera must see some of the motion
         require_visible(case.cams, case.markers_true[::10], file=str(args.calib))
     return case
@@ -73,7 +127,8 @@ def case_json(case, args=None, seconds: float | None = None) -> dict:
     doc = {"motion": case.motion, "model": case.model, "fps": case.fps, "frames": case.n_frames,
            "seed": case.seed, "cameras": [c.name for c in case.cams], "rig": case.rig,
            "settings": settings_dict(case.settings), "counts": dict(case.counts),
-           "markers": list(case.module.MARKER_NAMES), "states": list(case.module.STATE_NAMES)}
+           "markers": list(case.module.MARKER_NAMES), "states": list(case.module.STATE_NAMES),
+           "draw": case.draw}
     if args is not None and args.calib is not None:
         doc["calib_source"] = str(args.calib)
     if seconds is not None:
@@ -93,11 +148,21 @@ def write_case(case, out, overwrite: bool = False, args=None, seconds=None) -> N
         det = io.Detections.from_arrays(res.frame, res.camera, res.uv, names, case.n_frames)
         io.write_detections(tmp / "detections.csv", det)
         io.write_markers(tmp / "truth.csv", frames, case.module.MARKER_NAMES, case.markers_true)
-        io.write_states(tmp / "truth_state.csv", frames, case.module.STATE_NAMES, case.Q_true)
+        _write_truth_states(tmp / "truth_state.csv", case)
         marker = [case.module.MARKER_NAMES[k] if k >= 0 else "" for k in res.label.tolist()]
         io.write_associations(tmp / "truth_assoc.csv", res.frame, [names[m] for m in res.camera],
                               res.det_index, marker)
         io.write_json(tmp / "case.json", case_json(case, args, seconds))
+
+
+def _write_truth_states(path, case) -> None:
+    """truth_state.csv: the model's states (the subject's own frame), plus the heading (rad
+    about the world's up axis) when the take turned the subject."""
+    from gamodel import io
+    names, values = case.module.STATE_NAMES, case.Q_true
+    if case.heading is not None:
+        names, values = (*names, "heading"), np.column_stack([values, case.heading])
+    io.write_states(path, np.arange(case.n_frames), names, values)
 
 
 def run(args) -> int:

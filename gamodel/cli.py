@@ -13,7 +13,7 @@ import sys
 from gamodel.errors import GamodelError
 
 COMMANDS = ("generate", "simulate", "track", "evaluate", "render", "plot", "demo", "bench",
-            "fit-model")
+            "fit-model", "batch")
 
 
 class _Parser(argparse.ArgumentParser):

@@ -31,6 +31,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from gamodel.data.sim.scene import RIGS, default_rig  # noqa: F401  (here since before scenes)
 from gamodel.vision.geometry import hidden_by_balls, occluded_batch, own_rods
 from gamodel.vision.projection import project
 
@@ -309,15 +310,6 @@ def shuffle_and_pack(uv, valid, labels, rng, counts, bits=None) -> SimResult:
 
 # ----------------------------------------------------------------------------- whole cases
 
-# Default ring rig per motion: radius, height (m) and look-at point; the walking ring sees the
-# whole 4.3 m back-and-forth walkway (checked by tests for 20 s).
-RIGS = {
-    "walking": dict(radius=6.0, height=2.5, look_at=(0.0, 0.0, 0.5)),
-    "tap_dance": dict(radius=3.5, height=2.2, look_at=(0.05, 0.0, 0.5)),
-    "golf": dict(radius=3.5, height=2.2, look_at=(0.1, 0.0, 1.25)),
-}
-
-
 class Take:
     """What a simulated or rendered take reports besides its fields: the detection counts of its
     ``result`` and its length (frames of ``markers_true``)."""
@@ -354,16 +346,6 @@ class SimCase(Take):
     rig: dict
     draw: dict = field(default_factory=dict)
     heading: np.ndarray | None = None
-
-
-def default_rig(motion: str, cameras: int = 3, radius=None, height=None):
-    """The motion's default ring of ``cameras`` (gamodel.vision.camera.ring_rig) and its settings."""
-    from gamodel.vision.camera import ring_rig
-    rig = dict(RIGS[motion])
-    rig["radius"] = float(radius) if radius is not None else rig["radius"]
-    rig["height"] = float(height) if height is not None else rig["height"]
-    rig["cameras"] = int(cameras)
-    return ring_rig(int(cameras), rig["radius"], rig["height"], rig["look_at"]), rig
 
 
 def simulate_case(motion: str, cameras=3, duration: float = 20.0, fps: float = 60.0,

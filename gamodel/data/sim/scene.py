@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gamodel.vision.camera import Camera, look_at_camera, matrix_to_rodrigues
+from gamodel.vision.camera import Camera, look_at_camera, matrix_to_rodrigues, ring_rig
 
 PATHS = ("line", "circle", "figure8")
 UPS = ("z", "y")
@@ -188,6 +188,25 @@ def _draw_camera(rng, i: int, n: int, ring: float, centre, points):
     return cam, info
 
 
+# Default ring rig per motion: radius, height (m) and look-at point; the walking ring sees the
+# whole 4.3 m back-and-forth walkway (checked by tests for 20 s).
+RIGS = {
+    "walking": dict(radius=6.0, height=2.5, look_at=(0.0, 0.0, 0.5)),
+    "tap_dance": dict(radius=3.5, height=2.2, look_at=(0.05, 0.0, 0.5)),
+    "golf": dict(radius=3.5, height=2.2, look_at=(0.1, 0.0, 1.25)),
+}
+
+
+
+def default_rig(motion: str, cameras: int = 3, radius=None, height=None):
+    """The motion's default ring of ``cameras`` (gamodel.vision.camera.ring_rig) and its settings."""
+    rig = dict(RIGS[motion])
+    rig["radius"] = float(radius) if radius is not None else rig["radius"]
+    rig["height"] = float(height) if height is not None else rig["height"]
+    rig["cameras"] = int(cameras)
+    return ring_rig(int(cameras), rig["radius"], rig["height"], rig["look_at"]), rig
+
+
 def random_rig(rng, volume) -> tuple[list, dict]:
     """3-12 cameras (RIG_CAMERAS) on a ring of radius RIG_RADIUS m (pushed out to RIG_CLEARANCE
     beyond the volume) around world points ``volume`` (..., 3) m (Z up), heights RIG_HEIGHT m,
@@ -337,7 +356,6 @@ def _drive(opts, motion: str, body, spec, frames, fps, duration, seed, onwards: 
 
 def _cameras(opts, motion: str, cameras, radius, height, X, rng):
     """(cameras, rig dict, drawn rig or None) in the Z-up world of X (T, N, 3)."""
-    from gamodel.data.sim.detections import default_rig
     if opts.rig == "random":
         cams, info = random_rig(rng, X)
         return cams, {k: v for k, v in info.items() if k != "camera"}, info
@@ -354,11 +372,12 @@ def stage(motion: str, cameras, fps: float, duration: float, seed: int, frames, 
     from gamodel.runtime import loader
     opts.check(motion, not isinstance(cameras, (int, np.integer)))
     rng, target = streams(seed), opts.model or MOTIONS[motion][0]
-    module = loader.load(target)
+    module = loader.load(target) if opts.model is None else None   # a user's: generated once driven
     body, spec, subject = _body(opts, target, module, rng["subject"])
     path, heading0 = _heading(opts, motion, rng["path"])
     onwards = path is not None and path.kind != "line"
     Q, driven = _drive(opts, motion, body, spec, frames, fps, duration, seed, onwards)
+    module = module or loader.load(target)
     X, J, psi = _world(body, Q, path, heading0, motion)
     cams, rig, drawn_rig = _cameras(opts, motion, cameras, radius, height, X, rng["rig"])
     up = opts.up if opts.up != "random" else UPS[int(rng["up"].integers(2))]

@@ -7,6 +7,15 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 LEG_CAPSULES = ("{s}FWT-{s}KNE:0.06,{s}KNE-{s}ANK:0.045,{s}HEE-{s}TOE:0.03")
+# the same limbs for the Plug-in Gait labels, and the arms of both full-body sets (the arms are
+# clutter there, but they pass in front of the legs in kicks, punches and serves)
+PIG_LEG_CAPSULES = "{s}ASI-{s}KNE:0.06,{s}KNE-{s}ANK:0.045,{s}HEE-{s}TOE:0.03"
+ARM_CAPSULES = "{s}SHO-{s}ELB:0.05,{s}ELB-{s}WRA:0.04"
+
+
+def both_sides(*templates: str) -> str:
+    """Capsule templates with ``{s}`` filled for the left then the right side, joined by commas."""
+    return ",".join(tpl.format(s=s) for tpl in templates for s in "LR")
 
 
 @dataclass(frozen=True)

@@ -62,15 +62,15 @@ class Subject:
         OFFSET_MOVE (uniform in the ball), every radius scaled in RADIUS_SCALE. rng: a numpy
         Generator (the draws are made in this fixed order). Each pair of sides (l_thigh and
         r_thigh, see :func:`side_pairs`) draws one factor, and each side its own factor within
-        +-``asymmetry`` of it (clipped to LENGTH_SCALE): left and right differ, but not by the
+        +-``asymmetry`` of it (the pair's drawn so that both stay in LENGTH_SCALE): left and right differ, but not by the
         decimetres with which no gait keeps both feet on the floor. ``asymmetry`` None: every
         segment independent."""
         base = cls.default(model)
         n_seg, n_mark = len(model.segments), len(model.markers)
-        factor = rng.uniform(*LENGTH_SCALE, n_seg)
+        a, (lo, hi) = asymmetry or 0.0, LENGTH_SCALE
+        factor = rng.uniform(lo / (1 - a), hi / (1 + a), n_seg)   # with a side's factor: in range
         if asymmetry is not None:
-            side = rng.uniform(1 - asymmetry, 1 + asymmetry, n_seg)
-            factor = np.clip(factor[side_pairs(model)] * side, *LENGTH_SCALE)
+            factor = factor[side_pairs(model)] * rng.uniform(1 - a, 1 + a, n_seg)
         lengths = np.array(base.lengths) * factor
         move = rng.standard_normal((n_mark, 3))
         move *= OFFSET_MOVE * rng.random((n_mark, 1)) ** (1 / 3) / np.linalg.norm(move, axis=1, keepdims=True)

@@ -97,8 +97,9 @@ def _curve(path: PathSpec, n: int = 8001):
     tight = np.abs(np.diff(theta) / ds).max()          # 1 / the tightest radius at scale 1
     ds *= path.size * tight
     step = 0.5 * (np.exp(1j * theta[1:]) + np.exp(1j * theta[:-1])) * ds
-    z = np.concatenate([[0.0], np.cumsum(step)])
-    return np.c_[z.real, z.imag], np.concatenate([[0.0], np.cumsum(ds)]), theta
+    z, arc = np.concatenate([[0.0], np.cumsum(step)]), np.concatenate([[0.0], np.cumsum(ds)])
+    z -= z[-1] * arc / arc[-1]                       # the quadrature's ~1e-6 m gap: closed exactly
+    return np.c_[z.real, z.imag], arc, theta
 
 
 def lay_on_path(path: PathSpec, forward) -> tuple[np.ndarray, np.ndarray]:

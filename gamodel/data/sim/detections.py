@@ -7,7 +7,9 @@ markers behind the camera or outside the image, drop markers hidden by the body'
 probability 1 - p_detect, add Gaussian pixel noise, add Poisson false alarms uniform over the
 image and optional persistent reflections (fixed spots per camera, seen with p_detect, jittered
 by the pixel noise), merge points closer than ``merge_px`` (single linkage) into one at their
-mean, and shuffle the order.
+mean, and shuffle the order. With ``outlier_rate`` > 0 that fraction of the marker detections is
+moved, after the noise, by a distance uniform in ``outlier_px`` in a uniform direction (counted
+as ``outliers``).
 
 Merge rule (what truth_assoc.csv records): a merged point keeps the label of the marker member
 nearest to the merged position (ties: the lower marker index); a merge of only false alarms or

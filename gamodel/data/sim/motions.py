@@ -12,7 +12,9 @@ drive stays 0. The seed varies subject-level amplitudes and timing by a few perc
   the one that keeps the weighted floor-contact point still (``stride_profile``, smoothed to two
   harmonics), so the stance foot barely slips and the stride length follows from the joint
   curves; the cycle time is stride / speed. The subject walks back and forth along X over a
-  3-stride walkway (the models have no whole-body heading, so it cannot turn round): the gait
+  3-stride walkway (the models have no whole-body heading, so it cannot turn round; with
+  ``path="onwards"`` it walks forwards only, and gamodel.data.sim.scene lays that along a
+  circle or a figure of eight, turning the subject with the path's tangent): the gait
   phase is tied to the distance walked, so the return pass is the time-reversed gait (which
   backward walking closely resembles, Thorstensson 1986), and the reversals happen at rest in
   double support. The height of the origin puts the lowest foot point (heel ~ ankle - 0.10 m,

@@ -49,6 +49,7 @@ def run_job(job: J.Job, needed: dict | None = None) -> dict:
 def run_fit(job: J.Job) -> dict:
     """``gamodel fit-model`` with the job's options; the fitted YAML is its output."""
     from gamodel.commands import fit_model
+    job.out.parent.mkdir(parents=True, exist_ok=True)  # DIR/subjects/
     fit_model.run(J.parse("fit-model", job.full_argv()))
     return {}
 

@@ -10,10 +10,8 @@ raised before any work starts (docs/cli.md, ``gamodel batch``).
 
 from __future__ import annotations
 
-import os
 import re
 import sys
-import tempfile
 from pathlib import Path
 
 from gamodel.batch import jobs as J
@@ -242,25 +240,11 @@ def _check_names(trials: list) -> None:
 
 def check_outputs(out: Path, jobs: list) -> None:
     """DIR a folder that can be written, and no job's output taken by the wrong kind of file."""
-    if out.exists() and not out.is_dir():
-        raise InputError("exists and is not a folder", file=str(out))
-    _probe_writable(out)
+    from gamodel.io import check_output_dir
+    check_output_dir(out, overwrite=True)  # DIR holds earlier runs: only its writability
     for job in jobs:
         bad = job.out.is_file() if job.is_trial else job.out.is_dir()
         if bad:
             kind = "a file" if job.is_trial else "a folder"
             raise InputError(f"exists and is {kind}; it is {job.name}'s output", file=str(job.out))
 
-
-def _probe_writable(out: Path) -> None:
-    """Create and remove a file in the nearest existing folder of ``out`` (os.access says yes
-    to root on a read-only mount)."""
-    folder = out
-    while not folder.exists():
-        folder = folder.parent
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=".gamodel-batch-probe-", dir=folder)
-    except OSError as err:
-        raise InputError(f"cannot write here ({err.strerror or err})", file=str(out)) from None
-    os.close(fd)
-    os.unlink(tmp)

@@ -389,7 +389,7 @@ def stage(motion: str, cameras, fps: float, duration: float, seed: int, frames, 
     profile = random_detector(rng["detector"]) if opts.detector == "random" else None
     knobs.update(profile or {})
     draw = {"model": str(target), "subject": subject.describe(spec), **driven, "up": up,
-            "path": None if path is None else path.describe(), "rig": drawn_rig or dict(rig, kind="ring"),
+            "path": None if path is None else path.describe(), "rig": drawn_rig or dict(rig, kind=rig.get("source", "ring")),
             "detector": profile or "fixed",
             "world": {"transform": "X = R_up R_z(heading_t) (X_subject - pivot_t) + dest_t",
                       "start_heading_deg": float(np.degrees(heading0)),

@@ -75,9 +75,6 @@ def _check_args(args) -> None:
         value = getattr(args, key)
         if value is not None and not (value > 0 if key == "radius" else np.isfinite(value)):
             raise InputError(f"must be {'> 0' if key == 'radius' else 'finite'} (got {value})", key=f"--{key}")
-    args.outlier_range = _pair(args.outlier_px, "--outlier-px")
-    if args.heading is not None and args.heading != "random":
-        args.heading = _number(args.heading, "--heading", "'random' or degrees")
 
 
 def _number(text: str, key: str, expected: str) -> float:
@@ -99,6 +96,19 @@ def _pair(text: str, key: str) -> tuple:
     return tuple(_number(x, key, "LO,HI numbers") for x in parts)
 
 
+def _scene_kwargs(args) -> dict:
+    """simulate_case's scene and outlier arguments from the flags (InputError naming a bad one)."""
+    heading = args.heading
+    if heading is not None and heading != "random":
+        heading = _number(heading, "--heading", "'random' or degrees")
+    optional = lambda path: None if path is None else str(path)
+    return dict(outlier_rate=args.outliers, outlier_px=_pair(args.outlier_px, "--outlier-px"),
+                subject=args.subject, heading=heading, path=args.path,
+                rig=None if args.rig == "ring" else args.rig, up=args.up,
+                detector=None if args.detector == "fixed" else args.detector,
+                model=optional(args.model), states=optional(args.states))
+
+
 def case_from_args(args):
     """Build the SimCase the arguments describe."""
     from gamodel.vision.camera import load_calibration, require_visible
@@ -110,12 +120,7 @@ def case_from_args(args):
                          noise_px=args.noise, p_detect=args.pd, false_alarms=args.false_alarms,
                          reflections=args.reflections, merge_px=args.merge_px,
                          occlusion=not args.no_occlusion, marker_diameter_mm=args.marker_diameter,
-                         outlier_rate=args.outliers, outlier_px=args.outlier_range,
-                         subject=args.subject, heading=args.heading, path=args.path,
-                         rig=None if args.rig == "ring" else args.rig, up=args.up,
-                         detector=None if args.detector == "fixed" else args.detector,
-                         model=None if args.model is None else str(args.model),
-                         states=None if args.states is None else str(args.states))
+                         **_scene_kwargs(args))
     if args.calib is not None:  # a user's rig: every camera must see some of the motion
         require_visible(case.cams, case.markers_true[::10], file=str(args.calib))
     return case

@@ -65,12 +65,17 @@ def track(case, args):
                                    "seed": args.seed,
                                    "outputs.keep_covariances": args.filter == "ekf",
                                    "outputs.keep_samples": args.filter == "pf"})
+    from gamodel.commands.track_progress import TrackProgress
     tracker = Tracker(case.module, case.cams, case.fps, cfg)
     init = None
     if not automatic_init_available():
         Q = case.Q_true
         init = (Q[0], (Q[1] - Q[0]) * case.fps if len(Q) > 1 else None)
-    return tracker, tracker.run(detections(case), init_state=init)
+    bars = TrackProgress(case.n_frames, start_up=init is None, two_pass=False)
+    try:
+        return tracker, tracker.run(detections(case), init_state=init, progress=bars)
+    finally:
+        bars.close()
 
 
 def detections(case):
@@ -133,13 +138,17 @@ def _summary(case, metrics: dict) -> str:
 def run(args) -> int:
     from gamodel import io
     from gamodel.data.sim.detections import simulate_case
+    from gamodel.io import progress
     _check(args)
     t0 = time.perf_counter()
-    case = simulate_case(args.motion, cameras=args.cameras, duration=args.duration, seed=args.seed)
+    with progress.step(f"simulating {args.duration:g} s of {args.motion}"):
+        case = simulate_case(args.motion, cameras=args.cameras, duration=args.duration,
+                             seed=args.seed)
     sett = settings(args, case)
     tracker, result = track(case, args)
     with io.output_dir(args.out, overwrite=args.overwrite) as folder:
-        metrics = write_outputs(folder, case, tracker, result, sett)
+        with progress.step("writing the run and evaluating it against the truth"):
+            metrics = write_outputs(folder, case, tracker, result, sett)
         draw(folder, case, tracker, result, metrics, sett)
     if not args.quiet:
         print(f"gamodel demo: {_summary(case, metrics)}")

@@ -91,11 +91,13 @@ def case_from_args(args):
 def run(args) -> int:
     from gamodel import io
     from gamodel.data import render
+    from gamodel.io import progress
     io.check_output_dir(args.out, args.overwrite)  # before the rendering
     start = time.perf_counter()
-    case = case_from_args(args)
-    extra = {"calib_source": str(args.calib)} if args.calib is not None else {}
-    render.write_render(case, args.out, args.overwrite, extra)
+    with progress.step(f"rendering {args.recording.name} into the cameras"):
+        case = case_from_args(args)
+        extra = {"calib_source": str(args.calib)} if args.calib is not None else {}
+        render.write_render(case, args.out, args.overwrite, extra)
     if not args.quiet:
         c = case.counts
         print(f"rendered {args.recording.name}: {case.n_frames} frames x {len(case.cams)} cameras, "

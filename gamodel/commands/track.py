@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import functools
 import math
-import sys
 from pathlib import Path
 from typing import Callable, NamedTuple
 
@@ -225,21 +224,6 @@ def read_init_state(path, module, fps: float):
     return q, qdot
 
 
-def _progress(enabled: bool):
-    if not enabled:
-        return None
-
-    def bar(k: int, T: int) -> None:
-        if k % 50 == 0 or k == T - 1:
-            done = int(40 * (k + 1) / T)
-            sys.stderr.write(f"\rtracking [{'#' * done}{'.' * (40 - done)}] {k + 1}/{T}")
-            if k == T - 1:
-                sys.stderr.write("\n")
-            sys.stderr.flush()
-
-    return bar
-
-
 def refit_span(args, cfg) -> int:
     """The effective --refit-span: as given, else ``refit.span`` with the automatic start-up and
     lengths fitted, else 0 (one pass)."""
@@ -331,6 +315,7 @@ def run_track(args) -> dict:
     from gamodel.runtime import loader as model
     from gamodel.vision.camera import load_calibration
     from gamodel.track.post import outputs
+    from gamodel.commands.track_progress import TrackProgress
 
     _check_args(args)
     io.check_output_dir(args.out, args.overwrite)  # before any work, not after the tracking
@@ -339,8 +324,11 @@ def run_track(args) -> dict:
     cams = load_calibration(args.calib)
     det = io.read_detections(args.detections, cameras=[c.name for c in cams])
     init = read_init_state(args.init_state, module, args.fps) if args.init_state else None
-    show = not args.quiet and sys.stderr.isatty()
-    result, tracker, refit = track_take(args, cfg, module, cams, det, init, _progress(show))
+    bars = TrackProgress(det.n_frames, start_up=init is None, two_pass=refit_span(args, cfg) > 0)
+    try:
+        result, tracker, refit = track_take(args, cfg, module, cams, det, init, bars)
+    finally:
+        bars.close()
     if args.smooth:
         result = outputs.smooth(result, tracker.pm)
     report = outputs.run_report(module, result, settings(args, cfg))

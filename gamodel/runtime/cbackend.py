@@ -17,6 +17,7 @@ import numpy as np
 
 from gamodel.runtime.backend import (_F64, Backend, PythonBackend, _state, _states, packed_cameras,
                                      pair_array)
+from gamodel.io import progress
 from gamodel.runtime.cache import cache_dir
 
 C_CDEF = """
@@ -44,10 +45,11 @@ class CompileUnavailable(RuntimeError):
     """No working C compiler (or cffi) on this machine."""
 
 
-def build_c(source: str, folder: Path | None = None):
+def build_c(source: str, folder: Path | None = None, label: str = ""):
     """Compile C ``source`` with cffi (API mode) into ``folder`` (default: the cache), keyed by its hash.
 
     Returns the extension module (``.ffi``, ``.lib``). Raises CompileUnavailable without a compiler.
+    ``label`` (e.g. the model's name) names the compilation in its progress bar.
     """
     import importlib.machinery
     flags = C_FLAGS_LARGE if len(source) > LARGE_SOURCE else C_FLAGS
@@ -57,7 +59,9 @@ def build_c(source: str, folder: Path | None = None):
     folder.mkdir(parents=True, exist_ok=True)
     target = folder / (name + importlib.machinery.EXTENSION_SUFFIXES[0])
     if not target.is_file():
-        _compile(name, source, folder, target, flags)
+        seconds = 1.5 + len(source) / 45_000  # gcc on this code: ~3 s for 60 kB, ~6 s for 200 kB
+        with progress.step(f"compiling {label or name} (about {seconds:.0f} s, once)", seconds):
+            _compile(name, source, folder, target, flags)
     if name not in sys.modules:  # the same source (e.g. a cached copy of a model) loads once
         spec = importlib.util.spec_from_file_location(name, target)
         sys.modules[name] = importlib.util.module_from_spec(spec)
@@ -87,7 +91,7 @@ def c_backend(info: dict, c_path: Path):
     try:
         if not Path(c_path).is_file():
             raise CompileUnavailable(f"{Path(c_path).name} was not generated (use --backend python,c)")
-        module = build_c(Path(c_path).read_text(encoding="utf-8"))
+        module = build_c(Path(c_path).read_text(encoding="utf-8"), label=Path(c_path).stem)
         return CBackend(info, module.ffi, module.lib)
     except (CompileUnavailable, OSError) as err:  # no compiler, or an unwritable cache
         if str(c_path) not in _WARNED:

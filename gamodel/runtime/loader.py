@@ -17,6 +17,7 @@ import sys
 from pathlib import Path
 
 from gamodel.errors import ModelError
+from gamodel.io import progress
 from gamodel.kinematics.spec import STANDARD_MODELS, available_models, standard_model_path
 from gamodel.runtime.backend import PythonBackend
 from gamodel.runtime.cache import cache_dir
@@ -85,7 +86,8 @@ def _generate_cached(yaml_path: Path) -> Path:
     found = sorted(out.glob("*.py")) if out.is_dir() else []
     if not found:
         cmd = [sys.executable, "-m", "codegen", str(yaml_path), "--out", str(out)]
-        res = subprocess.run(cmd, capture_output=True, text=True, check=False)
+        with progress.step(f"generating {yaml_path.stem} (about 5 s, once; compiled next)", 5.0):
+            res = subprocess.run(cmd, capture_output=True, text=True, check=False)
         if res.returncode:
             raise ModelError(_generation_error(res.stderr or res.stdout), file=str(yaml_path))
         found = sorted(out.glob("*.py"))

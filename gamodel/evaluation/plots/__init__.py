@@ -58,7 +58,9 @@ def plot_run(data: RunData, out_dir, camera=None, frame=None, limb=None, window=
     out_dir = Path(out_dir)
     if not out_dir.is_dir():
         raise InputError("figure folder does not exist", file=str(out_dir))
-    return [fn(out_dir / name) for name, fn in _figure_jobs(data, camera, frame, limb, window)]
+    from gamodel.io import progress
+    jobs = _figure_jobs(data, camera, frame, limb, window)
+    return [fn(out_dir / name) for name, fn in progress.frames(jobs, "drawing figures", "figure")]
 
 
 def figure_title(name: str) -> str:

@@ -137,7 +137,8 @@ def track_two_pass(module, cams, detections, fps: float, config=None, settings=N
     the refitted p; with ``config.startup.fit_lengths`` the first pass fits p at its start-up as
     usual); settings: RefitSettings, None: ``config.refit`` (``span``: the first pass stops
     there; ``rounds`` > 1: refit again on the span tracked with the refitted p, as often); associator: None (the tracker's
-    default) or a callable returning a fresh associator for each pass; p, init_state: as for
+    default) or a callable returning a fresh associator for each pass; progress: as for
+    Tracker.run, called by every pass (each with its own frame count); p, init_state: as for
     Tracker / Tracker.run (a given p, e.g. a subject fitted by ``gamodel fit-model`` on another
     take, is also the centre of the refit's prior: the refit refines that subject). Returns (TrackResult of the final pass, p, info): info holds the last
     refit's summary (or ``refit: "skipped"`` and ``reason``; ``history``: every round's),
@@ -158,7 +159,7 @@ def track_two_pass(module, cams, detections, fps: float, config=None, settings=N
     t0 = time.perf_counter()
     tr = tracker(cfg, p)
     first = last = tr.run(detections, n_frames=n_first, init_state=init_state,
-                          progress=progress if n_first == T else None)
+                          progress=progress)
     sec = {"first_pass": time.perf_counter() - t0, "refit": 0.0, "second_pass": 0.0}
     p_cur, history, info = np.asarray(first.p, float), [], {}
     rounds = max(1, int(s.rounds))
@@ -180,7 +181,7 @@ def track_two_pass(module, cams, detections, fps: float, config=None, settings=N
         t2 = time.perf_counter()
         tr = tracker(cfg.replace("startup.fit_lengths", False), p_cur)
         last = tr.run(detections, n_frames=T if final else n_first, init_state=init_state,
-                      progress=progress if final else None)
+                      progress=progress)
         sec["second_pass"] += time.perf_counter() - t2
         if final:
             break

@@ -2,12 +2,15 @@
 
 Each subcommand lives in ``gamodel/commands/<name>.py`` and exposes ``add_parser(subparsers)``
 and ``run(args) -> int``. A user's mistake (bad file, bad flag) prints one line and exits 2.
+Only the command being run builds its parser: ``gamodel --help`` lists the others by their
+module docstrings, so that it imports none of their dependencies (scipy, matplotlib, ezc3d).
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import importlib.util
 import sys
 
 from gamodel.errors import GamodelError
@@ -17,24 +20,81 @@ COMMANDS = ("generate", "simulate", "track", "evaluate", "render", "plot", "demo
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse, but a usage error is one line (and exit status 2), not usage + error."""
+    """argparse, but a usage error is one line (and exit status 2), not usage + error, and the
+    help is plain text (the docstrings' reStructuredText backticks removed)."""
 
     def error(self, message):
         self.exit(2, f"{self.prog}: error: {' '.join(message.split())} (see {self.prog} --help)\n")
 
+    def format_help(self) -> str:
+        return _plain(super().format_help())
 
-def build_parser() -> argparse.ArgumentParser:
+
+def _plain(text: str) -> str:
+    return text.replace("``", "").replace("`", "")
+
+
+def _module(name: str) -> str:
+    return f"gamodel.commands.{name.replace('-', '_')}"
+
+
+def _summary(name: str) -> str:
+    """A command's line in ``gamodel --help``: its module docstring's first line without the
+    ``gamodel NAME``: prefix, read from the source (importing it would import numpy)."""
+    import ast
+    from pathlib import Path
+    source = Path(importlib.util.find_spec(_module(name)).origin).read_text(encoding="utf-8")
+    first = (ast.get_docstring(ast.parse(source)) or name).strip().splitlines()[0]
+    return _plain(first.split(": ", 1)[-1]).rstrip(".")
+
+
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+    try:
+        return version("gamodel")
+    except PackageNotFoundError:  # run from a source tree that was never installed
+        from gamodel import __version__
+        return __version__
+
+
+class _Version(argparse.Action):
+    """--version, looked up only when asked for (importlib.metadata costs an import)."""
+
+    def __init__(self, option_strings, dest, **kwargs):
+        super().__init__(option_strings, dest, nargs=0, help="print the version and exit")
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        print(f"gamodel {_version()}")  # on stdout, as argparse's own version action does
+        parser.exit(0)
+
+
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """The parser of every command, or with ``only`` of that one command (the others listed by
+    name and summary only; ``only=""``: none built, for ``gamodel --help``)."""
     parser = _Parser(prog="gamodel", description=__doc__.splitlines()[0])
+    parser.add_argument("--version", action=_Version)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
     for name in COMMANDS:
-        importlib.import_module(f"gamodel.commands.{name.replace('-', '_')}").add_parser(sub)
+        if only is None or name == only:
+            importlib.import_module(_module(name)).add_parser(sub)
+        else:
+            sub.add_parser(name, help=_summary(name))
     return parser
 
 
+def _command(argv: list[str]) -> str:
+    """The command ``argv`` names ("" when it names none: ``gamodel --help``, a typo)."""
+    first = next((a for a in argv if not a.startswith("-")), "")
+    return first if first in COMMANDS else ""
+
+
 def main(argv: list[str] | None = None) -> int:
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    parser = build_parser(_command(argv))
     args = parser.parse_args(argv)
+    from gamodel.io import progress
+    progress.set_quiet(bool(getattr(args, "quiet", False)))
     try:
         return int(args.run(args) or 0)
     except GamodelError as err:

@@ -8,7 +8,6 @@ POINT:X_SCREEN / Y_SCREEN; TRC: an ``up=`` token on the first line).
 
 from __future__ import annotations
 
-import struct
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -21,6 +20,8 @@ UNIT_SCALE = {"mm": 1e-3, "millimeters": 1e-3, "millimetres": 1e-3, "cm": 1e-2, 
               "meters": 1.0, "metres": 1.0}
 # z-up (x forward, y left, z up) -> y-up (x forward, y up, z right): x' = x, y' = z, z' = -y
 Z_TO_Y = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
+RATE_RANGE = (1e-3, 1e6)  # Hz: outside it a frame rate is a corrupt number (inf, 1e-30), not a take
+MAX_COORD = 1e5  # metres: a coordinate beyond 100 km is a corrupt number, not a marker
 TRC_KEYS = ("DataRate", "CameraRate", "NumFrames", "NumMarkers", "Units", "OrigDataRate",
             "OrigDataStartFrame", "OrigNumFrames")
 
@@ -109,76 +110,60 @@ def _scale(units: str, path, line=None, key="units") -> float:
 
 # ----------------------------------------------------------------------------- C3D
 
-def _c3d_truncated(path: Path, what: str) -> InputError:
-    return InputError(f"is truncated or not a C3D file ({what})", file=str(path))
-
-
-def _check_c3d_size(path: Path) -> None:
-    """Check the header's promises against the file size before ezc3d sees it (ezc3d reads a
-    truncated data section silently and can hang on a truncated parameter section)."""
-    try:
-        size = path.stat().st_size
-        with open(path, "rb") as fh:
-            head = fh.read(512)
-            fh.seek(max(head[0] - 1, 0) * 512 if head else 0)
-            phead = fh.read(4)
-    except OSError as err:
-        raise InputError(f"cannot read C3D ({err.strerror or err})", file=str(path)) from None
-    if len(head) < 512 or head[1] != 0x50 or len(phead) < 4:
-        raise _c3d_truncated(path, f"{size} bytes, no complete header")
-    param_end = (head[0] - 1) * 512 + phead[2] * 512
-    if size < param_end:
-        raise _c3d_truncated(path, f"parameters end at byte {param_end}, file has {size}")
-    processor = phead[3] - 83  # 1 Intel, 2 DEC, 3 MIPS (big-endian)
-    end = ">" if processor == 3 else "<"
-    n_points, n_analog, first, last = struct.unpack(end + "4H", head[2:10])
-    data_block = struct.unpack(end + "H", head[16:18])[0]
-    floats = head[{2: 13, 3: 12}.get(processor, 15)] & 0x80  # sign of the scale factor (float32)
-    n_frames = last - first + 1 if last >= first and last < 65535 else 0
-    need = (data_block - 1) * 512 + n_frames * (4 * n_points + n_analog) * (4 if floats else 2)
-    if size < need:
-        raise _c3d_truncated(path, f"header promises {n_frames} frames ending at byte {need}, file has {size}")
-
-
-def _c3d_labels(point: dict, n: int) -> list:
-    labels = []
-    for k in ["LABELS"] + [f"LABELS{i}" for i in range(2, 100)]:
-        if k not in point:
-            break
-        labels += [str(s).strip() for s in point[k]["value"]]
+def _c3d_labels(names, n: int) -> list:
+    labels = [str(s).strip() for s in names]
     labels = labels[:n] + [f"point_{i + 1}" for i in range(len(labels), n)]
     return [name or f"point_{i + 1}" for i, name in enumerate(labels)]
 
 
-def _c3d_up(point: dict) -> str:
-    y_screen = str(point.get("Y_SCREEN", {}).get("value", ["+Z"])[0]).strip().upper()
-    return "y" if y_screen == "+Y" else "z"
+def _c3d_rate(raw: dict, path: Path) -> float:
+    """POINT:RATE, else the header's rate; finite and plausible (a corrupt value is not a rate)."""
+    rate = raw["rate"]
+    fps, key = (float(rate[0]), "POINT:RATE") if rate.size and rate[0] > 0 else (float(raw["frame_rate"]), "header frame rate")
+    check_rate(fps, path, key)
+    return fps
+
+
+def check_rate(fps: float, path, key: str, line: int | None = None) -> None:
+    """InputError unless ``fps`` is a frame rate in RATE_RANGE Hz (inf, 1e-30 or NaN are not)."""
+    lo, hi = RATE_RANGE
+    if not lo <= fps <= hi:
+        raise InputError(f"must be a frame rate in {lo:g}..{hi:g} Hz (got {fps:g})", file=str(path),
+                         line=line, key=key)
+
+
+def check_coordinates(points: np.ndarray, labels, path, scale: float) -> None:
+    """InputError naming the first frame and marker whose coordinate is beyond MAX_COORD metres
+    (a corrupt number, not a position: it would blow up every fit and projection)."""
+    bad = np.abs(np.nan_to_num(points, nan=0.0)) > MAX_COORD
+    if bad.any():
+        t, j, k = (int(x) for x in np.argwhere(bad)[0])
+        raise InputError(f"must be within {MAX_COORD:g} m (got {points[t, j, k] / scale:g} in the file's "
+                         f"units at frame {t}); is the file corrupt?", file=str(path),
+                         key=f"{labels[j]}.{'XYZ'[k]}")
 
 
 def read_c3d(path, up: str | None = None) -> Recording:
     """C3D -> Recording in metres. Points with a negative residual or all-zero coordinates are
     gaps (NaN). POINT:UNITS mm/cm/m (mm when absent). Up axis from POINT:Y_SCREEN ('+Y' -> 'y',
-    otherwise 'z'), or rotated to ``up``."""
-    import ezc3d
+    otherwise 'z'), or rotated to ``up``. The file is checked first (:mod:`.c3dcheck`) and read
+    by ezc3d in a child process (:mod:`.c3dread`): a corrupt file is one InputError, never a
+    crash of this process."""
+    from gamodel.data import c3dcheck, c3dread
 
     path = Path(path)
-    _check_c3d_size(path)
-    try:
-        c3d = ezc3d.c3d(str(path))
-    except Exception as err:  # ezc3d raises bare RuntimeError / IOError subclasses
-        raise InputError(f"cannot read C3D ({type(err).__name__}: {err})", file=str(path)) from None
-    point = c3d["parameters"]["POINT"]
-    units = str(point["UNITS"]["value"][0]) if "UNITS" in point and len(point["UNITS"]["value"]) else "mm"
+    c3dcheck.check_c3d(path)
+    raw = c3dread.read_raw(path)
+    units = str(raw["units"][0]) if raw["units"].size else "mm"
     scale = _scale(units, path, key="POINT:UNITS")
-    raw = np.asarray(c3d["data"]["points"], dtype=float)[:3].transpose(2, 1, 0)  # (T, N, 3)
-    residual = np.asarray(c3d["data"]["meta_points"]["residuals"], dtype=float)[0].T
-    gap = (residual < 0) | (raw == 0).all(axis=2) | ~np.isfinite(raw).all(axis=2)
-    points = np.where(gap[..., None], np.nan, raw * scale)
-    header = c3d["header"]["points"]
-    rate = point["RATE"]["value"] if "RATE" in point else []
-    fps = float(rate[0]) if len(rate) and rate[0] > 0 else float(header["frame_rate"])
-    rec = Recording(tuple(_c3d_labels(point, raw.shape[1])), points, fps, units.strip(),
-                    int(header["first_frame"]), _c3d_up(point), str(path))
+    xyz = raw["points"][:3].transpose(2, 1, 0)  # (T, N, 3)
+    gap = (raw["residuals"].T < 0) | (xyz == 0).all(axis=2) | ~np.isfinite(xyz).all(axis=2)
+    points = np.where(gap[..., None], np.nan, xyz * scale)
+    labels = _c3d_labels(raw["labels"], xyz.shape[1])
+    check_coordinates(points, labels, path, scale)
+    y_screen = str(raw["y_screen"][0]).strip().upper() if raw["y_screen"].size else "+Z"
+    rec = Recording(tuple(labels), points, _c3d_rate(raw, path), units.strip(),
+                    int(raw["first_frame"]), "y" if y_screen == "+Y" else "z", str(path))
     return convert_up(rec, up) if up else rec
 
 
@@ -228,6 +213,7 @@ def _trc_header(path: Path, lines: list) -> dict:
     if not (head["fps"] > 0 and head["T"] >= 0 and head["N"] >= 0):
         raise InputError(f"needs DataRate > 0, NumFrames >= 0, NumMarkers >= 0 (got {lines[2][:80]!r})",
                          file=str(path), line=3)
+    check_rate(head["fps"], path, "DataRate", line=3)
     tokens = lines[0].split("\t")
     head["up"] = next((t.strip()[3:] for t in tokens if t.strip().startswith("up=")), "y")
     if head["up"] not in ("z", "y"):
@@ -289,6 +275,7 @@ def read_trc(path, up: str | None = None) -> Recording:
     rows, numbers = _trc_rows(path, lines, head, labels)
     pts = _trc_values(path, rows[: head["T"]], labels) * scale
     pts[~np.isfinite(pts).all(axis=2)] = np.nan
+    check_coordinates(pts, labels, path, scale)
     first = int(float(numbers[0])) - 1 if numbers and numbers[0].strip().lstrip("-").isdigit() else 0
     rec = Recording(tuple(labels), pts, head["fps"], head["Units"], max(first, 0), head["up"], str(path))
     return convert_up(rec, up) if up else rec

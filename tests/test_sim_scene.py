@@ -9,11 +9,26 @@ import pytest
 
 from gamodel import io
 from gamodel.cli import main
-from gamodel.data.sim.detections import (SimSettings, default_rig, settings_dict, simulate_case,
-                                         simulate_detections)
+from gamodel.data.sim.detections import (
+    SimSettings,
+    default_rig,
+    settings_dict,
+    simulate_case,
+    simulate_detections,
+)
 from gamodel.data.sim.motions import MOTIONS
-from gamodel.data.sim.scene import (CAMERA_MODELS, RIG_HEIGHT, RIG_RADIUS, Y_UP, PathSpec,
-                                    lay_on_path, move_world, random_detector, random_rig, rz)
+from gamodel.data.sim.scene import (
+    CAMERA_MODELS,
+    RIG_HEIGHT,
+    RIG_RADIUS,
+    Y_UP,
+    PathSpec,
+    lay_on_path,
+    move_world,
+    random_detector,
+    random_rig,
+    rz,
+)
 from gamodel.runtime.loader import load
 from gamodel.vision.projection import project
 

@@ -13,8 +13,16 @@ from gamodel.cli import main
 from gamodel.data.sim.base import floor_clearance
 from gamodel.data.sim.detections import simulate_case
 from gamodel.data.sim.motions import tap_dance, walking
-from gamodel.data.sim.subject import (ASYMMETRY, LENGTH_SCALE, OFFSET_MOVE, RADIUS_SCALE, Subject,
-                                      SubjectBody, pose, side_pairs)
+from gamodel.data.sim.subject import (
+    ASYMMETRY,
+    LENGTH_SCALE,
+    OFFSET_MOVE,
+    RADIUS_SCALE,
+    Subject,
+    SubjectBody,
+    pose,
+    side_pairs,
+)
 from gamodel.kinematics.chain import reference
 from gamodel.kinematics.parse import load_model
 from gamodel.kinematics.spec import STANDARD_MODELS, Scalar, to_dict

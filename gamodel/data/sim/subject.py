@@ -50,14 +50,14 @@ class Subject:
     kind: str = "default"
 
     @classmethod
-    def default(cls, model) -> "Subject":
+    def default(cls, model) -> Subject:
         """The model's YAML values (what the generated module uses at ``p = None``)."""
         return cls(tuple(float(s.length.value) for s in model.segments),
                    tuple(tuple(float(c.value) for c in m.offset) for m in model.markers),
                    tuple(float(s.radius) for s in model.segments))
 
     @classmethod
-    def random(cls, model, rng, asymmetry: float | None = ASYMMETRY) -> "Subject":
+    def random(cls, model, rng, asymmetry: float | None = ASYMMETRY) -> Subject:
         """Segment lengths scaled by factors in LENGTH_SCALE, every marker moved by up to
         OFFSET_MOVE (uniform in the ball), every radius scaled in RADIUS_SCALE. rng: a numpy
         Generator (the draws are made in this fixed order). Each pair of sides (l_thigh and

@@ -76,7 +76,8 @@ RECORDINGS = (
               HDM05_CAPSULES,
               notes="CMU 135_02, 120 Hz: starts standing still (frames 400-520), then stepping, "
                     "punches (wrists up to 13 m/s) and four kicks (right at ~1120 and ~1360, left "
-                    "at ~1720, right at ~2080; toes up to 8 m/s and 0.95 m high)"),
+                    "at ~1720, right at ~2080; toes up to 8 m/s and 0.95 m high); the kicks "
+                    "reach past hdm05_lower's walking joint limits (hip abduction, flexion)"),
     Recording("hdm05_arms", "mocap/HDM05_bd_05-01_01_standing_arms.c3d", "hdm05_lower",
               (3200, 5600), HDM05_CAPSULES,
               notes="HDM05 bd 05-01_01, 120 Hz: the fastest arm movements (overhead, wrists up "

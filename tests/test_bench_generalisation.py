@@ -91,3 +91,10 @@ def test_the_status_codes_are_the_trackers():
     from gamodel.track.post import outputs
     assert gm.VOUCHED == (outputs.TRACKED, outputs.REINIT, outputs.BACKFILLED)
     assert gm.LOST == outputs.LOST
+
+
+def test_takes_run_on_a_local_cluster_come_back_in_the_jobs_order():
+    pytest.importorskip("dask.distributed")
+    jobs = [(sorted, ([3, 1, 2],)), (sorted, ([5, 4],)), (sorted, ([0],))]
+    assert gen.run_tasks(jobs, 2, log=lambda _: None) == [1, 2, 3, 4, 5, 0]
+    assert gen.run_tasks(jobs, 1, log=lambda _: None) == [1, 2, 3, 4, 5, 0]

@@ -24,6 +24,7 @@ oracle's, their ratio, sustained swaps, lost, bad and silent frames, frames per 
 
 from __future__ import annotations
 
+import os
 import sys
 import time
 
@@ -115,46 +116,74 @@ def take_rows(module, model: str, case, base: dict) -> list:
 
 def draw_summary(case) -> dict:
     """What was drawn for a simulated take, in a few columns (the whole draw is in case.draw)."""
-    draw = getattr(case, "draw", {}) or {}
-    subject = draw.get("subject", {})
-    scales = list((subject.get("scale") or {}).values())
-    det = draw.get("detector", {})
-    return {"heading deg": draw.get("heading_deg"), "path": draw.get("path"),
+    draw = getattr(case, "draw", None) or {}
+    path, det = draw.get("path") or {}, draw.get("detector") or {}
+    scales = list(((draw.get("subject") or {}).get("length_scales") or {}).values())
+    return {"heading deg": path.get("start_heading_deg"), "path": path.get("kind"),
             "cameras": len(case.cams), "up": draw.get("up", "z"),
             "noise px": det.get("noise_px", case.settings.noise_px),
             "scale min": min(scales) if scales else None,
             "scale max": max(scales) if scales else None}
 
 
-def sim_rows(quick: bool, log=print) -> list:
-    """Rows of every simulated draw (kind "draw")."""
+def draw_task(motion: str, i: int, quick: bool) -> list:
+    """The rows of simulated draw ``i`` of ``motion`` (kind "draw")."""
     from gamodel.runtime import loader
-    n, duration = (QUICK_DRAWS, QUICK_DURATION) if quick else (DRAWS, DURATION)
-    out = []
-    for k, motion in enumerate(MOTIONS):
-        for i in range(n):
-            seed = 1000 * (k + 1) + i
-            case = draw_case(motion, seed, duration)
-            module = loader.load(case.model)
-            base = {"kind": "draw", "set": motion, "take": f"{motion} #{i}", "seed": seed,
-                    **draw_summary(case)}
-            out += take_rows(module, case.model, case, base)
-            log(f"bench generalisation: {motion} draw {i + 1}/{n} done")
+    seed = 1000 * (MOTIONS.index(motion) + 1) + i
+    case = draw_case(motion, seed, QUICK_DURATION if quick else DURATION)
+    base = {"kind": "draw", "set": motion, "take": f"{motion} #{i}", "seed": seed,
+            **draw_summary(case)}
+    return take_rows(loader.load(case.model), case.model, case, base)
+
+
+def real_task(name: str, rig: str, quick: bool) -> list:
+    """The rows of one shared recording rendered into one rig (kind "real")."""
+    from gamodel.bench import generalisation_real as real
+    from gamodel.runtime import loader
+    rec = next(r for r in real.recordings() if r.name == name)
+    take = real.render_take(rec, real.load(rec), rig, quick)
+    base = {"kind": "real", "set": take.name, "take": f"{take.name} {take.rig}", "rig": take.rig,
+            "model": take.model, "heading deg": take.draw.get("heading_deg"),
+            "cameras": len(take.case.cams)}
+    return take_rows(loader.load(take.model), take.model, take.case, base)
+
+
+def tasks(quick: bool) -> list:
+    """(function, arguments) of every take: the draws, then every recording x rig (none without
+    ../shared)."""
+    from gamodel.bench import generalisation_real as real
+    n = QUICK_DRAWS if quick else DRAWS
+    out = [(draw_task, (m, i, quick)) for m in MOTIONS for i in range(n)]
+    if (real.SHARED / "mocap").is_dir():
+        out += [(real_task, (r.name, rig, quick)) for r in real.recordings() for rig in real.RIGS]
     return out
 
 
-def real_rows(quick: bool, log=print) -> list:
-    """Rows of every real take (kind "real"); none without ../shared."""
-    from gamodel.bench import generalisation_real as real
-    from gamodel.runtime import loader
-    out = []
-    for take in real.real_takes(quick=quick):
-        module = loader.load(take.model)
-        base = {"kind": "real", "set": take.name, "take": f"{take.name} {take.rig}",
-                "rig": take.rig, "model": take.model, "heading deg": take.draw.get("heading_deg"),
-                "cameras": len(take.case.cams)}
-        out += take_rows(module, take.model, take.case, base)
-        log(f"bench generalisation: {take.name} {take.rig} done")
+def workers() -> int:
+    """Takes run at once: $GAMODEL_BENCH_WORKERS, else one per core."""
+    return max(1, int(os.environ.get("GAMODEL_BENCH_WORKERS") or os.cpu_count() or 1))
+
+
+def run_tasks(jobs: list, n_workers: int, log=print) -> list:
+    """Every job's rows, in the jobs' order: on a local Dask cluster of ``n_workers`` single-
+    threaded processes (each take is independent), or in this process for one worker."""
+    try:
+        from dask.distributed import Client, LocalCluster, as_completed
+    except ImportError:  # the [batch] extra is not installed: one take after another
+        n_workers = 1
+    if n_workers <= 1 or len(jobs) <= 1:
+        return [row for f, a in jobs for row in _logged(f, a, log)]
+    with LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        futures = [client.submit(f, *a, pure=False) for f, a in jobs]
+        for k, fut in enumerate(as_completed(futures), 1):
+            log(f"bench generalisation: {k}/{len(jobs)} takes done")
+        return [row for fut in futures for row in fut.result()]
+
+
+def _logged(f, args, log) -> list:
+    out = f(*args)
+    log(f"bench generalisation: {f.__name__}{args} done")
     return out
 
 
@@ -203,8 +232,8 @@ def public(row: dict) -> dict:
     return {k: v for k, v in row.items() if not k.startswith("_")}
 
 
-def rows(quick: bool = False) -> list:
+def rows(quick: bool = False, n_workers: int | None = None) -> list:
     """Every row of the benchmark: aggregates first, then the draws and real takes."""
     log = lambda text: print(text, file=sys.stderr, flush=True)  # noqa: E731
-    runs = sim_rows(quick, log) + real_rows(quick, log)
+    runs = run_tasks(tasks(quick), workers() if n_workers is None else n_workers, log)
     return [public(r) for r in aggregates(runs) + runs]

@@ -189,6 +189,18 @@ def test_a_failed_calibration_fails_its_participants_trials(takes, cluster, tmp_
     assert errors == {"subject calibration subjects/P1 failed"}
 
 
+def test_a_recording_is_rendered_before_its_trial_is_tracked(takes, cluster, tmp_path):
+    write_static_trc(takes / "P1" / "walk2", takes / "take2.trc")
+    text = HEAD + ('[[trial]]\nname = "r"\n'
+                   'render = { recording = "take2.trc", markers = "two_legs", ring = 3 }\n')
+    out = tmp_path / "out"
+    assert main(["batch", spec(takes, text, "render.toml"), "--out", str(out), "--quiet",
+                 "--scheduler", cluster.scheduler.address]) == 0
+    row = rows(out)["r"]
+    assert row["status"] == "ok" and float(row["rmse_mm"]) < 50  # the rendering's truth
+    assert (out / "rendered" / "r" / "detections.csv").is_file()
+
+
 def _kill_first_busy_worker(client, killed: list) -> None:
     """SIGKILL the worker process that first holds one of the batch's tasks."""
     pids = client.run(os.getpid)

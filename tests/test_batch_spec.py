@@ -68,12 +68,32 @@ def test_a_subject_calibration_is_a_job_the_trials_need(folder):
     text = (HEAD + '[participant.P1.fit]\nc3d = "static.trc"\nmax-frames = 20\n'
             + trial("a", participant='"P1"') + trial("b"))
     fit, a, b = S.load(write(folder, text), folder / "out")
-    assert (fit.name, fit.command, a.needs, b.needs) == ("subjects/P1", "fit-model", fit.name, "")
+    assert (fit.name, fit.command, a.needs, b.needs) == ("subjects/P1", "fit-model", (fit.name,), ())
     assert dict(zip(a.argv[::2], a.argv[1::2]))["--model"] == str(fit.out)
     assert "--max-frames" in fit.argv and fit.out.name == "P1.yaml"
 
 
+def test_a_recording_to_render_is_a_job_the_trial_needs(folder):
+    text = (HEAD + '[[trial]]\nname = "r"\n'
+            'render = { recording = "static.trc", markers = "two_legs", ring = 3 }\n')
+    render, trial = S.load(write(folder, text), folder / "out")
+    assert (render.name, render.command, trial.needs) == ("rendered/r", "render", ("rendered/r",))
+    assert str(folder / "static.trc") in render.argv and "--ring" in render.argv
+    argv = dict(zip(trial.argv[::2], trial.argv[1::2]))
+    assert argv["--detections"] == str(render.out / "detections.csv")
+    assert trial.truth == render.out and render.inputs == (folder / "static.trc",)
+
+
+RENDER = '[[trial]]\nname = "r"\n[trial.render]\nmarkers = "two_legs"\n'
+
+
 @pytest.mark.parametrize("text, expected", [
+    (HEAD + RENDER + 'recording = "no.trc"\nring = 3\n',
+     "batch.toml:8: trial[0].render.recording: file not found"),
+    (HEAD + RENDER + 'recording = "static.trc"\n',
+     "batch.toml:6: trial[0].render: one of the arguments --calib --ring is required"),
+    (HEAD + '[[trial]]\nname = "r"\nrender = { recording = "static.trc", ring = "x" }\n',
+     "batch.toml:6: trial[0].render.ring: invalid int value"),
     (HEAD + trial() + trial("b", cal="nope.toml"), "batch.toml:13: trial[1].calib: file not found"),
     (HEAD + trial(filtr='"pf"'), "batch.toml:9: trial[0].filtr: is not an option of gamodel track"),
     (HEAD.replace("60", '"fast"') + trial(), "batch.toml:3: defaults.fps: invalid float value"),

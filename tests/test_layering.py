@@ -39,9 +39,10 @@ LAYERS = {
                                  "gamodel.fitting", "gamodel.data", "gamodel.track"),
     "gamodel.evaluation": ("gamodel.io", "gamodel.kinematics", "gamodel.vision", "gamodel.runtime",
                            "gamodel.data", "gamodel.track"),
-    # many trials: runs the commands a trial is (track, fit-model) on Dask workers
+    # many trials: runs the commands a trial is (track, fit-model, render) on Dask workers
     "gamodel.batch": ("gamodel.io", "gamodel.kinematics", "gamodel.evaluation",
-                      "gamodel.commands.track", "gamodel.commands.fit_model"),
+                      "gamodel.commands.track", "gamodel.commands.fit_model",
+                      "gamodel.commands.render"),
     "gamodel.bench": ("gamodel", "codegen", "generated"),
     "gamodel.commands": ("gamodel",),
     "gamodel.commands.generate": ("gamodel", "codegen", "generated"),

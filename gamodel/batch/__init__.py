@@ -8,6 +8,6 @@ scheduler -> one ``gamodel track`` run folder per trial, a summary of them all.
 and follows it; ``summary`` writes summary.csv / .html.
 
 May import gamodel.io, gamodel.kinematics (the packaged models), gamodel.evaluation (RMSE
-against truth) and the commands a trial runs (gamodel.commands.track, .fit_model). Dask and
+against truth) and the commands a trial runs (gamodel.commands.track, .fit_model, .render). Dask and
 tqdm are the optional ``[batch]`` extra, imported only here, lazily.
 """

@@ -70,10 +70,11 @@ def dashboard(client) -> str | None:
 
 
 def submit(client, todo: list, done: dict) -> dict:
-    """Future by job name; a job needing another gets that one's future (or stored row)."""
+    """Future by job name; a job needing others gets their futures (or stored rows): Dask
+    runs it once they are done, with their rows."""
     futures = {}
     for job in todo:
-        need = futures.get(job.needs) or done.get(job.needs)
+        need = [futures.get(n) or done.get(n) for n in job.needs]
         key = f"gamodel-{job.name}-{uuid.uuid4().hex[:8]}"
         futures[job.name] = client.submit(work.run_job, job, need, key=key, pure=False)
     return futures

@@ -1,5 +1,6 @@
-"""One unit of a batch: a ``gamodel track`` trial or a ``gamodel fit-model`` subject calibration,
-as the argv its command parses, checked by that command's own parser before any work."""
+"""One unit of a batch: a ``gamodel track`` trial, a ``gamodel fit-model`` subject calibration or
+a ``gamodel render`` of a trial's recording, as the argv its command parses, checked by that
+command's own parser before any work."""
 
 from __future__ import annotations
 
@@ -13,6 +14,8 @@ from gamodel.errors import GamodelError, InputError
 
 # options the batch sets itself: a spec that sets them is refused
 OWNED = ("out", "overwrite", "quiet")
+# the steps a trial may wait for: DIR/<folder>/ holds their outputs, the word names them
+STEPS = {"fit-model": ("subjects", "subject calibration"), "render": ("rendered", "rendering")}
 MODEL_SUFFIXES = (".yaml", ".yml", ".py")
 
 
@@ -20,19 +23,26 @@ MODEL_SUFFIXES = (".yaml", ".yml", ".py")
 class Job:
     """A command to run on a worker. ``argv`` holds the command's options but not ``--out``
     (``out``), so the resume key does not change when DIR moves; ``inputs`` are the files whose
-    bytes the key covers; ``needs`` names the job (a subject calibration) this one waits for."""
+    bytes the key covers; ``needs`` names the jobs (a subject calibration, a rendering) this one
+    waits for."""
 
     name: str
     command: str
     argv: tuple[str, ...]
     out: Path
     inputs: tuple[Path, ...] = ()
-    needs: str = ""
+    needs: tuple[str, ...] = ()
     truth: Path | None = None
 
     @property
     def is_trial(self) -> bool:
         return self.command == "track"
+
+    def output_whole(self) -> bool:
+        """Its output is there: a run folder is renamed into place whole (report.json in it
+        means all of it), so is a rendered one (detections.csv); a fitted model is a file."""
+        inside = {"track": "report.json", "render": "detections.csv"}.get(self.command)
+        return (self.out / inside).is_file() if inside else self.out.is_file()
 
     def full_argv(self) -> list[str]:
         """The argv the worker runs: the options, then the batch's own --out, --overwrite (a
@@ -62,24 +72,26 @@ def parse(command: str, argv) -> argparse.Namespace:
 
 
 def options(command: str) -> dict:
-    """Option dest -> argparse action of a command, the batch's own options left out."""
+    """Argument dest -> argparse action of a command (positionals too), the batch's own
+    options left out."""
     acts = command_parser(command)._actions
-    return {a.dest: a for a in acts if a.option_strings and a.dest not in OWNED + ("help",)}
+    return {a.dest: a for a in acts if a.dest not in OWNED + ("help",)}
 
 
 def tokens(action, value, base: Path) -> list[str]:
     """The argv words of one option set to ``value`` in the spec (paths relative to ``base``);
     ValueError with what was expected."""
-    flag = max(action.option_strings, key=len)
+    flag = max(action.option_strings, key=len) if action.option_strings else None
     if isinstance(action, argparse._StoreTrueAction):
         if not isinstance(value, bool):
             raise ValueError(f"must be true or false (got {value!r})")
         return [flag] if value else []
     if isinstance(value, (bool, list, dict)):
         raise ValueError(f"must be a string or a number (got {value!r})")
-    if action.type is Path or (action.dest == "model" and str(value).endswith(MODEL_SUFFIXES)):
+    model = action.dest in ("model", "markers") and str(value).endswith(MODEL_SUFFIXES)
+    if action.type is Path or model:
         value = str((base / str(value)).resolve())
-    return [flag, str(value)]
+    return [flag, str(value)] if flag else [str(value)]
 
 
 def model_file(model: str) -> Path | None:
@@ -90,36 +102,35 @@ def model_file(model: str) -> Path | None:
     return standard_model_path(model) if model in available_models() else None
 
 
-def input_files(command: str, args, skip_model: bool = False) -> tuple[Path, ...]:
-    """The files a parsed command reads: its Path options given, and the model's file."""
+def input_files(command: str, args, pending=()) -> tuple[Path, ...]:
+    """The files a parsed command reads: its Path options given, and the model's file; those
+    of the ``pending`` dests (another job writes them) left out."""
     found = [getattr(args, d) for d, a in options(command).items()
-             if a.type is Path and getattr(args, d, None) is not None]
-    if not skip_model and getattr(args, "model", None):
+             if a.type is Path and getattr(args, d, None) is not None and d not in pending]
+    if "model" not in pending and getattr(args, "model", None):
         found.append(model_file(args.model))
     return tuple(Path(p) for p in found if p is not None)
 
 
-def check(command: str, args) -> None:
-    """What the command checks before reading anything, and the Path options it reads exist."""
+def check(command: str, args, pending=()) -> None:
+    """What the command checks before reading anything, and that the files it reads exist
+    (but those of the ``pending`` dests: another job writes them first)."""
     if command == "track":
         from gamodel.commands import track
-        track.check(args)
-    for p in input_files(command, args, skip_model=True):
+        track.check(argparse.Namespace(**{**vars(args), **dict.fromkeys(pending)}))
+    for p in input_files(command, args, tuple(pending) + ("model",)):
         if not p.is_file():
             raise InputError("file not found", file=str(p))
 
 
-def origin_dest(err: GamodelError, argv: list[str]) -> str | None:
-    """The option a command's error is about: its flag (``--fps``, ``argument --fps: ...``) or
-    the file it names."""
+def origin_dest(err: GamodelError, pieces: list) -> str | None:
+    """The option a command's error is about: its flag (``--fps``, ``argument --fps: ...``),
+    or the option whose words hold the file it names; ``pieces``: (dest, argv words)."""
     words = err.message.split()
     flag = err.key or (words[1].rstrip(":") if words[:1] == ["argument"] and len(words) > 1 else "")
     if flag.startswith("--"):
         return flag[2:].replace("-", "_")
-    if err.file and err.file in argv:
-        prev = argv[argv.index(err.file) - 1]
-        return prev[2:].replace("-", "_") if prev.startswith("--") else None
-    return None
+    return next((dest for dest, argv in pieces if err.file and err.file in argv), None)
 
 
 def bare_message(err: GamodelError) -> str:

@@ -36,10 +36,13 @@ class Place:
 
 def _label(bracket: str, name: str, counts: dict) -> str:
     """``trial[2]`` for the third ``[[trial]]``, the dotted name for a ``[table]``."""
+    name = name.replace('"', "").replace("'", "")
     if bracket == "[[":
         counts[name] = counts.get(name, -1) + 1
         return f"{name}[{counts[name]}]"
-    return name.replace('"', "").replace("'", "")
+    head, dot, rest = name.partition(".")
+    # [trial.render] after a [[trial]] is that trial's: trial[2].render
+    return f"{head}[{counts[head]}]{dot}{rest}" if head in counts else name
 
 
 def scan(file: str, text: str) -> dict[str, Place]:
@@ -66,4 +69,7 @@ def place(found: dict, file: str, label: str) -> Place:
     while parent and parent not in found:
         parent = parent.rpartition(".")[0]
     near = found.get(parent)
-    return Place(file, label, near.header if near else None, near.keys if near else ())
+    if near is None:
+        return Place(file, label)
+    # an inline table (key = { ... }): its keys are on its key's line in the parent
+    return Place(file, label, near.line(label[len(parent) + 1:].split(".")[0]))

@@ -25,7 +25,8 @@ else:  # pragma: no cover
 
 TOP = ("defaults", "participant", "trial", "glob")
 OWN_KEYS = ("name", "participant", "truth")  # spec keys that are no option of gamodel track
-SUBJECTS = "subjects"  # DIR/subjects/<participant>.yaml: the fitted models
+SUBJECTS = J.STEPS["fit-model"][0]  # DIR/subjects/<participant>.yaml: the fitted models
+RENDERED = J.STEPS["render"][0]  # DIR/rendered/<trial>/: a trial's rendered recording
 NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]*$")
 
 
@@ -56,7 +57,8 @@ def _read(path: Path) -> str:
 
 def load(path, out) -> list[J.Job]:
     """Every job of the spec at ``path`` for the output folder ``out``: the subject
-    calibrations first, then the trials in the spec's order; InputError on any mistake."""
+    calibrations and renderings first, then the trials in the spec's order; InputError on any
+    mistake."""
     spec = Spec(Path(path), Path(out).resolve())
     _check_top(spec)
     defaults = level(spec, spec.doc.get("defaults", {}), spec.at("defaults"))
@@ -66,8 +68,9 @@ def load(path, out) -> list[J.Job]:
     fits = {n: fit_job(spec, n, levels[n]) for n, t in people.items() if "fit" in t}
     trials = [track_job(spec, p, t, defaults, levels, fits) for p, t in entries(spec)]
     _check_names(trials)
-    check_outputs(spec.out, list(fits.values()) + [j for j, _ in trials])
-    return list(fits.values()) + [j for j, _ in trials]
+    jobs = [*fits.values(), *(r for _, _, r in trials if r), *(j for j, _, _ in trials)]
+    check_outputs(spec.out, jobs)
+    return jobs
 
 
 def _check_top(spec: Spec) -> None:
@@ -162,33 +165,72 @@ def fit_job(spec: Spec, person: str, options: dict) -> J.Job:
 
 
 def track_job(spec: Spec, at: Place, table: dict, defaults: dict, levels: dict, fits: dict):
-    """(Job, its name's Place) of one trial: the defaults, its participant's level, its own
-    options; with a subject calibration its model is the fitted one."""
-    if not isinstance(table.get("name"), str) or not NAME.match(table["name"]):
-        raise at.error("name", "must be a name of letters, digits, '.', '_' or '-' (the run "
-                               f"folder's; got {table.get('name')!r})")
-    person = table.get("participant")
-    if person is not None and person not in levels:
-        raise at.error("participant", f"is not a [participant.NAME] table (got {person!r})")
-    merged = {**(levels[person] if person else defaults), **level(spec, table, at)}
-    fit = fits.get(person)
+    """(Job, its Place, its rendering Job or None) of one trial: the defaults, its participant's
+    level, its own options; its model the fitted subject's when the participant has one, its
+    detections and calibration the rendering's when it has a ``render`` table."""
+    name, person = _trial_name(at, table), _trial_person(at, table, levels)
+    merged = {**(levels[person] if person else defaults), **level(spec, table, at, ("render",))}
+    fit, render = fits.get(person), render_job(spec, at, name, table)
+    pending = ("model",) * bool(fit) + ("calib", "detections") * bool(render)
     if fit is not None:  # the participant's fitted subject replaces the model
         merged["model"] = (str(fit.out), merged.get("model", (None, at))[1])
-    out = spec.out / table["name"]
-    argv = _argv(spec, "track", merged)
-    args = _parsed(spec, "track", argv, out, merged, at)
+    if render is not None:
+        merged.update(detections=(str(render.out / "detections.csv"), at),
+                      calib=(str(render.out / "calib.toml"), at))
+    argv, out = _argv(spec, "track", merged), spec.out / name
+    args = _parsed(spec, "track", argv, out, merged, at, pending)
     if fit is None and J.model_file(args.model) is None:
         raise merged["model"][1].error("model", f"is not a packaged model or a file "
                                                 f"(got {args.model!r})")
-    job = J.Job(table["name"], "track", tuple(argv), out,
-                J.input_files("track", args, skip_model=fit is not None),
-                fit.name if fit else "", truth_folder(spec, merged, args.detections))
-    return job, at
+    truth = render.out if render else truth_folder(spec, merged, args.detections)
+    needs = tuple(j.name for j in (fit, render) if j is not None)
+    job = J.Job(name, "track", tuple(argv), out, J.input_files("track", args, pending), needs,
+                truth)
+    return job, at, render
+
+
+def _trial_name(at: Place, table: dict) -> str:
+    if not isinstance(table.get("name"), str) or not NAME.match(table["name"]):
+        raise at.error("name", "must be a name of letters, digits, '.', '_' or '-' (the run "
+                               f"folder's; got {table.get('name')!r})")
+    return table["name"]
+
+
+def _trial_person(at: Place, table: dict, levels: dict) -> str | None:
+    person = table.get("participant")
+    if person is not None and person not in levels:
+        raise at.error("participant", f"is not a [participant.NAME] table (got {person!r})")
+    return person
+
+
+def render_job(spec: Spec, trial: Place, name: str, table: dict) -> J.Job | None:
+    """A trial's ``render`` table: ``gamodel render`` of its recording (``recording``, and
+    that command's options), out DIR/rendered/NAME/, whose detections and calibration the
+    trial tracks (and whose truth gives its RMSE)."""
+    if "render" not in table:
+        return None
+    at = spec.at(f"{trial.label}.render")
+    for key in ("detections", "calib"):
+        if key in table:
+            raise trial.error(key, "comes from the trial's render (leave it out)")
+    if not isinstance(table["render"], dict):
+        raise at.error("", "must be a table of gamodel render options (recording = ..., ...)")
+    opts = {k.replace("-", "_"): (v, at) for k, v in table["render"].items()}
+    out = spec.out / RENDERED / name
+    argv = _argv(spec, "render", opts)
+    args = _parsed(spec, "render", argv, out, opts, at)
+    return J.Job(f"{RENDERED}/{name}", "render", tuple(argv), out, J.input_files("render", args))
 
 
 def _argv(spec: Spec, command: str, merged: dict) -> list[str]:
+    """The command's argv words of the merged options, in their order."""
+    return [w for _, words in _pieces(spec, command, merged) for w in words]
+
+
+def _pieces(spec: Spec, command: str, merged: dict) -> list[tuple[str, list]]:
+    """(dest, its argv words) of each option; a value of the wrong kind refused at its key."""
     known = J.options(command)
-    argv = []
+    out = []
     for dest, (value, at) in merged.items():
         if dest in OWN_KEYS:
             continue
@@ -196,19 +238,21 @@ def _argv(spec: Spec, command: str, merged: dict) -> list[str]:
             raise at.error(dest, f"is not an option of gamodel {command} (expected one of "
                                  f"{', '.join(sorted(known))})")
         try:
-            argv += J.tokens(known[dest], value, spec.base)
+            out.append((dest, J.tokens(known[dest], value, spec.base)))
         except ValueError as err:
             raise at.error(dest, str(err)) from None
-    return argv
+    return out
 
 
-def _parsed(spec: Spec, command: str, argv: list, out: Path, merged: dict, at: Place):
-    """The command's parse and checks of ``argv``, an error re-raised at its spec key."""
+def _parsed(spec: Spec, command: str, argv: list, out: Path, merged: dict, at: Place,
+            pending=()):
+    """The command's parse and checks of ``argv`` (but of the files another job writes), an
+    error re-raised at its spec key."""
     try:
         args = J.parse(command, argv + ["--out", str(out)])
-        J.check(command, args)
+        J.check(command, args, pending)
     except GamodelError as err:
-        dest = J.origin_dest(err, argv)
+        dest = J.origin_dest(err, _pieces(spec, command, merged))
         where = merged[dest][1] if dest in merged else at
         raise where.error(dest if dest in merged else "", J.bare_message(err)) from None
     return args
@@ -230,9 +274,9 @@ def truth_folder(spec: Spec, merged: dict, detections: Path) -> Path | None:
 
 def _check_names(trials: list) -> None:
     seen = {}
-    for job, at in trials:
-        if job.name == SUBJECTS:
-            raise at.error("name", f"{SUBJECTS!r} is the folder of the fitted subjects")
+    for job, at, _ in trials:
+        if job.name in (SUBJECTS, RENDERED):
+            raise at.error("name", f"{job.name!r} is the folder of the batch's own steps")
         if job.name in seen:
             raise at.error("name", f"is also the name of {seen[job.name]} ({job.name!r})")
         seen[job.name] = at.label
@@ -243,8 +287,8 @@ def check_outputs(out: Path, jobs: list) -> None:
     from gamodel.io import check_output_dir
     check_output_dir(out, overwrite=True)  # DIR holds earlier runs: only its writability
     for job in jobs:
-        bad = job.out.is_file() if job.is_trial else job.out.is_dir()
-        if bad:
-            kind = "a file" if job.is_trial else "a folder"
+        folder = job.command != "fit-model"
+        if job.out.is_file() if folder else job.out.is_dir():
+            kind = "a file" if folder else "a folder"
             raise InputError(f"exists and is {kind}; it is {job.name}'s output", file=str(job.out))
 

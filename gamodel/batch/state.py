@@ -35,18 +35,13 @@ def _version() -> str:
 def job_key(job, keys: dict) -> str:
     """The job's resume key; ``keys`` holds those of the jobs before it (the one it needs)."""
     doc = {"command": job.command, "argv": list(job.argv), "version": _version(),
-           "inputs": [[str(p), _sha256(p)] for p in job.inputs], "needs": keys.get(job.needs)}
+           "inputs": [[str(p), _sha256(p)] for p in job.inputs],
+           "needs": [keys.get(n) for n in job.needs]}
     return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()
 
 
 def state_path(out: Path, job) -> Path:
     return Path(out) / STATE / f"{job.name}.json"
-
-
-def _output_whole(job) -> bool:
-    """The run folder (renamed into place whole, so report.json in it means all of it), or the
-    fitted model file."""
-    return (job.out / "report.json").is_file() if job.is_trial else job.out.is_file()
 
 
 def stored_row(out: Path, job, key: str) -> dict | None:
@@ -58,7 +53,7 @@ def stored_row(out: Path, job, key: str) -> dict | None:
         return None
     if doc.get("key") != key or doc.get("row", {}).get("status") != "ok":
         return None
-    return doc["row"] if _output_whole(job) else None
+    return doc["row"] if job.output_whole() else None
 
 
 def save(out: Path, job, key: str, row: dict) -> None:
@@ -74,8 +69,8 @@ def plan(jobs: list, out: Path, force: bool) -> tuple[dict, list, dict]:
     keys, todo, done = {}, [], {}
     for job in jobs:
         keys[job.name] = job_key(job, keys)
-        row = None if force or job.needs in {j.name for j in todo} else stored_row(
-            out, job, keys[job.name])
+        redo = force or any(n in {j.name for j in todo} for n in job.needs)
+        row = None if redo else stored_row(out, job, keys[job.name])
         if row is None:
             todo.append(job)
         else:

@@ -1,5 +1,6 @@
 """What a Dask worker runs: one job, through the very code of its command (``gamodel track``'s
-``run_track``, ``gamodel fit-model``'s ``run``), returning its summary row. A job's failure is
+``run_track``, ``gamodel fit-model``'s and ``gamodel render``'s ``run``), returning its summary
+row. A job's failure is
 its row (``status`` failed, ``error`` the one-line message), never an exception: one bad trial
 must not stop the batch (a worker that dies is the scheduler's to retry)."""
 
@@ -34,23 +35,32 @@ def row(name: str, seconds: float, error: str = "", **metrics) -> dict:
     return out
 
 
-def run_job(job: J.Job, needed: dict | None = None) -> dict:
-    """Run ``job`` (after ``needed``, the row of the job it waits for) and return its row."""
+def run_job(job: J.Job, needed=()) -> dict:
+    """Run ``job`` (after ``needed``, the rows of the jobs it waits for) and return its row."""
     start = time.perf_counter()
-    if needed is not None and needed.get("status") != "ok":
-        return row(job.name, 0.0, f"subject calibration {job.needs} failed: {needed['error']}")
+    for before in needed:
+        if before.get("status") != "ok":
+            return row(job.name, 0.0, f"{step_word(before['name'])} {before['name']} failed: "
+                                      f"{before['error']}")
     try:
-        metrics = run_track(job) if job.is_trial else run_fit(job)
+        metrics = run_track(job) if job.is_trial else run_step(job)
     except Exception as err:  # any failure of one trial (bad input, a crash) is its row
         return row(job.name, time.perf_counter() - start, one_line(err))
     return row(job.name, time.perf_counter() - start, **metrics)
 
 
-def run_fit(job: J.Job) -> dict:
-    """``gamodel fit-model`` with the job's options; the fitted YAML is its output."""
-    from gamodel.commands import fit_model
-    job.out.parent.mkdir(parents=True, exist_ok=True)  # DIR/subjects/
-    fit_model.run(J.parse("fit-model", job.full_argv()))
+def step_word(name: str) -> str:
+    """'subject calibration' for subjects/P1, 'rendering' for rendered/t1."""
+    return next((w for folder, w in J.STEPS.values() if name.startswith(folder + "/")), "step")
+
+
+def run_step(job: J.Job) -> dict:
+    """``gamodel fit-model`` (the fitted YAML) or ``gamodel render`` (a take's folder) with the
+    job's options."""
+    import importlib
+    module = importlib.import_module(f"gamodel.commands.{job.command.replace('-', '_')}")
+    job.out.parent.mkdir(parents=True, exist_ok=True)  # DIR/subjects/, DIR/rendered/
+    module.run(J.parse(job.command, job.full_argv()))
     return {}
 
 

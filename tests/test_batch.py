@@ -30,9 +30,11 @@ HEAD = '[defaults]\nmodel = "two_legs"\nfps = 60\nrefit_span = 0\n'
 TIMINGS = ("fps", "timings_s", "timings_us_per_frame", "seconds")
 
 
-@pytest.fixture(autouse=True)
+@pytest.fixture(scope="module", autouse=True)
 def no_hang():
-    faulthandler.dump_traceback_later(180, exit=True)
+    """End the run with every thread's traceback if this file hangs (the module's fixtures,
+    set up after this autouse one, included)."""
+    faulthandler.dump_traceback_later(600, exit=True)
     yield
     faulthandler.cancel_dump_traceback_later()
 
@@ -112,7 +114,8 @@ def test_every_trial_runs_and_a_corrupt_one_fails_alone(first_run):
         assert int(got[name]["frames"]) == 60 and float(got[name]["rmse_mm"]) < 50
         assert (out / name / "report.json").is_file()
     assert not (out / "bad").exists() and hidden(out) == []
-    assert "<table>" in (out / "summary.html").read_text()
+    page = (out / "summary.html").read_text()
+    assert "<table>" in page and page.count("<img") >= 3  # a figure per metric
 
 
 def test_a_trial_folder_is_what_gamodel_track_writes(first_run, takes, tmp_path):

@@ -51,9 +51,11 @@ def _figure(rows: list, key: str, label: str) -> str:
     named = [(r["name"], r[key]) for r in rows if r.get(key) is not None]
     if not named:
         return ""
-    fig, ax = plt.subplots(figsize=(max(4.0, 0.35 * len(named) + 2), 2.6))
+    fig, ax = plt.subplots(figsize=(min(24.0, max(4.0, 0.35 * len(named) + 2)), 2.6))
     ax.bar(range(len(named)), [v for _, v in named], color="#4c72b0")
-    ax.set_xticks(range(len(named)), [n for n, _ in named], rotation=60, ha="right", fontsize=7)
+    if len(named) <= 80:  # beyond that the names would be ink: the table has them
+        ax.set_xticks(range(len(named)), [n for n, _ in named], rotation=60, ha="right",
+                      fontsize=7)
     ax.set_title(label, fontsize=9)
     fig.tight_layout()
     buf = stdio.BytesIO()

@@ -103,6 +103,7 @@ RENDER = '[[trial]]\nname = "r"\n[trial.render]\nmarkers = "two_legs"\n'
     (HEAD + trial() + trial(), "batch.toml:11: trial[1].name: is also the name of trial[0]"),
     (HEAD + trial(participant='"P9"'), "batch.toml:9: trial[0].participant: is not a [participant"),
     (HEAD + trial(out='"x"'), "batch.toml:9: trial[0].out: is set by gamodel batch"),
+    (HEAD + 'name = "x"\n' + trial(), "batch.toml:4: defaults.name: is not an option of gamodel"),
     (HEAD + trial(model='"no_such_model"'), "batch.toml:9: trial[0].model: is not a packaged"),
     (HEAD + trial(name="a/b"), "batch.toml:6: trial[0].name: must be a name of letters"),
     (HEAD + trial(name="subjects"), "batch.toml:6: trial[0].name: 'subjects' is the folder"),

@@ -63,7 +63,7 @@ def load(path, out) -> list[J.Job]:
     _check_top(spec)
     defaults = level(spec, spec.doc.get("defaults", {}), spec.at("defaults"))
     people = _table(spec, "participant", spec.doc.get("participant", {}))
-    levels = {n: {**defaults, **level(spec, t, spec.at(f"participant.{n}"), ("fit",))}
+    levels = {n: {**defaults, **level(spec, t, spec.at(f"participant.{n}"), skip=("fit",))}
               for n, t in people.items()}
     fits = {n: fit_job(spec, n, levels[n]) for n, t in people.items() if "fit" in t}
     trials = [track_job(spec, p, t, defaults, levels, fits) for p, t in entries(spec)]
@@ -93,18 +93,19 @@ def _table(spec: Spec, label: str, value) -> dict:
     return value
 
 
-def level(spec: Spec, table: dict, at: Place, extra=()) -> dict:
-    """One level's options: dest -> (value, its Place); unknown keys refused."""
+def level(spec: Spec, table: dict, at: Place, own=(), skip=()) -> dict:
+    """One level's options: dest -> (value, its Place); ``own``: the spec's own keys this level
+    may hold (a trial's name, ...), ``skip``: tables read elsewhere; unknown keys refused."""
     known = J.options("track")
     out = {}
     for key, value in table.items():
         dest = key.replace("-", "_")
         if dest in J.OWNED:
             raise at.error(key, "is set by gamodel batch (DIR/<name>, replaced when stale)")
-        if dest not in known and dest not in OWN_KEYS + tuple(extra):
+        if dest not in known and dest not in tuple(own) + tuple(skip):
             raise at.error(key, f"is not an option of gamodel track (expected one of "
                                 f"{', '.join(sorted(known))})")
-        if dest not in extra:
+        if dest not in skip:
             out[dest] = (value, at)
     return out
 
@@ -169,7 +170,7 @@ def track_job(spec: Spec, at: Place, table: dict, defaults: dict, levels: dict, 
     level, its own options; its model the fitted subject's when the participant has one, its
     detections and calibration the rendering's when it has a ``render`` table."""
     name, person = _trial_name(at, table), _trial_person(at, table, levels)
-    merged = {**(levels[person] if person else defaults), **level(spec, table, at, ("render",))}
+    merged = {**(levels[person] if person else defaults), **level(spec, table, at, OWN_KEYS, ("render",))}
     fit, render = fits.get(person), render_job(spec, at, name, table)
     pending = ("model",) * bool(fit) + ("calib", "detections") * bool(render)
     if fit is not None:  # the participant's fitted subject replaces the model

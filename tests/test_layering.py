@@ -47,6 +47,8 @@ LAYERS = {
     "gamodel.commands": ("gamodel",),
     "gamodel.commands.generate": ("gamodel", "codegen", "generated"),
     "gamodel.cli": ("gamodel",),
+    # the one-call Python API (gamodel.track(...)): above every layer, like the commands
+    "gamodel.api": ("gamodel",),
     "gamodel": (),  # the package's own __init__
     "codegen": ("gamodel.kinematics", "gamodel.runtime", "gamodel.io"),
     "generated": ("gamodel.runtime",),

@@ -9,65 +9,14 @@ from __future__ import annotations
 
 import functools
 import math
+import sys
 from pathlib import Path
-from typing import Callable, NamedTuple
+from typing import NamedTuple
 
 import numpy as np
 
+from gamodel.commands.track_flags import FLAG, FLAGS, Flag, add_config_flags, refit_default
 from gamodel.errors import InputError
-
-
-class Flag(NamedTuple):
-    """A flag that sets one TrackerConfig value: its key path, the flag's units per config unit
-    (mm per m; 1: the same) or a {choice: value} table, and the range (on the config value) with
-    what the flag and the file are expected to hold."""
-
-    flag: str
-    path: str
-    scale: float | dict = 1.0
-    ok: Callable | None = None
-    expected: str = ""
-    expected_file: str = ""
-
-    @property
-    def dest(self) -> str:
-        return self.flag[2:].replace("-", "_")
-
-    def to_config(self, value):
-        if isinstance(self.scale, dict):
-            return self.scale[value]
-        return value / self.scale if self.scale != 1.0 else value
-
-    def from_config(self, value):
-        if isinstance(self.scale, dict):
-            return next(k for k, v in self.scale.items() if v == value)
-        return round(value * self.scale, 9) if self.scale != 1.0 else value
-
-
-FLAGS = (
-    Flag("--filter", "filter.kind"),
-    Flag("--particles", "filter.n_particles", 1.0, lambda v: v >= 10, ">= 10"),
-    Flag("--seed", "seed"),
-    Flag("--lengths", "startup.fit_lengths", {"fit": True, "fixed": False}),
-    Flag("--origin", "motion.origin"),
-    Flag("--clutter-density", "association.clutter_density", 1.0, lambda v: v >= 0,
-         "a finite number >= 0"),
-    Flag("--p-absent", "association.p_absent", 1.0, lambda v: 0 <= v < 1, "a number in [0, 1)"),
-    Flag("--soft-tissue", "motion.soft_tissue_sd", 1000.0, lambda v: v >= 0,
-         "a finite number >= 0", "a finite number of metres >= 0"),
-    Flag("--soft-tissue-tau", "motion.soft_tissue_tau", 1.0, lambda v: v > 0,
-         "a finite number > 0"),
-    Flag("--marker-diameter", "occlusion.marker_radius", 2000.0, lambda v: 0 <= v <= 0.05,
-         "a number of mm in [0, 100]", "a radius in metres in [0, 0.05]"),
-)
-FLAG = {f.flag: f for f in FLAGS}
-
-
-def default(flag: str):
-    """The flag's default in its own units: the TrackerConfig field's default."""
-    from gamodel.track.config import TrackerConfig
-    f = FLAG[flag]
-    return f.from_config(TrackerConfig().get(f.path))
 
 
 def add_parser(subparsers) -> None:
@@ -82,7 +31,7 @@ def add_parser(subparsers) -> None:
                    help="tracker settings: TOML tables named like TrackerConfig's sections "
                         "([filter], [association], [startup.init], ...; docs/tracking.md); the "
                         "flags below override it")
-    _add_config_flags(p)
+    add_config_flags(p)
     p.add_argument("--smooth", action="store_true", help="RTS smoother after the EKF")
     p.add_argument("--quiet", action="store_true", help="no progress bar or summary")
     p.add_argument("--overwrite", action="store_true", help="replace an existing --out folder")
@@ -92,7 +41,7 @@ def add_parser(subparsers) -> None:
                    help="two passes: track the first FRAMES frames, refit the subject's lengths "
                         "and offsets on the detections the tracker assigned there (up to 90 "
                         "frames spread over them), then track the whole take with them; 0: one "
-                        f"pass (default refit.span, {_refit_default()}, with the automatic "
+                        f"pass (default refit.span, {refit_default()}, with the automatic "
                         "start-up and --lengths fit, else 0)")
     p.add_argument("--association", choices=("full", "nn"), default="full",
                    help="the paper's multi-camera association (default) or nearest neighbour")
@@ -103,46 +52,6 @@ def add_parser(subparsers) -> None:
                    help="up axis of the exported files: z keeps the calibration's world (Z up), "
                         "y turns it to OpenSim's Y up (default z)")
     p.set_defaults(run=run)
-
-
-def _refit_default() -> int:
-    from gamodel.track.config import TrackerConfig
-    return TrackerConfig().refit.span
-
-
-def _add_config_flags(p) -> None:
-    """The flags that set TrackerConfig values; None (not given): the file's or the default."""
-    d = default
-    p.add_argument("--filter", choices=("ekf", "pf"), help=f"filter (default {d('--filter')})")
-    p.add_argument("--particles", type=int,
-                   help=f"particles for --filter pf (default {d('--particles')})")
-    p.add_argument("--seed", type=int, help=f"random seed (default {d('--seed')})")
-    p.add_argument("--lengths", choices=("fit", "fixed"),
-                   help="fit subject lengths at start-up or keep the model's "
-                        f"(default {d('--lengths')})")
-    p.add_argument("--origin", choices=("constant_velocity", "random_walk"),
-                   help=f"origin process model (default {d('--origin')})")
-    p.add_argument("--clutter-density", type=float, metavar="PER_M3",
-                   help="unmodelled 3D points (markers the model does not track) per m^3 near "
-                        "the body, for the association (default "
-                        f"{d('--clutter-density'):g}; 0: the paper's 2-D false alarms only)")
-    p.add_argument("--p-absent", type=float, metavar="P",
-                   help="probability that a marker is absent from a frame (a gap in the "
-                        "recording: fallen off, hidden from every camera), for the association "
-                        f"(default {d('--p-absent'):g}; 0: every marker always present, the "
-                        "paper's model)")
-    p.add_argument("--soft-tissue", type=float, metavar="MM",
-                   help="give every marker a displacement state against its segment (soft "
-                        "tissue, a subject's offsets a little off): its stationary std in mm "
-                        f"(EKF; default {d('--soft-tissue'):g}: off; 3 suits skin markers a few "
-                        "cm apart)")
-    p.add_argument("--soft-tissue-tau", type=float, metavar="SECONDS",
-                   help="correlation time of those displacements "
-                        f"(default {d('--soft-tissue-tau'):g})")
-    p.add_argument("--marker-diameter", type=float, metavar="MM",
-                   help="diameter of the marker balls, which hide markers behind them in a "
-                        f"camera (default {d('--marker-diameter'):g}; 0: only the model's rods "
-                        "hide markers)")
 
 
 def _check_args(args) -> None:
@@ -297,6 +206,7 @@ def run(args) -> int:
     report = run_track(args)
     if not args.quiet:
         _print_summary(args, report)
+    print_warnings(report)
     return 0
 
 
@@ -312,33 +222,81 @@ def run_track(args) -> dict:
     """Track one take as ``gamodel track`` does, from its parsed arguments, and write the run
     folder; return report.json's content (gamodel batch runs each trial through this)."""
     from gamodel import io
-    from gamodel.runtime import loader as model
-    from gamodel.vision.camera import load_calibration
-    from gamodel.track.post import outputs
-    from gamodel.commands.track_progress import TrackProgress
 
     _check_args(args)
     io.check_output_dir(args.out, args.overwrite)  # before any work, not after the tracking
+    take = track_in_memory(args)
+    save_run(take, args.out, args.overwrite, export_formats(args), args.export_up)
+    return take.report
+
+
+class Tracked(NamedTuple):
+    """One tracked take in memory (what run_track writes, what gamodel.api.Run holds): the
+    generated module, cameras, detections (gamodel.io.Detections), the final pass's Tracker,
+    its TrackResult, report.json's content and the frame rate."""
+
+    module: object
+    cams: list
+    det: object
+    tracker: object
+    result: object
+    report: dict
+    fps: float
+
+
+def track_in_memory(args, cams=None, det=None) -> Tracked:
+    """Track as ``gamodel track`` does, writing nothing; ``cams`` (list of Camera) and ``det``
+    (gamodel.io.Detections) replace reading --calib and --detections when given."""
+    from gamodel import io
+    from gamodel.runtime import loader as model
+    from gamodel.vision.camera import load_calibration
+    from gamodel.track.post import health, outputs
+
+    _check_args(args)
     cfg = tracker_config(args)
     module = model.load(args.model)
-    cams = load_calibration(args.calib)
-    det = io.read_detections(args.detections, cameras=[c.name for c in cams])
+    cams = cams if cams is not None else load_calibration(args.calib)
+    if det is None:
+        det = io.read_detections(args.detections, cameras=[c.name for c in cams])
     init = read_init_state(args.init_state, module, args.fps) if args.init_state else None
-    bars = TrackProgress(det.n_frames, start_up=init is None, two_pass=refit_span(args, cfg) > 0)
-    try:
-        result, tracker, refit = track_take(args, cfg, module, cams, det, init, bars)
-    finally:
-        bars.close()
+    result, tracker, refit = _track_with_bars(args, cfg, module, cams, det, init)
     if args.smooth:
         result = outputs.smooth(result, tracker.pm)
     report = outputs.run_report(module, result, settings(args, cfg))
-    report.update(model_source(args.model))
+    report.update(model_source(args.model), health=health.summary(result))
     if refit is not None:
         report["refit"] = refit
-    with io.output_dir(args.out, overwrite=args.overwrite) as folder:
-        outputs.write_run(folder, module, tracker.pm, result, det, [c.name for c in cams], report,
-                          cams=cams, exports=export_formats(args), fps=args.fps, up=args.export_up)
-    return report
+    return Tracked(module, cams, det, tracker, result, report, float(args.fps))
+
+
+def _track_with_bars(args, cfg, module, cams, det, init):
+    """track_take with the progress bars of gamodel.commands.track_progress."""
+    from gamodel.commands.track_progress import TrackProgress
+
+    bars = TrackProgress(det.n_frames, start_up=init is None, two_pass=refit_span(args, cfg) > 0)
+    try:
+        return track_take(args, cfg, module, cams, det, init, bars)
+    finally:
+        bars.close()
+
+
+def save_run(take: Tracked, out, overwrite: bool = False, exports=(), up: str = "z") -> None:
+    """Write a tracked take's run folder ``out`` atomically (markers.csv, ..., report.json, and
+    the ``exports`` "trc" / "c3d" with the world's Z up written as ``up``)."""
+    from gamodel import io
+    from gamodel.track.post import outputs
+
+    with io.output_dir(out, overwrite=overwrite) as folder:
+        outputs.write_run(folder, take.module, take.tracker.pm, take.result, take.det,
+                          [c.name for c in take.cams], take.report, cams=take.cams,
+                          exports=exports, fps=take.fps, up=up)
+
+
+def print_warnings(report: dict, command: str = "track") -> None:
+    """The poor-fit warnings of report.json's health on stderr (also with --quiet: the run
+    succeeded, but its numbers may mean little)."""
+    for text in (report.get("health") or {}).get("warnings", []):
+        print(f"gamodel {command}: warning: {text}", file=sys.stderr)
 
 
 def _print_summary(args, report: dict) -> None:

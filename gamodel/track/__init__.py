@@ -13,4 +13,22 @@ probation, re-initialisation, backfilling), configured by one frozen :mod:`.conf
 May import: gamodel.errors, gamodel.io, gamodel.vision, gamodel.runtime, gamodel.fitting,
 gamodel.data (writing recordings). Inside: association, occlusion and filters import no other
 part; startup may import filters; post may import filters and startup; the tracker all of them.
+
+The package is callable: ``gamodel.track(detections, calib, model=..., fps=...)`` is the
+one-call API, :func:`gamodel.api.track`, which sits above every layer and is looked up by name
+when called (this package never imports it).
 """
+
+import importlib
+import sys
+import types
+
+
+class _CallableModule(types.ModuleType):
+    """This package, callable as gamodel.api.track."""
+
+    def __call__(self, *args, **kwargs):
+        return importlib.import_module("gamodel.api").track(*args, **kwargs)
+
+
+sys.modules[__name__].__class__ = _CallableModule

@@ -248,6 +248,23 @@ def _rows_vectorised(result, det, cam_names, marker_names):
     return frame.astype(np.int64), cams.tolist(), det_index, names[label].tolist()
 
 
+def refined_markers(module, result: TrackResult, detections, cams, X=None):
+    """markers_refined (gamodel.track.post.refine.triangulated_markers: the detections assigned
+    to each marker fused with the model's marker ``X``, default the run's)."""
+    from gamodel.track.post.refine import triangulated_markers
+
+    X = marker_positions(module, result) if X is None else X
+    per_frame = [detections.per_camera(k) for k in range(len(result.frames))]
+    return triangulated_markers(cams, per_frame, result.assign, X,
+                                sigma_px=float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0)))
+
+
+def refined_summary(module, R) -> dict:
+    """report.json's ``refined``: the fraction taken from detections, the model spread in mm."""
+    return {"from_detections": float((R.source == 1).mean()),
+            "model_spread_mm": dict(zip(module.MARKER_NAMES, np.round(R.sigma_m * 1e3, 2).tolist()))}
+
+
 def write_run(folder, module, pm, result: TrackResult, detections, cam_names,
               report: dict, cams=None, exports=(), fps: float | None = None,
               up: str = "z") -> None:
@@ -265,15 +282,10 @@ def write_run(folder, module, pm, result: TrackResult, detections, cam_names,
     io.write_markers(folder / "markers.csv", result.frames, module.MARKER_NAMES, X)
     tables = {"markers": X}
     if cams is not None:
-        from gamodel.track.post.refine import triangulated_markers
-        per_frame = [detections.per_camera(k) for k in range(len(result.frames))]
-        R = triangulated_markers(cams, per_frame, result.assign, X,
-                                 sigma_px=float(getattr(module, "MEASUREMENT_NOISE_PX", 1.0)))
+        R = refined_markers(module, result, detections, cams, X)
         io.write_markers(folder / "markers_refined.csv", result.frames, module.MARKER_NAMES, R.xyz)
         tables["markers_refined"] = R.xyz
-        report = {**report, "refined": {
-            "from_detections": float((R.source == 1).mean()),
-            "model_spread_mm": dict(zip(module.MARKER_NAMES, np.round(R.sigma_m * 1e3, 2).tolist()))}}
+        report = {**report, "refined": refined_summary(module, R)}
     names, idx = state_columns(module, pm)
     io.write_states(folder / "state.csv", result.frames, names, result.x[:, idx],
                     result.std[:, idx])

@@ -1,0 +1,66 @@
+"""How well a run's model explains its detections: per-frame health and the warnings of a poor
+fit (the wrong model for the data still tracks every frame, so "tracked" alone says nothing).
+
+On simulated takes tracked with the right model, more than 98 % of the tracked (frame, marker)
+pairs get a detection and the median per-pair normalised innovation (NIS, about 1-2 for a
+model that fits) stays below 2; with the wrong model (two_legs on a golf swing of two_arms)
+44 % get one and the median NIS is 9. The thresholds below sit between.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gamodel.track.post.outputs import LOST
+
+MIN_ASSIGNED = 0.75  # tracked (frame, marker) pairs with a detection in at least one camera
+MAX_NIS = 6.0        # median per-pair normalised innovation over the tracked frames
+MAX_LOST = 0.2       # fraction of frames without an estimate
+
+
+def per_frame(result) -> dict:
+    """Per-frame health (T,) arrays: ``status`` (outputs.TRACKED / LOST / REINIT / BACKFILLED),
+    ``nis`` (mean per-pair normalised innovation, NaN without an update), ``markers_seen``
+    (markers with a detection assigned in some camera) and ``views`` (assigned detections)."""
+    assigned = np.asarray(result.assign) >= 0  # (T, M, N)
+    return {"frame": np.asarray(result.frames), "status": np.asarray(result.status),
+            "nis": np.asarray(result.nis, dtype=float),
+            "markers_seen": assigned.any(axis=1).sum(axis=1), "views": assigned.sum(axis=(1, 2))}
+
+
+def summary(result) -> dict:
+    """report.json's ``health``: the fractions and the median NIS above, and ``warnings`` (one
+    sentence each, empty when the model fits)."""
+    h = per_frame(result)
+    ok = h["status"] != LOST
+    n_markers = np.asarray(result.assign).shape[2]
+    out = {"lost_fraction": float(1.0 - ok.mean()) if len(ok) else 0.0,
+           "assigned_fraction": _ratio(h["markers_seen"][ok].sum(), ok.sum() * n_markers),
+           "views_per_marker": _ratio(h["views"][ok].sum(), ok.sum() * n_markers),
+           "nis_median": _median(h["nis"][ok])}
+    out["warnings"] = warnings(out)
+    return out
+
+
+def _ratio(a, b) -> float | None:
+    return float(a) / float(b) if b else None
+
+
+def _median(x: np.ndarray) -> float | None:
+    x = x[np.isfinite(x)]
+    return float(np.median(x)) if len(x) else None
+
+
+def warnings(h: dict) -> list:
+    """The poor-fit warnings of a health summary."""
+    out, hint = [], ("the model may not match the data (another model, marker set or subject; "
+                     "the calibration; --fps)")
+    if h["assigned_fraction"] is not None and h["assigned_fraction"] < MIN_ASSIGNED:
+        out.append(f"only {h['assigned_fraction']:.0%} of the tracked marker positions had a "
+                   f"detection assigned (expected > {MIN_ASSIGNED:.0%}): {hint}")
+    if h["nis_median"] is not None and h["nis_median"] > MAX_NIS:
+        out.append(f"the detections sit far from the model's markers (median normalised "
+                   f"innovation {h['nis_median']:.1f}, expected < {MAX_NIS:g}): {hint}")
+    if h["lost_fraction"] > MAX_LOST:
+        out.append(f"{h['lost_fraction']:.0%} of the frames were lost (no estimate)")
+    return out

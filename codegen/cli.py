@@ -10,11 +10,13 @@ from __future__ import annotations
 import argparse
 import difflib
 import importlib
+import re
 import sys
 import time
 from pathlib import Path
 
 from gamodel.errors import GamodelError, InputError
+from codegen.sources import packaged, regen_command
 from gamodel.kinematics.spec import STANDARD_MODELS
 
 DESCRIPTION = "emit generated/<model>.py (+ .c) from model YAMLs, or check they are current."
@@ -30,7 +32,9 @@ def add_arguments(p) -> None:
     """The command's arguments (one definition for both entry points)."""
     p.add_argument("models", nargs="*", metavar="MODEL",
                    help="model YAML files or standard model names (default: every standard model)")
-    p.add_argument("--out", type=Path, default=None, help="output folder (default: the generated/ package)")
+    p.add_argument("--out", type=Path, default=None,
+                   help="output folder (default: the generated/ package for the packaged models, "
+                        "the current folder for a model file of yours)")
     p.add_argument("--backend", default="python,c", help="comma-separated subset of python,c (default: both)")
     p.add_argument("--build", action="store_true",
                    help="also compile the C backend into the cache now (default: on first use)")
@@ -75,19 +79,32 @@ def parse_backends(text: str) -> tuple[str, ...]:
     return names
 
 
+def out_folder(source, out: Path | None) -> Path:
+    """Where a model's files go: ``out``, else generated/ for a packaged model and the current
+    folder for a user's. A user's model never writes into the installed package (a model named
+    two_legs would replace the committed generated/two_legs.py)."""
+    if out is None:
+        return default_out() if packaged(source) else Path.cwd()
+    package = default_out().parent / "gamodel"
+    if not packaged(source) and out.resolve() in (default_out().resolve(), package.resolve(), projection_out().resolve()):
+        raise InputError(f"must not be a folder of the gamodel package for a model that is not "
+                         f"packaged (got {out}); write it elsewhere", key="--out")
+    return out
+
+
 def render(source, backends) -> tuple[dict, float]:
     """{file name: text} for one model (YAML path or standard name), and the seconds it took."""
     from codegen import emit
     from gamodel.kinematics.parse import load_model
     start = time.perf_counter()
-    files = emit.emit(load_model(source), backends=backends)
+    files = emit.emit(load_model(source), backends=backends, regen=regen_command(source))
     return files, time.perf_counter() - start
 
 
 def jobs(models, backends, out: Path | None) -> list:
     """[(folder, files, seconds)]: each model asked for, or every standard model and the shared
     projection kernels (into ``out`` when given, else into their default folders)."""
-    result = [(out or default_out(), *render(source, backends)) for source in (models or STANDARD_MODELS)]
+    result = [(out_folder(source, out), *render(source, backends)) for source in (models or STANDARD_MODELS)]
     if not models:
         from codegen import emit
         start = time.perf_counter()
@@ -126,6 +143,13 @@ def write(out: Path, files: dict) -> None:
             fh.write(text)
 
 
+def _note_stem(files: dict) -> None:
+    """Say so when a model's name could not be its file name (``__init__``, ``../x``, quotes)."""
+    stems = sorted({Path(n).stem for n in files if re.fullmatch(r"model_[0-9a-f]{12}\.\w+", n)})
+    for stem in stems:
+        print(f"note: the model's name is not a plain Python identifier, so its files are named {stem}.*")
+
+
 def _build(out: Path, files: dict) -> None:
     from codegen.cbuild import CompileUnavailable, prebuild
     for name in sorted(f for f in files if f.endswith(".c")):
@@ -149,6 +173,7 @@ def run(args) -> int:
     for folder, files, seconds in results:
         write(folder, files)
         print(f"generated {', '.join(sorted(files))} in {folder} ({seconds:.2f} s)")
+        _note_stem(files)
         if args.build:
             _build(folder, files)
     return 0

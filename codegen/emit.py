@@ -17,6 +17,7 @@ from pathlib import Path
 import jinja2
 
 from codegen import derive, measure, printers, projection
+from codegen.sources import regen_command
 from gamodel.kinematics import chain
 from gamodel.errors import ModelError
 from gamodel.kinematics.spec import Model
@@ -41,7 +42,8 @@ class Plan:
 
 def safe_stem(name: str) -> str:
     """File/module stem for a model name: the name if it is a plain identifier, else a hashed stand-in."""
-    if re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]{0,63}", name) and not keyword.iskeyword(name):
+    if (re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]{0,63}", name) and not keyword.iskeyword(name)
+            and not name.startswith("__")):  # __init__, __main__: a package's own files
         return name
     return "model_" + hashlib.sha256(name.encode("utf-8", "surrogatepass")).hexdigest()[:12]
 
@@ -158,10 +160,14 @@ def emit(model: Model, backends=("python", "c"), regen: str | None = None, plan:
     """{file name: text} for the requested backends (``<stem>.py`` always, ``<stem>.c`` with "c")."""
     plan = plan or make_plan(model)
     stem = safe_stem(model.name)
-    regen = regen or f"gamodel generate {Path(model.source).name}"
-    files = {f"{stem}.py": _ENV.get_template("module.py.j2").render(context(model, plan, "py", regen))}
-    if "c" in backends:
-        files[f"{stem}.c"] = _ENV.get_template("module.c.j2").render(c_context(model, plan, regen))
+    regen = regen or regen_command(model.source)
+    try:
+        files = {f"{stem}.py": _ENV.get_template("module.py.j2").render(context(model, plan, "py", regen))}
+        if "c" in backends:
+            files[f"{stem}.c"] = _ENV.get_template("module.c.j2").render(c_context(model, plan, regen))
+    except printers.NonFinite as err:  # the last guard: no nan/inf constant reaches a kernel
+        raise ModelError(f"derives a constant that is not finite ({err}); are lengths, offsets or "
+                         f"axes extreme?", file=model.source) from None
     return files
 
 

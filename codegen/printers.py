@@ -43,6 +43,10 @@ def comment(text: str) -> str:
     return "".join(out)
 
 
+class NonFinite(ValueError):
+    """A kernel constant overflowed to inf or nan: the model is refused, never printed."""
+
+
 class Printer:
     """Print symengine expressions as Python (``lang='py'``) or C (``lang='c'``) source.
 
@@ -56,8 +60,7 @@ class Printer:
     def number(self, x: float) -> str:
         x = float(x)
         if not math.isfinite(x):  # only reachable through overflow of extreme constants
-            special = "NAN" if math.isnan(x) else "INFINITY"
-            return f'float("{special.lower()[:3]}")' if self.lang == "py" else f"({special})"
+            raise NonFinite(f"{x} in a {self.lang} kernel")
         text = repr(x)
         return text if self.lang == "py" or any(ch in text for ch in ".en") else text + ".0"
 

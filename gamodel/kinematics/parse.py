@@ -15,13 +15,13 @@ import hashlib
 import math
 from pathlib import Path
 
-import yaml
-
 from gamodel.errors import ModelError
+from gamodel.io.safeload import yaml_tree
 from gamodel.kinematics.spec import (JOINT_DOF, Joint, Marker, Model, Origin, Scalar, Segment, available_models,
                                      standard_model_path)
 
 MAX_BYTES = 1_000_000  # a model is a few kB; refuse absurd files before parsing them
+MAX_NUMBER = 1e6  # no length (m), limit (deg) or noise of a model is larger; 1e308 only overflows
 AXES = "xyz"
 _TOP_KEYS = ("name", "description", "origin", "defaults", "measurement_noise", "segments", "markers")
 _ORIGIN_KEYS = ("name", "position", "noise")
@@ -59,32 +59,9 @@ def parse_model(raw: bytes, filename: str = "<memory>") -> Model:
 
 
 def safe_load(text: str, filename: str):
-    """YAML -> (plain data, {key path tuple: line}). Safe loading only: no Python object tags."""
-    try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-        data = yaml.load(text, Loader=yaml.SafeLoader)
-    except yaml.MarkedYAMLError as err:
-        mark = err.problem_mark or err.context_mark
-        line = mark.line + 1 if mark else None
-        what = " ".join(str(err.problem or err.context or "invalid YAML").split())
-        raise ModelError(f"invalid YAML: {what}", file=filename, line=line) from None
-    except yaml.YAMLError as err:
-        raise ModelError(f"invalid YAML: {err}", file=filename) from None
-    lines: dict = {}
-    if node is not None:
-        _collect_lines(node, (), lines)
-    return data, lines
-
-
-def _collect_lines(node, path, lines):
-    lines[path] = node.start_mark.line + 1
-    if isinstance(node, yaml.MappingNode):
-        for key, value in node.value:
-            _collect_lines(value, path + (key.value,), lines)
-            lines[path + (key.value,)] = key.start_mark.line + 1
-    elif isinstance(node, yaml.SequenceNode):
-        for i, item in enumerate(node.value):
-            _collect_lines(item, path + (i,), lines)
+    """YAML -> (plain data, {key path tuple: line}). Safe loading only: no Python object tags, no
+    anchors or aliases, bounded nesting (:func:`gamodel.io.safeload.yaml_tree`)."""
+    return yaml_tree(text, filename, ModelError)
 
 
 class Ctx:
@@ -128,9 +105,14 @@ def _mapping(ctx, path, value, allowed):
 def _number(ctx, path, value, positive=False, nonneg=False):
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         ctx.fail(path, f"must be a number (got {_got(value)})")
-    value = float(value)
+    try:
+        value = float(value)
+    except OverflowError:  # an integer of hundreds of digits
+        ctx.fail(path, f"must be a finite number (got an integer of {value.bit_length()} bits)")
     if not math.isfinite(value):
         ctx.fail(path, f"must be a finite number (got {value})")
+    if abs(value) > MAX_NUMBER:
+        ctx.fail(path, f"must be within +-{MAX_NUMBER:g} (got {value:g})")
     if positive and value <= 0:
         ctx.fail(path, f"must be > 0 (got {value:g})")
     if nonneg and value < 0:

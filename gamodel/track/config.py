@@ -32,7 +32,6 @@ import functools
 import types
 import typing
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Literal, Union
 
 from gamodel.errors import InputError
@@ -113,21 +112,10 @@ class TrackerConfig:
 
 
 def read_toml(path) -> dict:
-    """The tables of a TOML file; InputError (one line, with the line number where known)."""
-    try:
-        import tomllib
-    except ModuleNotFoundError:  # Python < 3.11
-        import tomli as tomllib
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as err:
-        raise InputError(f"cannot read the file ({type(err).__name__}: {err})",
-                         file=str(path)) from None
-    try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
-        line = getattr(err, "lineno", None)
-        raise InputError(f"is not valid TOML ({err})", file=str(path), line=line) from None
+    """The tables of a TOML file; InputError (one line, with the line number where known; an
+    array nested 20,000 deep too: :func:`gamodel.io.safeload.read_toml`)."""
+    from gamodel.io.safeload import read_toml as _read
+    return _read(path, "the file")[1]
 
 
 def merged(obj, tree: dict, file: str | None = None, prefix: str = ""):

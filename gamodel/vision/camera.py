@@ -8,7 +8,6 @@ Calibration files use the aniposelib / Pose2Sim TOML layout, documented in docs/
 from __future__ import annotations
 
 import re
-import sys
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -19,11 +18,7 @@ from scipy.spatial.transform import Rotation
 from gamodel.vision import projection
 from gamodel.errors import InputError
 from gamodel.io.csvbase import natural_key
-
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover
-    import tomli as tomllib
+from gamodel.io.safeload import read_toml
 
 PACKED_SIZE = 21  # fx, fy, cx, cy, k1, k2, p1, p2, k3, R (9, row-major), t (3)
 
@@ -252,8 +247,13 @@ class _Locator:
         return InputError(message, file=self.path, line=line, key=f"{table}.{key}" if key else table)
 
 
+# The largest magnitude each key may hold: beyond it a value is a corrupt number, not a camera
+# (a rotation vector of norm 1e200 makes R all NaN; a translation of 1e308 overflows projection).
+LIMITS = {"size": 1e5, "matrix": 1e7, "distortions": 1e6, "rotation": 100.0, "translation": 1e6}
+
+
 def _numbers(tbl: dict, table: str, key: str, shapes, loc: _Locator) -> np.ndarray:
-    """tbl[key] as a finite float array whose shape is one of ``shapes``."""
+    """tbl[key] as a finite float array whose shape is one of ``shapes``, within LIMITS[key]."""
     if key not in tbl:
         raise loc.error(table, None, f"is missing the key '{key}'")
     value = tbl[key]
@@ -268,6 +268,11 @@ def _numbers(tbl: dict, table: str, key: str, shapes, loc: _Locator) -> np.ndarr
         raise loc.error(table, key, f"must have shape {want} (got shape {arr.shape})")
     if not np.isfinite(arr).all():
         raise loc.error(table, key, f"must be finite numbers (got {_short(value)})")
+    if np.abs(arr).max() > LIMITS[key]:
+        raise loc.error(table, key, f"must be within +-{LIMITS[key]:g} (got {_short(value)})")
+    if key == "rotation" and np.linalg.norm(arr) > LIMITS[key]:
+        raise loc.error(table, key, f"must be a rotation vector of norm <= {LIMITS[key]:g} radians "
+                        f"(got norm {np.linalg.norm(arr):g})")
     return arr
 
 
@@ -311,26 +316,13 @@ def _camera_from_table(table: str, tbl, loc: _Locator) -> Camera:
     return Camera(name, (int(size[0]), int(size[1])), K, dist, rvec, tvec)
 
 
-def _parse_toml(path: Path) -> tuple[str, dict]:
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as err:
-        raise InputError(f"cannot read calibration file ({type(err).__name__}: {err})", file=str(path)) from None
-    try:
-        return text, tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
-        m = re.search(r"line (\d+)", str(err))
-        raise InputError(f"is not valid TOML ({str(err)})", file=str(path),
-                         line=int(m.group(1)) if m else None) from None
-
-
 def read_calibration(path) -> tuple[list[Camera], dict]:
     """Calibration TOML -> (cameras in natural name order, metadata dict).
 
     Unknown keys in camera tables are ignored; ``[metadata]`` is returned as read.
     """
     path = Path(path)
-    text, data = _parse_toml(path)
+    text, data = read_toml(path, "calibration file")
     loc = _Locator(path, text)
     metadata = data.get("metadata", {})
     if not isinstance(metadata, dict):

@@ -2,8 +2,9 @@
 workers on the same simulated takes, and the Dask scheduler's overhead per task.
 
 Standalone (not a suite of ``gamodel bench``): it needs the ``[batch]`` extra and takes about a
-minute with the defaults (8 trials of 300 frames). Each count of workers runs the whole command
-(a fresh local cluster, fresh output folder), so its wall time includes the cluster's start.
+few minutes with the defaults (8 trials of 300 frames). Each count of workers gets a fresh local
+cluster (its start timed apart) and a fresh output folder; trials/minute is the command's wall
+time on it, every trial run.
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ from __future__ import annotations
 import argparse
 import tempfile
 import time
+from contextlib import contextmanager
 from pathlib import Path
 
 from gamodel.cli import main as cli
@@ -28,13 +30,31 @@ def make_takes(root: Path, trials: int, frames: int) -> Path:
     return root / "batch.toml"
 
 
-def time_batch(spec: Path, out: Path, workers: int) -> float:
-    """Wall seconds of ``gamodel batch SPEC --workers N`` (every trial run: a fresh --out)."""
+@contextmanager
+def local_cluster(workers: int):
+    """A local cluster as gamodel batch starts one (single-threaded worker processes), and the
+    seconds its start took."""
+    import logging
+    from dask.distributed import Client, LocalCluster
     start = time.perf_counter()
-    rc = cli(["batch", str(spec), "--out", str(out), "--workers", str(workers), "--quiet"])
+    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                      dashboard_address=":0", silence_logs=logging.ERROR) as cluster:
+        with Client(cluster) as client:
+            client.wait_for_workers(workers)
+            yield client, time.perf_counter() - start
+
+
+def time_batch(spec: Path, out: Path, workers: int) -> tuple[float, float]:
+    """(seconds to start the cluster, seconds of ``gamodel batch SPEC --scheduler`` on it):
+    every trial run (a fresh --out)."""
+    with local_cluster(workers) as (client, started):
+        start = time.perf_counter()
+        rc = cli(["batch", str(spec), "--out", str(out), "--quiet", "--scheduler",
+                  client.scheduler.address])
+        seconds = time.perf_counter() - start
     if rc != 0:
         raise SystemExit(f"gamodel batch failed (exit {rc}); see {out / 'summary.csv'}")
-    return time.perf_counter() - start
+    return started, seconds
 
 
 def _noop(x):
@@ -44,16 +64,12 @@ def _noop(x):
 def scheduler_overhead(tasks: int = 200) -> float:
     """Seconds per trivial task, submitted and gathered one by one, on a one-worker cluster:
     what the scheduler adds to each trial."""
-    import logging
-    from dask.distributed import Client, LocalCluster
-    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
-                      dashboard_address=":0", silence_logs=logging.ERROR) as cluster:
-        with Client(cluster) as client:
-            client.submit(_noop, -1, pure=False).result()  # warm the worker
-            start = time.perf_counter()
-            for k in range(tasks):
-                client.submit(_noop, k, pure=False).result()
-            return (time.perf_counter() - start) / tasks
+    with local_cluster(1) as (client, _):
+        client.submit(_noop, -1, pure=False).result()  # warm the worker
+        start = time.perf_counter()
+        for k in range(tasks):
+            client.submit(_noop, k, pure=False).result()
+        return (time.perf_counter() - start) / tasks
 
 
 def main(argv=None) -> int:
@@ -67,10 +83,11 @@ def main(argv=None) -> int:
         spec = make_takes(Path(tmp), args.trials, args.frames)
         seconds = {n: time_batch(spec, Path(tmp) / f"out{n}", n) for n in counts}
     print(f"gamodel batch: {args.trials} trials of {args.frames} frames (walking, 3 cameras)")
-    print(f"{'workers':>8}{'seconds':>10}{'trials/min':>12}{'speed-up':>10}")
+    print(f"{'workers':>8}{'start s':>9}{'batch s':>9}{'trials/min':>12}{'speed-up':>10}")
     for n in counts:
-        print(f"{n:>8}{seconds[n]:>10.1f}{60 * args.trials / seconds[n]:>12.1f}"
-              f"{seconds[counts[0]] / seconds[n]:>10.2f}")
+        start, batch = seconds[n]
+        print(f"{n:>8}{start:>9.1f}{batch:>9.1f}{60 * args.trials / batch:>12.1f}"
+              f"{seconds[counts[0]][1] / batch:>10.2f}")
     print(f"scheduler overhead: {1e3 * scheduler_overhead():.2f} ms per task")
     return 0
 

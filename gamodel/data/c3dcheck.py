@@ -172,6 +172,8 @@ def _description(data: bytes, at: int, limit: int) -> int:
     if at >= limit:
         raise _Bad(at, "a record ends before its description length")
     n = data[at]
+    if n > 127:  # ezc3d reads this byte as signed: a "negative" length crashes it
+        raise _Bad(at, f"a description length must be at most 127 (got {n})")
     if at + 1 + n > limit:
         raise _Bad(at, f"a description of {n} characters overruns its record")
     return at + 1 + n

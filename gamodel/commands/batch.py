@@ -44,10 +44,10 @@ def run(args) -> int:
         raise InputError(f"must be >= 1 (got {args.workers})", key="--workers")
     jobs = spec.load(args.spec, args.out)  # every check, before any work
     out = args.out.resolve()
-    out.mkdir(parents=True, exist_ok=True)
     keys, todo, done = state.plan(jobs, out, args.force)
     rows = {**done, **(_execute(args, jobs, todo, done, keys, out) if todo else {})}
     trials = [rows[j.name] for j in jobs if j.is_trial]
+    out.mkdir(parents=True, exist_ok=True)
     written = summary.write(out, trials)
     if not args.quiet:
         _print_summary(trials, written[0])
@@ -65,6 +65,7 @@ def _execute(args, jobs: list, todo: list, done: dict, keys: dict, out: Path) ->
 
     total = sum(j.is_trial for j in jobs)
     with cluster.connect(args.workers, args.scheduler) as client:
+        out.mkdir(parents=True, exist_ok=True)  # not before: an unreachable scheduler leaves none
         link = cluster.dashboard(client)
         if link and not args.quiet:
             print(f"dask dashboard: {link}", file=sys.stderr)

@@ -15,13 +15,14 @@ PNG = base64.b64decode("iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR4
 def test_render_escapes_and_embeds(tmp_path):
     fig = tmp_path / "a.png"
     fig.write_bytes(PNG)
-    page = render("<script>x</script>", {"model": "two<legs"}, {"rmse_mm": 2.345678},
+    page = render("<script>x</script>", {"model": "two<legs"}, {"rmse_mm": 2.3, "other": 2.345678},
                   [(fig, "caption & more")], notes=["a < b"], headline={"z first": "1", "a second": "2"})
     assert "<script>" not in page and "&lt;script&gt;" in page and "two&lt;legs" in page
     assert "caption &amp; more" in page and "a &lt; b" in page
     assert page.count("data:image/png;base64,") == 1 and base64.b64encode(PNG).decode() in page
-    assert page.index("z first") < page.index("a second") < page.index("rmse_mm")
-    assert ">2.346<" in page
+    # one metrics table: the headline rows in order, then only what they do not show
+    assert page.index("z first") < page.index("a second") < page.index("other")
+    assert ">2.346<" in page and "rmse_mm" not in page and page.count("<table>") == 2
 
 
 def test_write_report_deterministic_and_refuses_missing_figure(tmp_path):

@@ -103,14 +103,15 @@ def write_outputs(folder: Path, case, tracker, result, sett: dict) -> dict:
 
 def draw(folder: Path, case, tracker, result, metrics: dict, sett: dict) -> Path:
     """figures/*.png and report.html; returns the report's path."""
-    from gamodel.evaluation import plots, report
+    from gamodel.evaluation import plots, report, viewer
     data = plots.from_memory(case.module, case.fps, result, case, metrics, {"settings": sett}, tracker.pm)
     (folder / "figures").mkdir()
     paths = plots.plot_run(data, folder / "figures")
     figs = [(p, plots.figure_title(p.name)) for p in paths]
     title = f"gamodel demo: {case.motion} ({case.model}), {len(case.cams)} cameras, {sett['filter'].upper()}"
     return report.write_report(folder / "report.html", title, sett, metrics, figs,
-                               notes=_notes(case, metrics, sett), headline=report.headline(metrics))
+                               notes=_notes(case, metrics, sett), headline=report.headline(metrics),
+                               view=viewer.report_view(data))
 
 
 def _notes(case, metrics: dict, sett: dict) -> list:

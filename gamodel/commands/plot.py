@@ -58,10 +58,11 @@ def write_html(folder: Path, data, paths, title: str) -> Path:
     """report.html beside the figures: the run's settings, its metrics, every figure."""
     from gamodel.evaluation.plots import figure_title
     from gamodel.evaluation.report import headline, write_report
+    from gamodel.evaluation.viewer import report_view
     metrics = dict(data.metrics)
     figs = [(p, figure_title(p.name)) for p in paths]
     return write_report(folder / "report.html", title, data.report.get("settings") or {}, metrics, figs,
-                        headline=headline(metrics) if metrics else None)
+                        headline=headline(metrics) if metrics else None, view=report_view(data))
 
 
 def skipped(data) -> list:

@@ -1,6 +1,7 @@
-"""``report.html``: one self-contained page of a run: settings, the metrics table and the
-figures embedded as base64 PNG. Deterministic apart from the figures' bytes (sorted keys, no
-timestamps, no external resources)."""
+"""``report.html``: one self-contained page of a run: the interactive 3D view
+(gamodel.evaluation.viewer), the figures embedded as base64 PNG, the metrics (one table,
+millimetres) and the settings (folded). Deterministic apart from the figures' bytes (sorted keys, no
+timestamps, no external resources); no horizontal scroll at 1,400 px (long values wrap)."""
 
 from __future__ import annotations
 
@@ -18,10 +19,14 @@ _PAGE = Template("""<!DOCTYPE html>
 <meta charset="utf-8">
 <title>$title</title>
 <style>
-body { font-family: system-ui, sans-serif; margin: 2em auto; max-width: 1400px; color: #222; }
+body { font-family: system-ui, sans-serif; margin: 2em auto; max-width: 1360px; padding: 0 1em;
+       color: #222; }
 h1 { font-size: 1.5em; } h2 { font-size: 1.15em; margin-top: 1.6em; border-bottom: 1px solid #ccc; }
-table { border-collapse: collapse; margin: 0.5em 0; font-size: 0.92em; }
-td, th { border: 1px solid #ddd; padding: 0.25em 0.7em; text-align: left; vertical-align: top; }
+table { border-collapse: collapse; margin: 0.5em 0; font-size: 0.92em; max-width: 100%; }
+td, th { border: 1px solid #ddd; padding: 0.25em 0.7em; text-align: left; vertical-align: top;
+         overflow-wrap: anywhere; }
+canvas { max-width: 100%; border: 1px solid #eee; } .v3d-bar input { width: 60%; }
+summary { cursor: pointer; font-weight: 600; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; }
 figure { margin: 1em 0; } figcaption { font-weight: 600; margin-bottom: 0.3em; }
 img { max-width: 100%; border: 1px solid #eee; }
@@ -31,13 +36,15 @@ img { max-width: 100%; border: 1px solid #eee; }
 <body>
 <h1>$title</h1>
 $notes
-<h2>Metrics</h2>
-$headline
-$metrics
-<h2>Settings</h2>
-$settings
+$view
 <h2>Figures</h2>
 $figures
+<h2>Metrics</h2>
+$metrics
+<h2>Settings</h2>
+<details><summary>every setting of the run</summary>
+$settings
+</details>
 </body>
 </html>
 """)
@@ -110,9 +117,23 @@ def _figure(path: Path, caption: str) -> str:
             f'<img alt="{html.escape(path.name)}" src="data:image/png;base64,{data}"></figure>')
 
 
-def render(title: str, settings: dict, metrics: dict, figures=(), notes=(), headline=None) -> str:
+def metrics_table(metrics: dict, headline=None) -> str:
+    """One table: the headline rows (label -> text, in order), then the metrics they do not
+    show (each number once, in the unit of its name)."""
+    from gamodel.evaluation.evaluate import ROWS
+    if not headline:
+        return table(metrics)
+    shown = {key for _, key, _, _ in ROWS}
+    rest = {k: v for k, v in metrics.items() if k not in shown}
+    rows = {**headline, **{k: format_value(v) for k, v in sorted(rest.items())}}
+    return table(rows, ordered=True)
+
+
+def render(title: str, settings: dict, metrics: dict, figures=(), notes=(), headline=None,
+           view: str = "") -> str:
     """The page as text. figures: (path, caption) pairs of PNG files; notes: lines of text;
-    headline: the main metrics (label -> text, shown first, in order), e.g. :func:`headline`."""
+    headline: the main metrics (label -> text, shown first, in order), e.g. :func:`headline`;
+    view: the interactive 3D view's HTML (gamodel.evaluation.viewer.html), or none."""
     figs = []
     for path, caption in figures:
         path = Path(path)
@@ -120,16 +141,17 @@ def render(title: str, settings: dict, metrics: dict, figures=(), notes=(), head
             raise InputError("figure not found", file=str(path))
         figs.append(_figure(path, caption))
     note = "\n".join(f'<p class="note">{html.escape(n)}</p>' for n in notes)
-    main = table(headline, ordered=True) + "\n<h3>All metrics</h3>\n" if headline else ""
-    return _PAGE.substitute(title=html.escape(title), notes=note, headline=main, metrics=table(metrics),
+    view = f"<h2>The take in 3D</h2>\n{view}" if view else ""
+    return _PAGE.substitute(title=html.escape(title), notes=note,
+                            metrics=metrics_table(metrics, headline), view=view,
                             settings=table(settings), figures="\n".join(figs) or "<p>(none)</p>")
 
 
 def write_report(path, title: str, settings: dict, metrics: dict, figures=(), notes=(),
-                 headline=None) -> Path:
+                 headline=None, view: str = "") -> Path:
     """Write report.html atomically (see :func:`render`); returns the path."""
     from gamodel import io
-    text = render(title, settings, metrics, figures, notes, headline)
+    text = render(title, settings, metrics, figures, notes, headline, view)
     with io.atomic_write(path) as fh:
         fh.write(text)
     return Path(path)

@@ -58,16 +58,28 @@ def marker_errors_mm(data) -> np.ndarray:
     return 1000.0 * np.linalg.norm(data.est - data.truth, axis=-1)
 
 
+def error_bands(err: np.ndarray) -> dict:
+    """Per frame over the markers of err (T, N) mm: ``median``, ``q25`` / ``q75`` and ``q05`` /
+    ``q95`` (NaN in frames with no error known)."""
+    ok = np.isfinite(err).any(axis=1)
+    out = {k: np.full(len(err), np.nan) for k in ("median", "q25", "q75", "q05", "q95")}
+    for key, q in (("median", 50), ("q25", 25), ("q75", 75), ("q05", 5), ("q95", 95)):
+        out[key][ok] = np.nanpercentile(err[ok], q, axis=1)
+    return out
+
+
 def error_over_time(data, path):
-    """Per-marker 3D error (mm) over time, their mean, lost frames and re-initialisations."""
+    """The 3D marker error (mm) over time as the median over the markers with the bands their
+    middle half and 90 % span (one line and two bands, however many markers), the worst marker
+    named; lost frames and re-initialisations marked."""
     err = marker_errors_mm(data)
-    t, colours = data.times, marker_colours(data.module.N_MARKER)
+    t, b = data.times, error_bands(err)
     fig, ax = plt.subplots(figsize=(11, 4.2))
-    for n, name in enumerate(data.marker_names):
-        ax.plot(t, err[:, n], color=colours[n], lw=0.8, alpha=0.8, label=name)
-    count = np.isfinite(err).sum(axis=1)
-    mean = np.where(count > 0, np.nansum(err, axis=1) / np.maximum(count, 1), np.nan)
-    ax.plot(t, mean, color="k", lw=1.8, label="mean over markers")
+    ax.fill_between(t, b["q05"], b["q95"], color="#9ecae1", alpha=0.5, lw=0,
+                    label="5-95 % of the markers")
+    ax.fill_between(t, b["q25"], b["q75"], color="#3182bd", alpha=0.45, lw=0,
+                    label="25-75 % of the markers")
+    ax.plot(t, b["median"], color="k", lw=1.4, label="median over the markers")
     _gaps(ax, data, t, ~np.isfinite(err).any(axis=1), True)
     reinit_lines(ax, data)
     finite = err[np.isfinite(err)]
@@ -78,10 +90,21 @@ def error_over_time(data, path):
     ax.set_xlabel("time (s)")
     ax.set_ylabel("3D marker error (mm)")
     ax.set_title(f"tracking error: RMSE {rmse:.2f} mm, median {np.median(finite) if finite.size else float('nan'):.2f} mm, "
-                 f"max {finite.max() if finite.size else float('nan'):.1f} mm (axis clipped at the 99.5th percentile x 1.3)")
+                 f"max {finite.max() if finite.size else float('nan'):.1f} mm{_worst(data, err)}\n"
+                 "(axis clipped at the 99.5th percentile x 1.3)")
     ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), frameon=False)
     fig.tight_layout()
     return save(fig, path)
+
+
+def _worst(data, err: np.ndarray) -> str:
+    """', worst marker NAME (RMSE x mm)' or ''."""
+    seen = np.isfinite(err)
+    if not seen.any():
+        return ""
+    rms = np.sqrt((np.where(seen, err, 0.0) ** 2).sum(axis=0) / np.maximum(seen.sum(axis=0), 1))
+    n = int(np.argmax(rms))
+    return f", worst marker {data.marker_names[n]} (RMSE {rms[n]:.1f} mm)"
 
 
 def _cameras_used(data) -> np.ndarray:

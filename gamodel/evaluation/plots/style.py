@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import colorsys
+import functools
 from pathlib import Path
 
 import matplotlib
@@ -24,9 +26,39 @@ plt.rcParams.update({"font.size": 9, "axes.titlesize": 10, "figure.titlesize": 1
 
 
 def marker_colours(n: int) -> list:
-    """One colour per marker, the same in every figure (tab10, tab20 beyond 10 markers)."""
-    cmap = plt.get_cmap("tab10" if n <= 10 else "tab20")
-    return [cmap(i % cmap.N) for i in range(n)]
+    """One RGB colour per marker, the same in every figure: tab10's for the first 10, then
+    colours picked one by one as far (CIELAB distance) from every one before as a grid of hues,
+    lightnesses and saturations allows. Any two of 40 differ by a CIELAB distance > 24 (tab20's
+    closest pair: 17, its light and dark shades side by side)."""
+    return [tuple(c) for c in _palette(max(int(n), 0)).tolist()]
+
+
+@functools.lru_cache(maxsize=8)
+def _palette(n: int) -> np.ndarray:
+    base = np.array([plt.get_cmap("tab10")(i)[:3] for i in range(10)])
+    if n <= 10:
+        return base[:n]
+    grid = np.array([colorsys.hls_to_rgb(h / 36, light, sat) for h in range(36)
+                     for light in (0.3, 0.42, 0.55, 0.68) for sat in (0.55, 0.95)])
+    lab = cielab(grid)
+    far = np.min(np.linalg.norm(lab[:, None] - cielab(base)[None], axis=2), axis=1)
+    chosen = list(base)
+    while len(chosen) < n:
+        i = int(np.argmax(far))
+        chosen.append(grid[i])
+        far = np.minimum(far, np.linalg.norm(lab - lab[i], axis=1))
+    return np.array(chosen)
+
+
+def cielab(rgb) -> np.ndarray:
+    """sRGB (..., 3) in [0, 1] -> CIELAB (D65), where distances follow perceived differences."""
+    rgb = np.asarray(rgb, dtype=float)
+    lin = np.where(rgb <= 0.04045, rgb / 12.92, ((rgb + 0.055) / 1.055) ** 2.4)
+    M = np.array([[0.4124, 0.3576, 0.1805], [0.2126, 0.7152, 0.0722], [0.0193, 0.1192, 0.9505]])
+    xyz = lin @ M.T / np.array([0.95047, 1.0, 1.08883])
+    f = np.where(xyz > 0.008856, np.cbrt(xyz), 7.787 * xyz + 16 / 116)
+    return np.stack([116 * f[..., 1] - 16, 500 * (f[..., 0] - f[..., 1]),
+                     200 * (f[..., 1] - f[..., 2])], axis=-1)
 
 
 def save(fig, path) -> Path:

@@ -49,7 +49,8 @@ def safe_stem(name: str) -> str:
 
 
 def check_values(model: Model) -> None:
-    """Every numeric value that reaches generated code must be finite (ModelError otherwise)."""
+    """Every numeric value that reaches generated code must be finite, and every direction and
+    axis a unit vector (ModelError otherwise): the last guard behind the parser's checks."""
     where = [(f"segments[{i}].length", s.length.value) for i, s in enumerate(model.segments)]
     where += [(f"segments[{i}].direction", v) for i, s in enumerate(model.segments) for v in s.direction]
     where += [(f"segments[{i}].joint.axis", v) for i, s in enumerate(model.segments) for v in (s.joint.axis or ())]
@@ -57,6 +58,11 @@ def check_values(model: Model) -> None:
     for key, value in where:
         if not math.isfinite(float(value)):
             raise ModelError(f"must be a finite number (got {value!r})", file=model.source, key=key)
+    units = [(f"segments[{i}].direction", s.direction) for i, s in enumerate(model.segments)]
+    units += [(f"segments[{i}].joint.axis", s.joint.axis) for i, s in enumerate(model.segments) if s.joint.axis]
+    for key, vec in units:  # the parser normalises them; 1e308 components would overflow to 0
+        if not abs(math.hypot(*vec) - 1.0) < 1e-6:
+            raise ModelError(f"must be a unit vector (got {list(vec)})", file=model.source, key=key)
 
 
 def make_plan(model: Model) -> Plan:

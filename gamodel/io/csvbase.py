@@ -66,23 +66,28 @@ def _rows(path: str, reader, width: int):
     return rows, lines
 
 
+MAX_INDEX = 1_000_000  # frames (2.3 h at 120 Hz) or detections: arrays are sized by the largest
+
+
 def _ints(t: _Table, column: str) -> np.ndarray:
-    """Column as int64 (R,); each value must be an integer >= 0."""
+    """Column as int64 (R,); each value must be an integer in 0..MAX_INDEX (a frame of 1e12
+    is a corrupt row, and would size the tracker's per-frame arrays at terabytes)."""
     col = t.columns[column]
     try:
         arr = np.fromiter(map(int, col), np.int64, len(col))
-        bad = np.flatnonzero(arr < 0)
+        bad = np.flatnonzero((arr < 0) | (arr > MAX_INDEX))
     except (ValueError, OverflowError):
         bad = [next(i for i, c in enumerate(col) if not _is_int(c))]
     if len(bad):
         i = int(bad[0])
-        raise InputError(f"must be an integer >= 0 (got {col[i]!r})", **t.where(i, column))
+        upto = f" and <= {MAX_INDEX}" if col[i].strip().isdigit() else ""  # too large, not malformed
+        raise InputError(f"must be an integer >= 0{upto} (got {col[i][:40]!r})", **t.where(i, column))
     return arr
 
 
 def _is_int(text: str) -> bool:
     try:
-        return 0 <= int(text) < 2**62
+        return 0 <= int(text) <= MAX_INDEX
     except (ValueError, OverflowError):
         return False
 

@@ -125,7 +125,7 @@ GEN_AGGREGATE = ("set", "method", "takes", "crashed", "fully tracked", "RMSE mm"
 GEN_DRAW = ("take", "method", "heading deg", "path", "cameras", "up", "noise px", "scale min",
             "scale max", "RMSE mm", "oracle RMSE mm", "ratio", "coverage", "oracle coverage",
             "assoc %", "sustained", "lost", "bad frames", "silent", "frames/s", "error")
-GEN_REAL = ("take", "model", "method", "heading deg", "cameras", "RMSE mm", "p95 mm",
+GEN_REAL = ("take", "model", "window", "method", "heading deg", "cameras", "RMSE mm", "p95 mm",
             "oracle RMSE mm", "ratio", "coverage", "oracle coverage", "assoc %", "sustained",
             "lost", "bad frames", "silent", "frames/s", "error")
 

@@ -27,6 +27,7 @@ from __future__ import annotations
 import os
 import sys
 import time
+from dataclasses import replace
 
 import numpy as np
 
@@ -35,7 +36,19 @@ from gamodel.bench.realdata_metrics import swaps
 
 MOTIONS = ("walking", "tap_dance", "golf")
 DRAWS, QUICK_DRAWS = 30, 2
-DURATION, QUICK_DURATION = 6.0, 2.0  # seconds of each simulated take at 60 frames/s
+DURATION, QUICK_DURATION = 3.0, 2.0  # seconds of each simulated take at 60 frames/s
+# The real takes' recording frames (first, stop): a part of each generalisation_real window that
+# holds its hardest motion, at most REAL_FRAMES long, so the whole suite runs in well under an
+# hour on two cores (a take the tracker loses costs ~20x one it keeps: re-initialisations);
+# recordings not named use their window's first REAL_FRAMES; --quick: the first QUICK_REAL_FRAMES.
+REAL_FRAMES, QUICK_REAL_FRAMES = 480, 120
+QUICK_RIGS = ("ring3", "qualisys4")
+REAL_WINDOWS = {
+    "hdm05_walk": (3420, 3900),   # the turn in the upright walk
+    "cmu_karate": (1040, 1520),   # stepping into the first two kicks (~1120, ~1360)
+    "hdm05_arms": (4320, 4800),   # the steps (the legs' only motion), arms moving beside them
+    "tennis_serve": (100, 580),   # the first three serves (~150, 350, 550) at 50 Hz
+}
 METHODS = (("full", "full"), ("NN", "nn"))  # table name, gamodel track --association
 RANDOM = dict(subject="random", heading="random", rig="random", up="random", detector="random")
 
@@ -141,11 +154,19 @@ def real_task(name: str, rig: str, quick: bool) -> list:
     from gamodel.bench import generalisation_real as real
     from gamodel.runtime import loader
     rec = next(r for r in real.recordings() if r.name == name)
-    take = real.render_take(rec, real.load(rec), rig, quick)
+    take = real.render_take(replace(rec, frames=real_window(rec, quick)), real.load(rec), rig)
+    a, b = take.draw["frames"]
     base = {"kind": "real", "set": take.name, "take": f"{take.name} {take.rig}", "rig": take.rig,
-            "model": take.model, "heading deg": take.draw.get("heading_deg"),
+            "model": take.model, "window": f"{a}-{b}", "heading deg": take.draw.get("heading_deg"),
             "cameras": len(take.case.cams)}
     return take_rows(loader.load(take.model), take.model, take.case, base)
+
+
+def real_window(rec, quick: bool) -> tuple:
+    """(first, stop) recording frames of a recording's real takes (REAL_WINDOWS)."""
+    a, b = REAL_WINDOWS.get(rec.name, rec.frames)
+    n = QUICK_REAL_FRAMES if quick else REAL_FRAMES
+    return a, min(b, a + n, rec.frames[1])
 
 
 def tasks(quick: bool) -> list:
@@ -155,7 +176,8 @@ def tasks(quick: bool) -> list:
     n = QUICK_DRAWS if quick else DRAWS
     out = [(draw_task, (m, i, quick)) for m in MOTIONS for i in range(n)]
     if (real.SHARED / "mocap").is_dir():
-        out += [(real_task, (r.name, rig, quick)) for r in real.recordings() for rig in real.RIGS]
+        rigs = QUICK_RIGS if quick else real.RIGS
+        out += [(real_task, (r.name, rig, quick)) for r in real.recordings() for rig in rigs]
     return out
 
 

@@ -61,20 +61,23 @@ TRIALS = (
           # tracked markers 1-3 cm from 37 untracked ones: a displacement state lets a marker
           # slide onto a neighbour (docs/realdata.md), so this marker set tracks rigid
           soft_tissue=0.0),
-    Trial("cmu_karate", "mocap/CMU_135_02_karate.c3d", "hdm05_lower", (1000, 1800), (2440, 3280),
-          both_sides(LEG_CAPSULES, ARM_CAPSULES),
-          notes="CMU 135_02 karate, 120 Hz: three kicks (right ~1120 and ~1360, left ~1720, toes "
-                "up to 8 m/s) with punches; subject fitted on the later stepping and kicks "
-                "(frames 2440-3280)", same_step=15),
     Trial("tennis_serve", "mocap/ktk_tennis_serve.c3d", "plugin_gait_lower", (500, 1092),
           (0, 450), both_sides(PIG_LEG_CAPSULES, ARM_CAPSULES),
           notes="kineticstoolkit tennis serve, 50 Hz, Plug-in Gait: the last three serves (~550, "
                 "700, 900); subject fitted on the first two (frames 0-450)", same_step=8),
 )
 
-# Not in the default table: 26 markers in tight 4-marker clusters make the association slow
-# and fragile; run with main(extra=True) or python -m gamodel.bench.realdata --extra.
+# Not in the default table (run with main(extra=True) or python -m gamodel.bench.realdata --extra)
 EXTRA_TRIALS = (
+    # karate: one non-quick run takes far longer than the ~3 minutes a default trial is held to
+    # (still running after 8 CPU minutes where hdm05_walk took 3.7 on the same machine); and
+    # hdm05_lower's walking joint limits bound the subject fit on the kicks (docs/realdata.md)
+    Trial("cmu_karate", "mocap/CMU_135_02_karate.c3d", "hdm05_lower", (1000, 1800), (2440, 3280),
+          both_sides(LEG_CAPSULES, ARM_CAPSULES),
+          notes="CMU 135_02 karate, 120 Hz: three kicks (right ~1120 and ~1360, left ~1720, toes "
+                "up to 8 m/s) with punches; subject fitted on the later stepping and kicks "
+                "(frames 2440-3280)", same_step=15),
+    # 26 markers in tight 4-marker clusters make the association slow and fragile
     Trial("c3dorg_walk", "mocap/c3dorg_Sample01_Eb015pi_walk.c3d", "cluster_lower", (0, 450),
           (), "RTH1-RTH4:0.06,RSK1-RSK4:0.05,LTH1-LTH4:0.06,LSK1-LSK4:0.05",
           notes="c3d.org Sample01: 4-marker clusters per segment, 50 Hz; two-fold",

@@ -68,7 +68,8 @@ def test_a_subject_calibration_is_a_job_the_trials_need(folder):
     text = (HEAD + '[participant.P1.fit]\nc3d = "static.trc"\nmax-frames = 20\n'
             + trial("a", participant='"P1"') + trial("b"))
     fit, a, b = S.load(write(folder, text), folder / "out")
-    assert (fit.name, fit.command, a.needs, b.needs) == ("subjects/P1", "fit-model", (fit.name,), ())
+    assert (fit.name, fit.command) == ("subjects/P1", "fit-model")
+    assert (a.needs, b.needs) == ((fit.name,), ())
     assert dict(zip(a.argv[::2], a.argv[1::2]))["--model"] == str(fit.out)
     assert "--max-frames" in fit.argv and fit.out.name == "P1.yaml"
 
@@ -109,7 +110,8 @@ RENDER = '[[trial]]\nname = "r"\n[trial.render]\nmarkers = "two_legs"\n'
     (HEAD + trial(name="subjects"), "batch.toml:6: trial[0].name: 'subjects' is the folder"),
     ('[defaults]\nfps = 60\n' + trial(), "batch.toml:4: trial[0]: the following arguments are "
                                          "required: --model"),
-    (HEAD + '[[glob]]\ndetections = "none/*.csv"\n', "batch.toml:5: glob[0].detections: matches no"),
+    (HEAD + '[[glob]]\ndetections = "none/*.csv"\n',
+     "batch.toml:5: glob[0].detections: matches no"),
     (HEAD + '[[glob]]\ndetections = "s1/*/*/detections.csv"\nname = "{who}"\n',
      "batch.toml:6: glob[0].name: may name {folder}, {parent} and {stem} only"),
     (HEAD + '[[trials]]\nname = "a"\n', "batch.toml: spec.trials: is not a table of a batch spec"),

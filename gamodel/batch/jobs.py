@@ -91,7 +91,10 @@ def tokens(action, value, base: Path) -> list[str]:
     model = action.dest in ("model", "markers") and str(value).endswith(MODEL_SUFFIXES)
     if action.type is Path or model:
         value = str((base / str(value)).resolve())
-    return [flag, str(value)] if flag else [str(value)]
+    if not flag:
+        return [str(value)]
+    # --shift=-1,0,0: a value that starts with '-' would read as a flag of its own
+    return [f"{flag}={value}"] if str(value).startswith("-") else [flag, str(value)]
 
 
 def model_file(model: str) -> Path | None:

@@ -170,7 +170,8 @@ def track_job(spec: Spec, at: Place, table: dict, defaults: dict, levels: dict, 
     level, its own options; its model the fitted subject's when the participant has one, its
     detections and calibration the rendering's when it has a ``render`` table."""
     name, person = _trial_name(at, table), _trial_person(at, table, levels)
-    merged = {**(levels[person] if person else defaults), **level(spec, table, at, OWN_KEYS, ("render",))}
+    own = level(spec, table, at, OWN_KEYS, ("render",))
+    merged = {**(levels[person] if person else defaults), **own}
     fit, render = fits.get(person), render_job(spec, at, name, table)
     pending = ("model",) * bool(fit) + ("calib", "detections") * bool(render)
     if fit is not None:  # the participant's fitted subject replaces the model

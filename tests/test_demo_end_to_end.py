@@ -15,7 +15,8 @@ PROMISED = {"calib.toml", "detections.csv", "truth.csv", "truth_state.csv", "tru
             "report.json",
             "metrics.json", "report.html", "figures"}
 FIGURES = {"stick_figure.png", "markers_xyz.png", "error.png", "coverage.png",
-           "detection_probability.png", "camera_cam_1.png", "camera_cam_2.png", "camera_cam_3.png"}
+           "detection_probability.png", "camera_cam_1.png", "camera_cam_2.png", "camera_cam_3.png",
+           "health.png"}
 
 
 @pytest.fixture(scope="module")

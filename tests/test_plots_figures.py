@@ -190,8 +190,8 @@ def test_plot_command(run_dirs, tmp_path, capsys):
     names = sorted(p.name for p in out.iterdir())
     assert names == sorted(["stick_figure.png", "markers_xyz.png", "coverage.png", "error.png",
                             "detection_probability.png", "camera_cam_1.png", "camera_cam_2.png",
-                            "camera_cam_3.png", "report.html"])
-    assert (out / "report.html").read_text().count("data:image/png;base64,") == 8
+                            "camera_cam_3.png", "health.png", "report.html"])
+    assert (out / "report.html").read_text().count("data:image/png;base64,") == 9
     assert main(["plot", str(run), "--out", str(out), "--quiet"]) == 2  # exists, no --overwrite
     assert main(["plot", str(run), "--out", str(tmp_path / "f2"), "--frame", "9999"]) == 2
     assert "--frame" in capsys.readouterr().err

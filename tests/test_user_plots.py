@@ -53,3 +53,23 @@ def test_error_bands_are_ordered():
     b = series.error_bands(err)
     assert (b["q05"] <= b["q25"]).all() and (b["q25"] <= b["median"]).all()
     assert (b["median"] <= b["q75"]).all() and (b["q75"] <= b["q95"]).all()
+
+
+def test_health_timeline_counts_markers_with_a_detection(monkeypatch, tmp_path):
+    module = load("two_legs")
+    T, M, N = 40, 3, module.N_MARKER
+    assign = np.full((T, M, N), -1)
+    assign[:, 0, :5] = 0  # five markers seen by camera 0 in every frame
+    est = np.zeros((T, N, 3))
+    est[30:] = np.nan  # lost at the end
+    data = RunData(module, 20.0, np.arange(T), est=est, assign=assign)
+    figs = []
+    monkeypatch.setattr(series, "save", lambda fig, path: figs.append(fig) or path)
+    series.health_timeline(data, tmp_path / "h.png")
+    seen = figs[0].axes[0].lines[0].get_ydata()
+    assert len(figs[0].axes) == 1 and (seen[:30] == 5).all() and np.isnan(seen[30:]).all()
+    data.nis = np.linspace(1.0, 9.0, T)
+    series.health_timeline(data, tmp_path / "h.png")
+    assert len(figs[1].axes) == 2 and figs[1].axes[1].get_yscale() == "log"
+    for fig in figs:
+        plt.close(fig)

@@ -12,12 +12,14 @@ from pathlib import Path
 from gamodel.errors import InputError
 from gamodel.evaluation.plots.data import RunData, from_memory, load_run
 from gamodel.evaluation.plots.samples import pf_histograms
-from gamodel.evaluation.plots.series import coverage_timeline, error_over_time, marker_trajectories
+from gamodel.evaluation.plots.series import (coverage_timeline, error_over_time, health_timeline,
+                                             marker_trajectories)
 from gamodel.evaluation.plots.stick import model_figure, stick_figure
 from gamodel.evaluation.plots.views import camera_frame, detection_probability_figure
 
 __all__ = ["RunData", "load_run", "from_memory", "plot_run", "stick_figure", "model_figure",
-           "marker_trajectories", "error_over_time", "coverage_timeline", "camera_frame",
+           "marker_trajectories", "error_over_time", "coverage_timeline", "health_timeline",
+           "camera_frame",
            "detection_probability_figure", "pf_histograms", "FIGURES"]
 
 # file name -> (title used by the HTML report, what the figure needs)
@@ -26,6 +28,7 @@ FIGURES = {
     "markers_xyz.png": "Marker positions over time, tracked vs truth",
     "error.png": "Tracking error over time",
     "coverage.png": "Coverage per marker and cameras used",
+    "health.png": "Per-frame health: markers with a detection, normalised innovation",
     "detection_probability.png": "Predicted probability of detection (the paper's Fig. 2)",
     "pf_samples.png": "Particle-filter samples of one limb (the paper's Fig. 5b)",
 }
@@ -37,6 +40,8 @@ def _figure_jobs(data: RunData, camera, frame, limb, window=None):
             ("coverage.png", lambda p: coverage_timeline(data, p))]
     if data.truth is not None:
         jobs.append(("error.png", lambda p: error_over_time(data, p)))
+    if data.assign is not None:
+        jobs.append(("health.png", lambda p: health_timeline(data, p)))
     if data.cams is not None and data.q is not None:
         jobs.append(("detection_probability.png",
                      lambda p: detection_probability_figure(data, p, camera, frame)))

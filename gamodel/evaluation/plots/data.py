@@ -31,7 +31,8 @@ class RunData:
     (Q,) marker index per detection (-1 false alarm) or None; cams: list of Camera or None;
     detections: gamodel.io.Detections or None; samples: list over frames of (X (P, n_x),
     weights (P,)) particle-filter samples or None; report / metrics: dicts (may be empty);
-    notes: warnings for the user (e.g. a --model other than the run's).
+    notes: warnings for the user (e.g. a --model other than the run's); nis (T,) the per-frame
+    normalised innovation of a run in memory, or None.
     """
 
     module: object
@@ -55,6 +56,7 @@ class RunData:
     report: dict = field(default_factory=dict)
     metrics: dict = field(default_factory=dict)
     notes: list = field(default_factory=list)
+    nis: np.ndarray | None = None
 
     @property
     def T(self) -> int:
@@ -293,6 +295,7 @@ def from_memory(module, fps: float, result=None, case=None, metrics=None, report
         data.reinit = [int(f) for f in result.reinit_frames]
         data.assign = np.asarray(result.assign)
         data.samples = result.samples
+        data.nis = np.asarray(result.nis, dtype=float)
         cov = getattr(result, "covariances", None)
         if cov is not None:
             data.q_pred, data.P_pred = cov["x_pred"][:, :nq], cov["P_pred"][:, :nq, :nq]

@@ -141,3 +141,33 @@ def coverage_timeline(data, path):
         ax.set_title(ax.get_title() + "; red dashed = (re-)initialised")
     fig.tight_layout()
     return save(fig, path)
+
+
+def health_timeline(data, path):
+    """Per frame: the markers with a detection assigned in some camera (of all the model's)
+    and, for a run in memory, the normalised innovation against the poor-fit threshold
+    (gamodel.track.post.health); lost frames shaded, re-initialisations marked."""
+    from gamodel.track.post.health import MAX_NIS
+    need(data.assign, "the associations", "associations.csv and detections.csv")
+    t, lost = data.times, ~np.isfinite(data.est).all(axis=2).any(axis=1)
+    seen = (np.asarray(data.assign) >= 0).any(axis=1).sum(axis=1).astype(float)
+    seen[lost] = np.nan
+    rows = 2 if data.nis is not None else 1
+    fig, axes = plt.subplots(rows, 1, figsize=(11, 2.4 * rows + 0.6), sharex=True, squeeze=False)
+    ax = axes[0, 0]
+    ax.plot(t, seen, color="#3182bd", lw=1.2, label="markers with a detection")
+    ax.set_ylim(0, data.module.N_MARKER + 0.5)
+    ax.set_ylabel(f"markers (of {data.module.N_MARKER})")
+    if data.nis is not None:
+        axes[1, 0].plot(t, data.nis, color="k", lw=0.9, label="normalised innovation")
+        axes[1, 0].axhline(MAX_NIS, color="#e6550d", ls=":", label="poor fit above (median)")
+        axes[1, 0].set_yscale("log")
+        axes[1, 0].set_ylabel("NIS per detection")
+    for a in axes[:, 0]:
+        _gaps(a, data, t, lost, a is ax)
+        reinit_lines(a, data, a is ax)
+        a.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), frameon=False)
+    axes[-1, 0].set_xlabel("time (s)")
+    fig.suptitle("per-frame health: does the model explain the detections?")
+    fig.tight_layout()
+    return save(fig, path)

@@ -31,6 +31,7 @@ def _cases(d):
                   "gamodel.runtime.loader.load"),
         "plot": (["plot", str(d / "est"), "--out", bad], "gamodel.evaluation.plots.load_run"),
         "demo": (["demo", "--out", bad], "gamodel.data.sim.detections.simulate_case"),
+        "simulate": (["simulate", "walking", "--out", bad], "gamodel.commands.simulate.case_from_args"),
         "render": (["render", str(d / "take.c3d"), "--markers", "two_legs", "--ring", "3",
                     "--out", bad], "gamodel.data.render.load_recording"),
         "fit-model": (["fit-model", "--model", "two_legs", "--c3d", str(d / "take.c3d"),
@@ -40,7 +41,8 @@ def _cases(d):
     }
 
 
-@pytest.mark.parametrize("command", ["track", "plot", "demo", "render", "fit-model", "evaluate"])
+@pytest.mark.parametrize("command", ["track", "plot", "demo", "simulate", "render", "fit-model",
+                                     "evaluate"])
 def test_unwritable_output_fails_before_any_work(inputs, command, monkeypatch, capsys):
     argv, work = _cases(inputs)[command]
     monkeypatch.setattr(work, _boom)
@@ -49,7 +51,7 @@ def test_unwritable_output_fails_before_any_work(inputs, command, monkeypatch, c
     assert len(err.splitlines()) == 1 and "blocker" in err and "cannot write" in err, err
 
 
-@pytest.mark.parametrize("command", ["track", "demo", "render", "plot"])
+@pytest.mark.parametrize("command", ["track", "demo", "simulate", "render", "plot"])
 def test_existing_output_folder_fails_before_any_work(inputs, command, monkeypatch, capsys):
     argv, work = _cases(inputs)[command]
     full = inputs / "full"

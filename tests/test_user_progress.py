@@ -54,6 +54,12 @@ def test_no_bars_without_a_terminal(take, tmp_path, capsys, monkeypatch):
     assert "frame/s]" not in capsys.readouterr().err
 
 
+def test_simulate_shows_its_time(tmp_path, capsys, monkeypatch):
+    monkeypatch.setenv("GAMODEL_PROGRESS", "1")
+    assert main(["simulate", "walking", "--duration", "0.5", "--out", str(tmp_path / "t")]) == 0
+    assert "elapsed" in _bars(capsys.readouterr().err)["simulating walking"]
+
+
 def test_demo_shows_each_step(tmp_path, capsys, monkeypatch):
     monkeypatch.setenv("GAMODEL_PROGRESS", "1")
     assert main(["demo", "--duration", "1", "--out", str(tmp_path / "demo")]) == 0

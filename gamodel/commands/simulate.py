@@ -172,8 +172,12 @@ def _write_truth_states(path, case) -> None:
 
 def run(args) -> int:
     """Simulate, write the run folder, print a one-line summary with the timing to stderr."""
+    from gamodel import io
+    from gamodel.io import progress
+    io.check_output_dir(args.out, args.overwrite)  # before the simulation
     start = time.perf_counter()
-    case = case_from_args(args)
+    with progress.step(f"simulating {args.motion}"):
+        case = case_from_args(args)
     sim_seconds = time.perf_counter() - start
     write_case(case, args.out, args.overwrite, args, sim_seconds)
     if not args.quiet:

@@ -140,6 +140,21 @@ def test_a_user_model_cannot_be_written_into_the_package(tmp_path, capsys):
     one_line(code, err, "--out must not be a folder of the gamodel package")
 
 
+def test_out_a_symlink_with_overwrite_is_replaced_cleanly(tmp_path, capsys):
+    """The link is replaced by the new run folder; the folder it pointed to is left alone, and no
+    hidden temporary stays behind (rmtree used to refuse the symlink after the swap)."""
+    real = tmp_path / "real"
+    real.mkdir()
+    (real / "old.txt").write_text("old")
+    (tmp_path / "link").symlink_to(real)
+    code, err, _ = run(capsys, "simulate", "walking", "--duration", "0.2", "--cameras", "2",
+                       "--out", tmp_path / "link", "--overwrite")
+    assert code == 0, err
+    assert not (tmp_path / "link").is_symlink() and (tmp_path / "link" / "detections.csv").is_file()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link", "real"]
+    assert [p.name for p in real.iterdir()] == ["old.txt"]
+
+
 def test_the_packaged_models_still_regenerate_in_place(capsys):
     code, _, out = run(capsys, "generate", "leg", "two_legs", "--check")
     assert code == 0 and "up to date" in out

@@ -91,7 +91,7 @@ def _install(tmp: Path, target: Path, overwrite: bool) -> None:
     if not overwrite:
         raise InputError(f"output folder {target} exists; use --overwrite")
     if _exchange(tmp, target):
-        shutil.rmtree(tmp)  # tmp now holds the old run
+        _remove(tmp)  # tmp now holds the old run (or the old symlink: its target is left alone)
         return
     old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old-{os.getpid()}-", dir=target.parent))
     os.replace(target, old / "run")
@@ -102,6 +102,14 @@ def _install(tmp: Path, target: Path, overwrite: bool) -> None:
         raise
     finally:
         shutil.rmtree(old, ignore_errors=True)
+
+
+def _remove(path: Path) -> None:
+    """Remove a folder, or a symlink without following it (rmtree refuses symlinks)."""
+    if path.is_symlink():
+        path.unlink()
+    else:
+        shutil.rmtree(path)
 
 
 def _pid_alive(pid: int) -> bool:

@@ -112,10 +112,9 @@ def _header(data: bytes, end: str, processor: int) -> dict:
 
 
 def _float(raw: bytes, end: str, processor: int) -> float:
-    """A float32; DEC (processor 2) stores it with the halves swapped and the exponent off by 2."""
-    if processor == 2:
-        raw = raw[2:4] + raw[0:2]
-        return struct.unpack(">f", raw[::-1] if end == "<" else raw)[0] / 4.0 if any(raw) else 0.0
+    """A float32; DEC (processor 2) stores it with the halves swapped and the exponent 2 higher."""
+    if processor == 2:  # DEC is little-endian with the 16-bit halves swapped (sign in byte 1)
+        return struct.unpack("<f", raw[2:4] + raw[0:2])[0] / 4.0
     return struct.unpack(end + "f", raw)[0]
 
 
@@ -143,14 +142,14 @@ def _record(sec: Section, data: bytes, pos: int, n_chars: int, gid: int):
     if offset and (offset < 2 or at + offset > len(data)):
         raise _Bad(at, f"next-record offset {offset} leaves the parameter section")
     limit = at + offset if offset else len(data)
-    body = at + 2
     if gid < 0:
-        body = _description(data, body, limit)
-        if -gid in sec.groups and sec.groups[-gid] != name:
-            raise _Bad(pos, f"group id {-gid} is used by two groups ({sec.groups[-gid]}, {name})")
+        _description(data, at + 2, limit)
+        known = sec.groups.get(-gid)
+        if (known is not None and known != name) or (known is None and name in sec.groups.values()):
+            raise _Bad(pos, f"group id {-gid} or name {name} is used by two groups")
         sec.groups[-gid] = name
     else:
-        body = _parameter(sec, data, body, limit, (gid, name))
+        _parameter(sec, data, at + 2, limit, (gid, name))
     return at + offset if offset else None
 
 

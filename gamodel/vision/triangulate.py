@@ -23,7 +23,8 @@ from gamodel.vision.projection import project, split, undistort
 __all__ = ["camera_centres", "normalised_projections", "triangulate_normalised", "triangulate_lsq",
            "TupleScorer",
            "triangulate", "triangulate_batch", "reprojection_residuals",
-           "essential_matrix", "fundamental_matrix", "epipolar_distance"]
+           "essential_matrix", "fundamental_matrix", "epipolar_distance",
+           "epipolar_distance_ideal", "ideal_pixels"]
 
 
 def camera_centres(cams: np.ndarray) -> np.ndarray:
@@ -244,9 +245,18 @@ def epipolar_distance(uv1: np.ndarray, uv2: np.ndarray, cam1: np.ndarray, cam2: 
     measured on undistorted pixels (ideal pinhole with the same fx, fy, cx, cy). 0 for a true
     correspondence without noise.
     """
-    K1, K2 = _intrinsics(cam1), _intrinsics(cam2)
-    h1 = _homog(undistort(np.atleast_2d(uv1), cam1)) @ K1.T  # ideal pixels (N1, 3)
-    h2 = _homog(undistort(np.atleast_2d(uv2), cam2)) @ K2.T
+    return epipolar_distance_ideal(ideal_pixels(uv1, cam1), ideal_pixels(uv2, cam2), cam1, cam2)
+
+
+def ideal_pixels(uv: np.ndarray, cam: np.ndarray) -> np.ndarray:
+    """Homogeneous ideal (undistorted pinhole) pixels (N, 3) of detections uv (N, 2) in ``cam``."""
+    return _homog(undistort(np.atleast_2d(uv), cam)) @ _intrinsics(cam).T
+
+
+def epipolar_distance_ideal(h1: np.ndarray, h2: np.ndarray, cam1: np.ndarray,
+                            cam2: np.ndarray) -> np.ndarray:
+    """:func:`epipolar_distance` from :func:`ideal_pixels` h1 (N1, 3), h2 (N2, 3): a caller
+    pairing every camera with every other undistorts each camera's detections once."""
     F = fundamental_matrix(cam1, cam2)
     l2 = h1 @ F.T                                  # lines in image 2 (N1, 3)
     l1 = h2 @ F                                    # lines in image 1 (N2, 3)

@@ -40,7 +40,7 @@ from gamodel.vision.projection import depth, project
 from gamodel.track.startup import labelling
 from gamodel.track.startup.config import InitSettings
 from gamodel.track.startup.window import associate, inlier_rms, start_frame, window_fit
-from gamodel.vision.triangulate import epipolar_distance, triangulate_batch
+from gamodel.vision.triangulate import epipolar_distance_ideal, ideal_pixels, triangulate_batch
 
 
 class InitFailed(RuntimeError):
@@ -70,10 +70,12 @@ class InitResult:
 def _pair_rows(cams, dets, epi_px) -> np.ndarray:
     """Detection index rows (R, M) (-1 = view unused) of every epipolar-consistent camera pair."""
     M, rows = len(cams), []
+    ideal = [ideal_pixels(d, c) if len(d) else None for d, c in zip(dets, cams)]
     for a in range(M):
         for b in range(a + 1, M):
             if len(dets[a]) and len(dets[b]):
-                ia, ib = np.nonzero(epipolar_distance(dets[a], dets[b], cams[a], cams[b]) < epi_px)
+                d = epipolar_distance_ideal(ideal[a], ideal[b], cams[a], cams[b])
+                ia, ib = np.nonzero(d < epi_px)
                 r = np.full((len(ia), M), -1)
                 r[:, a], r[:, b] = ia, ib
                 rows.append(r)

@@ -65,7 +65,8 @@ def undistort(uv: np.ndarray, cam: np.ndarray, iterations: int = 20) -> np.ndarr
     """Pixels (N, 2) -> ideal normalised image coordinates (N, 2) (x = X_c/Z_c, y = Y_c/Z_c).
 
     Newton iterations on the distortion map (more accurate than OpenCV's fixed-point scheme for
-    strong distortion); exact for zero distortion.
+    strong distortion), up to ``iterations``, until no coordinate moves by more than 1e-15;
+    exact for zero distortion.
     """
     (fx, fy, cx, cy), dist, _, _ = split(cam)
     uv = np.asarray(uv, dtype=float)
@@ -75,7 +76,10 @@ def undistort(uv: np.ndarray, cam: np.ndarray, iterations: int = 20) -> np.ndarr
         return xy
     unit = _unit_camera(dist)
     for _ in range(iterations):
-        xy = xy - _newton_step(xy, target, unit)
+        step = _newton_step(xy, target, unit)
+        xy = xy - step
+        if not np.any(np.abs(step) > 1e-15):  # converged (quadratically): more steps move nothing
+            break
     return xy
 
 

@@ -19,15 +19,17 @@ BROWSERS = ("chromium-headless-shell", "chromium", "chromium-browser", "google-c
 
 @pytest.fixture(scope="module")
 def page(tmp_path_factory):
-    """report.html of a tracked 1 s take, with the 3D view and no figures."""
+    """report.html of a tracked 1 s take: the 3D view, the figures, every setting."""
     take = simulate_walk(tmp_path_factory, "1")
     run = gamodel.track(take / "detections.csv", take / "calib.toml", fps=60, refit_span=0,
                         init_state=take / "truth_state.csv")
     t = run.take
     data = plots.from_memory(t.module, t.fps, t.result, None, None, t.report, t.tracker.pm)
-    data.cams = t.cams
+    data.cams, data.detections = t.cams, t.det
+    figs = [(p, plots.figure_title(p.name)) for p in plots.plot_run(data, take.parent)]
     path = take.parent / "report.html"
-    report.write_report(path, "view", {}, {}, view=viewer.report_view(data))
+    report.write_report(path, "view", t.report["settings"], {"rmse_mm": 1.0}, figs,
+                        headline=report.headline({"rmse_mm": 1.0}), view=viewer.report_view(data))
     return path
 
 
@@ -49,6 +51,16 @@ def test_the_script_runs_in_a_browser(page):
                          text=True, timeout=120).stdout
     assert re.search(r'<span id="v3d-time">frame 0, 0\.00 s</span>', dom), dom[-2000:]
     assert 'max="59"' in dom  # the slider spans the 60 frames
+
+
+def test_no_horizontal_scroll_at_1400_px(page, tmp_path):
+    probe = tmp_path / "probe.html"  # the page, plus a line that writes its scroll width
+    probe.write_text(page.read_text().replace("</body>", "<script>document.body.dataset.sw = "
+                                              "document.documentElement.scrollWidth;</script></body>"))
+    dom = subprocess.run(_browser() + ["--window-size=1400,900", "--dump-dom", probe.as_uri()],
+                         capture_output=True, text=True, timeout=120).stdout
+    width = int(re.search(r'data-sw="(\d+)"', dom).group(1))
+    assert width <= 1400, width
 
 
 def test_a_screenshot_shows_the_markers_in_colour(page, tmp_path):

@@ -98,3 +98,21 @@ def test_takes_run_on_a_local_cluster_come_back_in_the_jobs_order():
     jobs = [(sorted, ([3, 1, 2],)), (sorted, ([5, 4],)), (sorted, ([0],))]
     assert gen.run_tasks(jobs, 2, log=lambda _: None) == [1, 2, 3, 4, 5, 0]
     assert gen.run_tasks(jobs, 1, log=lambda _: None) == [1, 2, 3, 4, 5, 0]
+
+
+def test_a_kept_take_is_read_back_not_run_again(tmp_path, monkeypatch):
+    from gamodel.bench import generalisation_cache as cache
+    monkeypatch.setenv("GAMODEL_BENCH_CACHE", str(tmp_path / "store"))
+    calls = []
+
+    def take(x):
+        calls.append(x)
+        return [{"x": x, "_d": np.arange(3.0)}]
+    first = cache.cached(tmp_path, take, 7)
+    again = cache.cached(tmp_path, take, 7)
+    other = cache.cached(tmp_path, take, 8)
+    assert calls == [7, 8] and np.array_equal(again[0]["_d"], first[0]["_d"])
+    assert other[0]["x"] == 8
+    cache.cached(None, take, 7)  # no store: always the call
+    assert calls == [7, 8, 7]
+    assert len(cache.fingerprint()) == 16 and cache.folder().name == cache.fingerprint()

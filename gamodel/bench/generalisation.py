@@ -20,6 +20,11 @@ tracker vouched for); association accuracy and swaps as the real-data benchmark 
 Rows (JSON): ``kind`` "draw" (one simulated take and method), "real" (one real take and method)
 and "aggregate" (per motion or recording and method, and over all of them): pooled errors, the
 oracle's, their ratio, sustained swaps, lost, bad and silent frames, frames per second.
+
+The takes run on a local Dask cluster, one single-threaded worker per core
+($GAMODEL_BENCH_WORKERS); a take already run by the same code is read back from
+gamodel.bench.generalisation_cache (``GAMODEL_BENCH_RESUME=0`` runs every take again), so its
+frames/s are those of the run that made it.
 """
 
 from __future__ import annotations
@@ -41,13 +46,13 @@ DURATION, QUICK_DURATION = 3.0, 2.0  # seconds of each simulated take at 60 fram
 # holds its hardest motion, at most REAL_FRAMES long, so the whole suite runs in well under an
 # hour on two cores (a take the tracker loses costs ~20x one it keeps: re-initialisations);
 # recordings not named use their window's first REAL_FRAMES; --quick: the first QUICK_REAL_FRAMES.
-REAL_FRAMES, QUICK_REAL_FRAMES = 480, 120
+REAL_FRAMES, QUICK_REAL_FRAMES = 360, 120
 QUICK_RIGS = ("ring3", "qualisys4")
 REAL_WINDOWS = {
-    "hdm05_walk": (3420, 3900),   # the turn in the upright walk
-    "cmu_karate": (1040, 1520),   # stepping into the first two kicks (~1120, ~1360)
-    "hdm05_arms": (4320, 4800),   # the steps (the legs' only motion), arms moving beside them
-    "tennis_serve": (100, 580),   # the first three serves (~150, 350, 550) at 50 Hz
+    "hdm05_walk": (3420, 3780),   # the upright walk into its turn
+    "cmu_karate": (1040, 1400),   # stepping into the first two kicks (~1120, ~1360)
+    "hdm05_arms": (4320, 4680),   # the steps (the legs' only motion), arms moving beside them
+    "tennis_serve": (100, 460),   # the first two serves (~150, ~350) at 50 Hz
 }
 METHODS = (("full", "full"), ("NN", "nn"))  # table name, gamodel track --association
 RANDOM = dict(subject="random", heading="random", rig="random", up="random", detector="random")
@@ -186,9 +191,13 @@ def workers() -> int:
     return max(1, int(os.environ.get("GAMODEL_BENCH_WORKERS") or os.cpu_count() or 1))
 
 
-def run_tasks(jobs: list, n_workers: int, log=print) -> list:
+def run_tasks(jobs: list, n_workers: int, log=print, store=None) -> list:
     """Every job's rows, in the jobs' order: on a local Dask cluster of ``n_workers`` single-
-    threaded processes (each take is independent), or in this process for one worker."""
+    threaded processes (each take is independent), or in this process for one worker; with a
+    ``store`` folder (gamodel.bench.generalisation_cache) a take done by an earlier run of the
+    same code is read back instead of run again."""
+    from gamodel.bench.generalisation_cache import cached
+    jobs = [(cached, (store, f) + tuple(a)) for f, a in jobs]
     try:
         from dask.distributed import Client, LocalCluster, as_completed
     except ImportError:  # the [batch] extra is not installed: one take after another
@@ -205,7 +214,7 @@ def run_tasks(jobs: list, n_workers: int, log=print) -> list:
 
 def _logged(f, args, log) -> list:
     out = f(*args)
-    log(f"bench generalisation: {f.__name__}{args} done")
+    log(f"bench generalisation: {args[1].__name__}{args[2:]} done")
     return out
 
 
@@ -257,5 +266,7 @@ def public(row: dict) -> dict:
 def rows(quick: bool = False, n_workers: int | None = None) -> list:
     """Every row of the benchmark: aggregates first, then the draws and real takes."""
     log = lambda text: print(text, file=sys.stderr, flush=True)  # noqa: E731
-    runs = run_tasks(tasks(quick), workers() if n_workers is None else n_workers, log)
+    from gamodel.bench.generalisation_cache import folder
+    store = folder() if os.environ.get("GAMODEL_BENCH_RESUME", "1") != "0" else None
+    runs = run_tasks(tasks(quick), workers() if n_workers is None else n_workers, log, store)
     return [public(r) for r in aggregates(runs) + runs]

@@ -147,7 +147,8 @@ def _note_stem(files: dict) -> None:
     """Say so when a model's name could not be its file name (``__init__``, ``../x``, quotes)."""
     stems = sorted({Path(n).stem for n in files if re.fullmatch(r"model_[0-9a-f]{12}\.\w+", n)})
     for stem in stems:
-        print(f"note: the model's name is not a plain Python identifier, so its files are named {stem}.*")
+        print(f"note: the model's name is not a plain Python identifier (or is a dunder such as "
+              f"__init__), so its files are named {stem}.*")
 
 
 def _build(out: Path, files: dict) -> None:

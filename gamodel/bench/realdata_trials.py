@@ -61,17 +61,18 @@ TRIALS = (
           # tracked markers 1-3 cm from 37 untracked ones: a displacement state lets a marker
           # slide onto a neighbour (docs/realdata.md), so this marker set tracks rigid
           soft_tissue=0.0),
-    Trial("tennis_serve", "mocap/ktk_tennis_serve.c3d", "plugin_gait_lower", (500, 1092),
-          (0, 450), both_sides(PIG_LEG_CAPSULES, ARM_CAPSULES),
-          notes="kineticstoolkit tennis serve, 50 Hz, Plug-in Gait: the last three serves (~550, "
-                "700, 900); subject fitted on the first two (frames 0-450)", same_step=8),
 )
 
 # Not in the default table (run with main(extra=True) or python -m gamodel.bench.realdata --extra)
 EXTRA_TRIALS = (
-    # karate: one non-quick run takes far longer than the ~3 minutes a default trial is held to
-    # (still running after 8 CPU minutes where hdm05_walk took 3.7 on the same machine); and
-    # hdm05_lower's walking joint limits bound the subject fit on the kicks (docs/realdata.md)
+    # karate and tennis: one non-quick run takes far longer than the ~3 minutes a default trial
+    # is held to (karate stopped unfinished after 13 CPU minutes, tennis still running after 6,
+    # where hdm05_walk took 3.7 on the same loaded machine); and hdm05_lower's walking joint
+    # limits bound the karate subject fit on the kicks (docs/realdata.md)
+    Trial("tennis_serve", "mocap/ktk_tennis_serve.c3d", "plugin_gait_lower", (500, 1092),
+          (0, 450), both_sides(PIG_LEG_CAPSULES, ARM_CAPSULES),
+          notes="kineticstoolkit tennis serve, 50 Hz, Plug-in Gait: the last three serves (~550, "
+                "700, 900); subject fitted on the first two (frames 0-450)", same_step=8),
     Trial("cmu_karate", "mocap/CMU_135_02_karate.c3d", "hdm05_lower", (1000, 1800), (2440, 3280),
           both_sides(LEG_CAPSULES, ARM_CAPSULES),
           notes="CMU 135_02 karate, 120 Hz: three kicks (right ~1120 and ~1360, left ~1720, toes "

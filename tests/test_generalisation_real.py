@@ -134,6 +134,10 @@ def test_plugin_gait_lower_loads_and_names_the_tennis_markers():
     names = {lab.split(":")[-1] for lab in labels}
     assert set(mod.MARKER_NAMES) <= names and len(mod.MARKER_NAMES) == 16
     assert mod.N_PARAM > 3 * len(mod.MARKER_NAMES)
+    from gamodel.data.render import resolve_label
+    from gamodel.fitting.fit import fit_3d
+    X = points[::55][:, [resolve_label(labels, n) for n in mod.MARKER_NAMES]]
+    assert fit_3d(mod, X, loss="soft_l1", max_nfev=30).rms < 8.0  # mm, skin markers
 
 
 def test_no_takes_without_the_shared_data(tmp_path, monkeypatch):

@@ -24,7 +24,8 @@ oracle's, their ratio, sustained swaps, lost, bad and silent frames, frames per 
 The takes run on a local Dask cluster, one single-threaded worker per core
 ($GAMODEL_BENCH_WORKERS); a take already run by the same code is read back from
 gamodel.bench.generalisation_cache (``GAMODEL_BENCH_RESUME=0`` runs every take again), so its
-frames/s are those of the run that made it.
+frames/s are those of the run that made it. ``GAMODEL_BENCH_KEPT_ONLY=1`` makes the table of
+the kept takes only, naming the takes it leaves out (a run cut short).
 """
 
 from __future__ import annotations
@@ -175,15 +176,17 @@ def real_window(rec, quick: bool) -> tuple:
 
 
 def tasks(quick: bool) -> list:
-    """(function, arguments) of every take: the draws, then every recording x rig (none without
-    ../shared)."""
+    """(function, arguments) of every take: the draws of each motion and every recording x rig
+    (none without ../shared), interleaved, so that a run cut short has covered every set alike."""
     from gamodel.bench import generalisation_real as real
     n = QUICK_DRAWS if quick else DRAWS
-    out = [(draw_task, (m, i, quick)) for m in MOTIONS for i in range(n)]
+    queues = [[(draw_task, (m, i, quick)) for i in range(n)] for m in MOTIONS]
     if (real.SHARED / "mocap").is_dir():
         rigs = QUICK_RIGS if quick else real.RIGS
-        out += [(real_task, (r.name, rig, quick)) for r in real.recordings() for rig in rigs]
-    return out
+        queues.append([(real_task, (r.name, rig, quick)) for rig in rigs
+                       for r in real.recordings()])
+    longest = max(len(q) for q in queues)
+    return [q[i] for i in range(longest) for q in queues if i < len(q)]
 
 
 def workers() -> int:
@@ -196,7 +199,12 @@ def run_tasks(jobs: list, n_workers: int, log=print, store=None) -> list:
     threaded processes (each take is independent), or in this process for one worker; with a
     ``store`` folder (gamodel.bench.generalisation_cache) a take done by an earlier run of the
     same code is read back instead of run again."""
-    from gamodel.bench.generalisation_cache import cached
+    from gamodel.bench.generalisation_cache import cached, is_kept
+    if store is not None and os.environ.get("GAMODEL_BENCH_KEPT_ONLY") == "1":
+        missing = [(f.__name__, a) for f, a in jobs if not is_kept(store, f, *a)]
+        jobs = [(f, a) for f, a in jobs if is_kept(store, f, *a)]
+        log(f"bench generalisation: {len(jobs)} kept takes read back, {len(missing)} not run: "
+            + "; ".join(f"{n}{a}" for n, a in missing))
     jobs = [(cached, (store, f) + tuple(a)) for f, a in jobs]
     try:
         from dask.distributed import Client, LocalCluster, as_completed

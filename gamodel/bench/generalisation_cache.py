@@ -54,6 +54,11 @@ def _path(store: Path, name: str, args: tuple) -> Path:
     return Path(store) / f"{name}-{key}.pkl"
 
 
+def is_kept(store, function, *args) -> bool:
+    """Whether ``store`` holds the result of ``function(*args)``."""
+    return _path(store, function.__name__, args).is_file()
+
+
 def cached(store, function, *args):
     """``function(*args)``, or its kept result in ``store`` (:func:`folder`, made once by the
     process that starts the run, so every worker uses the same code's folder); store None:

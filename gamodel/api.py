@@ -32,15 +32,24 @@ def track(detections, calib, model="two_legs", fps: float | None = None, **optio
     camera (name or index), u, v; calib: calibration TOML path or a list of Camera; model: a
     packaged model name, a model .yaml or a generated .py; fps: frames per second; options:
     ``gamodel track``'s flags as keywords (``filter="pf"``, ``soft_tissue=3``,
-    ``refit_span=0``, ``smooth=True``, ``config="tracker.toml"``, ``init_state=...``)."""
+    ``refit_span=0``, ``smooth=True``, ``config="tracker.toml"``, ``init_state=...``,
+    ``quiet=True``: no progress bars). A poor fit (report["health"]["warnings"]) is also a
+    UserWarning."""
+    import warnings
+
     from gamodel.commands.track import track_in_memory
+    from gamodel.io import progress
 
     if fps is None:
         raise InputError("is required: the frames per second of the take", key="fps")
     args = track_args(model, fps, options)
     cams = _cameras(calib, args)
     det = _detections(detections, cams, args)
-    return Run(track_in_memory(args, cams, det))
+    with progress.quieted(bool(args.quiet)):
+        run = Run(track_in_memory(args, cams, det))
+    for text in run.report["health"]["warnings"]:  # what gamodel track prints
+        warnings.warn(f"gamodel.track: {text}", UserWarning, stacklevel=2)
+    return run
 
 
 def _track_parser() -> argparse.ArgumentParser:

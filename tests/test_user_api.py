@@ -84,6 +84,14 @@ def test_bad_options_are_one_line_errors(take, options, key):
     assert str(err.value).startswith(key) and "\n" not in str(err.value)
 
 
+def test_poor_fit_warns_and_quiet_silences_the_bars(take, monkeypatch, capsys):
+    monkeypatch.setenv("GAMODEL_PROGRESS", "1")
+    with pytest.warns(UserWarning, match="may not match the data"):
+        run = gamodel.track(take / "detections.csv", take / "calib.toml", model="two_arms",
+                            fps=60, refit_span=0, quiet=True)
+    assert run.report["health"]["warnings"] and capsys.readouterr().err == ""
+
+
 def test_bad_detection_table(take):
     with pytest.raises(InputError, match="frame, camera, u, v"):
         gamodel.track({"frame": [0]}, take / "calib.toml", fps=60)

@@ -24,6 +24,17 @@ def set_quiet(quiet: bool = True) -> None:
     _QUIET = bool(quiet)
 
 
+@contextmanager
+def quieted(quiet: bool = True):
+    """Silence the bars inside the block when ``quiet`` (the API's ``quiet=True``)."""
+    before = _QUIET
+    set_quiet(before or quiet)
+    try:
+        yield
+    finally:
+        set_quiet(before)
+
+
 def enabled() -> bool:
     """Whether bars are shown: not quiet, and stderr a terminal unless GAMODEL_PROGRESS says."""
     forced = os.environ.get("GAMODEL_PROGRESS", "").strip()

@@ -66,7 +66,7 @@ TRIALS = (
 # Not in the default table (run with main(extra=True) or python -m gamodel.bench.realdata --extra)
 EXTRA_TRIALS = (
     # karate and tennis: one non-quick run takes far longer than the ~3 minutes a default trial
-    # is held to (karate stopped unfinished after 13 CPU minutes, tennis still running after 6,
+    # is held to (karate stopped unfinished after 13 CPU minutes, tennis after 9,
     # where hdm05_walk took 3.7 on the same loaded machine); and hdm05_lower's walking joint
     # limits bound the karate subject fit on the kicks (docs/realdata.md)
     Trial("tennis_serve", "mocap/ktk_tennis_serve.c3d", "plugin_gait_lower", (500, 1092),

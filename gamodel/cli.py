@@ -12,11 +12,12 @@ import argparse
 import importlib
 import importlib.util
 import sys
+from pathlib import Path
 
 from gamodel.errors import GamodelError
 
 COMMANDS = ("generate", "simulate", "track", "evaluate", "render", "plot", "demo", "bench",
-            "fit-model", "batch")
+            "fit-model", "batch", "init")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -89,9 +90,25 @@ def _command(argv: list[str]) -> str:
     return first if first in COMMANDS else ""
 
 
+def _project_defaults(parser, command: str) -> None:
+    """The project files' values (gamodel.toml in this folder and those above it) as the
+    command's defaults (gamodel.commands.project)."""
+    if not command or command == "init":
+        return
+    from gamodel.commands import project
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    project.apply(sub.choices[command], command, Path.cwd())
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
-    parser = build_parser(_command(argv))
+    command = _command(argv)
+    parser = build_parser(command)
+    try:
+        _project_defaults(parser, command)
+    except GamodelError as err:
+        print(f"gamodel {command}: error: {err}", file=sys.stderr)
+        return 2
     args = parser.parse_args(argv)
     from gamodel.io import progress
     progress.set_quiet(bool(getattr(args, "quiet", False)))

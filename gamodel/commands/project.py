@@ -27,9 +27,12 @@ def project_files(folder) -> list:
 def project_defaults(command: str, folder) -> dict:
     """{flag dest: (value, file)} of ``command``'s tables in the project files above ``folder``,
     the innermost level winning."""
+    files = project_files(folder)
+    if not files:  # the usual case: no TOML reader (numpy, via gamodel.io) for a --help
+        return {}
     from gamodel.io.safeload import read_toml
     out = {}
-    for path in project_files(folder):
+    for path in files:
         table = read_toml(path, "project file")[1].get(command, {})
         if not isinstance(table, dict):
             raise InputError(f"[{command}] must be a table of flags", file=str(path))

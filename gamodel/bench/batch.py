@@ -1,8 +1,9 @@
-"""``python -m gamodel.bench.batch``: trials per minute of ``gamodel batch`` with 1 and 2 local
-workers on the same simulated takes, and the Dask scheduler's overhead per task.
+"""``gamodel bench --only batch`` (or ``python -m gamodel.bench.batch``): trials per minute of
+``gamodel batch`` with 1 and 2 local workers on the same simulated takes, and the Dask
+scheduler's overhead per task.
 
-Standalone (not a suite of ``gamodel bench``): it needs the ``[batch]`` extra and takes about a
-few minutes with the defaults (8 trials of 300 frames). Each count of workers gets a fresh local
+It needs the ``[batch]`` extra and takes about a few minutes with the defaults (8 trials of 300
+frames; ``--quick``: 4 of 120). Each count of workers gets a fresh local
 cluster (its start timed apart) and a fresh output folder; trials/minute is the command's wall
 time on it, every trial run.
 """
@@ -72,6 +73,26 @@ def scheduler_overhead(tasks: int = 200) -> float:
         return (time.perf_counter() - start) / tasks
 
 
+def measure(trials: int, frames: int, counts=(1, 2)) -> dict:
+    """{workers: (cluster start s, batch wall s)} on the same fresh simulated takes."""
+    with tempfile.TemporaryDirectory(prefix="gamodel-bench-batch-") as tmp:
+        spec = make_takes(Path(tmp), trials, frames)
+        return {n: time_batch(spec, Path(tmp) / f"out{n}", n) for n in counts}
+
+
+def rows(quick: bool = False) -> list:
+    """The suite's rows for ``gamodel bench``: one per worker count, then the overhead."""
+    trials, frames = (4, 120) if quick else (8, 300)
+    seconds = measure(trials, frames)
+    base = seconds[1][1]
+    out = [{"section": f"{trials} trials x {frames} frames", "item": f"{n} workers",
+            "start s": start, "batch s": batch, "trials/min": 60 * trials / batch,
+            "speed-up": base / batch} for n, (start, batch) in seconds.items()]
+    out.append({"section": "scheduler", "item": "overhead per task",
+                "ms": 1e3 * scheduler_overhead()})
+    return out
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m gamodel.bench.batch", description=__doc__)
     p.add_argument("--trials", type=int, default=8, help="simulated takes (default 8)")
@@ -79,9 +100,7 @@ def main(argv=None) -> int:
     p.add_argument("--workers", default="1,2", help="worker counts to time (default 1,2)")
     args = p.parse_args(argv)
     counts = [int(w) for w in args.workers.split(",")]
-    with tempfile.TemporaryDirectory(prefix="gamodel-bench-batch-") as tmp:
-        spec = make_takes(Path(tmp), args.trials, args.frames)
-        seconds = {n: time_batch(spec, Path(tmp) / f"out{n}", n) for n in counts}
+    seconds = measure(args.trials, args.frames, counts)
     print(f"gamodel batch: {args.trials} trials of {args.frames} frames (walking, 3 cameras)")
     print(f"{'workers':>8}{'start s':>9}{'batch s':>9}{'trials/min':>12}{'speed-up':>10}")
     for n in counts:

@@ -1,7 +1,7 @@
 """``gamodel bench``: the benchmarks' rows as one table, with the machine they ran on.
 
 The default run is the code-generation and tracking suites; ``--only SUITE`` runs one suite
-(association, reliability, realdata and generalisation run only when asked; realdata needs
+(association, reliability, realdata, generalisation and batch run only when asked; realdata needs
 ../shared/data and prints no rows without it; generalisation tracks its real recordings only
 with it). ``--json FILE`` keeps the rows with the machine, the load, the
 commit and the date; ``--docs`` rewrites the generated sections of the docs from the committed
@@ -22,8 +22,8 @@ def add_parser(subparsers) -> None:
     p.add_argument("--quick", action="store_true", help="short runs (under a minute per suite)")
     p.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the rows to FILE")
     p.add_argument("--only", choices=SUITES, default=None,
-                   help="run one suite only (association, reliability, realdata and "
-                        "generalisation run only when asked)")
+                   help="run one suite only (association, reliability, realdata, "
+                        "generalisation and batch run only when asked)")
     p.add_argument("--docs", action="store_true",
                    help="rewrite the docs' generated sections from docs/data/*.json; run nothing")
     p.set_defaults(run=run)

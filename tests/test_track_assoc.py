@@ -427,3 +427,14 @@ def test_fewer_feasible_hypotheses_than_asked(p_absent):
                    dets, uv_pred, S)
         assert len({h.assign.tobytes() for h in got}) == len(got) == 6
         np.testing.assert_allclose([-h.log_score for h in got], [c for c, _ in ref], atol=1e-6)
+
+
+def test_index_tuples_are_np_indices_without_a_dimension_per_camera():
+    import numpy as np
+
+    from gamodel.track.association.tables import digits, index_tuples
+    for sizes in [(2, 3, 1, 4), (3,), (1, 5, 2)]:
+        assert np.array_equal(index_tuples(sizes), np.indices(sizes).reshape(len(sizes), -1).T)
+    assert np.array_equal(digits(3, 4), np.indices((3,) * 4).reshape(4, -1))
+    many = index_tuples((1,) * 40 + (2,) + (1,) * 40)   # 81 cameras: numpy allows 64 dimensions
+    assert many.shape == (2, 81) and many[:, 40].tolist() == [0, 1]

@@ -22,7 +22,7 @@ import numpy as np
 
 from gamodel.track.association.costs import absence_terms, clutter_table
 from gamodel.track.association.murty import k_best_sparse
-from gamodel.track.association.tables import columns, grid, option_index, option_table
+from gamodel.track.association.tables import columns, grid, index_tuples, option_index, option_table
 
 __all__ = ["CLUTTER_TABLE_LIMIT", "TupleTerms", "block_parts"]
 
@@ -152,7 +152,7 @@ def _combine(A, c, score_terms, cfg):
     sizes = [a.shape[0] for a in A]
     M = len(A)
     if prod(sizes) <= cfg.max_combinations:
-        combos = np.indices(sizes).reshape(M, -1).T
+        combos = index_tuples(sizes)
         return _top(combos, _score(combos, A, c, list(range(M)), score_terms, cfg), cfg.n_best)
     combos = np.zeros((1, 0), dtype=int)
     for m in range(M):

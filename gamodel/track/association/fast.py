@@ -22,6 +22,7 @@ from gamodel.track.association.hypotheses import softmax_hypotheses
 from gamodel.track.association.search import (active_lists, assemble, lone_tuples, merge_threshold,
                                               split, table_parts, top_lists)
 from gamodel.track.association.tables import grid as tuple_grid
+from gamodel.track.association.tables import index_tuples
 from gamodel.vision.projection import undistort
 from gamodel.vision.triangulate import TupleScorer
 
@@ -52,7 +53,7 @@ def _combos(sizes: tuple):
             return None
         if len(_COMBOS) > 512:
             _COMBOS.clear()
-        _COMBOS[sizes] = np.indices(sizes).reshape(len(sizes), -1).T
+        _COMBOS[sizes] = index_tuples(sizes)
     return _COMBOS[sizes]
 
 

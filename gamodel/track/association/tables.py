@@ -11,15 +11,26 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["digits", "grid", "option_table", "option_index", "columns"]
+__all__ = ["digits", "index_tuples", "grid", "option_table", "option_index", "columns"]
 
 _DIGITS: dict = {}
+
+
+def index_tuples(sizes) -> np.ndarray:
+    """Every index tuple (C, len(sizes)) of a grid of ``sizes``, the last index fastest: what
+    ``np.indices(sizes).reshape(len(sizes), -1).T`` gives, without its one array dimension per
+    camera (numpy allows 64; a rig may have more cameras)."""
+    out = np.zeros((1, 0), dtype=int)
+    for n in sizes:
+        out = np.concatenate([np.repeat(out, n, axis=0),
+                              np.tile(np.arange(n), out.shape[0])[:, None]], axis=1)
+    return out
 
 
 def digits(J: int, M: int) -> np.ndarray:
     """Mixed-radix digits (M, J^M): column c lists the option index per camera of tuple c."""
     if (J, M) not in _DIGITS:
-        _DIGITS[(J, M)] = np.indices((J,) * M).reshape(M, -1)
+        _DIGITS[(J, M)] = index_tuples((J,) * M).T
     return _DIGITS[(J, M)]
 
 

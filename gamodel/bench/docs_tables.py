@@ -118,13 +118,14 @@ def realdata_targets(data) -> str:
     return format_targets(_realdata_results(data))
 
 
-GEN_AGGREGATE = ("set", "method", "takes", "crashed", "fully tracked", "RMSE mm", "p95 mm",
+GEN_AGGREGATE = ("set", "method", "takes", "not run", "crashed", "fully tracked", "RMSE mm", "p95 mm",
                  "oracle RMSE mm", "ratio", "ratio max", "coverage", "oracle coverage", "assoc %",
                  "takes with sustained swaps", "lost", "bad frames", "silent", "silent %",
                  "flagged good", "frames/s")
 GEN_DRAW = ("take", "method", "heading deg", "path", "cameras", "up", "noise px", "scale min",
             "scale max", "RMSE mm", "oracle RMSE mm", "ratio", "coverage", "oracle coverage",
             "assoc %", "sustained", "lost", "bad frames", "silent", "frames/s", "error")
+GEN_NOT_RUN = ("take", "error")
 GEN_REAL = ("take", "model", "window", "method", "heading deg", "cameras", "RMSE mm", "p95 mm",
             "oracle RMSE mm", "ratio", "coverage", "oracle coverage", "assoc %", "sustained",
             "lost", "bad frames", "silent", "frames/s", "error")
@@ -146,4 +147,5 @@ GENERATORS = {"machine": machine, "tracking.table": tracking_table,
               "generalisation.aggregate": generalisation("aggregate", GEN_AGGREGATE),
               "generalisation.draws": generalisation("draw", GEN_DRAW),
               "generalisation.real": generalisation("real", GEN_REAL),
+              "generalisation.not_run": generalisation("not run", GEN_NOT_RUN),
               **{f"{s}.provenance": provenance(s) for s in SUITES}}

@@ -200,12 +200,25 @@ def run_tasks(jobs: list, n_workers: int, log=print, store=None) -> list:
     ``store`` folder (gamodel.bench.generalisation_cache) a take done by an earlier run of the
     same code is read back instead of run again."""
     from gamodel.bench.generalisation_cache import cached, is_kept
+    skipped = []
     if store is not None and os.environ.get("GAMODEL_BENCH_KEPT_ONLY") == "1":
-        missing = [(f.__name__, a) for f, a in jobs if not is_kept(store, f, *a)]
+        skipped = [not_run(f, a) for f, a in jobs if not is_kept(store, f, *a)]
         jobs = [(f, a) for f, a in jobs if is_kept(store, f, *a)]
-        log(f"bench generalisation: {len(jobs)} kept takes read back, {len(missing)} not run: "
-            + "; ".join(f"{n}{a}" for n, a in missing))
+        log(f"bench generalisation: {len(jobs)} kept takes read back, {len(skipped)} not run")
     jobs = [(cached, (store, f) + tuple(a)) for f, a in jobs]
+    return _run(jobs, n_workers, log) + skipped
+
+
+def not_run(f, args) -> dict:
+    """The row of a take a cut-short run did not reach (kind "not run")."""
+    kind = "draw" if f is draw_task else "real"
+    name = f"{args[0]} #{args[1]}" if kind == "draw" else f"{args[0]} {args[1]}"
+    return {"kind": "not run", "of": kind, "set": args[0], "take": name,
+            "error": "not run: the run was cut short"}
+
+
+def _run(jobs: list, n_workers: int, log) -> list:
+    """run_tasks' work: the jobs in this process or on a local Dask cluster."""
     try:
         from dask.distributed import Client, LocalCluster, as_completed
     except ImportError:  # the [batch] extra is not installed: one take after another
@@ -256,13 +269,16 @@ def aggregates(rows: list) -> list:
     out = []
     for kind, label in (("draw", "all simulated"), ("real", "all real")):
         mine = [r for r in rows if r["kind"] == kind]
+        absent = [r for r in rows if r["kind"] == "not run" and r["of"] == kind]
         sets = list(dict.fromkeys(r["set"] for r in mine))
         for method, _ in METHODS:
             for s in sets:
-                out.append(aggregate([r for r in mine if r["set"] == s and r["method"] == method],
-                                     s, method))
+                out.append({**aggregate([r for r in mine if r["set"] == s and
+                                         r["method"] == method], s, method),
+                            "not run": sum(r["set"] == s for r in absent)})
             if len(sets) > 1:
-                out.append(aggregate([r for r in mine if r["method"] == method], label, method))
+                out.append({**aggregate([r for r in mine if r["method"] == method], label,
+                                        method), "not run": len(absent)})
     return out
 
 

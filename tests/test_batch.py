@@ -39,11 +39,15 @@ def no_hang():
     faulthandler.cancel_dump_traceback_later()
 
 
+WALKS = ("walk1", "walk2", "walk3", "walk4", "walk5")
+
+
 @pytest.fixture(scope="module")
 def takes(tmp_path_factory) -> Path:
-    """P1/walk1, walk2: simulated walking takes (truth beside them); P1/bad: a corrupt one."""
+    """P1/walk1 ... walk5: simulated walking takes (truth beside them); P1/bad: a corrupt one
+    (the issue's 6 trials)."""
     root = tmp_path_factory.mktemp("takes")
-    for seed, name in enumerate(("walk1", "walk2", "bad"), start=1):
+    for seed, name in enumerate(WALKS + ("bad",), start=1):
         assert main(["simulate", "walking", "--frames", "60", "--seed", str(seed), "--quiet",
                      "--out", str(root / "P1" / name)]) == 0
     (root / "P1" / "bad" / "detections.csv").write_text("frame,camera,u,v\n0,cam_1,oops,1\n")
@@ -96,7 +100,7 @@ def hidden(out: Path) -> list:
 
 @pytest.fixture(scope="module")
 def first_run(takes, tmp_path_factory):
-    """The 3 takes by a glob, on the default local cluster (--workers 2): (rc, out, seconds)."""
+    """The 6 takes by a glob, on the default local cluster (--workers 2): (rc, out, seconds)."""
     out = tmp_path_factory.mktemp("batch") / "out"
     text = HEAD + '[[glob]]\ndetections = "P1/*/detections.csv"\n'
     start = time.perf_counter()
@@ -107,9 +111,9 @@ def first_run(takes, tmp_path_factory):
 def test_every_trial_runs_and_a_corrupt_one_fails_alone(first_run):
     rc, out, _ = first_run
     got = rows(out)
-    assert rc == 1 and sorted(got) == ["bad", "walk1", "walk2"]
+    assert rc == 1 and sorted(got) == ["bad", *WALKS]
     assert got["bad"]["status"] == "failed" and "detections.csv:2" in got["bad"]["error"]
-    for name in ("walk1", "walk2"):
+    for name in WALKS:
         assert got[name]["status"] == "ok" and got[name]["error"] == ""
         assert int(got[name]["frames"]) == 60 and float(got[name]["rmse_mm"]) < 50
         assert (out / name / "report.json").is_file()

@@ -176,17 +176,17 @@ def real_window(rec, quick: bool) -> tuple:
 
 
 def tasks(quick: bool) -> list:
-    """(function, arguments) of every take: the draws of each motion and every recording x rig
-    (none without ../shared), interleaved, so that a run cut short has covered every set alike."""
+    """(function, arguments) of every take: the draws of the motions interleaved, then every
+    recording x rig (none without ../shared), one rig after another. The draws come first: a real
+    take the tracker loses costs minutes of CPU (each re-initialisation is a labelling search),
+    so a run cut short has the draws of every motion alike and the real takes it reached."""
     from gamodel.bench import generalisation_real as real
     n = QUICK_DRAWS if quick else DRAWS
-    queues = [[(draw_task, (m, i, quick)) for i in range(n)] for m in MOTIONS]
+    out = [(draw_task, (m, i, quick)) for i in range(n) for m in MOTIONS]
     if (real.SHARED / "mocap").is_dir():
         rigs = QUICK_RIGS if quick else real.RIGS
-        queues.append([(real_task, (r.name, rig, quick)) for rig in rigs
-                       for r in real.recordings()])
-    longest = max(len(q) for q in queues)
-    return [q[i] for i in range(longest) for q in queues if i < len(q)]
+        out += [(real_task, (r.name, rig, quick)) for rig in rigs for r in real.recordings()]
+    return out
 
 
 def workers() -> int:

@@ -117,9 +117,11 @@ def test_output_dir_refuses_a_folder_that_appeared_during_the_run(tmp_path):
 
 
 SCRIPT = """
-import sys, time
+import signal, sys, time
 from pathlib import Path
 from gamodel.io import output_dir, atomic_write
+# a shell's background job inherits SIGINT ignored: take it back, as a terminal's process has it
+signal.signal(signal.SIGINT, signal.default_int_handler)
 with output_dir(sys.argv[1], overwrite=True) as tmp:
     with atomic_write(tmp / "part.csv") as fh:
         fh.write("frame\\n")

@@ -13,7 +13,6 @@ import symengine as se
 
 from codegen import derive, emit
 from gamodel.kinematics import chain
-from gamodel.commands import generate
 from gamodel.kinematics.parse import load_model
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -116,3 +116,10 @@ def test_a_kept_take_is_read_back_not_run_again(tmp_path, monkeypatch):
     cache.cached(None, take, 7)  # no store: always the call
     assert calls == [7, 8, 7]
     assert len(cache.fingerprint()) == 16 and cache.folder().name == cache.fingerprint()
+
+
+def test_sets_a_cut_short_run_never_reached_still_have_their_rows():
+    rows = [{"kind": "not run", "of": "real", "set": s, "take": f"{s} ring3"} for s in "ab"]
+    agg = gen.aggregates(rows)
+    assert [(r["set"], r["takes"], r["not run"]) for r in agg if r["method"] == "full"] == [
+        ("a", 0, 1), ("b", 0, 1), ("all real", 0, 2)]

@@ -270,7 +270,7 @@ def aggregates(rows: list) -> list:
     for kind, label in (("draw", "all simulated"), ("real", "all real")):
         mine = [r for r in rows if r["kind"] == kind]
         absent = [r for r in rows if r["kind"] == "not run" and r["of"] == kind]
-        sets = list(dict.fromkeys(r["set"] for r in mine))
+        sets = list(dict.fromkeys(r["set"] for r in mine + absent))
         for method, _ in METHODS:
             for s in sets:
                 out.append({**aggregate([r for r in mine if r["set"] == s and

@@ -15,7 +15,10 @@ restructuring of "B best per camera, then the B^M combinations"; docs/tracking_a
    (:mod:`~gamodel.track.association.blocks`).
 
 Frames where no marker gates two detections in a camera take :mod:`~gamodel.track.association.fast`
-(the same costs and search on (M, N) arrays).
+(the same costs and search on (M, N) arrays). Frames whose tables would exceed
+``exhaustive_limit`` tuples per marker (many cameras) take
+:mod:`~gamodel.track.association.consensus`: per marker, a tuple built from its triangulated
+views and its one-camera neighbours, scored by the same costs, then the same search.
 """
 
 from __future__ import annotations
@@ -26,7 +29,7 @@ from math import comb, factorial
 
 import numpy as np
 
-from gamodel.track.association import fast
+from gamodel.track.association import consensus, fast
 from gamodel.track.association.blocks import block_parts
 from gamodel.track.association.config import AssociationConfig
 from gamodel.track.association.costs import (DEFAULT_PD, DEFAULT_PR_SIGMA_PX, FrameTerms, clip_pd,
@@ -106,6 +109,9 @@ class Associator:
         valid = np.asarray(valid, dtype=bool)
         uv_pred, S = np.asarray(uv_pred, float), np.asarray(S, float)
         grid = dense_grid(uv_pred, S, detections, cfg.gate_prob, valid)
+        if grid is not None and cfg.tables and cfg.consensus and \
+                consensus.applies(grid, cfg.exhaustive_limit):
+            return self._consensus(grid, pd, valid, cams_packed, image_sizes, t0)
         mode = fast.applies(grid, valid.shape[0], cfg.max_combinations) if \
             cfg.fast and cfg.tables and grid is not None else None
         if mode is not None:
@@ -118,6 +124,15 @@ class Associator:
         fp = grid.pairs() if grid is not None else gate_pairs(uv_pred, S, detections,
                                                               cfg.gate_prob, valid)
         return self._general(fp, clip_pd(pd, valid), detections, cams_packed, image_sizes, t0)
+
+    def _consensus(self, grid, pd, valid, cams_packed, image_sizes, t0):
+        """The consensus path (many cameras) on the frame's dense grid."""
+        t1 = time.perf_counter()
+        out, n_coupled = consensus.associate(grid, pd, valid, self._rig(cams_packed), image_sizes,
+                                             self.config)
+        t2 = time.perf_counter()
+        self.last_timings = _timings((t0, t1, t2, t2, t2), n_coupled, 0)  # no kbest, merge
+        return out
 
     def _general(self, fp, pd, detections, cams_packed, image_sizes, t0):
         """The general path on the frame's gated pairs fp (and clipped P_D (M, N))."""

@@ -24,7 +24,10 @@ class AssociationConfig:
     present); max_combinations / beam_width: exhaustive-scoring limit and the beam above it;
     prune_gap: hypotheses costing more than the best + prune_gap nats are dropped; tables=False
     sends every group through the Murty path (the paper's search); fast=False skips the fast
-    path for uncoupled frames (identical results)."""
+    path for uncoupled frames (identical results); consensus: frames whose exhaustive tables
+    would exceed exhaustive_limit tuples per marker build each marker's tuples from its
+    triangulated views instead (:mod:`gamodel.track.association.consensus`: linear in the
+    cameras; False: the exhaustive tables and the Murty path above max_combinations)."""
 
     # the search: hypotheses kept and returned, the gate
     B: int = 8
@@ -42,6 +45,8 @@ class AssociationConfig:
     prune_gap: float = 10.0
     tables: bool = True
     fast: bool = True
+    consensus: bool = True
+    exhaustive_limit: int = 64
 
     @classmethod
     def paper(cls, **changes) -> "AssociationConfig":

@@ -26,7 +26,7 @@ from gamodel.track.association.tables import index_tuples
 from gamodel.vision.projection import undistort
 from gamodel.vision.triangulate import TupleScorer
 
-__all__ = ["MAX_ENUM", "applies", "associate"]
+__all__ = ["MAX_ENUM", "applies", "associate", "merge_lone"]
 
 MAX_ENUM = 4096  # joint hypotheses enumerated in the merge; above: the general path
 _COMBOS: dict = {}
@@ -81,7 +81,7 @@ def associate(grid, pd, valid, rig, image_sizes, mode, cfg):
         markers, coupled, _ = split(grid.pairs(), has.astype(int), cfg)
         parts, lone, table = table_parts(tot[markers], tup[markers], markers, coupled, cfg)
         return assemble(lone, table, parts, (M, N), cfg.n_best), len(coupled)
-    out = _merge(tot, tup, cfg.n_best)
+    out = merge_lone(tot, tup, cfg.n_best)
     return None if out is None else (out, 0)
 
 
@@ -97,7 +97,7 @@ def _scorer(grid, det, has, rig) -> TupleScorer:
     return TupleScorer.from_points(xy, rig)
 
 
-def _merge(tot, tup, n):
+def merge_lone(tot, tup, n):
     """n best sums of independent per-marker lists tot (N, T) with tuples tup (N, T, M):
     hypotheses or None."""
     cs, tups = top_lists(tot, tup, n)

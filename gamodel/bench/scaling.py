@@ -1,0 +1,97 @@
+"""Scaling benchmark: the tracker's cost against the number of cameras (issue 18).
+
+    gamodel bench --only scaling [--quick] [--json FILE]
+    python -m gamodel.bench.scaling [--frames 300] [--cameras 3,6,12] [--quick]
+
+two_legs walking seen by ring rigs of 3, 6, 12, 24 and 40 cameras (simulator defaults: 0.5 px
+noise, P_D0 0.95, 1 false alarm per camera per frame, self-occlusion), the EKF with the default
+association (``gamodel track``'s) started from the true first state. One row per rig: CPU
+frames/s of the whole frame and of the association alone, CPU us per frame per stage
+(prediction, occlusion, association and its scoring part, update), the association's accuracy
+(true detections given the right marker, as the tracking benchmark) and the marker RMSE; then
+the issue's speed targets, each PASS or FAIL. ``Tracker.run`` limits BLAS to one thread, so the
+process's CPU time is one core's; other load on the machine shows in the wall clock, less in
+the CPU time. Not a test: the times depend on the machine and its load.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+
+from gamodel.bench.tracking import score
+from gamodel.data.sim.detections import simulate_case
+from gamodel.track.tracker import Tracker, TrackerConfig, default_associator
+
+CAMERAS = (3, 6, 12, 24, 40)
+FRAMES, QUICK_FRAMES = 600, 150
+MOTION = "walking"
+TARGETS = {3: 1500.0, 12: 500.0, 40: 250.0}   # issue 18: CPU frames/s of the whole frame
+STAGES = (("pred us", "prediction"), ("occl us", "occlusion"), ("assoc us", "association"),
+          ("score us", "assoc.independent"), ("upd us", "update"))
+
+
+def run_rig(cameras: int, frames: int, seed: int = 0) -> dict:
+    """One row: the EKF tracking ``frames`` frames of walking seen by a ring of ``cameras``."""
+    case = simulate_case(MOTION, cameras=cameras, frames=frames, seed=seed)
+    config = TrackerConfig().replace({"filter.kind": "ekf"})
+    tr = Tracker(case.module, case.cams, case.fps, config,
+                 associator=default_associator(config, case.module))
+    Q = case.Q_true
+    t0, c0 = time.perf_counter(), time.process_time()   # Tracker.run limits BLAS to one thread
+    res = tr.run(case.detections, init_state=(Q[0], (Q[1] - Q[0]) * case.fps))
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    r = score(case, res, wall, cpu)
+    n = len(res.frames)
+    row = {"section": "cameras", "item": cameras, "frames": n, "cpu frames/s": r["cpu_fps"],
+           "assoc frames/s": n / max(res.timings.get("association", 0.0), 1e-12)}
+    row.update({name: 1e6 * res.timings.get(key, 0.0) / n for name, key in STAGES})
+    row.update({"assoc %": 100.0 * r["association_accuracy"], "RMSE mm": r["rmse_mm"],
+                "swaps": r["swaps"], "lost": r["lost"]})
+    return row
+
+
+def target_rows(rows: list) -> list:
+    """The issue's speed targets as rows, PASS or FAIL, and the accuracy never worse with more
+    cameras (each rig's association accuracy at least the 3-camera one, 0.05 points slack)."""
+    by = {r["item"]: r for r in rows}
+    out = []
+    for cams, fps in TARGETS.items():
+        if cams in by:
+            got = by[cams]["cpu frames/s"]
+            out.append({"section": "target", "item": f">= {fps:,.0f} frames/s at {cams} cameras",
+                        "value": got, "note": "PASS" if got >= fps else "FAIL"})
+    if 3 in by:
+        base = by[3]["assoc %"]
+        worse = [c for c, r in by.items() if r["assoc %"] < base - 0.05]
+        out.append({"section": "target", "item": "assoc % never below 3 cameras'",
+                    "value": min(r["assoc %"] for r in by.values()),
+                    "note": "PASS" if not worse else f"FAIL at {worse}"})
+    return out
+
+
+def rows(quick: bool = False, frames: int | None = None, cameras=CAMERAS) -> list:
+    """Every row (``gamodel bench --only scaling``)."""
+    frames = frames or (QUICK_FRAMES if quick else FRAMES)
+    out = []
+    for m in cameras:
+        out.append(run_rig(m, frames))
+        print(f"bench scaling: {m} cameras done", file=sys.stderr, flush=True)
+    return out + target_rows(out)
+
+
+def main(argv=None) -> int:
+    from gamodel.bench.table import format_table
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--frames", type=int, default=None)
+    ap.add_argument("--cameras", default=",".join(map(str, CAMERAS)))
+    ap.add_argument("--quick", action="store_true", help=f"{QUICK_FRAMES} frames")
+    args = ap.parse_args(argv)
+    cams = tuple(int(c) for c in args.cameras.split(","))
+    print(format_table(rows(args.quick, args.frames, cams)))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

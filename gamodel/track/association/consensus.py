@@ -1,0 +1,197 @@
+"""The association's consensus path for many cameras (issue 18): tuples built, not enumerated.
+
+With M cameras a marker's exhaustive table has J^M tuples (J options per camera: miss or one of
+its gated detections), 4,096 at 12 cameras. Many cameras make that search unnecessary: a
+marker's true views triangulate to one point, so the point found from its unambiguous views
+(one gated detection, gated by no other marker) tells which option every camera should take.
+Per marker, vectorised over all markers of the frame:
+
+1. the *centre* tuple: triangulate the sure views (a marker's only candidate in a camera,
+   gated by no other marker), then in every camera take the option minimising its pair or
+   miss cost plus the reprojection term ``r^2 / (2 sigma^2)`` of the point (px, the P_R
+   residual of that view). Markers with fewer than three sure views (few cameras, or markers
+   close together in many) instead try the points of every pair of their cheapest candidates
+   (RANSAC-like) and keep the one the other views agree with best; then once more from the
+   centre's own point;
+2. its *neighbours*: the centre with one camera's option changed (to miss, to another
+   candidate, or a view added), the all-miss tuple, and a second point triangulated from the
+   candidates the centre leaves (:func:`consensus_clutter.second_point`): 3 + M (J - 1) tuples;
+3. every kept tuple scored by the paper's terms exactly as the tables score theirs (per-camera
+   P_C, P_D and P_FA costs, ``-ln P_R`` by triangulation, the 3D-clutter arbitration
+   (:mod:`~gamodel.track.association.consensus_clutter`) and the absence term).
+
+The per-marker lists then enter the tables' search unchanged (lone markers' n-best merge,
+conflict-free picks of coupled groups; :mod:`~gamodel.track.association.search`). The tuples
+scored grow linearly in M (and in the candidates), each triangulated over its M views, instead
+of J^M. Hypotheses two or more camera changes away from the centre are not scored: each such
+change costs a consistent view (about 15 nats against ``prune_gap`` = 10) or a swap the
+reprojection term rejects. Tested against the exhaustive tables where those are small.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gamodel.track.association import consensus_clutter
+from gamodel.track.association.consensus_frame import (Frame, allowed_options, best_options, dets,
+                                                       option_scores, points, score)
+from gamodel.track.association.costs import with_absence
+from gamodel.track.association.fast import merge_lone
+from gamodel.track.association.search import assemble, coupled_parts, link_markers, top_lists
+
+__all__ = ["applies", "associate", "centre", "neighbours", "tables", "PAIR_CANDIDATES"]
+
+PAIR_CANDIDATES = 8  # a weak marker's pair search draws from its cheapest 8 candidates (28 pairs)
+
+
+def applies(grid, limit: int) -> bool:
+    """Whether a frame on this :class:`~gamodel.track.association.gating.DenseGrid` takes the
+    consensus path: its exhaustive per-marker tables would exceed ``limit`` tuples."""
+    ins = grid.inside
+    if ins.shape[1] == 0 or ins.shape[2] == 0:
+        return False
+    J = 1 + int(ins.sum(axis=2).max())
+    return float(J) ** ins.shape[0] > limit
+
+
+def _seed(frame: Frame):
+    """(seed option tuples (N, M), sure views per marker (N,)): each marker's sure views (its
+    only candidate, gated by no other marker) where it has two or more, else its first
+    candidate in every camera."""
+    M, N, J = frame.det.shape
+    if J == 1:
+        return np.zeros((N, M), dtype=int), np.zeros(N, dtype=int)
+    first = frame.det[:, :, 1]                                           # (M, N)
+    only = (first >= 0) & (frame.det[:, :, 2] < 0 if J > 2 else True)
+    sure = only & ~frame.shared[np.arange(M)[:, None], np.maximum(first, 0)]
+    count = sure.sum(axis=0)
+    return np.where(count[None, :] >= 2, sure, first >= 0).astype(int).T, count
+
+
+def _pair_centre(frame: Frame, rows: np.ndarray, allowed=None) -> np.ndarray:
+    """Option tuples (n, M) of the markers ``rows`` (n,) built around the best point of a pair
+    of their candidates (RANSAC-like, over every pair in two cameras of their PAIR_CANDIDATES
+    cheapest candidates): a pair's point scores the sum over cameras of the least option cost
+    plus reprojection term, and the lowest sum's options win; then once more from that tuple's
+    point. Only options ``allowed`` (M, N, J) bool (None: all) take part."""
+    M, N, J = frame.det.shape
+    cost = frame.cost if allowed is None else np.where(allowed, frame.cost, np.inf)
+    flat = cost[:, rows, 1:].transpose(1, 0, 2).reshape(rows.size, -1)   # (n, M (J-1))
+    L = min(PAIR_CANDIDATES, flat.shape[1])
+    idx = np.argsort(flat, axis=1, kind="stable")[:, :L]
+    cam, opt = idx // (J - 1), idx % (J - 1) + 1
+    ia, ib = np.triu_indices(L, 1)
+    usable = (cam[:, ia] != cam[:, ib]) & np.isfinite(np.take_along_axis(flat, idx, 1)[:, ib])
+    tup = np.zeros((rows.size, ia.size, M), dtype=int)
+    r, p = np.arange(rows.size)[:, None], np.arange(ia.size)[None, :]
+    tup[r, p, cam[:, ia]], tup[r, p, cam[:, ib]] = opt[:, ia], opt[:, ib]
+    X, ok = points(frame, tup, rows)
+    sc = option_scores(frame, X, ok & usable, rows)                      # (n, pairs, M, J)
+    if allowed is not None:
+        sc = np.where(allowed_options(allowed, rows)[:, None], sc, np.inf)
+    total = np.where(ok & usable, sc.min(axis=-1).sum(axis=-1), np.inf)
+    opt = np.argmin(sc[np.arange(rows.size), np.argmin(total, axis=1)], axis=-1)
+    return best_options(frame, *points(frame, opt, rows), allowed, rows)
+
+
+def centre(frame: Frame) -> np.ndarray:
+    """Centre option tuples (N, M): from the seed's point, per camera the option of least cost
+    plus reprojection term; markers with fewer than three sure views (too few to outvote a
+    wrong one) take the pair search's tuple instead, and then every marker a second round
+    from its centre's own point."""
+    opt, sure = _seed(frame)
+    opt = best_options(frame, *points(frame, opt))
+    weak = np.flatnonzero(sure < 3)
+    if weak.size and frame.det.shape[2] > 1:
+        opt[weak] = _pair_centre(frame, weak)
+    return opt
+
+
+def _taken(frame: Frame, mid: np.ndarray):
+    """(allowed (M, N, J) bool: options whose detection no other marker's centre takes,
+    conflicted (N,) bool: markers whose centre takes a detection another centre takes too)."""
+    M, N, J = frame.det.shape
+    D = dets(frame, mid).T                                               # (M, N)
+    Q1 = frame.shared.shape[1] + 1                                       # detections and "none"
+    flat = (np.arange(M)[:, None] * Q1 + np.where(D >= 0, D, Q1 - 1)).ravel()
+    count = np.bincount(flat, minlength=M * Q1).reshape(M, Q1)
+    count[:, -1] = 0
+    cam = np.arange(M)[:, None, None]
+    others = count[cam, frame.det] - ((frame.det == D[:, :, None]) & (frame.det >= 0))
+    conflicted = ((count[np.arange(M)[:, None], D] > 1) & (D >= 0)).any(axis=0)
+    return (frame.det >= 0) & (others == 0), conflicted
+
+
+def exclusive(frame: Frame, mid: np.ndarray) -> np.ndarray:
+    """Option tuples (N, M): for markers whose centre mid (N, M) shares a detection with another
+    marker's centre (two markers close in several views may both centre on one of them), the
+    pair search's tuple among the detections no other centre takes; the centre elsewhere."""
+    allowed, conflicted = _taken(frame, mid)
+    out = mid.copy()
+    rows = np.flatnonzero(conflicted)
+    if rows.size:
+        out[rows] = _pair_centre(frame, rows, allowed)
+    return out
+
+
+def neighbours(opt: np.ndarray, J: int) -> np.ndarray:
+    """Option tuples (N, T, M), T = 2 + M (J - 1): the centre opt (N, M), the centre with camera
+    m's option replaced by each of the J - 1 others (camera by camera), the all-miss tuple."""
+    N, M = opt.shape
+    k = np.arange(J - 1)
+    alt = k[None, None, :] + (k[None, None, :] >= opt[:, :, None])         # (N, M, J-1)
+    out = np.repeat(opt[:, None, :], 2 + M * (J - 1), axis=1)
+    rows = 1 + np.arange(M)[:, None] * (J - 1) + k[None, :]               # (M, J-1)
+    out[:, rows, np.arange(M)[:, None]] = alt
+    out[:, -1] = 0
+    return out
+
+
+def _duplicates(opt: np.ndarray, extra: int) -> np.ndarray:
+    """(N, T) bool: tuples of opt (N, T, M) already listed: the neighbours' all-miss tuple
+    where the centre has at most one view (a neighbour is all-miss then), and each of the last
+    ``extra`` tuples that has fewer than two views or equals an earlier one."""
+    out = np.zeros(opt.shape[:2], dtype=bool)
+    T = opt.shape[1]
+    out[:, T - extra - 1] = (opt[:, 0] > 0).sum(axis=1) <= 1
+    for i in range(T - extra, T):
+        same = (opt[:, :i] == opt[:, i:i + 1]).all(axis=2) & ~out[:, :i]
+        out[:, i] = same.any(axis=1) | ((opt[:, i] > 0).sum(axis=1) < 2)
+    return out
+
+
+def tables(frame: Frame, cfg):
+    """Scored per-marker lists: tot (N, T) tuple costs (nats) and tup (N, T, M) detections."""
+    M, N, J = frame.det.shape
+    mid = centre(frame)
+    second = consensus_clutter.second_point(frame, mid)                  # (N, M)
+    opt = np.concatenate([neighbours(mid, J), second[:, None], exclusive(frame, mid)[:, None]],
+                         axis=1)                                         # (N, T, M)
+    tup = dets(frame, opt)
+    tot = frame.cost[np.arange(M), np.arange(N)[:, None, None], opt].sum(axis=2)
+    tot[_duplicates(opt, 2)] = np.inf
+    if cfg.use_pr and M > 1:
+        tot -= np.where(tot < np.inf, score(frame, opt)[0], 0.0)
+        if cfg.clutter_density > 0:
+            tot += consensus_clutter.terms(frame, opt, second, cfg)
+    if cfg.p_absent > 0:
+        with_absence(tot, (tup < 0).all(axis=2), cfg.p_absent)
+    return tot, tup
+
+
+def associate(grid, pd, valid, rig, image_sizes, cfg):
+    """(hypotheses as ``Associator.associate``, coupled groups) of a frame on the dense grid
+    (rig ``TupleScorer.rig``, cfg the :class:`AssociationConfig`, pr_sigma_px resolved)."""
+    frame = Frame(grid, pd, valid, rig, image_sizes, cfg)
+    tot, tup = tables(frame, cfg)
+    M, N = valid.shape
+    if not frame.shared.any():
+        out = merge_lone(tot, tup, cfg.n_best)
+        if out is not None:
+            return out, 0
+    labels = link_markers(grid.pairs(), N)
+    groups = [np.flatnonzero(labels == g).tolist() for g in np.unique(labels)]
+    coupled = [g for g in groups if len(g) > 1]
+    parts, lone = coupled_parts(tot, tup, np.arange(N), coupled, cfg)
+    table = top_lists(tot[lone], tup[lone], cfg.n_best)
+    return assemble(np.flatnonzero(lone), table, parts, (M, N), cfg.n_best), len(coupled)

@@ -1,0 +1,115 @@
+"""The consensus path (many cameras): its scoring is the tables', its best hypotheses the
+exhaustive search's where that is small, and more cameras never make the association worse."""
+
+import numpy as np
+import pytest
+
+from gamodel.bench.association import _Predictor, _truth
+from gamodel.data.sim.detections import simulate_case
+from gamodel.track.association import consensus
+from gamodel.track.association.associator import Associator
+from gamodel.track.association.config import AssociationConfig
+from gamodel.track.association.consensus_frame import Frame, dets, score
+from gamodel.track.association.gating import dense_grid
+from gamodel.vision.triangulate import TupleScorer
+
+FORCED = {"exhaustive_limit": 0}        # every frame on the consensus path
+EXHAUSTIVE = {"consensus": False}       # the tables (and the Murty path above their cap)
+
+
+def _take(cameras: int, frames: int = 40, sigma_q: float = 0.01, seed: int = 0):
+    """(associate() inputs per frame, true assignments, noise px) of simulated walking."""
+    case = simulate_case("walking", cameras=cameras, frames=frames, seed=seed)
+    pred = _Predictor(case.module, case.cams, sigma_q, np.random.default_rng(seed + 1))
+    sizes = np.array([c.size for c in case.cams], dtype=float)
+    inputs = [pred(q) + (case.detections[t], pred.packed, sizes) for t, q in enumerate(case.Q_true)]
+    truths = [_truth(case.labels[t], case.module.N_MARKER) for t in range(frames)]
+    return inputs, truths, case.module.MEASUREMENT_NOISE_PX
+
+
+def _best(config, inputs):
+    A = Associator(config)
+    return [A.associate(*a)[0] for a in inputs]
+
+
+def _rates(hyps, truths):
+    """(true detections given the right marker, given a wrong marker), fractions."""
+    right = sum(int(((h.assign == t) & (t >= 0)).sum()) for h, t in zip(hyps, truths))
+    wrong = sum(int(((h.assign != t) & (t >= 0) & (h.assign >= 0)).sum())
+                for h, t in zip(hyps, truths))
+    n = sum(int((t >= 0).sum()) for t in truths)
+    return right / n, wrong / n
+
+
+@pytest.fixture(scope="module")
+def four():
+    return _take(4, frames=40, sigma_q=0.03)
+
+
+@pytest.mark.parametrize("config", [AssociationConfig(), AssociationConfig.paper()],
+                         ids=["tracker", "paper"])
+def test_agrees_with_the_exhaustive_tables_where_small(four, config):
+    inputs, _, noise = four
+    config = config.for_model(noise)
+    new = _best(config.__class__(**{**config.__dict__, **FORCED}), inputs)
+    old = _best(config.__class__(**{**config.__dict__, **EXHAUSTIVE}), inputs)
+    same = [np.array_equal(a.assign, b.assign) for a, b in zip(new, old)]
+    assert np.mean(same) >= 0.97
+    # the same hypothesis costs the same: the consensus path scores with the tables' terms
+    scores = [(a.log_score, b.log_score) for a, b, s in zip(new, old, same) if s]
+    a, b = np.array(scores).T
+    assert np.allclose(a - a[0], b - b[0], atol=1e-6)
+
+
+def test_scores_are_the_tuple_scorers(four):
+    inputs, _, _ = four
+    cfg = AssociationConfig(pr_sigma_px=0.5)
+    uv, S, pd, valid, d, cams, sizes = inputs[5]
+    rig = TupleScorer.rig(cams)
+    frame = Frame(dense_grid(uv, S, d, cfg.gate_prob, valid), pd, valid, rig, sizes, cfg)
+    opt = consensus.neighbours(consensus.centre(frame), frame.det.shape[2])
+    tup = dets(frame, opt)
+    views = tup >= 0
+    ok = (views.sum(axis=2) >= 2) & (np.take_along_axis(frame.cost.transpose(1, 0, 2)[:, None],
+                                                        opt[..., None], 3)[..., 0] < np.inf).all(2)
+    log_pr, scale = score(frame, opt)
+    ref = TupleScorer(d, rig).consistency(tup[ok], views[ok], range(len(d)), 0.5)
+    assert ok.sum() > 20
+    np.testing.assert_allclose(log_pr[ok], ref[0], rtol=1e-6, atol=1e-6)
+    np.testing.assert_allclose(scale[ok], ref[1], rtol=1e-9)
+
+
+def test_tuples_grow_linearly_in_cameras():
+    for M, J in ((3, 2), (12, 2), (40, 3)):
+        opt = np.zeros((5, M), dtype=int)
+        out = consensus.neighbours(opt, J)
+        assert out.shape == (5, 2 + M * (J - 1), M)
+        # every neighbour differs from the centre in exactly one camera, all distinct
+        diff = (out[:, 1:-1] != opt[:, None]).sum(axis=2)
+        assert (diff == 1).all()
+        assert len({tuple(r) for r in out[0, :-1]}) == out.shape[1] - 1
+
+
+def test_more_cameras_never_worse():
+    """On the same motion and seed with loose predictions, 12 and 24 cameras (the consensus
+    path) give no detection to a wrong marker more often than 3 (the exhaustive tables), and
+    associate as many detections right as the exhaustive tables do on the 12-camera take."""
+    rates, exhaustive = {}, None
+    for M in (3, 12, 24):
+        inputs, truths, noise = _take(M, frames=30, sigma_q=0.03)
+        cfg = AssociationConfig().for_model(noise)
+        rates[M] = _rates(_best(cfg, inputs), truths)
+        if M == 12:
+            exhaustive = _rates(_best(cfg.__class__(**{**cfg.__dict__, **EXHAUSTIVE}), inputs),
+                                truths)
+    assert rates[12][1] <= rates[3][1] and rates[24][1] <= rates[3][1]
+    assert rates[12][0] >= exhaustive[0] - 0.001 and rates[12][0] > 0.99
+    assert rates[24][0] > 0.99
+
+
+def test_default_uses_consensus_only_above_the_limit(four):
+    inputs, _, noise = four
+    uv, S, pd, valid, d, cams, sizes = inputs[0]
+    grid = dense_grid(uv, S, d, 0.9999, valid)
+    J = 1 + int(grid.inside.sum(axis=2).max())
+    assert consensus.applies(grid, J ** 4 - 1) and not consensus.applies(grid, J ** 4)

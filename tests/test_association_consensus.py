@@ -67,7 +67,7 @@ def test_scores_are_the_tuple_scorers(four):
     uv, S, pd, valid, d, cams, sizes = inputs[5]
     rig = TupleScorer.rig(cams)
     frame = Frame(dense_grid(uv, S, d, cfg.gate_prob, valid), pd, valid, rig, sizes, cfg)
-    opt = consensus.neighbours(consensus.centre(frame), frame.det.shape[2])
+    opt = consensus.neighbours(consensus.centre(frame)[0], frame.det.shape[2])
     tup = dets(frame, opt)
     views = tup >= 0
     ok = (views.sum(axis=2) >= 2) & (np.take_along_axis(frame.cost.transpose(1, 0, 2)[:, None],

@@ -37,11 +37,14 @@ from gamodel.track.association.consensus_frame import (Frame, allowed_options, b
                                                        option_scores, points, score)
 from gamodel.track.association.costs import with_absence
 from gamodel.track.association.fast import merge_lone
-from gamodel.track.association.search import assemble, coupled_parts, link_markers, top_lists
+from gamodel.track.association.murty import union_labels
+from gamodel.track.association.search import assemble, coupled_parts, top_lists
 
-__all__ = ["applies", "associate", "centre", "neighbours", "tables", "PAIR_CANDIDATES"]
+__all__ = ["applies", "associate", "centre", "neighbours", "tables", "groups", "PAIR_CANDIDATES",
+           "PRUNE_MARGIN"]
 
 PAIR_CANDIDATES = 8  # a weak marker's pair search draws from its cheapest 8 candidates (28 pairs)
+PRUNE_MARGIN = 1.0  # nats: slack for the estimate of a neighbour's cost (the point not re-fitted)
 
 
 def applies(grid, limit: int) -> bool:
@@ -68,8 +71,8 @@ def _seed(frame: Frame):
     return np.where(count[None, :] >= 2, sure, first >= 0).astype(int).T, count
 
 
-def _pair_centre(frame: Frame, rows: np.ndarray, allowed=None) -> np.ndarray:
-    """Option tuples (n, M) of the markers ``rows`` (n,) built around the best point of a pair
+def _pair_centre(frame: Frame, rows: np.ndarray, allowed=None):
+    """(option tuples (n, M), option scores (n, M, J) as :func:`best_options`) of the markers ``rows`` (n,) built around the best point of a pair
     of their candidates (RANSAC-like, over every pair in two cameras of their PAIR_CANDIDATES
     cheapest candidates): a pair's point scores the sum over cameras of the least option cost
     plus reprojection term, and the lowest sum's options win; then once more from that tuple's
@@ -94,17 +97,17 @@ def _pair_centre(frame: Frame, rows: np.ndarray, allowed=None) -> np.ndarray:
     return best_options(frame, *points(frame, opt, rows), allowed, rows)
 
 
-def centre(frame: Frame) -> np.ndarray:
-    """Centre option tuples (N, M): from the seed's point, per camera the option of least cost
-    plus reprojection term; markers with fewer than three sure views (too few to outvote a
-    wrong one) take the pair search's tuple instead, and then every marker a second round
-    from its centre's own point."""
-    opt, sure = _seed(frame)
-    opt = best_options(frame, *points(frame, opt))
+def centre(frame: Frame):
+    """(centre option tuples (N, M), the option scores (N, M, J) they were chosen by): from the
+    seed's point, per camera the option of least cost plus reprojection term; markers with
+    fewer than three sure views (too few to outvote a wrong one) take the pair search's tuple
+    instead (chosen once more from its own point)."""
+    seed, sure = _seed(frame)
+    opt, sc = best_options(frame, *points(frame, seed))
     weak = np.flatnonzero(sure < 3)
     if weak.size and frame.det.shape[2] > 1:
-        opt[weak] = _pair_centre(frame, weak)
-    return opt
+        opt[weak], sc[weak] = _pair_centre(frame, weak)
+    return opt, sc
 
 
 def _taken(frame: Frame, mid: np.ndarray):
@@ -130,7 +133,7 @@ def exclusive(frame: Frame, mid: np.ndarray) -> np.ndarray:
     out = mid.copy()
     rows = np.flatnonzero(conflicted)
     if rows.size:
-        out[rows] = _pair_centre(frame, rows, allowed)
+        out[rows] = _pair_centre(frame, rows, allowed)[0]
     return out
 
 
@@ -160,23 +163,73 @@ def _duplicates(opt: np.ndarray, extra: int) -> np.ndarray:
     return out
 
 
+def _promising(frame: Frame, mid: np.ndarray, sc: np.ndarray, cfg, extra: int) -> np.ndarray:
+    """(N, T) bool: the neighbours of the centres mid (N, M) (then ``extra`` tuples, kept) worth
+    scoring exactly. A neighbour's cost is estimated from the option scores sc (N, M, J) the
+    centre was chosen by (its changed view's cost plus reprojection term replacing the
+    centre's; the point not re-fitted, which moves it by about one view in K); it is kept when
+    within ``cfg.prune_gap`` + PRUNE_MARGIN of the centre's estimate (the search drops
+    hypotheses beyond prune_gap of the best). O(1) per neighbour."""
+    N, M = mid.shape
+    J = frame.det.shape[2]
+    sc = sc if cfg.use_pr else frame.cost.transpose(1, 0, 2)
+    own = np.take_along_axis(sc, mid[:, :, None], axis=2)                # (N, M, 1)
+    k = np.arange(J - 1)
+    alt = k[None, None, :] + (k[None, None, :] >= mid[:, :, None])         # (N, M, J-1)
+    delta = (np.take_along_axis(sc, alt, axis=2) - own).reshape(N, -1)   # (N, M (J-1))
+    keep = np.ones((N, 2 + M * (J - 1) + extra), dtype=bool)
+    keep[:, 1:1 + delta.shape[1]] = ~(delta > cfg.prune_gap + PRUNE_MARGIN)   # NaN: keep
+    return keep
+
+
+def _compact(opt: np.ndarray, keep: np.ndarray):
+    """The kept tuples of opt (N, T, M) first, in order, trimmed to the most any marker keeps:
+    (opt (N, T', M), keep (N, T'))."""
+    order = np.argsort(~keep, axis=1, kind="stable")[:, :max(int(keep.sum(axis=1).max()), 1)]
+    return (np.take_along_axis(opt, order[:, :, None], axis=1),
+            np.take_along_axis(keep, order, axis=1))
+
+
 def tables(frame: Frame, cfg):
     """Scored per-marker lists: tot (N, T) tuple costs (nats) and tup (N, T, M) detections."""
     M, N, J = frame.det.shape
-    mid = centre(frame)
+    mid, sc = centre(frame)
     second = consensus_clutter.second_point(frame, mid)                  # (N, M)
-    opt = np.concatenate([neighbours(mid, J), second[:, None], exclusive(frame, mid)[:, None]],
+    alone = mid if not frame.shared.any() else exclusive(frame, mid)     # nothing to share
+    opt = np.concatenate([neighbours(mid, J), second[:, None], alone[:, None]],
                          axis=1)                                         # (N, T, M)
+    keep = ~_duplicates(opt, 2) & _promising(frame, mid, sc, cfg, extra=2)
+    opt, keep = _compact(opt, keep)
     tup = dets(frame, opt)
     tot = frame.cost[np.arange(M), np.arange(N)[:, None, None], opt].sum(axis=2)
-    tot[_duplicates(opt, 2)] = np.inf
+    tot[~keep] = np.inf
     if cfg.use_pr and M > 1:
-        tot -= np.where(tot < np.inf, score(frame, opt)[0], 0.0)
+        live = np.nonzero(tot < np.inf)                  # score the kept tuples only, flat
+        tot[live] -= score(frame, opt[live][:, None], live[0])[0][:, 0]
         if cfg.clutter_density > 0:
             tot += consensus_clutter.terms(frame, opt, second, cfg)
     if cfg.p_absent > 0:
         with_absence(tot, (tup < 0).all(axis=2), cfg.p_absent)
     return tot, tup
+
+
+def groups(tot: np.ndarray, tup: np.ndarray) -> list:
+    """Marker groups (lists, two or more markers each) whose listed tuples (tot (N, T) finite,
+    tup (N, T, M)) give one detection to two markers: only they need conflict-free picks.
+    Markers that merely gate a common detection but never list it both are independent."""
+    N, T, M = tup.shape
+    n, t = np.nonzero(tot < np.inf)
+    views = tup[n, t]                                                    # (U, M)
+    u, m = np.nonzero(views >= 0)
+    Q1 = int(views.max(initial=0)) + 1
+    key = np.unique((m * Q1 + views[u, m]) * N + n[u])                   # (camera, det, marker)
+    det, marker = key // N, key % N
+    dup = np.flatnonzero(det[1:] == det[:-1])
+    if dup.size == 0:
+        return []
+    labels = np.array(union_labels(N, zip(marker[dup].tolist(), marker[dup + 1].tolist())))
+    found = [np.flatnonzero(labels == g).tolist() for g in np.unique(labels)]
+    return [g for g in found if len(g) > 1]
 
 
 def associate(grid, pd, valid, rig, image_sizes, cfg):
@@ -185,13 +238,11 @@ def associate(grid, pd, valid, rig, image_sizes, cfg):
     frame = Frame(grid, pd, valid, rig, image_sizes, cfg)
     tot, tup = tables(frame, cfg)
     M, N = valid.shape
-    if not frame.shared.any():
+    coupled = groups(tot, tup) if frame.shared.any() else []
+    if not coupled:
         out = merge_lone(tot, tup, cfg.n_best)
         if out is not None:
             return out, 0
-    labels = link_markers(grid.pairs(), N)
-    groups = [np.flatnonzero(labels == g).tolist() for g in np.unique(labels)]
-    coupled = [g for g in groups if len(g) > 1]
     parts, lone = coupled_parts(tot, tup, np.arange(N), coupled, cfg)
     table = top_lists(tot[lone], tup[lone], cfg.n_best)
     return assemble(np.flatnonzero(lone), table, parts, (M, N), cfg.n_best), len(coupled)

@@ -37,7 +37,7 @@ def second_point(frame, mid: np.ndarray) -> np.ndarray:
     first = np.where(free.any(axis=2), np.argmax(free, axis=2), 0).T      # (N, M)
     if not ((first > 0).sum(axis=1) >= 2).any():   # the common frame: no second point anywhere
         return np.zeros((N, M), dtype=int)
-    return best_options(frame, *points(frame, first), allowed=free)
+    return best_options(frame, *points(frame, first), allowed=free)[0]
 
 
 def opportunity(frame, opt: np.ndarray, rows: np.ndarray, cfg) -> np.ndarray:

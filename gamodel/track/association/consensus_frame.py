@@ -168,14 +168,15 @@ def option_scores(frame: Frame, X, ok, rows=None) -> np.ndarray:
     return cost + reprojection(frame, X, ok, rows)
 
 
-def best_options(frame: Frame, X, ok, allowed=None, rows=None) -> np.ndarray:
-    """Option tuples (n, M): per camera the option of least cost plus reprojection term against
-    the points X (n, 3) of the markers ``rows`` (None: all; ``ok`` (n,) which points exist),
-    among ``allowed`` (M, N, J) bool (None: all; the miss option is always allowed)."""
+def best_options(frame: Frame, X, ok, allowed=None, rows=None):
+    """(option tuples (n, M), their scores (n, M, J)): per camera the option of least cost plus
+    reprojection term (:func:`option_scores`) against the points X (n, 3) of the markers
+    ``rows`` (None: all; ``ok`` (n,) which points exist), among ``allowed`` (M, N, J) bool
+    (None: all; the miss option is always allowed)."""
     score = option_scores(frame, X, ok, rows)
     if allowed is not None:
-        return np.argmin(np.where(allowed_options(allowed, rows), score, np.inf), axis=-1)
-    return np.argmin(score, axis=-1)
+        score = np.where(allowed_options(allowed, rows), score, np.inf)
+    return np.argmin(score, axis=-1), score
 
 
 def allowed_options(allowed: np.ndarray, rows) -> np.ndarray:

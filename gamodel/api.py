@@ -197,12 +197,14 @@ class Run:
 
     @property
     def health(self):
-        """DataFrame indexed by frame: status (tracked / lost / reinit / backfilled), nis,
+        """DataFrame indexed by frame: status (tracked / lost / reinit / backfilled /
+        uncertain), health (tracked / uncertain / lost, markers.csv's column), nis,
         markers_seen, views (gamodel.track.post.health)."""
-        from gamodel.track.post import health
+        from gamodel.track.post import health, outputs
         h = health.per_frame(self.result)
-        status = np.array(["tracked", "lost", "reinit", "backfilled"], dtype=object)[h["status"]]
-        data = {"status": status, **{k: h[k] for k in ("nis", "markers_seen", "views")}}
+        status = np.array(outputs.STATUS_NAMES, dtype=object)[h["status"]]
+        data = {"status": status, "health": outputs.health_words(h["status"]),
+                **{k: h[k] for k in ("nis", "markers_seen", "views")}}
         return _pandas().DataFrame(data, index=_pandas().Index(h["frame"], name="frame"))
 
     def save(self, folder, overwrite: bool = False, exports=(), up: str = "z") -> Path:

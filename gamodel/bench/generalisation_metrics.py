@@ -4,12 +4,15 @@
 A frame's true error is the RMS over its markers of the distance between the estimate and the
 true marker (only markers that have both). A frame is *bad* when that error exceeds BAD_MM. The
 tracker *vouches* for a frame when it reports it (status TRACKED, REINIT or BACKFILLED, with an
-estimate); a **silent failure** is a bad frame the tracker vouches for. A good frame (error <=
-BAD_MM, or, without an estimate, one the oracle reconstructs within BAD_MM) that the tracker
-does not vouch for is *flagged good*: the cost of a cautious health flag.
+estimate); a **silent failure** is a bad frame the tracker vouches for. A frame the tracker
+flags (LOST, or UNCERTAIN: an estimate its health flags do not vouch for,
+gamodel.track.post.flags) is not vouched for. A good frame (error <= BAD_MM, or, without an
+estimate, one the oracle reconstructs within BAD_MM) that the tracker does not vouch for is
+*flagged good*: the cost of a cautious health flag.
 
 Every function takes plain arrays: estimates and truth (T, N, 3) metres with NaN gaps, the
-tracker's per-frame status (T,) (gamodel.track.post.outputs: TRACKED, LOST, REINIT, BACKFILLED).
+tracker's per-frame status (T,) (gamodel.track.post.outputs: TRACKED, LOST, REINIT, BACKFILLED,
+UNCERTAIN).
 """
 
 from __future__ import annotations
@@ -17,9 +20,8 @@ from __future__ import annotations
 import numpy as np
 
 BAD_MM = 30.0  # a frame whose true 3D error (RMS over its markers) exceeds this is bad
-LOST = 1             # gamodel.track.post.outputs.LOST
-VOUCHED = (0, 2, 3)  # TRACKED, REINIT, BACKFILLED: any other status (lost, or a later
-                     # "uncertain") is a frame the tracker does not vouch for
+LOST, UNCERTAIN = 1, 4  # gamodel.track.post.outputs.LOST, UNCERTAIN: flagged, not vouched
+VOUCHED = (0, 2, 3)     # TRACKED, REINIT, BACKFILLED: any other status is flagged
 
 
 def distances_mm(E: np.ndarray, truth: np.ndarray) -> np.ndarray:
@@ -55,7 +57,8 @@ def health_figures(d: np.ndarray, status: np.ndarray, d_oracle: np.ndarray) -> d
     bad = np.isfinite(err) & (err > BAD_MM)
     good = np.where(np.isfinite(err), err <= BAD_MM, np.isfinite(err_orc) & (err_orc <= BAD_MM))
     return {"bad frames": int(bad.sum()), "silent": int((bad & vouched).sum()),
-            "flagged good": int((good & ~vouched).sum()), "frames": int(len(err))}
+            "flagged good": int((good & ~vouched).sum()), "good frames": int(good.sum()),
+            "uncertain": int((np.asarray(status) == UNCERTAIN).sum()), "frames": int(len(err))}
 
 
 def ratio(a, b):

@@ -12,6 +12,7 @@ from gamodel.io.csvbase import _csv_name, _floats, _ints, _names, _read_csv, _wr
 DETECTION_COLUMNS = ("frame", "camera", "u", "v")
 MARKER_COLUMNS = ("frame", "marker", "x", "y", "z")
 ASSOC_COLUMNS = ("frame", "camera", "det_index", "marker")
+HEALTH_COLUMN = "health"  # markers.csv / state.csv: the frame's flag, tracked / uncertain / lost
 
 
 # ----------------------------------------------------------------------------- detections.csv
@@ -121,13 +122,18 @@ class MarkerTable:
     xyz: np.ndarray
 
 
-def write_markers(path, frames, names, xyz) -> None:
-    """Write truth.csv / markers.csv: one row per frame and marker, frame-major; NaN as 'nan'."""
+def write_markers(path, frames, names, xyz, health=None) -> None:
+    """Write truth.csv / markers.csv: one row per frame and marker, frame-major; NaN as 'nan'.
+    ``health`` (T,) words (tracked / uncertain / lost): a last column ``health``, each frame's
+    flag on every row of that frame (the readers ignore it)."""
     xyz = np.asarray(xyz, dtype=float).reshape(len(frames), len(names), 3)
     names = [_csv_name(str(n)) for n in names]
-    lines = [f"{f},{n},{x!r},{y!r},{z!r}\n" for f, row in zip(np.asarray(frames).tolist(), xyz.tolist())
+    tail = [""] * len(frames) if health is None else [f",{_csv_name(str(h))}" for h in health]
+    lines = [f"{f},{n},{x!r},{y!r},{z!r}{t}\n"
+             for f, row, t in zip(np.asarray(frames).tolist(), xyz.tolist(), tail)
              for n, (x, y, z) in zip(names, row)]
-    _write_lines(path, MARKER_COLUMNS, lines)
+    header = MARKER_COLUMNS if health is None else (*MARKER_COLUMNS, HEALTH_COLUMN)
+    _write_lines(path, header, lines)
 
 
 def read_markers(path, markers=None) -> MarkerTable:
@@ -163,24 +169,26 @@ class StateTable:
     std: np.ndarray | None = None
 
 
-def write_states(path, frames, names, values, std=None) -> None:
+def write_states(path, frames, names, values, std=None, health=None) -> None:
     """truth_state.csv (frame, every state) or, with ``std``, state.csv (frame, every state,
-    then every ``<name>_std``). Radians and metres as in the state vector."""
+    then every ``<name>_std``). Radians and metres as in the state vector. ``health`` (T,) words:
+    a last column ``health`` (write_markers; read_states skips it)."""
     names = [_csv_name(str(n)) for n in names]
     values = np.asarray(values, dtype=float).reshape(len(frames), len(names))
     header = ["frame", *names]
     if std is not None:
         header += [f"{n}_std" for n in names]
         values = np.hstack([values, np.asarray(std, dtype=float).reshape(values.shape)])
-    lines = [f"{f}," + ",".join(map(repr, row)) + "\n"
-             for f, row in zip(np.asarray(frames).tolist(), values.tolist())]
-    _write_lines(path, header, lines)
+    tail = [""] * len(frames) if health is None else [f",{_csv_name(str(h))}" for h in health]
+    lines = [f"{f}," + ",".join(map(repr, row)) + t + "\n"
+             for f, row, t in zip(np.asarray(frames).tolist(), values.tolist(), tail)]
+    _write_lines(path, header if health is None else [*header, HEALTH_COLUMN], lines)
 
 
 def read_states(path, names=None) -> StateTable:
     """truth_state.csv / state.csv -> StateTable (NaN allowed). ``names`` = required states."""
     t = _read_csv(path, ("frame", *(names or ())))
-    cols = [c for c in t.columns if c != "frame"]
+    cols = [c for c in t.columns if c not in ("frame", HEALTH_COLUMN)]  # health: words
     if names is None:
         names = [c for c in cols if not (c.endswith("_std") and c[:-4] in t.columns)]
     frame = _ints(t, "frame")

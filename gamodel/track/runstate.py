@@ -3,9 +3,11 @@ and the frame loop that drives a tracker through it (:class:`FrameLoop`).
 
 The rules (docs/tracking.md, section 7):
 
-* **loss**: a frame is bad when no detection was assigned or its mean per-pair normalised
-  innovation exceeds ``loss.nis``; ``loss.frames`` consecutive bad frames declare the track
-  lost. The bad run is blanked (LOST) and the tracker tries to re-initialise from the next
+* **loss**: a frame is bad when no detection was assigned, its mean per-pair normalised
+  innovation exceeds ``loss.nis``, or the health evidence of the frames since the start-up says
+  lost (gamodel.track.post.flags.trailing_lost: most predicted-visible markers found no
+  detection); ``loss.frames`` consecutive bad frames declare the track lost. The bad run is
+  blanked (LOST) and the tracker tries to re-initialise from the next
   frame on, again every ``startup.retry_frames`` frames while that fails.
 * **probation**: a start-up at frame s is on trial until its first good frame at least
   ``loss.frames - 1`` frames after s with the track not lost. A start lost while on trial is
@@ -21,6 +23,7 @@ The rules (docs/tracking.md, section 7):
 
 from __future__ import annotations
 
+from gamodel.track.post.flags import trailing_lost
 from gamodel.track.post.outputs import LOST
 from gamodel.track.startup import backfill
 
@@ -56,6 +59,7 @@ class RunState:
         self.lost, self.next_try = need_init, 0
         self.first_start, self.started = need_init, not need_init
         self.on_trial = None
+        self.start = 0  # frame of the last start-up: the health evidence counts from there
         self.pending_fill = None
         self._fill_at = -1
 
@@ -73,7 +77,7 @@ class RunState:
         self.lost, self.first_start, self.started = False, False, True
         self.counter.bad = 0
         self._fill_at = s if self.backfill else -1
-        self.on_trial = s
+        self.on_trial = self.start = s
         return reinit
 
     def keeps_state(self, k: int) -> bool:
@@ -133,6 +137,7 @@ class FrameLoop:
         tr, st, rec = self.tr, self.state, self.rec
         assign, nis, bad = tr.step(self.get(k))
         rec.frame(k, tr.stage, assign, nis)
+        bad = bad or trailing_lost(rec.features, k, st.start)
         if st.keeps_state(k):
             st.keep_state(k, backfill.reversed_start(tr.stage, tr.pm))
         if st.count(k, bad):

@@ -25,6 +25,7 @@ from gamodel.track.filters import dynamics
 from gamodel.track.filters.ekf import EKFStage
 from gamodel.track.filters.pf import PFStage
 from gamodel.track.occlusion import detection_probability, marker_occlusion
+from gamodel.track.post.flags import frame_features
 from gamodel.track.post.outputs import BACKFILLED, LOST, REINIT, TRACKED, Recorder, TrackResult
 from gamodel.track.runstate import FrameLoop, RunState
 from gamodel.track.startup.init import InitFailed, initialise
@@ -177,6 +178,8 @@ class Tracker:
             hyps = []
         t3 = time.perf_counter()
         assign, nis = stage.update(hyps, dets, uv, S)
+        # the health flags' evidence, kept on the stage: the Recorder reads it with the estimate
+        stage.features = frame_features(stage, uv, S, valid, pd, dets, assign)
         self._account(t0, t1, t2, t3, time.perf_counter())
         bad = int((assign >= 0).sum()) == 0 or nis > self.cfg.loss.nis
         return assign, nis, bad

@@ -11,15 +11,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from gamodel.track.post.outputs import LOST
+from gamodel.track.post.outputs import LOST, UNCERTAIN, health_words, true_runs
 
 MIN_ASSIGNED = 0.75  # tracked (frame, marker) pairs with a detection in at least one camera
 MAX_NIS = 6.0        # median per-pair normalised innovation over the tracked frames
 MAX_LOST = 0.2       # fraction of frames without an estimate
+MAX_UNCERTAIN = 0.1  # fraction of frames flagged uncertain (gamodel.track.post.flags)
 
 
 def per_frame(result) -> dict:
-    """Per-frame health (T,) arrays: ``status`` (outputs.TRACKED / LOST / REINIT / BACKFILLED),
+    """Per-frame health (T,) arrays: ``status`` (outputs.TRACKED / LOST / REINIT / BACKFILLED /
+    UNCERTAIN: the flags of gamodel.track.post.flags),
     ``nis`` (mean per-pair normalised innovation, NaN without an update), ``markers_seen``
     (markers with a detection assigned in some camera) and ``views`` (assigned detections)."""
     assigned = np.asarray(result.assign) >= 0  # (T, M, N)
@@ -29,8 +31,9 @@ def per_frame(result) -> dict:
 
 
 def summary(result) -> dict:
-    """report.json's ``health``: the fractions and the median NIS above, and ``warnings`` (one
-    sentence each, empty when the model fits)."""
+    """report.json's ``health``: the fractions and the median NIS above, ``frames`` (counts of
+    the flags tracked / uncertain / lost), ``uncertain_frames`` and ``lost_frames`` ([first,
+    last] inclusive ranges), and ``warnings`` (one sentence each, empty when the model fits)."""
     h = per_frame(result)
     ok = h["status"] != LOST
     n_markers = np.asarray(result.assign).shape[2]
@@ -38,8 +41,17 @@ def summary(result) -> dict:
            "assigned_fraction": _ratio(h["markers_seen"][ok].sum(), ok.sum() * n_markers),
            "views_per_marker": _ratio(h["views"][ok].sum(), ok.sum() * n_markers),
            "nis_median": _median(h["nis"][ok])}
+    out.update(flag_counts(h["status"]))
     out["warnings"] = warnings(out)
     return out
+
+
+def flag_counts(status: np.ndarray) -> dict:
+    """The per-frame flags of a status history (T,) as report.json gives them."""
+    words = health_words(status)
+    return {"frames": {w: int((words == w).sum()) for w in ("tracked", "uncertain", "lost")},
+            "uncertain_frames": [[lo, hi - 1] for lo, hi in true_runs(status == UNCERTAIN)],
+            "lost_frames": [[lo, hi - 1] for lo, hi in true_runs(status == LOST)]}
 
 
 def _ratio(a, b) -> float | None:
@@ -61,6 +73,10 @@ def warnings(h: dict) -> list:
     if h["nis_median"] is not None and h["nis_median"] > MAX_NIS:
         out.append(f"the detections sit far from the model's markers (median normalised "
                    f"innovation {h['nis_median']:.1f}, expected < {MAX_NIS:g}): {hint}")
+    unc, n = (h.get("frames") or {}).get("uncertain", 0), sum((h.get("frames") or {}).values())
+    if n and unc > MAX_UNCERTAIN * n:
+        out.append(f"{unc} of {n} frames are flagged uncertain: the estimate does not explain "
+                   f"the detections there (markers.csv's health column)")
     if h["lost_fraction"] > MAX_LOST:
         out.append(f"{h['lost_fraction']:.0%} of the frames were lost (no estimate)")
     return out

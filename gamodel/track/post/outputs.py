@@ -11,10 +11,21 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from gamodel.track.post.flags import N_FEATURES
+
 # Per-frame status. BACKFILLED: estimated by the backward pass before a start-up or
 # re-initialisation (gamodel.track.startup.backfill); it counts as tracked everywhere (markers.csv,
 # state.csv, evaluate, plots, report.json "frames_tracked") except as part of a forward segment.
-TRACKED, LOST, REINIT, BACKFILLED = 0, 1, 2, 3
+# UNCERTAIN: an estimate the health flags (gamodel.track.post.health) do not vouch for; it keeps
+# its values (and its place in a forward or backfilled run: TrackResult.origin).
+TRACKED, LOST, REINIT, BACKFILLED, UNCERTAIN = 0, 1, 2, 3, 4
+STATUS_NAMES = ("tracked", "lost", "reinit", "backfilled", "uncertain")  # indexed by status
+HEALTH_NAMES = ("tracked", "lost", "tracked", "tracked", "uncertain")    # the health column
+
+
+def health_words(status: np.ndarray) -> np.ndarray:
+    """(T,) object array of tracked / uncertain / lost for a status history (T,)."""
+    return np.array(HEALTH_NAMES, dtype=object)[np.asarray(status, dtype=np.int64)]
 
 
 @dataclass
@@ -38,6 +49,13 @@ class TrackResult:
     covariances: dict | None = None  # {"P": (T,n,n), "x_pred": (T,n), "P_pred": (T,n,n)}
     samples: list | None = None
     n_disp: int = 0
+    features: np.ndarray | None = None  # (T, flags.N_FEATURES) the health flags' evidence
+    origin: np.ndarray | None = None  # (T,) status before the health flags (no UNCERTAIN)
+
+    def run_status(self) -> np.ndarray:
+        """(T,) how each estimate was made (TRACKED / LOST / REINIT / BACKFILLED): ``origin``,
+        or ``status`` for a result without health flags."""
+        return self.status if self.origin is None else self.origin
 
     def displacements(self) -> np.ndarray | None:
         """(T, N_MARKER, 3) estimated marker displacements (metres), None without them."""
@@ -56,6 +74,7 @@ class Recorder:
         self.assign = np.full((T, M, N), -1, dtype=np.int32)
         self.status = np.full(T, LOST, dtype=np.int8)
         self.nis = np.full(T, np.nan)
+        self.features = np.full((T, N_FEATURES), np.nan)
         self.reinit, self.init_info = [], []
         self.cov = ({"P": np.full((T, n_x, n_x), np.nan), "x_pred": np.full((T, n_x), np.nan),
                      "P_pred": np.full((T, n_x, n_x), np.nan)} if keep_cov else None)
@@ -64,6 +83,7 @@ class Recorder:
         """Frame k tracked forward by ``stage`` (its estimate after the update)."""
         self.x[k], self.std[k] = stage.x, stage.std
         self.assign[k], self.nis[k] = assign, nis
+        self.features[k] = getattr(stage, "features", np.nan)
         if self.status[k] != REINIT:
             self.status[k] = TRACKED
         if self.cov is not None:
@@ -87,6 +107,7 @@ class Recorder:
         reversed state D x; d (n_x,) the signs D. Stored in forward coordinates."""
         self.x[k], self.std[k] = stage.x * d, stage.std
         self.assign[k], self.nis[k] = assign, nis
+        self.features[k] = getattr(stage, "features", np.nan)
         self.status[k] = BACKFILLED
         if self.cov is not None:
             dd = np.outer(d, d)
@@ -109,9 +130,33 @@ class Recorder:
         T = len(self.x)
         tm["frames_per_second"] = T / wall if wall > 0 else float("inf")
         samples = getattr(tracker.stage, "samples", None)
-        return TrackResult(np.arange(T), self.x, self.std, self.assign, self.status, self.nis,
+        status, origin = self.flag()
+        return TrackResult(np.arange(T), self.x, self.std, self.assign, status, self.nis,
                            tracker.p.copy(), self.reinit, tm, self.init_info, self.cov, samples,
-                           tracker.pm.n_disp)
+                           tracker.pm.n_disp, self.features, origin)
+
+    def flag(self) -> tuple[np.ndarray, np.ndarray]:
+        """Apply the health flags (gamodel.track.post.flags.frame_levels) once the run is done:
+        frames judged lost are blanked (LOST: a lost body is never reported with an estimate),
+        frames judged uncertain keep their estimate as UNCERTAIN. Returns (status, origin) (T,):
+        the reported status and how each frame was estimated (LOST where blanked)."""
+        from gamodel.track.post.flags import frame_levels
+
+        kept = self.status != LOST
+        # a lost frame's evidence is not its neighbours': windows pool the kept frames only
+        level = frame_levels(np.where(kept[:, None], self.features, np.nan))
+        for lo, hi in true_runs(kept & (level == 2)):
+            self.blank(lo, hi)
+        origin = self.status.copy()
+        status = np.where((self.status != LOST) & (level == 1), UNCERTAIN, self.status)
+        return status.astype(np.int8), origin
+
+
+def true_runs(mask: np.ndarray) -> list[tuple[int, int]]:
+    """Maximal runs [lo, hi) of True in mask (T,)."""
+    m = np.concatenate([[False], np.asarray(mask, bool), [False]])
+    edges = np.flatnonzero(m[1:] != m[:-1])
+    return list(zip(edges[::2].tolist(), edges[1::2].tolist()))
 
 
 
@@ -137,9 +182,7 @@ def segments(status: np.ndarray) -> list[tuple[int, int]]:
 def backfilled_runs(status: np.ndarray) -> list[tuple[int, int]]:
     """Maximal runs [lo, hi) of BACKFILLED frames of a status history (T,). One backward pass
     gives one run (a REINIT frame always follows it)."""
-    fill = np.concatenate([[False], np.asarray(status) == BACKFILLED, [False]])
-    edges = np.flatnonzero(fill[1:] != fill[:-1])
-    return list(zip(edges[::2].tolist(), edges[1::2].tolist()))
+    return true_runs(np.asarray(status) == BACKFILLED)
 
 
 def smooth(result: TrackResult, model) -> TrackResult:
@@ -164,15 +207,16 @@ def smooth(result: TrackResult, model) -> TrackResult:
         F_back = backward_transition(model)
     else:
         F_back = np.linalg.inv(F)
-    runs = [(slice(lo, hi), F) for lo, hi in segments(result.status)]
+    origin = result.run_status()  # an UNCERTAIN frame stays in its forward or backward run
+    runs = [(slice(lo, hi), F) for lo, hi in segments(origin)]
     runs += [(slice(hi - 1, lo - 1 if lo else None, -1), F_back)
-             for lo, hi in backfilled_runs(result.status)]
+             for lo, hi in backfilled_runs(origin)]
     with threadpool_limits(1, user_api="blas"):  # small matrices: threads only cost
         for sl, F_run in runs:
             _smooth_run(result.x, cov, x, std, sl, F_run)
     return TrackResult(result.frames, x, std, result.assign, result.status, result.nis,
                        result.p, result.reinit_frames, result.timings, result.init_info,
-                       None, result.samples, result.n_disp)
+                       None, result.samples, result.n_disp, result.features, result.origin)
 
 
 def _smooth_run(x_in, cov, x, std, sl: slice, F: np.ndarray) -> None:
@@ -279,16 +323,18 @@ def write_run(folder, module, pm, result: TrackResult, detections, cam_names,
 
     folder = Path(folder)
     X = marker_positions(module, result)
-    io.write_markers(folder / "markers.csv", result.frames, module.MARKER_NAMES, X)
+    words = health_words(result.status)
+    io.write_markers(folder / "markers.csv", result.frames, module.MARKER_NAMES, X, words)
     tables = {"markers": X}
     if cams is not None:
         R = refined_markers(module, result, detections, cams, X)
-        io.write_markers(folder / "markers_refined.csv", result.frames, module.MARKER_NAMES, R.xyz)
+        io.write_markers(folder / "markers_refined.csv", result.frames, module.MARKER_NAMES, R.xyz,
+                         words)
         tables["markers_refined"] = R.xyz
         report = {**report, "refined": refined_summary(module, R)}
     names, idx = state_columns(module, pm)
     io.write_states(folder / "state.csv", result.frames, names, result.x[:, idx],
-                    result.std[:, idx])
+                    result.std[:, idx], words)
     io.write_associations(folder / "associations.csv",
                           *association_rows(result, detections, cam_names, module.MARKER_NAMES))
     io.write_json(folder / "report.json", report)
@@ -311,8 +357,9 @@ def run_report(module, result: TrackResult, settings: dict) -> dict:
         "reinitialised_frames": list(result.reinit_frames), "initialisations": result.init_info,
         "frames_tracked": int((result.status != LOST).sum()),
         "frames_lost": int((result.status == LOST).sum()),
-        "frames_backfilled": int((result.status == BACKFILLED).sum()),
-        "backfilled_frames": [[lo, hi - 1] for lo, hi in backfilled_runs(result.status)],
+        "frames_uncertain": int((result.status == UNCERTAIN).sum()),
+        "frames_backfilled": int((result.run_status() == BACKFILLED).sum()),
+        "backfilled_frames": [[lo, hi - 1] for lo, hi in backfilled_runs(result.run_status())],
         "timings_s": tm, "timings_us_per_frame": per_frame,
         "fps": tm.get("frames_per_second"),
     }

@@ -1,0 +1,193 @@
+"""Per-frame evidence of whether the estimate explains the detections (the inputs of the health
+flags, gamodel.track.post.health): computed from what the tracker sees, never from truth.
+
+``frame_features`` runs once per processed frame (forward or backward pass) after the update
+and returns a (N_FEATURES,) float vector, indexed by the constants below.
+"""
+
+from __future__ import annotations
+
+import warnings
+from functools import lru_cache
+
+import numpy as np
+
+from gamodel.track.filters.stage import frame_pairs, pair_nis
+from gamodel.vision.projection import project, undistort
+from gamodel.vision.triangulate import (essential_matrix, normalised_projections,
+                                        triangulate_normalised)
+
+PAIRS, NIS_MED, EXPECTED, FOUND, DETS, LEFT3D, N_FEATURES = range(7)
+VISIBLE_PD = 0.5  # a (camera, marker) pair with P_D above this is expected to be detected
+EPIPOLAR_PX = 4.0  # leftover pairs closer than this to each other's epipolar line may be one point
+SUPPORT_PX = 6.0   # ... and a third camera's leftover this close to its reprojection confirms it
+
+
+def frame_features(stage, uv, S, valid, pd, dets, assign) -> np.ndarray:
+    """Evidence of one frame (N_FEATURES,): assigned pairs K; median per-pair prior NIS (chi^2
+    with 2 dof for a right track); predicted-visible pairs (valid and P_D > VISIBLE_PD) and how
+    many of them got a detection; detections in the frame; unassigned detections seen as one
+    3D point by >= 3 cameras (``consistent_leftovers``: a marker the estimate does not explain).
+    stage: the filter stage (its packed cameras ``cams``); uv (M, N, 2) and S (M, N, 2, 2) the
+    predicted pixels and innovation covariances, valid and pd (M, N), dets list of M (Q_m, 2)
+    pixels, assign (M, N) detection index or -1."""
+    out = np.zeros(N_FEATURES)
+    expected = valid & (pd > VISIBLE_PD)
+    out[EXPECTED], out[FOUND] = expected.sum(), (expected & (assign >= 0)).sum()
+    out[DETS] = sum(len(d) for d in dets)
+    out[LEFT3D] = consistent_leftovers(stage.cams, dets, assign)
+    _, z, pairs = frame_pairs(assign, dets)
+    out[PAIRS] = len(pairs)
+    if len(pairs):
+        m, n = pairs[:, 0], pairs[:, 1]
+        out[NIS_MED] = np.median(pair_nis(z.reshape(-1, 2) - uv[m, n], S[m, n]))
+    else:
+        out[NIS_MED] = np.nan
+    return out
+
+
+def consistent_leftovers(cams: np.ndarray, dets: list, assign: np.ndarray) -> int:
+    """Unassigned detections that are views of one 3D point seen by at least three cameras:
+    two leftovers within EPIPOLAR_PX of each other's epipolar line, triangulated, and a third
+    camera's leftover within SUPPORT_PX of its reprojection. Clutter and reflections (independent
+    per camera) rarely pass; the views of a marker the estimate left unexplained do. cams (M, 21)
+    packed, dets list of M (Q_m, 2) pixels, assign (M, N). Returns the count of such detections."""
+    left = [np.delete(d, a[a >= 0], axis=0) for d, a in zip(dets, assign)]
+    have = [m for m, l in enumerate(left) if len(l)]
+    if len(have) < 3:
+        return 0
+    xy = {m: undistort(left[m], cams[m]) for m in have}  # ideal normalised coordinates
+    used = {m: np.zeros(len(left[m]), bool) for m in have}
+    P = normalised_projections(cams)
+    for i, a in enumerate(have):
+        for b in have[i + 1:]:
+            ia, ib = np.nonzero(_epipolar_px(xy[a], xy[b], cams[a], cams[b]) < EPIPOLAR_PX)
+            if len(ia):
+                X = triangulate_normalised(np.stack([xy[a][ia], xy[b][ib]], axis=1), P[[a, b]])
+                ok = _supported(X, cams, left, [c for c in have if c not in (a, b)])
+                used[a][ia[ok]], used[b][ib[ok]] = True, True
+    return int(sum(u.sum() for u in used.values()))
+
+
+def _epipolar_px(xy1, xy2, cam1, cam2) -> np.ndarray:
+    """(N1, N2) distance, in pixels of camera 2 (its focal length), of normalised points xy2
+    (N2, 2) from the epipolar lines of xy1 (N1, 2): x2^T E x1 over the line's normal."""
+    E = _essential(cam1.tobytes(), cam2.tobytes())
+    h1 = np.concatenate([xy1, np.ones((len(xy1), 1))], axis=1)
+    h2 = np.concatenate([xy2, np.ones((len(xy2), 1))], axis=1)
+    lines = h1 @ E.T  # (N1, 3) in image 2
+    return np.abs(lines @ h2.T) / np.linalg.norm(lines[:, :2], axis=1)[:, None] * cam2[0]
+
+
+@lru_cache(maxsize=1024)
+def _essential(cam1: bytes, cam2: bytes) -> np.ndarray:
+    """The essential matrix (3, 3) of two packed cameras (as bytes: a rig's pairs are asked for
+    every frame, so each is made once)."""
+    return essential_matrix(np.frombuffer(cam1), np.frombuffer(cam2))
+
+
+def _supported(X: np.ndarray, cams, left, others) -> np.ndarray:
+    """(K,) whether points X (K, 3) have a leftover of one of the cameras ``others`` within
+    SUPPORT_PX of their reprojection."""
+    ok = np.zeros(len(X), bool)
+    for c in others:
+        d = np.linalg.norm(project(X, cams[c])[:, None] - left[c][None], axis=2)
+        ok |= d.min(axis=1) < SUPPORT_PX
+    return ok
+
+
+# ---------------------------------------------------------------------------- the flags
+
+WINDOW = 9         # frames of the centred running median of the final flags (0.15 s at 60 Hz)
+LOST_MISS = 0.6    # running share of predicted-visible pairs without a detection: lost above
+UNCERTAIN_MISS = 0.1   # ... uncertain this far above the take's baseline
+BASE_QUANTILE = 0.25   # the take's baseline: this quantile of its running evidence
+MAX_BASE_MISS = 0.2    # a baseline miss share is at most this
+MIN_UNCERTAIN_NIS = 3.0  # ... and never below this (a low-noise take's NIS is near 0.4)
+MAX_BASE_NIS = 2.5     # ... and a baseline NIS at most this (chi^2 2 dof: median 1.4)
+UNCERTAIN_LEFT = 0.1   # running consistent leftovers per predicted-visible pair
+UNCERTAIN_NIS = 2.0    # running median per-pair NIS: uncertain above this times the baseline
+NO_PAIRS_NIS = 50.0    # the NIS of a frame without any assigned pair (no evidence for the estimate)
+DILATE = 3             # frames a flag spreads to either side (the running median lags an onset)
+
+
+def running(F: np.ndarray, window: int) -> np.ndarray:
+    """Running evidence (T, 3) over a centred window of ``window`` frames, from features F
+    (T, N_FEATURES): the pooled miss share (missed over predicted-visible pairs of the window:
+    a per-frame share of ~20 pairs is too noisy to hold a 10 % baseline apart from a failure),
+    pooled consistent leftovers (LEFT3D) per predicted-visible pair, and the median per-pair NIS.
+    Frames without features (never processed) add nothing; NaN where a window has none."""
+    has = np.isfinite(F[:, EXPECTED])
+    exp = np.where(has, F[:, EXPECTED], 0.0)
+    miss = _window_sum(exp - np.where(has, F[:, FOUND], 0.0), window)
+    left = _window_sum(np.where(has, F[:, LEFT3D], 0.0), window)
+    n_exp, n_has = _window_sum(exp, window), _window_sum(has.astype(float), window)
+    nis = np.where(F[:, PAIRS] > 0, F[:, NIS_MED], NO_PAIRS_NIS)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        out = np.stack([np.where(n_exp > 0, miss / n_exp, 1.0), left / np.maximum(n_exp, 1.0),
+                        _running_median(np.where(has, nis, np.nan), window)], axis=1)
+    out[n_has == 0] = np.nan
+    return out
+
+
+def _window_sum(x: np.ndarray, window: int) -> np.ndarray:
+    """Centred running sum (T,) of x (T,) over ``window`` frames (shorter at the ends)."""
+    h = window // 2
+    c = np.concatenate([[0.0], np.cumsum(x)])
+    k = np.arange(len(x))
+    return c[np.minimum(k + h + 1, len(x))] - c[np.maximum(k - h, 0)]
+
+
+def _running_median(x: np.ndarray, window: int) -> np.ndarray:
+    """Centred running median (T,) of x (T,), NaN ignored; NaN where the whole window is."""
+    h = window // 2
+    win = np.lib.stride_tricks.sliding_window_view(np.pad(x, h, constant_values=np.nan), window)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN windows stay NaN
+        return np.nanmedian(win, axis=1)
+
+
+def levels(R: np.ndarray) -> np.ndarray:
+    """(T,) 0 tracked, 1 uncertain, 2 lost from running evidence R (T, 3) (``running``). The
+    miss share and the NIS are judged against the take's own baseline (``baseline``): how
+    often a right track misses a marker (occlusion the model does not foresee, the detector's
+    drops) and how large its innovations are (the detector's noise against the model's) vary
+    from take to take by more than a failure moves them."""
+    miss, left, nis = R[:, 0], R[:, 1], R[:, 2]
+    b_miss, b_nis = baseline(miss, MAX_BASE_MISS), baseline(nis, MAX_BASE_NIS)
+    with np.errstate(invalid="ignore"):
+        unc = ((miss > b_miss + UNCERTAIN_MISS) | (left > UNCERTAIN_LEFT)
+               | (nis > max(b_nis * UNCERTAIN_NIS, MIN_UNCERTAIN_NIS)))
+        out = np.where(miss > LOST_MISS, 2, unc.astype(int))
+    return np.where(np.isfinite(R).all(axis=1), out, 0)
+
+
+def baseline(x: np.ndarray, cap: float) -> float:
+    """A take's usual value of running evidence x (T,): its BASE_QUANTILE over the frames that
+    have one, at most ``cap`` (a take worse than that everywhere is failing, not its baseline)."""
+    x = x[np.isfinite(x)]
+    return min(float(np.quantile(x, BASE_QUANTILE)), cap) if len(x) else cap
+
+
+def dilate(level: np.ndarray, frames: int) -> np.ndarray:
+    """Each frame's level raised to the highest within ``frames`` on either side, (T,)."""
+    if frames <= 0 or len(level) == 0:
+        return level
+    pad = np.pad(level, frames, constant_values=0)
+    return np.lib.stride_tricks.sliding_window_view(pad, 2 * frames + 1).max(axis=1)
+
+
+def frame_levels(F: np.ndarray) -> np.ndarray:
+    """(T,) 0 tracked, 1 uncertain, 2 lost per frame from features F (T, N_FEATURES)."""
+    return dilate(levels(running(F, WINDOW)), DILATE)
+
+
+def trailing_lost(F: np.ndarray, k: int, lo: int) -> bool:
+    """Whether the forward loop should count frame k as lost (gamodel.track.runstate): over the
+    trailing window of WINDOW frames since the start-up at ``lo``, features F (T, N_FEATURES),
+    more than LOST_MISS of the predicted-visible pairs found no detection (causal: the frames
+    after k are not seen yet). No predicted-visible pair is no evidence (False)."""
+    f = F[max(lo, k - WINDOW + 1): k + 1]
+    f = f[np.isfinite(f[:, EXPECTED])]
+    exp = f[:, EXPECTED].sum()
+    return bool(exp > 0 and (exp - f[:, FOUND].sum()) > LOST_MISS * exp)

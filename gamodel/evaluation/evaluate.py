@@ -12,6 +12,11 @@ Inputs are run folders (docs/formats.md): the truth folder holds truth.csv and t
   alarms the fraction accepted as a marker;
 - identity swaps: per camera and true marker, maximal runs of consecutive frames in which that
   marker's detection was given another marker's name; count and durations (frames);
+- health flags (markers.csv's ``health`` column, gamodel.track.post.flags): a frame is *bad*
+  when its error (RMS over its markers) exceeds BAD_MM; ``silent_frames`` are the bad frames
+  flagged ``tracked``, ``flagged_good_frames`` the frames with an estimate within BAD_MM not
+  flagged ``tracked`` (a lost frame has none to judge), ``frames_uncertain`` the frames
+  flagged uncertain (absent for a markers.csv without the column);
 - frames per second: from report.json.
 """
 
@@ -23,6 +28,8 @@ import numpy as np
 
 from gamodel import io
 from gamodel.errors import InputError
+
+BAD_MM = 30.0  # a frame whose error (RMS over its markers) exceeds this is bad (the benchmark's)
 
 
 def marker_errors(truth: io.MarkerTable, est: io.MarkerTable) -> np.ndarray:
@@ -110,6 +117,32 @@ def swap_runs(frames: np.ndarray, cameras, true_m: np.ndarray, est_m: np.ndarray
     return sorted(out, reverse=True)
 
 
+def frame_health(path) -> dict:
+    """{frame: tracked / uncertain / lost} from a markers.csv's ``health`` column ({} without
+    one: a file written before the flags)."""
+    import csv
+    with open(path, newline="", encoding="utf-8") as fh:
+        rows = csv.DictReader(fh)
+        if io.HEALTH_COLUMN not in (rows.fieldnames or ()):
+            return {}
+        return {int(r["frame"]): r[io.HEALTH_COLUMN].strip() for r in rows}
+
+
+def health_stats(err: np.ndarray, frames: np.ndarray, health: dict) -> dict:
+    """Silent failures and flagged good frames (module docstring) of distances err (T, N) mm
+    over the truth's frames (T,), given the flags ``health`` ({} gives nothing)."""
+    if not health:
+        return {}
+    ok = np.isfinite(err)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        e = np.sqrt((np.where(ok, err, 0.0) ** 2).sum(axis=1) / ok.sum(axis=1))
+    words = np.array([health.get(int(f), "lost") for f in frames], dtype=object)
+    bad, good = ok.any(axis=1) & (e > BAD_MM), ok.any(axis=1) & (e <= BAD_MM)
+    return {"bad_frames": int(bad.sum()), "silent_frames": int((bad & (words == "tracked")).sum()),
+            "flagged_good_frames": int((good & (words != "tracked")).sum()),
+            "frames_uncertain": int((words == "uncertain").sum())}
+
+
 def swap_stats(durations: list) -> dict:
     d = np.asarray(durations, dtype=int)
     return {"swaps": int(d.size), "swap_max_frames": int(d.max()) if d.size else 0,
@@ -140,6 +173,7 @@ def evaluate(truth_dir, est_dir) -> dict:
     true_m, est_m = match_associations(ta, ea)
     metrics.update(association_stats(true_m, est_m))
     metrics.update(swap_stats(swap_runs(ta.frame, ta.camera, true_m, est_m)))
+    metrics.update(health_stats(err, truth.frames, frame_health(est_dir / "markers.csv")))
     report = est_dir / "report.json"
     rep = io.read_json(report) if report.is_file() else {}
     metrics["fps"] = rep.get("fps")
@@ -154,7 +188,9 @@ ROWS = (("marker RMSE", "rmse_mm", "mm", 2), ("marker median", "median_mm", "mm"
         ("missed detections", "missed_fraction", "%", 3),
         ("false alarms accepted", "false_alarms_accepted", "%", 3),
         ("identity swaps", "swaps", "", 0), ("longest swap", "swap_max_frames", "frames", 0),
-        ("swaps > 2 frames", "swaps_over_2_frames", "", 0), ("frames per second", "fps", "", 0))
+        ("swaps > 2 frames", "swaps_over_2_frames", "", 0),
+        ("frames > 30 mm", "bad_frames", "", 0), ("  flagged tracked", "silent_frames", "", 0),
+        ("frames uncertain", "frames_uncertain", "", 0), ("frames per second", "fps", "", 0))
 
 
 def format_table(metrics: dict) -> str:

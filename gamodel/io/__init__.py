@@ -7,13 +7,14 @@ Readers report problems as one-line :class:`InputError` naming the file, line, r
 from gamodel.io.atomic import atomic_path, atomic_write, output_dir
 from gamodel.io.jsonio import json_text, read_json, write_json
 from gamodel.io.paths import check_output_dir, check_output_file, file_sha256
-from gamodel.io.tables import (ASSOC_COLUMNS, DETECTION_COLUMNS, MARKER_COLUMNS, Associations,
-                               Detections, MarkerTable, StateTable, read_associations,
+from gamodel.io.tables import (ASSOC_COLUMNS, DETECTION_COLUMNS, HEALTH_COLUMN, MARKER_COLUMNS,
+                               Associations, Detections, MarkerTable, StateTable, read_associations,
                                read_detections, read_markers, read_states, write_associations,
                                write_detections, write_markers, write_states)
 
 __all__ = ["atomic_path", "atomic_write", "output_dir", "check_output_dir", "check_output_file",
            "file_sha256", "json_text", "read_json", "write_json",
-           "ASSOC_COLUMNS", "DETECTION_COLUMNS", "MARKER_COLUMNS", "Associations", "Detections",
+           "ASSOC_COLUMNS", "DETECTION_COLUMNS", "HEALTH_COLUMN", "MARKER_COLUMNS", "Associations",
+           "Detections",
            "MarkerTable", "StateTable", "read_associations", "read_detections", "read_markers",
            "read_states", "write_associations", "write_detections", "write_markers", "write_states"]

@@ -9,7 +9,10 @@ association (``gamodel track``'s) started from the true first state. One row per
 frames/s of the whole frame and of the association alone, CPU us per frame per stage
 (prediction, occlusion, association and its scoring part, update), the association's accuracy
 (true detections given the right marker, as the tracking benchmark) and the marker RMSE; then
-the issue's speed targets, each PASS or FAIL. ``Tracker.run`` limits BLAS to one thread, so the
+the issue's speed targets, each PASS or FAIL; then, for comparison in the same run, the
+association without its consensus path (``association.consensus = false``: the exhaustive
+per-marker tables, the Murty path above their cap) on 3 to 24 cameras over the first 150
+frames. ``Tracker.run`` limits BLAS to one thread, so the
 process's CPU time is one core's; other load on the machine shows in the wall clock, less in
 the CPU time. Not a test: the times depend on the machine and its load.
 """
@@ -28,14 +31,17 @@ CAMERAS = (3, 6, 12, 24, 40)
 FRAMES, QUICK_FRAMES = 600, 150
 MOTION = "walking"
 TARGETS = {3: 1500.0, 12: 500.0, 40: 250.0}   # issue 18: CPU frames/s of the whole frame
+EXHAUSTIVE_CAMERAS, EXHAUSTIVE_FRAMES = (3, 6, 12, 24), 150   # the comparison rows (12: ~10 frames/s)
 STAGES = (("pred us", "prediction"), ("occl us", "occlusion"), ("assoc us", "association"),
           ("score us", "assoc.independent"), ("upd us", "update"))
 
 
-def run_rig(cameras: int, frames: int, seed: int = 0) -> dict:
-    """One row: the EKF tracking ``frames`` frames of walking seen by a ring of ``cameras``."""
+def run_rig(cameras: int, frames: int, seed: int = 0, exhaustive: bool = False) -> dict:
+    """One row: the EKF tracking ``frames`` frames of walking seen by a ring of ``cameras``
+    (``exhaustive``: the association without its consensus path, the tables and Murty)."""
     case = simulate_case(MOTION, cameras=cameras, frames=frames, seed=seed)
-    config = TrackerConfig().replace({"filter.kind": "ekf"})
+    config = TrackerConfig().replace({"filter.kind": "ekf",
+                                      "association.consensus": not exhaustive})
     tr = Tracker(case.module, case.cams, case.fps, config,
                  associator=default_associator(config, case.module))
     Q = case.Q_true
@@ -44,7 +50,8 @@ def run_rig(cameras: int, frames: int, seed: int = 0) -> dict:
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     r = score(case, res, wall, cpu)
     n = len(res.frames)
-    row = {"section": "cameras", "item": cameras, "frames": n, "cpu frames/s": r["cpu_fps"],
+    row = {"section": "exhaustive" if exhaustive else "cameras", "item": cameras, "frames": n,
+           "cpu frames/s": r["cpu_fps"],
            "assoc frames/s": n / max(res.timings.get("association", 0.0), 1e-12)}
     row.update({name: 1e6 * res.timings.get(key, 0.0) / n for name, key in STAGES})
     row.update({"assoc %": 100.0 * r["association_accuracy"], "RMSE mm": r["rmse_mm"],
@@ -72,13 +79,18 @@ def target_rows(rows: list) -> list:
 
 
 def rows(quick: bool = False, frames: int | None = None, cameras=CAMERAS) -> list:
-    """Every row (``gamodel bench --only scaling``)."""
+    """Every row (``gamodel bench --only scaling``): the sweep with the default association,
+    the issue's targets on it, then the exhaustive association (no consensus path) on the rigs
+    of EXHAUSTIVE_CAMERAS over EXHAUSTIVE_FRAMES frames (the same take's start), for the
+    comparison in the same run and load."""
     frames = frames or (QUICK_FRAMES if quick else FRAMES)
     out = []
     for m in cameras:
         out.append(run_rig(m, frames))
         print(f"bench scaling: {m} cameras done", file=sys.stderr, flush=True)
-    return out + target_rows(out)
+    old = [run_rig(m, min(frames, EXHAUSTIVE_FRAMES), exhaustive=True)
+           for m in cameras if m in EXHAUSTIVE_CAMERAS]
+    return out + target_rows(out) + old
 
 
 def main(argv=None) -> int:

@@ -46,7 +46,7 @@ class AssociationConfig:
     tables: bool = True
     fast: bool = True
     consensus: bool = True
-    exhaustive_limit: int = 64
+    exhaustive_limit: int = 32
 
     @classmethod
     def paper(cls, **changes) -> "AssociationConfig":

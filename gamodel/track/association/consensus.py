@@ -150,17 +150,29 @@ def neighbours(opt: np.ndarray, J: int) -> np.ndarray:
     return out
 
 
-def _duplicates(opt: np.ndarray, extra: int) -> np.ndarray:
-    """(N, T) bool: tuples of opt (N, T, M) already listed: the neighbours' all-miss tuple
-    where the centre has at most one view (a neighbour is all-miss then), and each of the last
-    ``extra`` tuples that has fewer than two views or equals an earlier one."""
-    out = np.zeros(opt.shape[:2], dtype=bool)
-    T = opt.shape[1]
-    out[:, T - extra - 1] = (opt[:, 0] > 0).sum(axis=1) <= 1
-    for i in range(T - extra, T):
-        same = (opt[:, :i] == opt[:, i:i + 1]).all(axis=2) & ~out[:, :i]
-        out[:, i] = same.any(axis=1) | ((opt[:, i] > 0).sum(axis=1) < 2)
-    return out
+def _listed(mid, second, alone, keep) -> np.ndarray:
+    """``keep`` (N, T) without the tuples listed twice, each once: T = 2 + M (J - 1) + 2 (the
+    neighbours of mid (N, M), the all-miss tuple, second, alone). A centre with no view is the
+    all-miss tuple; with one view, its drop-that-view neighbour is (the all-miss column stays).
+    The second point shares no detection with the centre (so it is no neighbour); ``alone``
+    one camera off the centre is that neighbour (kept whatever its estimate), on the centre or
+    without views it is listed already. O(N M)."""
+    N, M = mid.shape
+    J = (keep.shape[1] - 4) // M + 1
+    keep = keep.copy()
+    views = (mid > 0).sum(axis=1)
+    keep[views == 0, -3] = False
+    one = np.flatnonzero(views == 1)
+    keep[one, 1 + np.argmax(mid[one] > 0, axis=1) * (J - 1)] = False   # option 0 is alternative 0
+    keep[:, -2] &= (second > 0).sum(axis=1) >= 2
+    diff = alone != mid
+    nd = diff.sum(axis=1)
+    keep[:, -1] &= (nd >= 2) & ((alone > 0).sum(axis=1) > 0) & (alone != second).any(axis=1)
+    d1 = np.flatnonzero(nd == 1)
+    m = np.argmax(diff[d1], axis=1)
+    j = alone[d1, m]
+    keep[d1, 1 + m * (J - 1) + j - (j > mid[d1, m])] = True
+    return keep
 
 
 def _promising(frame: Frame, mid: np.ndarray, sc: np.ndarray, cfg, extra: int) -> np.ndarray:
@@ -182,14 +194,6 @@ def _promising(frame: Frame, mid: np.ndarray, sc: np.ndarray, cfg, extra: int) -
     return keep
 
 
-def _compact(opt: np.ndarray, keep: np.ndarray):
-    """The kept tuples of opt (N, T, M) first, in order, trimmed to the most any marker keeps:
-    (opt (N, T', M), keep (N, T'))."""
-    order = np.argsort(~keep, axis=1, kind="stable")[:, :max(int(keep.sum(axis=1).max()), 1)]
-    return (np.take_along_axis(opt, order[:, :, None], axis=1),
-            np.take_along_axis(keep, order, axis=1))
-
-
 def tables(frame: Frame, cfg):
     """Scored per-marker lists: tot (N, T) tuple costs (nats) and tup (N, T, M) detections."""
     M, N, J = frame.det.shape
@@ -198,8 +202,7 @@ def tables(frame: Frame, cfg):
     alone = mid if not frame.shared.any() else exclusive(frame, mid)     # nothing to share
     opt = np.concatenate([neighbours(mid, J), second[:, None], alone[:, None]],
                          axis=1)                                         # (N, T, M)
-    keep = ~_duplicates(opt, 2) & _promising(frame, mid, sc, cfg, extra=2)
-    opt, keep = _compact(opt, keep)
+    keep = _listed(mid, second, alone, _promising(frame, mid, sc, cfg, extra=2))
     tup = dets(frame, opt)
     tot = frame.cost[np.arange(M), np.arange(N)[:, None, None], opt].sum(axis=2)
     tot[~keep] = np.inf

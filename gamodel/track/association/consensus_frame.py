@@ -10,6 +10,8 @@ import numpy as np
 from gamodel.track.association.costs import clip_pd, log_false_alarm, miss_costs, pair_costs
 from gamodel.vision.projection import undistort
 
+_EYE3 = np.eye(3)
+
 __all__ = ["Frame", "options", "ideal_points", "points", "dets", "reprojection", "option_scores",
            "best_options", "score", "gather"]
 
@@ -78,21 +80,14 @@ def ideal_points(pad, rig) -> np.ndarray:
 
 def _solve(G: np.ndarray, ok: np.ndarray) -> np.ndarray:
     """Points X (..., 3) minimising ``[X; 1]^T G [X; 1]`` for normal equations G (..., 4, 4)
-    (with the relative ridge of ``triangulate_lsq``), by the symmetric 3x3 adjugate (a batched
-    LAPACK solve costs more than the arithmetic for these sizes); 0 where not ``ok`` (fewer
-    than two views, a singular system)."""
-    ridge = 1e-12 * (G[..., 0, 0] + G[..., 1, 1] + G[..., 2, 2])
-    a, b, c = G[..., 0, 0] + ridge, G[..., 0, 1], G[..., 0, 2]
-    d, e, f = G[..., 1, 1] + ridge, G[..., 1, 2], G[..., 2, 2] + ridge
-    c00, c01, c02 = d * f - e * e, c * e - b * f, b * e - c * d
-    c11, c12, c22 = a * f - c * c, b * c - a * e, a * d - b * b
-    det = a * c00 + b * c01 + c * c02
-    r0, r1, r2 = G[..., 0, 3], G[..., 1, 3], G[..., 2, 3]
-    adj = np.stack([c00 * r0 + c01 * r1 + c02 * r2, c01 * r0 + c11 * r1 + c12 * r2,
-                    c02 * r0 + c12 * r1 + c22 * r2], axis=-1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        X = -adj / np.where(ok, det, 1.0)[..., None]
-    return np.where(ok[..., None], X, 0.0)
+    (with the relative ridge of ``triangulate_lsq``); 0 where not ``ok`` (fewer than two
+    views: a stand-in identity system keeps the batched solve regular)."""
+    A = G[..., :3, :3] + (1e-12 * np.trace(G[..., :3, :3], axis1=-2, axis2=-1))[..., None, None] \
+        * _EYE3
+    A[~ok] = _EYE3
+    X = -np.linalg.solve(A, G[..., :3, 3:4])[..., 0]
+    X[~ok] = 0.0
+    return X
 
 
 def _camera_points(P: np.ndarray, X: np.ndarray) -> np.ndarray:
@@ -113,8 +108,9 @@ def gather(arr: np.ndarray, opt: np.ndarray, rows=None) -> np.ndarray:
 def points(frame: Frame, opt, rows=None) -> tuple:
     """Triangulated points (n, ..., 3) of option tuples opt (n, ..., M) (markers ``rows`` as
     :func:`gather`) and which have two or more views (n, ...): the inhomogeneous DLT of
-    ``triangulate_lsq``, from the options' normal-equation terms."""
-    ok = (opt > 0).sum(axis=-1) >= 2
+    ``triangulate_lsq``, from the options' normal-equation terms (an option that does not
+    exist is no view)."""
+    ok = (gather(frame.det, opt, rows) >= 0).sum(axis=-1) >= 2
     return _solve(gather(frame.gram, opt, rows).sum(axis=-3), ok), ok
 
 
@@ -126,7 +122,7 @@ def score(frame: Frame, opt, rows=None) -> tuple:
     X, ok = points(frame, opt, rows)
     P, f = frame.rig[1], frame.rig[2]
     Xc = _camera_points(P, X)                                            # (n, T, M, 3)
-    views = opt > 0
+    views = gather(frame.det, opt, rows) >= 0
     with np.errstate(divide="ignore", invalid="ignore"):
         e = (Xc[..., :2] / Xc[..., 2:3] - gather(frame.cand, opt, rows)) * f
     r2 = np.where(views, (e * e).sum(axis=-1), 0.0).sum(axis=-1)

@@ -78,5 +78,5 @@ def warnings(h: dict) -> list:
         out.append(f"{unc} of {n} frames are flagged uncertain: the estimate does not explain "
                    f"the detections there (markers.csv's health column)")
     if h["lost_fraction"] > MAX_LOST:
-        out.append(f"{h['lost_fraction']:.0%} of the frames were lost (no estimate)")
+        out.append(f"{h['lost_fraction']:.0%} of the frames were lost (no estimate): {hint}")
     return out

@@ -194,6 +194,20 @@ def _promising(frame: Frame, mid: np.ndarray, sc: np.ndarray, cfg, extra: int) -
     return keep
 
 
+def _camera_sums(frame: Frame, mid: np.ndarray, extra: np.ndarray) -> np.ndarray:
+    """Per-camera cost sums (N, T) of the neighbours of mid (N, M) (each the centre's sum with
+    one camera's cost replaced: O(1) per neighbour) and of the ``extra`` tuples (N, E, M)."""
+    M, N, J = frame.det.shape
+    cost = frame.cost.transpose(1, 0, 2)                                 # (N, M, J)
+    own = np.take_along_axis(cost, mid[:, :, None], axis=2)              # (N, M, 1)
+    k = np.arange(J - 1)
+    alt = k[None, None, :] + (k[None, None, :] >= mid[:, :, None])
+    base = own.sum(axis=(1, 2))[:, None]
+    swap = (np.take_along_axis(cost, alt, axis=2) - own).reshape(N, -1)
+    more = cost[np.arange(N)[:, None, None], np.arange(M), extra].sum(axis=2)   # (N, E)
+    return np.concatenate([base, base + swap, more], axis=1)
+
+
 def tables(frame: Frame, cfg):
     """Scored per-marker lists: tot (N, T) tuple costs (nats) and tup (N, T, M) detections."""
     M, N, J = frame.det.shape
@@ -203,11 +217,11 @@ def tables(frame: Frame, cfg):
     opt = np.concatenate([neighbours(mid, J), second[:, None], alone[:, None]],
                          axis=1)                                         # (N, T, M)
     keep = _listed(mid, second, alone, _promising(frame, mid, sc, cfg, extra=2))
-    tup = dets(frame, opt)
-    tot = frame.cost[np.arange(M), np.arange(N)[:, None, None], opt].sum(axis=2)
-    tot[~keep] = np.inf
+    tot = np.where(keep, _camera_sums(frame, mid, opt[:, -3:]), np.inf)
+    live = np.nonzero(tot < np.inf)                      # gather and score the kept ones only
+    tup = np.full(opt.shape, -1)
+    tup[live] = frame.det[np.arange(M), live[0][:, None], opt[live]]
     if cfg.use_pr and M > 1:
-        live = np.nonzero(tot < np.inf)                  # score the kept tuples only, flat
         tot[live] -= score(frame, opt[live][:, None], live[0])[0][:, 0]
         if cfg.clutter_density > 0:
             tot += consensus_clutter.terms(frame, opt, second, cfg)

@@ -43,9 +43,11 @@ class Frame:
 def _grams(cand, has, P) -> np.ndarray:
     """DLT normal-equation terms (M, N, J, 4, 4) of the options' points cand (M, N, J, 2) in
     cameras with normalised projections P (M, 3, 4); 0 where ``has`` is False."""
-    a = cand[..., :, None] * P[:, None, None, 2:3, :] - P[:, None, None, 0:2, :]  # (M,N,J,2,4)
-    a = a * has[..., None, None]
-    return (a[..., :, :, None] * a[..., :, None, :]).sum(axis=-3)
+    m, n, j = np.nonzero(has)                        # most options do not exist: skip them
+    a = cand[m, n, j, :, None] * P[m, 2:3, :] - P[m, 0:2, :]             # (K, 2, 4)
+    out = np.zeros(has.shape + (4, 4))
+    out[m, n, j] = a.transpose(0, 2, 1) @ a
+    return out
 
 
 def options(grid, pd, log_fa):

@@ -95,6 +95,25 @@ def association_cases(data) -> str:
                                   "merge ms", "frames ok", "dets ok"])
 
 
+SCALING_COLUMNS = ["cameras", "frames", "cpu frames/s", "assoc frames/s", "pred us", "occl us",
+                   "assoc us", "score us", "upd us", "assoc %", "RMSE mm", "swaps", "lost"]
+
+
+def scaling_table(section: str, item: str = "cameras"):
+    """A section of the scaling suite's rows: the camera sweep ("cameras"), its comparison
+    ("exhaustive") or the detections sweep ("false alarms", item: false alarms per camera)."""
+    def table(data) -> str:
+        rows = _renamed(data.rows("scaling", section=section), {"item": item})
+        cols = SCALING_COLUMNS if item == "cameras" else [item] + SCALING_COLUMNS[1:]
+        return format_markdown(rows, cols)
+    return table
+
+
+def scaling_targets(data) -> str:
+    rows = _renamed(data.rows("scaling", section="target"), {"item": "target", "note": "result"})
+    return format_markdown(rows, ["target", "value", "result"])
+
+
 def reliability_long(data) -> str:
     rows = [r for r in data.rows("reliability", section="long run") if "RSS MiB" in r]
     rows = _renamed(rows, {"item": "after", "|P-P^T|": "max abs(P - P^T)"})
@@ -138,7 +157,8 @@ def generalisation(kind: str, cols: tuple):
     return table
 
 
-SUITES = ("tracking", "codegen", "association", "reliability", "realdata", "generalisation")
+SUITES = ("tracking", "codegen", "association", "reliability", "realdata", "generalisation",
+          "scaling")
 GENERATORS = {"machine": machine, "tracking.table": tracking_table,
               "tracking.acceptance": tracking_acceptance, "codegen.table": codegen_table,
               "association.murty": association_murty, "association.cases": association_cases,
@@ -148,4 +168,8 @@ GENERATORS = {"machine": machine, "tracking.table": tracking_table,
               "generalisation.draws": generalisation("draw", GEN_DRAW),
               "generalisation.real": generalisation("real", GEN_REAL),
               "generalisation.not_run": generalisation("not run", GEN_NOT_RUN),
+              "scaling.table": scaling_table("cameras"),
+              "scaling.exhaustive": scaling_table("exhaustive"),
+              "scaling.false_alarms": scaling_table("false alarms", "false alarms / camera"),
+              "scaling.targets": scaling_targets,
               **{f"{s}.provenance": provenance(s) for s in SUITES}}

@@ -12,7 +12,7 @@ frames/s of the whole frame and of the association alone, CPU us per frame per s
 the issue's speed targets, each PASS or FAIL; then, for comparison in the same run, the
 association without its consensus path (``association.consensus = false``: the exhaustive
 per-marker tables, the Murty path above their cap) on 3 to 24 cameras over the first 150
-frames. ``Tracker.run`` limits BLAS to one thread, so the
+frames; and the detections sweep: 12 cameras with 1, 4 and 16 false alarms per camera. ``Tracker.run`` limits BLAS to one thread, so the
 process's CPU time is one core's; other load on the machine shows in the wall clock, less in
 the CPU time. Not a test: the times depend on the machine and its load.
 """
@@ -32,14 +32,18 @@ FRAMES, QUICK_FRAMES = 600, 150
 MOTION = "walking"
 TARGETS = {3: 1500.0, 12: 500.0, 40: 250.0}   # issue 18: CPU frames/s of the whole frame
 EXHAUSTIVE_CAMERAS, EXHAUSTIVE_FRAMES = (3, 6, 12, 24), 150   # the comparison rows (12: ~10 frames/s)
+FALSE_ALARMS, FA_CAMERAS = (1.0, 4.0, 16.0), 12   # the detections sweep
 STAGES = (("pred us", "prediction"), ("occl us", "occlusion"), ("assoc us", "association"),
           ("score us", "assoc.independent"), ("upd us", "update"))
 
 
-def run_rig(cameras: int, frames: int, seed: int = 0, exhaustive: bool = False) -> dict:
+def run_rig(cameras: int, frames: int, seed: int = 0, exhaustive: bool = False,
+            false_alarms: float = 1.0) -> dict:
     """One row: the EKF tracking ``frames`` frames of walking seen by a ring of ``cameras``
-    (``exhaustive``: the association without its consensus path, the tables and Murty)."""
-    case = simulate_case(MOTION, cameras=cameras, frames=frames, seed=seed)
+    with ``false_alarms`` per camera per frame (``exhaustive``: the association without its
+    consensus path, the tables and Murty)."""
+    case = simulate_case(MOTION, cameras=cameras, frames=frames, seed=seed,
+                         false_alarms=false_alarms)
     config = TrackerConfig().replace({"filter.kind": "ekf",
                                       "association.consensus": not exhaustive})
     tr = Tracker(case.module, case.cams, case.fps, config,
@@ -90,7 +94,17 @@ def rows(quick: bool = False, frames: int | None = None, cameras=CAMERAS) -> lis
         print(f"bench scaling: {m} cameras done", file=sys.stderr, flush=True)
     old = [run_rig(m, min(frames, EXHAUSTIVE_FRAMES), exhaustive=True)
            for m in cameras if m in EXHAUSTIVE_CAMERAS]
-    return out + target_rows(out) + old
+    return out + target_rows(out) + old + false_alarm_rows(frames)
+
+
+def false_alarm_rows(frames: int) -> list:
+    """The detections sweep: 12 cameras with FALSE_ALARMS false alarms per camera per frame."""
+    out = []
+    for fa in FALSE_ALARMS:
+        row = run_rig(FA_CAMERAS, frames, false_alarms=fa)
+        out.append({**row, "section": "false alarms", "item": fa, "cameras": FA_CAMERAS})
+        print(f"bench scaling: {fa:g} false alarms done", file=sys.stderr, flush=True)
+    return out
 
 
 def main(argv=None) -> int:

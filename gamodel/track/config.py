@@ -56,7 +56,9 @@ class OcclusionConfig:
 @dataclass(frozen=True)
 class LossConfig:
     """A track is lost after ``frames`` consecutive bad frames: frames without any assigned
-    detection, or with a mean per-pair normalised innovation above ``nis`` (2 expected)."""
+    detection, with a median per-pair normalised innovation above ``nis`` (1.4 expected: chi^2
+    with 2 dof; the median, so that one outlier in the gate does not make a frame bad), or
+    whose health evidence says lost (gamodel.track.post.flags.trailing_lost)."""
 
     frames: int = 10
     nis: float = 12.0

@@ -3,7 +3,7 @@ and the frame loop that drives a tracker through it (:class:`FrameLoop`).
 
 The rules (docs/tracking.md, section 7):
 
-* **loss**: a frame is bad when no detection was assigned, its mean per-pair normalised
+* **loss**: a frame is bad when no detection was assigned, its median per-pair normalised
   innovation exceeds ``loss.nis``, or the health evidence of the frames since the start-up says
   lost (gamodel.track.post.flags.trailing_lost: most predicted-visible markers found no
   detection); ``loss.frames`` consecutive bad frames declare the track lost. The bad run is

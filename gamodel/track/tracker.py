@@ -25,7 +25,7 @@ from gamodel.track.filters import dynamics
 from gamodel.track.filters.ekf import EKFStage
 from gamodel.track.filters.pf import PFStage
 from gamodel.track.occlusion import detection_probability, marker_occlusion
-from gamodel.track.post.flags import frame_features
+from gamodel.track.post.flags import NIS_MED, frame_features
 from gamodel.track.post.outputs import BACKFILLED, LOST, REINIT, TRACKED, Recorder, TrackResult
 from gamodel.track.runstate import FrameLoop, RunState
 from gamodel.track.startup.init import InitFailed, initialise
@@ -181,7 +181,9 @@ class Tracker:
         # the health flags' evidence, kept on the stage: the Recorder reads it with the estimate
         stage.features = frame_features(stage, uv, S, valid, pd, dets, assign)
         self._account(t0, t1, t2, t3, time.perf_counter())
-        bad = int((assign >= 0).sum()) == 0 or nis > self.cfg.loss.nis
+        # bad: nothing assigned, or the median per-pair NIS above loss.nis (the median, not the
+        # mean: one outlier detection in the gate must not make a frame of a good track bad)
+        bad = int((assign >= 0).sum()) == 0 or stage.features[NIS_MED] > self.cfg.loss.nis
         return assign, nis, bad
 
     def detection_probability(self, X: np.ndarray, J: np.ndarray) -> np.ndarray:

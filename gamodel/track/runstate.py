@@ -131,6 +131,8 @@ class FrameLoop:
         k = 0
         while k < self.state.T:
             k = self._recover(k) if self.state.lost else self._track(k)
+        if self.state.on_trial is not None and not self.state.lost:
+            self.rec.unproven = self.state.on_trial  # the take ended before the start proved
 
     def _track(self, k: int) -> int:
         """Track frame k; returns the next frame."""

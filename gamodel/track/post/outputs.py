@@ -76,6 +76,7 @@ class Recorder:
         self.nis = np.full(T, np.nan)
         self.features = np.full((T, N_FEATURES), np.nan)
         self.reinit, self.init_info = [], []
+        self.unproven = None  # start-up frame still on probation when the run ended (runstate)
         self.cov = ({"P": np.full((T, n_x, n_x), np.nan), "x_pred": np.full((T, n_x), np.nan),
                      "P_pred": np.full((T, n_x, n_x), np.nan)} if keep_cov else None)
 
@@ -138,13 +139,16 @@ class Recorder:
     def flag(self) -> tuple[np.ndarray, np.ndarray]:
         """Apply the health flags (gamodel.track.post.flags.frame_levels) once the run is done:
         frames judged lost are blanked (LOST: a lost body is never reported with an estimate),
-        frames judged uncertain keep their estimate as UNCERTAIN. Returns (status, origin) (T,):
+        frames judged uncertain, and those of a start-up still on probation when the run ended,
+        keep their estimate as UNCERTAIN. Returns (status, origin) (T,):
         the reported status and how each frame was estimated (LOST where blanked)."""
         from gamodel.track.post.flags import frame_levels
 
         kept = self.status != LOST
         # a lost frame's evidence is not its neighbours': windows pool the kept frames only
         level = frame_levels(np.where(kept[:, None], self.features, np.nan))
+        if self.unproven is not None:  # a start the take ended too soon to prove: not vouched
+            level[self.unproven:] = np.maximum(level[self.unproven:], 1)
         for lo, hi in true_runs(kept & (level == 2)):
             self.blank(lo, hi)
         origin = self.status.copy()

@@ -34,7 +34,7 @@ import numpy as np
 
 from gamodel.track.association import consensus_clutter
 from gamodel.track.association.consensus_frame import (Frame, allowed_options, best_options, dets,
-                                                       option_scores, points, score)
+                                                       gather, option_scores, points, score)
 from gamodel.track.association.costs import with_absence
 from gamodel.track.association.fast import merge_lone
 from gamodel.track.association.murty import union_labels
@@ -204,7 +204,7 @@ def _camera_sums(frame: Frame, mid: np.ndarray, extra: np.ndarray) -> np.ndarray
     alt = k[None, None, :] + (k[None, None, :] >= mid[:, :, None])
     base = own.sum(axis=(1, 2))[:, None]
     swap = (np.take_along_axis(cost, alt, axis=2) - own).reshape(N, -1)
-    more = cost[np.arange(N)[:, None, None], np.arange(M), extra].sum(axis=2)   # (N, E)
+    more = gather(frame.cost, extra).sum(axis=2)                         # (N, E)
     return np.concatenate([base, base + swap, more], axis=1)
 
 
@@ -220,7 +220,7 @@ def tables(frame: Frame, cfg):
     tot = np.where(keep, _camera_sums(frame, mid, opt[:, -3:]), np.inf)
     live = np.nonzero(tot < np.inf)                      # gather and score the kept ones only
     tup = np.full(opt.shape, -1)
-    tup[live] = frame.det[np.arange(M), live[0][:, None], opt[live]]
+    tup[live] = gather(frame.det, opt[live], live[0])
     if cfg.use_pr and M > 1:
         tot[live] -= score(frame, opt[live][:, None], live[0])[0][:, 0]
         if cfg.clutter_density > 0:

@@ -46,7 +46,7 @@ def _grams(cand, has, P) -> np.ndarray:
     m, n, j = np.nonzero(has)                        # most options do not exist: skip them
     a = cand[m, n, j, :, None] * P[m, 2:3, :] - P[m, 0:2, :]             # (K, 2, 4)
     out = np.zeros(has.shape + (4, 4))
-    out[m, n, j] = a.transpose(0, 2, 1) @ a
+    out[m, n, j] = (a[:, 0, :, None] * a[:, 0, None, :] + a[:, 1, :, None] * a[:, 1, None, :])
     return out
 
 
@@ -100,11 +100,13 @@ def _camera_points(P: np.ndarray, X: np.ndarray) -> np.ndarray:
 
 def gather(arr: np.ndarray, opt: np.ndarray, rows=None) -> np.ndarray:
     """Per-option values arr (M, N, J, ...) of option tuples opt (n, ..., M) of the markers
-    ``rows`` (n,) (None: all N): (n, ..., M, ...)."""
-    M, N = arr.shape[:2]
+    ``rows`` (n,) (None: all N): (n, ..., M, ...). One flat ``np.take`` (a few times faster
+    than three broadcast fancy indices)."""
+    M, N, J = arr.shape[:3]
     rows = np.arange(N) if rows is None else np.asarray(rows)
     n = rows.reshape((rows.size,) + (1,) * (opt.ndim - 1))
-    return arr[np.arange(M), n, opt]
+    flat = (np.arange(M) * N + n) * J + opt
+    return np.take(arr.reshape((M * N * J,) + arr.shape[3:]), flat, axis=0)
 
 
 def points(frame: Frame, opt, rows=None) -> tuple:

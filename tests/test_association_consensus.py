@@ -108,8 +108,7 @@ def test_more_cameras_never_worse():
 
 
 def test_default_uses_consensus_only_above_the_limit(four):
-    inputs, _, noise = four
-    uv, S, pd, valid, d, cams, sizes = inputs[0]
+    uv, S, _, valid, d, _, _ = four[0][0]
     grid = dense_grid(uv, S, d, 0.9999, valid)
     J = 1 + int(grid.inside.sum(axis=2).max())
     assert consensus.applies(grid, J ** 4 - 1) and not consensus.applies(grid, J ** 4)

@@ -137,12 +137,18 @@ def exclusive(frame: Frame, mid: np.ndarray) -> np.ndarray:
     return out
 
 
+def alternatives(opt: np.ndarray, J: int) -> np.ndarray:
+    """The J - 1 options (N, M, J - 1) other than opt (N, M) in every camera, in order."""
+    k = np.arange(J - 1)
+    return k[None, None, :] + (k[None, None, :] >= opt[:, :, None])
+
+
 def neighbours(opt: np.ndarray, J: int) -> np.ndarray:
     """Option tuples (N, T, M), T = 2 + M (J - 1): the centre opt (N, M), the centre with camera
     m's option replaced by each of the J - 1 others (camera by camera), the all-miss tuple."""
     N, M = opt.shape
     k = np.arange(J - 1)
-    alt = k[None, None, :] + (k[None, None, :] >= opt[:, :, None])         # (N, M, J-1)
+    alt = alternatives(opt, J)
     out = np.repeat(opt[:, None, :], 2 + M * (J - 1), axis=1)
     rows = 1 + np.arange(M)[:, None] * (J - 1) + k[None, :]               # (M, J-1)
     out[:, rows, np.arange(M)[:, None]] = alt
@@ -186,8 +192,7 @@ def _promising(frame: Frame, mid: np.ndarray, sc: np.ndarray, cfg, extra: int) -
     J = frame.det.shape[2]
     sc = sc if cfg.use_pr else frame.cost.transpose(1, 0, 2)
     own = np.take_along_axis(sc, mid[:, :, None], axis=2)                # (N, M, 1)
-    k = np.arange(J - 1)
-    alt = k[None, None, :] + (k[None, None, :] >= mid[:, :, None])         # (N, M, J-1)
+    alt = alternatives(mid, J)
     delta = (np.take_along_axis(sc, alt, axis=2) - own).reshape(N, -1)   # (N, M (J-1))
     keep = np.ones((N, 2 + M * (J - 1) + extra), dtype=bool)
     keep[:, 1:1 + delta.shape[1]] = ~(delta > cfg.prune_gap + PRUNE_MARGIN)   # NaN: keep
@@ -200,8 +205,7 @@ def _camera_sums(frame: Frame, mid: np.ndarray, extra: np.ndarray) -> np.ndarray
     M, N, J = frame.det.shape
     cost = frame.cost.transpose(1, 0, 2)                                 # (N, M, J)
     own = np.take_along_axis(cost, mid[:, :, None], axis=2)              # (N, M, 1)
-    k = np.arange(J - 1)
-    alt = k[None, None, :] + (k[None, None, :] >= mid[:, :, None])
+    alt = alternatives(mid, J)
     base = own.sum(axis=(1, 2))[:, None]
     swap = (np.take_along_axis(cost, alt, axis=2) - own).reshape(N, -1)
     more = gather(frame.cost, extra).sum(axis=2)                         # (N, E)

@@ -221,6 +221,7 @@ class Tracker:
             if init_state is not None:
                 self.start(*init_state)
             FrameLoop(self, get, rec, state, progress).run()
+            rec.add_gaps(self.module, self.be, self.p, self.pm, get, self.cams_packed)
         return rec.result(self, time.perf_counter() - t_start)
 
 

@@ -15,20 +15,22 @@ import numpy as np
 from gamodel.track.filters.stage import frame_pairs, pair_nis
 from gamodel.vision.projection import project, undistort
 from gamodel.vision.triangulate import (essential_matrix, normalised_projections,
-                                        triangulate_normalised)
+                                        triangulate_batch, triangulate_normalised)
 
-PAIRS, NIS_MED, EXPECTED, FOUND, DETS, LEFT3D, N_FEATURES = range(7)
+PAIRS, NIS_MED, EXPECTED, FOUND, DETS, LEFT3D, GAP_MM, N_FEATURES = range(8)
 VISIBLE_PD = 0.5  # a (camera, marker) pair with P_D above this is expected to be detected
 EPIPOLAR_PX = 4.0  # leftover pairs closer than this to each other's epipolar line may be one point
 SUPPORT_PX = 6.0   # ... and a third camera's leftover this close to its reprojection confirms it
+GAP_RESIDUAL_PX = 5.0  # a marker's assigned views agree when they triangulate within this
 
 
 def frame_features(stage, uv, S, valid, pd, dets, assign) -> np.ndarray:
     """Evidence of one frame (N_FEATURES,): assigned pairs K; median per-pair prior NIS (chi^2
     with 2 dof for a right track); predicted-visible pairs (valid and P_D > VISIBLE_PD) and how
     many of them got a detection; detections in the frame; unassigned detections seen as one
-    3D point by >= 3 cameras (``consistent_leftovers``: a marker the estimate does not explain).
-    stage: the filter stage (its packed cameras ``cams``); uv (M, N, 2) and S (M, N, 2, 2) the
+    3D point by >= 3 cameras (``consistent_leftovers``: a marker the estimate does not explain);
+    the gap (mm) between the estimate and its triangulated detections (NaN here: filled in
+    after the run by ``model_gaps_mm``). stage: the filter stage (its packed cameras ``cams``); uv (M, N, 2) and S (M, N, 2, 2) the
     predicted pixels and innovation covariances, valid and pd (M, N), dets list of M (Q_m, 2)
     pixels, assign (M, N) detection index or -1."""
     out = np.zeros(N_FEATURES)
@@ -38,12 +40,42 @@ def frame_features(stage, uv, S, valid, pd, dets, assign) -> np.ndarray:
     out[LEFT3D] = consistent_leftovers(stage.cams, dets, assign)
     _, z, pairs = frame_pairs(assign, dets)
     out[PAIRS] = len(pairs)
+    out[NIS_MED] = out[GAP_MM] = np.nan  # GAP_MM: model_gaps_mm, after the run
     if len(pairs):
         m, n = pairs[:, 0], pairs[:, 1]
         out[NIS_MED] = np.median(pair_nis(z.reshape(-1, 2) - uv[m, n], S[m, n]))
-    else:
-        out[NIS_MED] = np.nan
     return out
+
+
+def model_gaps_mm(X: np.ndarray, assign: np.ndarray, get, cams: np.ndarray) -> np.ndarray:
+    """(T,) per frame, the RMS over the markers with >= 2 assigned views of the distance (mm)
+    between the estimate's marker and the point its assigned detections triangulate to, the
+    views agreeing within GAP_RESIDUAL_PX: a direct, model-free look at the 3D error (a
+    subject the model's lengths do not fit leaves a gap the innovations, spread over P, hide).
+    NaN for a frame without such a marker. Run once after the run, all frames in one
+    triangulation (per frame it cost as much as the filter). X (T, N, 3) metres, NaN where no
+    estimate; assign (T, M, N); get(k): frame k's detections (list over M cameras of (Q, 2));
+    cams (M, 21) packed."""
+    T, M, N = assign.shape
+    uv, mask = np.zeros((T, N, M, 2)), np.transpose(assign >= 0, (0, 2, 1)).copy()
+    mask &= np.isfinite(X).all(axis=2)[:, :, None]
+    for k in np.flatnonzero(mask.any(axis=(1, 2))):
+        dets = get(int(k))
+        for m in range(M):
+            n = np.flatnonzero(mask[k, :, m])
+            uv[k, n, m] = np.asarray(dets[m])[assign[k, m, n]]
+    two = mask.sum(axis=2) >= 2  # (T, N)
+    out = np.full(T, np.nan)
+    if not two.any():
+        return out
+    P, res = triangulate_batch(uv[two], cams, mask[two])
+    gap = np.where(np.nanmax(res, axis=1) < GAP_RESIDUAL_PX,
+                   np.linalg.norm(P - X[two], axis=1) * 1e3, np.nan)
+    sq = np.full((T, N), np.nan)
+    sq[two] = gap ** 2
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # frames without a marker stay NaN
+        return np.sqrt(np.nanmean(sq, axis=1))
 
 
 def consistent_leftovers(cams: np.ndarray, dets: list, assign: np.ndarray) -> int:
@@ -102,20 +134,22 @@ WINDOW = 9         # frames of the centred running median of the final flags (0.
 LOST_MISS = 0.6    # running share of predicted-visible pairs without a detection: lost above
 UNCERTAIN_MISS = 0.1   # ... uncertain this far above the take's baseline
 BASE_QUANTILE = 0.25   # the take's baseline: this quantile of its running evidence
-MAX_BASE_MISS = 0.2    # a baseline miss share is at most this
+MAX_BASE_MISS = 0.25   # a baseline miss share is at most this
 MIN_UNCERTAIN_NIS = 3.0  # ... and never below this (a low-noise take's NIS is near 0.4)
 MAX_BASE_NIS = 2.5     # ... and a baseline NIS at most this (chi^2 2 dof: median 1.4)
-UNCERTAIN_LEFT = 0.1   # running consistent leftovers per predicted-visible pair
+UNCERTAIN_LEFT = 0.15  # running consistent leftovers per predicted-visible pair
 UNCERTAIN_NIS = 2.0    # running median per-pair NIS: uncertain above this times the baseline
 NO_PAIRS_NIS = 50.0    # the NIS of a frame without any assigned pair (no evidence for the estimate)
+UNCERTAIN_GAP_MM = 25.0  # running median model gap: uncertain above (the benchmark's bad: 30)
 DILATE = 3             # frames a flag spreads to either side (the running median lags an onset)
 
 
 def running(F: np.ndarray, window: int) -> np.ndarray:
-    """Running evidence (T, 3) over a centred window of ``window`` frames, from features F
+    """Running evidence (T, 4) over a centred window of ``window`` frames, from features F
     (T, N_FEATURES): the pooled miss share (missed over predicted-visible pairs of the window:
     a per-frame share of ~20 pairs is too noisy to hold a 10 % baseline apart from a failure),
-    pooled consistent leftovers (LEFT3D) per predicted-visible pair, and the median per-pair NIS.
+    pooled consistent leftovers (LEFT3D) per predicted-visible pair, the median per-pair NIS
+    and the median model gap (GAP_MM, mm; NaN where no frame of the window has one).
     Frames without features (never processed) add nothing; NaN where a window has none."""
     has = np.isfinite(F[:, EXPECTED])
     exp = np.where(has, F[:, EXPECTED], 0.0)
@@ -125,7 +159,8 @@ def running(F: np.ndarray, window: int) -> np.ndarray:
     nis = np.where(F[:, PAIRS] > 0, F[:, NIS_MED], NO_PAIRS_NIS)
     with np.errstate(invalid="ignore", divide="ignore"):
         out = np.stack([np.where(n_exp > 0, miss / n_exp, 1.0), left / np.maximum(n_exp, 1.0),
-                        _running_median(np.where(has, nis, np.nan), window)], axis=1)
+                        _running_median(np.where(has, nis, np.nan), window),
+                        _running_median(np.where(has, F[:, GAP_MM], np.nan), window)], axis=1)
     out[n_has == 0] = np.nan
     return out
 
@@ -148,18 +183,18 @@ def _running_median(x: np.ndarray, window: int) -> np.ndarray:
 
 
 def levels(R: np.ndarray) -> np.ndarray:
-    """(T,) 0 tracked, 1 uncertain, 2 lost from running evidence R (T, 3) (``running``). The
+    """(T,) 0 tracked, 1 uncertain, 2 lost from running evidence R (T, 4) (``running``). The
     miss share and the NIS are judged against the take's own baseline (``baseline``): how
     often a right track misses a marker (occlusion the model does not foresee, the detector's
     drops) and how large its innovations are (the detector's noise against the model's) vary
     from take to take by more than a failure moves them."""
-    miss, left, nis = R[:, 0], R[:, 1], R[:, 2]
+    miss, left, nis, gap = R.T
     b_miss, b_nis = baseline(miss, MAX_BASE_MISS), baseline(nis, MAX_BASE_NIS)
-    with np.errstate(invalid="ignore"):
+    with np.errstate(invalid="ignore"):  # NaN evidence compares False: no flag from it
         unc = ((miss > b_miss + UNCERTAIN_MISS) | (left > UNCERTAIN_LEFT)
-               | (nis > max(b_nis * UNCERTAIN_NIS, MIN_UNCERTAIN_NIS)))
+               | (nis > max(b_nis * UNCERTAIN_NIS, MIN_UNCERTAIN_NIS)) | (gap > UNCERTAIN_GAP_MM))
         out = np.where(miss > LOST_MISS, 2, unc.astype(int))
-    return np.where(np.isfinite(R).all(axis=1), out, 0)
+    return np.where(np.isfinite(miss), out, 0)
 
 
 def baseline(x: np.ndarray, cap: float) -> float:

@@ -136,6 +136,21 @@ class Recorder:
                            tracker.p.copy(), self.reinit, tm, self.init_info, self.cov, samples,
                            tracker.pm.n_disp, self.features, origin)
 
+    def add_gaps(self, module, be, p, pm, get, cams) -> None:
+        """Fill the features' GAP_MM of every estimated frame (gamodel.track.post.flags.
+        model_gaps_mm) once the run is done; be: the model's backend, pm the process model,
+        get(k) frame k's detections, cams (M, 21) packed."""
+        from gamodel.track.post.flags import GAP_MM, model_gaps_mm
+
+        q = self.x[:, : module.N_STATE]
+        ok = np.isfinite(q).all(axis=1)
+        X = np.full((len(q), module.N_MARKER, 3), np.nan)
+        if ok.any():
+            X[ok] = be.markers_batch(np.ascontiguousarray(q[ok]), p)
+        if getattr(pm, "n_disp", 0):  # the soft-tissue displacement states
+            X = X + self.x[:, pm.n_x - pm.n_disp:].reshape(len(q), -1, 3)
+        self.features[:, GAP_MM] = model_gaps_mm(X, self.assign, get, cams)
+
     def flag(self) -> tuple[np.ndarray, np.ndarray]:
         """Apply the health flags (gamodel.track.post.flags.frame_levels) once the run is done:
         frames judged lost are blanked (LOST: a lost body is never reported with an estimate),

@@ -30,9 +30,9 @@ def frame_features(stage, uv, S, valid, pd, dets, assign) -> np.ndarray:
     many of them got a detection; detections in the frame; unassigned detections seen as one
     3D point by >= 3 cameras (``consistent_leftovers``: a marker the estimate does not explain);
     the gap (mm) between the estimate and its triangulated detections (NaN here: filled in
-    after the run by ``model_gaps_mm``). stage: the filter stage (its packed cameras ``cams``); uv (M, N, 2) and S (M, N, 2, 2) the
-    predicted pixels and innovation covariances, valid and pd (M, N), dets list of M (Q_m, 2)
-    pixels, assign (M, N) detection index or -1."""
+    after the run by ``model_gaps_mm``). stage: the filter stage (its packed cameras
+    ``cams``); uv (M, N, 2) and S (M, N, 2, 2) the predicted pixels and innovation covariances,
+    valid and pd (M, N), dets list of M (Q_m, 2) pixels, assign (M, N) detection index or -1."""
     out = np.zeros(N_FEATURES)
     expected = valid & (pd > VISIBLE_PD)
     out[EXPECTED], out[FOUND] = expected.sum(), (expected & (assign >= 0)).sum()
@@ -130,18 +130,18 @@ def _supported(X: np.ndarray, cams, left, others) -> np.ndarray:
 
 # ---------------------------------------------------------------------------- the flags
 
-WINDOW = 9         # frames of the centred running median of the final flags (0.15 s at 60 Hz)
-LOST_MISS = 0.6    # running share of predicted-visible pairs without a detection: lost above
-UNCERTAIN_MISS = 0.1   # ... uncertain this far above the take's baseline
-BASE_QUANTILE = 0.25   # the take's baseline: this quantile of its running evidence
-MAX_BASE_MISS = 0.25   # a baseline miss share is at most this
+WINDOW = 9              # frames of the centred running evidence (0.15 s at 60 Hz)
+BASE_QUANTILE = 0.25    # a take's baseline: this quantile of its running evidence
+LOST_MISS = 0.6         # running share of predicted-visible pairs without a detection: lost above
+UNCERTAIN_MISS = 0.1    # ... uncertain this far above the take's baseline
+MAX_BASE_MISS = 0.25    # ... whose baseline is at most this
+UNCERTAIN_NIS = 2.0     # running median per-pair NIS: uncertain above this times the baseline
 MIN_UNCERTAIN_NIS = 3.0  # ... and never below this (a low-noise take's NIS is near 0.4)
-MAX_BASE_NIS = 2.5     # ... and a baseline NIS at most this (chi^2 2 dof: median 1.4)
-UNCERTAIN_LEFT = 0.15  # running consistent leftovers per predicted-visible pair
-UNCERTAIN_NIS = 2.0    # running median per-pair NIS: uncertain above this times the baseline
-NO_PAIRS_NIS = 50.0    # the NIS of a frame without any assigned pair (no evidence for the estimate)
+MAX_BASE_NIS = 2.5      # ... whose baseline is at most this (chi^2 2 dof: median 1.4)
+NO_PAIRS_NIS = 50.0     # the NIS of a frame without any assigned pair (no evidence for it)
+UNCERTAIN_LEFT = 0.15   # running consistent leftovers per predicted-visible pair: uncertain above
 UNCERTAIN_GAP_MM = 25.0  # running median model gap: uncertain above (the benchmark's bad: 30)
-DILATE = 3             # frames a flag spreads to either side (the running median lags an onset)
+DILATE = 3              # frames a flag spreads to either side as uncertain (the window lags)
 
 
 def running(F: np.ndarray, window: int) -> np.ndarray:
@@ -213,8 +213,10 @@ def dilate(level: np.ndarray, frames: int) -> np.ndarray:
 
 
 def frame_levels(F: np.ndarray) -> np.ndarray:
-    """(T,) 0 tracked, 1 uncertain, 2 lost per frame from features F (T, N_FEATURES)."""
-    return dilate(levels(running(F, WINDOW)), DILATE)
+    """(T,) 0 tracked, 1 uncertain, 2 lost per frame from features F (T, N_FEATURES); the
+    frames next to a flagged one are uncertain at least (not lost: they have not shown it)."""
+    level = levels(running(F, WINDOW))
+    return np.maximum(level, np.minimum(dilate(level, DILATE), 1))
 
 
 def trailing_lost(F: np.ndarray, k: int, lo: int) -> bool:

@@ -99,14 +99,17 @@ def _pair_centre(frame: Frame, rows: np.ndarray, allowed=None):
 
 def centre(frame: Frame):
     """(centre option tuples (N, M), the option scores (N, M, J) they were chosen by): from the
-    seed's point, per camera the option of least cost plus reprojection term; markers with
-    fewer than three sure views (too few to outvote a wrong one) take the pair search's tuple
-    instead (chosen once more from its own point)."""
+    seed's point, per camera the option of least cost plus reprojection term. A marker with
+    fewer than three sure views (too few to outvote a wrong one) whose centre then leaves two
+    or more of its cameras' candidates out (or has fewer than two views) takes the pair
+    search's tuple instead."""
     seed, sure = _seed(frame)
     opt, sc = best_options(frame, *points(frame, seed))
-    weak = np.flatnonzero(sure < 3)
-    if weak.size and frame.det.shape[2] > 1:
-        opt[weak], sc[weak] = _pair_centre(frame, weak)
+    if frame.det.shape[2] > 1:
+        cams = (frame.det[:, :, 1] >= 0).sum(axis=0)                     # cameras with candidates
+        weak = np.flatnonzero((sure < 3) & ((opt > 0).sum(axis=1) < np.maximum(cams - 1, 2)))
+        if weak.size:
+            opt[weak], sc[weak] = _pair_centre(frame, weak)
     return opt, sc
 
 

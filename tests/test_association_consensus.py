@@ -112,3 +112,43 @@ def test_default_uses_consensus_only_above_the_limit(four):
     grid = dense_grid(uv, S, d, 0.9999, valid)
     J = 1 + int(grid.inside.sum(axis=2).max())
     assert consensus.applies(grid, J ** 4 - 1) and not consensus.applies(grid, J ** 4)
+
+
+def _synthetic(rng, cams, X, noise_px=0.5, pred_sigma=0.004, size=(1280, 1024)):
+    """associate() inputs and the true assignment (M, N) for points X (N, 3) seen by packed
+    cameras: every marker detected, one false alarm per camera, shuffled."""
+    from gamodel.vision.projection import project, project_jacobian
+    M, N = len(cams), len(X)
+    dets, truth, uv_pred, S = [], np.full((M, N), -1), [], []
+    Xp = X + rng.normal(0, pred_sigma, X.shape)
+    for m, cam in enumerate(cams):
+        pts = np.concatenate([project(X, cam) + rng.normal(0, noise_px, (N, 2)),
+                              rng.uniform([0, 0], size, (1, 2))])
+        perm = rng.permutation(len(pts))
+        dets.append(pts[perm])
+        truth[m] = np.argsort(perm)[:N]
+        u, J = project_jacobian(Xp, cam)
+        uv_pred.append(u)
+        S.append((2 * pred_sigma) ** 2 * J @ J.transpose(0, 2, 1) + noise_px ** 2 * np.eye(2))
+    args = (np.array(uv_pred), np.array(S), np.full((M, N), 0.95), np.ones((M, N), bool), dets,
+            cams, np.tile(size, (M, 1)))
+    return args, truth
+
+
+@pytest.mark.parametrize("distort", [False, True])
+def test_agrees_with_the_fast_tables_on_distorted_eight_camera_rigs(distort):
+    """8 cameras, 2^8 tuples per marker: the exhaustive fast path is exact and small."""
+    from gamodel.vision.camera import Camera, pack_cameras, ring_rig
+    cams = ring_rig(8, 4.0, 2.0, look_at=(0, 0, 1), size=(1280, 1024))
+    if distort:
+        cams = [Camera(c.name, c.size, c.K, [-0.1, 0.02, 0.0005, -0.0005, 0.0], c.rvec, c.tvec)
+                for c in cams]
+    packed, rng = pack_cameras(cams), np.random.default_rng(3)
+    cfg = AssociationConfig(pr_sigma_px=0.5)
+    new, old = Associator(cfg, **FORCED), Associator(cfg, **EXHAUSTIVE)
+    for _ in range(15):
+        X = rng.uniform([-0.25, -0.3, 0.1], [0.25, 0.3, 1.1], (8, 3))
+        args, truth = _synthetic(rng, packed, X)
+        a, b = new.associate(*args)[0], old.associate(*args)[0]
+        assert np.array_equal(a.assign, b.assign) and np.array_equal(a.assign, truth)
+        assert a.log_score == pytest.approx(b.log_score, abs=1e-6)

@@ -17,7 +17,7 @@ from gamodel.vision.projection import project, undistort
 from gamodel.vision.triangulate import (essential_matrix, normalised_projections,
                                         triangulate_batch, triangulate_normalised)
 
-PAIRS, NIS_MED, EXPECTED, FOUND, DETS, LEFT3D, GAP_MM, N_FEATURES = range(8)
+PAIRS, NIS_MED, EXPECTED, FOUND, DETS, LEFT3D, GAP_MM, UNSEEN, N_FEATURES = range(9)
 VISIBLE_PD = 0.5  # a (camera, marker) pair with P_D above this is expected to be detected
 EPIPOLAR_PX = 4.0  # leftover pairs closer than this to each other's epipolar line may be one point
 SUPPORT_PX = 6.0   # ... and a third camera's leftover this close to its reprojection confirms it
@@ -29,6 +29,8 @@ def frame_features(stage, uv, S, valid, pd, dets, assign) -> np.ndarray:
     with 2 dof for a right track); predicted-visible pairs (valid and P_D > VISIBLE_PD) and how
     many of them got a detection; detections in the frame; unassigned detections seen as one
     3D point by >= 3 cameras (``consistent_leftovers``: a marker the estimate does not explain);
+    the markers predicted visible in >= 2 cameras that got no detection at all (a marker the
+    estimate places where nothing is: its lengths or pose wrong, its views left over);
     the gap (mm) between the estimate and its triangulated detections (NaN here: filled in
     after the run by ``model_gaps_mm``). stage: the filter stage (its packed cameras
     ``cams``); uv (M, N, 2) and S (M, N, 2, 2) the predicted pixels and innovation covariances,
@@ -36,6 +38,7 @@ def frame_features(stage, uv, S, valid, pd, dets, assign) -> np.ndarray:
     out = np.zeros(N_FEATURES)
     expected = valid & (pd > VISIBLE_PD)
     out[EXPECTED], out[FOUND] = expected.sum(), (expected & (assign >= 0)).sum()
+    out[UNSEEN] = ((expected.sum(axis=0) >= 2) & ~(assign >= 0).any(axis=0)).sum()
     out[DETS] = sum(len(d) for d in dets)
     out[LEFT3D] = consistent_leftovers(stage.cams, dets, assign)
     _, z, pairs = frame_pairs(assign, dets)
@@ -141,15 +144,17 @@ MAX_BASE_NIS = 2.5      # ... whose baseline is at most this (chi^2 2 dof: media
 NO_PAIRS_NIS = 50.0     # the NIS of a frame without any assigned pair (no evidence for it)
 UNCERTAIN_LEFT = 0.15   # running consistent leftovers per predicted-visible pair: uncertain above
 UNCERTAIN_GAP_MM = 25.0  # running median model gap: uncertain above (the benchmark's bad: 30)
+UNCERTAIN_UNSEEN = 1.0  # running median of markers expected in >= 2 views and found in none
 DILATE = 3              # frames a flag spreads to either side as uncertain (the window lags)
 
 
 def running(F: np.ndarray, window: int) -> np.ndarray:
-    """Running evidence (T, 4) over a centred window of ``window`` frames, from features F
+    """Running evidence (T, 5) over a centred window of ``window`` frames, from features F
     (T, N_FEATURES): the pooled miss share (missed over predicted-visible pairs of the window:
     a per-frame share of ~20 pairs is too noisy to hold a 10 % baseline apart from a failure),
     pooled consistent leftovers (LEFT3D) per predicted-visible pair, the median per-pair NIS
-    and the median model gap (GAP_MM, mm; NaN where no frame of the window has one).
+    the median model gap (GAP_MM, mm; NaN where no frame of the window has one) and the median
+    count of unseen markers (UNSEEN).
     Frames without features (never processed) add nothing; NaN where a window has none."""
     has = np.isfinite(F[:, EXPECTED])
     exp = np.where(has, F[:, EXPECTED], 0.0)
@@ -160,7 +165,8 @@ def running(F: np.ndarray, window: int) -> np.ndarray:
     with np.errstate(invalid="ignore", divide="ignore"):
         out = np.stack([np.where(n_exp > 0, miss / n_exp, 1.0), left / np.maximum(n_exp, 1.0),
                         _running_median(np.where(has, nis, np.nan), window),
-                        _running_median(np.where(has, F[:, GAP_MM], np.nan), window)], axis=1)
+                        _running_median(np.where(has, F[:, GAP_MM], np.nan), window),
+                        _running_median(np.where(has, F[:, UNSEEN], np.nan), window)], axis=1)
     out[n_has == 0] = np.nan
     return out
 
@@ -183,16 +189,17 @@ def _running_median(x: np.ndarray, window: int) -> np.ndarray:
 
 
 def levels(R: np.ndarray) -> np.ndarray:
-    """(T,) 0 tracked, 1 uncertain, 2 lost from running evidence R (T, 4) (``running``). The
+    """(T,) 0 tracked, 1 uncertain, 2 lost from running evidence R (T, 5) (``running``). The
     miss share and the NIS are judged against the take's own baseline (``baseline``): how
     often a right track misses a marker (occlusion the model does not foresee, the detector's
     drops) and how large its innovations are (the detector's noise against the model's) vary
     from take to take by more than a failure moves them."""
-    miss, left, nis, gap = R.T
+    miss, left, nis, gap, unseen = R.T
     b_miss, b_nis = baseline(miss, MAX_BASE_MISS), baseline(nis, MAX_BASE_NIS)
     with np.errstate(invalid="ignore"):  # NaN evidence compares False: no flag from it
         unc = ((miss > b_miss + UNCERTAIN_MISS) | (left > UNCERTAIN_LEFT)
-               | (nis > max(b_nis * UNCERTAIN_NIS, MIN_UNCERTAIN_NIS)) | (gap > UNCERTAIN_GAP_MM))
+               | (nis > max(b_nis * UNCERTAIN_NIS, MIN_UNCERTAIN_NIS)) | (gap > UNCERTAIN_GAP_MM)
+               | (unseen >= UNCERTAIN_UNSEEN))
         out = np.where(miss > LOST_MISS, 2, unc.astype(int))
     return np.where(np.isfinite(miss), out, 0)
 

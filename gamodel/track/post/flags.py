@@ -1,8 +1,21 @@
-"""Per-frame evidence of whether the estimate explains the detections (the inputs of the health
-flags, gamodel.track.post.health): computed from what the tracker sees, never from truth.
+"""The per-frame health flags: tracked / uncertain / lost, from what the tracker sees, never
+from truth (issue 15, "no silent failure"; docs/formats.md, "The health column").
 
-``frame_features`` runs once per processed frame (forward or backward pass) after the update
-and returns a (N_FEATURES,) float vector, indexed by the constants below.
+Evidence per processed frame (``frame_features``, forward or backward pass, after the update;
+a (N_FEATURES,) vector indexed by the constants below): the (camera, marker) pairs the
+prediction expects to be detected (inside the image, P_D > VISIBLE_PD) and how many found a
+detection; the median per-pair NIS of the assigned detections; the markers expected in two or
+more views that found none; the unassigned detections that triangulate into one point seen by
+three or more cameras (a marker the estimate leaves unexplained; clutter and reflections,
+independent per camera, rarely do); and, once after the run (``model_gaps_mm``), the gap
+between each estimated marker and the point its assigned detections triangulate to.
+
+Flags (``frame_levels``, after the run): the evidence pooled over a centred window of WINDOW
+frames (``running``); lost when most predicted-visible pairs found nothing, uncertain when the
+miss share or the NIS rise above the take's own baseline, consistent leftovers or unseen
+markers persist, or the model gap exceeds UNCERTAIN_GAP_MM; a flag spreads DILATE frames to
+either side as uncertain. The forward loop also counts a frame as bad while the causal version
+(``trailing_lost``) says lost, so a run of them re-initialises (gamodel.track.runstate).
 """
 
 from __future__ import annotations

@@ -4,7 +4,8 @@ fit (the wrong model for the data still tracks every frame, so "tracked" alone s
 On simulated takes tracked with the right model, more than 98 % of the tracked (frame, marker)
 pairs get a detection and the median per-pair normalised innovation (NIS, about 1-2 for a
 model that fits) stays below 2; with the wrong model (two_legs on a golf swing of two_arms)
-44 % get one and the median NIS is 9. The thresholds below sit between.
+44 % get one and the median NIS is 9. The thresholds below sit between. The per-frame flags
+(tracked / uncertain / lost) are gamodel.track.post.flags'; this module counts them.
 """
 
 from __future__ import annotations

@@ -95,8 +95,9 @@ def association_cases(data) -> str:
                                   "merge ms", "frames ok", "dets ok"])
 
 
-SCALING_COLUMNS = ["cameras", "frames", "cpu frames/s", "assoc frames/s", "pred us", "occl us",
-                   "assoc us", "score us", "upd us", "assoc %", "RMSE mm", "swaps", "lost"]
+SCALING_COLUMNS = ["cameras", "frames", "cpu frames/s", "assoc frames/s", "assoc cpu us", "pred us",
+                   "occl us", "assoc us", "score us", "upd us", "assoc %", "RMSE mm", "swaps",
+                   "lost"]
 
 
 def scaling_table(section: str, item: str = "cameras"):
@@ -138,16 +139,19 @@ def realdata_targets(data) -> str:
 
 
 GEN_AGGREGATE = ("set", "method", "takes", "not run", "crashed", "fully tracked", "RMSE mm", "p95 mm",
-                 "oracle RMSE mm", "ratio", "ratio max", "coverage", "oracle coverage", "assoc %",
+                 "oracle RMSE mm", "ratio", "ratio max", "refined RMSE mm", "refined ratio",
+                 "coverage", "oracle coverage", "assoc %",
                  "takes with sustained swaps", "lost", "bad frames", "silent", "silent %",
                  "flagged good", "frames/s")
 GEN_DRAW = ("take", "method", "heading deg", "path", "cameras", "up", "noise px", "scale min",
-            "scale max", "RMSE mm", "oracle RMSE mm", "ratio", "coverage", "oracle coverage",
-            "assoc %", "sustained", "lost", "bad frames", "silent", "frames/s", "error")
+            "scale max", "RMSE mm", "oracle RMSE mm", "ratio", "refined RMSE mm", "refined ratio",
+            "coverage", "oracle coverage", "assoc %", "sustained", "lost", "bad frames", "silent",
+            "frames/s", "error")
 GEN_NOT_RUN = ("take", "error")
 GEN_REAL = ("take", "model", "window", "method", "heading deg", "cameras", "RMSE mm", "p95 mm",
-            "oracle RMSE mm", "ratio", "coverage", "oracle coverage", "assoc %", "sustained",
-            "lost", "bad frames", "silent", "frames/s", "error")
+            "oracle RMSE mm", "ratio", "refined RMSE mm", "refined ratio", "coverage",
+            "oracle coverage", "assoc %", "sustained", "lost", "bad frames", "silent", "frames/s",
+            "error")
 
 
 def generalisation(kind: str, cols: tuple):

@@ -6,13 +6,14 @@
 two_legs walking seen by ring rigs of 3, 6, 12, 24 and 40 cameras (simulator defaults: 0.5 px
 noise, P_D0 0.95, 1 false alarm per camera per frame, self-occlusion), the EKF with the default
 association (``gamodel track``'s) started from the true first state. One row per rig: CPU
-frames/s of the whole frame and of the association alone, CPU us per frame per stage
-(prediction, occlusion, association and its scoring part, update), the association's accuracy
-(true detections given the right marker, as the tracking benchmark) and the marker RMSE; then
-the issue's speed targets, each PASS or FAIL; then, for comparison in the same run, the
-association without its consensus path (``association.consensus = false``: the exhaustive
-per-marker tables, the Murty path above their cap) on 3 to 24 cameras over the first 150
-frames; and the detections sweep: 12 cameras with 1, 4 and 16 false alarms per camera. ``Tracker.run`` limits BLAS to one thread, so the
+frames/s of the whole frame and of the association alone (its CPU us per frame), the tracker's
+wall-clock us per frame per stage (prediction, occlusion, association and its part after
+gating, update), the association's accuracy (true detections given the right marker, as the
+tracking benchmark) and the marker RMSE; then the issue's speed targets, each PASS or FAIL;
+then, for comparison in the same run, the association without its consensus path
+(``association.consensus = false``: the exhaustive per-marker tables, the Murty path above
+their cap) on 3 to 24 cameras over the first 150 frames; and the detections sweep: 12 cameras
+with 1, 4 and 16 false alarms per camera. ``Tracker.run`` limits BLAS to one thread, so the
 process's CPU time is one core's; other load on the machine shows in the wall clock, less in
 the CPU time. Not a test: the times depend on the machine and its load.
 """
@@ -37,6 +38,23 @@ STAGES = (("pred us", "prediction"), ("occl us", "occlusion"), ("assoc us", "ass
           ("score us", "assoc.independent"), ("upd us", "update"))
 
 
+class CpuTimed:
+    """An associator with the CPU seconds of its calls counted in ``cpu`` (the tracker's stage
+    timings are wall clock, which other load on the machine inflates); else the associator."""
+
+    def __init__(self, inner):
+        self.inner, self.cpu = inner, 0.0
+
+    def associate(self, *args):
+        t0 = time.process_time()
+        out = self.inner.associate(*args)
+        self.cpu += time.process_time() - t0
+        return out
+
+    def __getattr__(self, name):
+        return getattr(self.__dict__["inner"], name)
+
+
 def run_rig(cameras: int, frames: int, seed: int = 0, exhaustive: bool = False,
             false_alarms: float = 1.0) -> dict:
     """One row: the EKF tracking ``frames`` frames of walking seen by a ring of ``cameras``
@@ -46,8 +64,8 @@ def run_rig(cameras: int, frames: int, seed: int = 0, exhaustive: bool = False,
                          false_alarms=false_alarms)
     config = TrackerConfig().replace({"filter.kind": "ekf",
                                       "association.consensus": not exhaustive})
-    tr = Tracker(case.module, case.cams, case.fps, config,
-                 associator=default_associator(config, case.module))
+    assoc = CpuTimed(default_associator(config, case.module))
+    tr = Tracker(case.module, case.cams, case.fps, config, associator=assoc)
     Q = case.Q_true
     t0, c0 = time.perf_counter(), time.process_time()   # Tracker.run limits BLAS to one thread
     res = tr.run(case.detections, init_state=(Q[0], (Q[1] - Q[0]) * case.fps))
@@ -55,8 +73,8 @@ def run_rig(cameras: int, frames: int, seed: int = 0, exhaustive: bool = False,
     r = score(case, res, wall, cpu)
     n = len(res.frames)
     row = {"section": "exhaustive" if exhaustive else "cameras", "item": cameras, "frames": n,
-           "cpu frames/s": r["cpu_fps"],
-           "assoc frames/s": n / max(res.timings.get("association", 0.0), 1e-12)}
+           "cpu frames/s": r["cpu_fps"], "assoc cpu us": 1e6 * assoc.cpu / n,
+           "assoc frames/s": n / max(assoc.cpu, 1e-12)}
     row.update({name: 1e6 * res.timings.get(key, 0.0) / n for name, key in STAGES})
     row.update({"assoc %": 100.0 * r["association_accuracy"], "RMSE mm": r["rmse_mm"],
                 "swaps": r["swaps"], "lost": r["lost"]})

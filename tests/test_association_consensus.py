@@ -152,3 +152,25 @@ def test_agrees_with_the_fast_tables_on_distorted_eight_camera_rigs(distort):
         a, b = new.associate(*args)[0], old.associate(*args)[0]
         assert np.array_equal(a.assign, b.assign) and np.array_equal(a.assign, truth)
         assert a.log_score == pytest.approx(b.log_score, abs=1e-6)
+
+
+@pytest.mark.parametrize("changes", [{"use_pr": False}, {"p_absent": 0.0, "clutter_density": 0.0},
+                                     {"n_best": 1}], ids=["no P_R", "paper", "n_best 1"])
+def test_empty_cameras_and_unseen_markers(changes):
+    """A camera with no detection, a marker valid nowhere: the consensus path agrees with the
+    exact fast tables (8 cameras) and gives the unseen marker nothing."""
+    from gamodel.vision.camera import pack_cameras, ring_rig
+    packed = pack_cameras(ring_rig(8, 4.0, 2.0, look_at=(0, 0, 1), size=(1280, 1024)))
+    rng = np.random.default_rng(5)
+    cfg = AssociationConfig(pr_sigma_px=0.5, **changes)
+    for _ in range(6):
+        X = rng.uniform([-0.25, -0.3, 0.1], [0.25, 0.3, 1.1], (6, 3))
+        (uv, S, pd, valid, dets, cams, sizes), _ = _synthetic(rng, packed, X)
+        dets[2] = np.zeros((0, 2))
+        valid[:, 4] = False
+        args = (uv, S, pd, valid, dets, cams, sizes)
+        a = Associator(cfg, **FORCED).associate(*args)
+        b = Associator(cfg, **EXHAUSTIVE).associate(*args)
+        assert np.array_equal(a[0].assign, b[0].assign)
+        assert (a[0].assign[:, 4] == -1).all() and (a[0].assign[2] == -1).all()
+        assert len(a) <= cfg.n_best and abs(sum(h.prob for h in a) - 1.0) < 1e-9

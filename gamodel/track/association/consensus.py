@@ -99,12 +99,18 @@ def _pair_centre(frame: Frame, rows: np.ndarray, allowed=None):
 
 def centre(frame: Frame):
     """(centre option tuples (N, M), the option scores (N, M, J) they were chosen by): from the
-    seed's point, per camera the option of least cost plus reprojection term. A marker with
+    seed's point, per camera the option of least cost plus reprojection term (again from the
+    centre's own point where it dropped a seed view). A marker with
     fewer than three sure views (too few to outvote a wrong one) whose centre then leaves two
     or more of its cameras' candidates out (or has fewer than two views) takes the pair
     search's tuple instead."""
     seed, sure = _seed(frame)
     opt, sc = best_options(frame, *points(frame, seed))
+    # a seed view the centre drops was wrong and pulled the seed's point, which may have
+    # rejected right views: those markers choose again from their centre's own point
+    redo = np.flatnonzero(((seed > 0) & (opt == 0)).any(axis=1) & ((opt > 0).sum(axis=1) >= 2))
+    if redo.size:
+        opt[redo], sc[redo] = best_options(frame, *points(frame, opt[redo], redo), rows=redo)
     if frame.det.shape[2] > 1:
         cams = (frame.det[:, :, 1] >= 0).sum(axis=0)                     # cameras with candidates
         weak = np.flatnonzero((sure < 3) & ((opt > 0).sum(axis=1) < np.maximum(cams - 1, 2)))
@@ -216,9 +222,28 @@ def _camera_sums(frame: Frame, mid: np.ndarray, extra: np.ndarray) -> np.ndarray
 
 
 def tables(frame: Frame, cfg):
-    """Scored per-marker lists: tot (N, T) tuple costs (nats) and tup (N, T, M) detections."""
-    M, N, J = frame.det.shape
+    """Scored per-marker lists: tot (N, T) tuple costs (nats) and tup (N, T, M) detections.
+    Where a neighbour beats its centre (the centre's point misjudged a view: e.g. two views
+    that triangulate poorly, so that adding either of two right views looks expensive until
+    both are in), the markers re-centre on it and the lists are built once more (one step of
+    local search)."""
     mid, sc = centre(frame)
+    tot, tup, opt = _lists(frame, mid, sc, cfg)
+    T = 2 + frame.det.shape[0] * (frame.det.shape[2] - 1)              # centre and neighbours
+    best = np.argmin(tot[:, :T - 1], axis=1)
+    moved = np.flatnonzero((best > 0) & (tot[np.arange(len(best)), best] < tot[:, 0]))
+    if moved.size:
+        mid = mid.copy()
+        mid[moved] = opt[moved, best[moved]]
+        sc = option_scores(frame, *points(frame, mid))
+        tot, tup, _ = _lists(frame, mid, sc, cfg)
+    return tot, tup
+
+
+def _lists(frame: Frame, mid: np.ndarray, sc: np.ndarray, cfg):
+    """(tot (N, T), tup (N, T, M), opt (N, T, M)): the scored lists around the centres mid
+    (N, M), their neighbours pruned by the option scores sc (N, M, J)."""
+    M, N, J = frame.det.shape
     second = consensus_clutter.second_point(frame, mid)                  # (N, M)
     alone = mid if not frame.shared.any() else exclusive(frame, mid)     # nothing to share
     opt = np.concatenate([neighbours(mid, J), second[:, None], alone[:, None]],
@@ -234,7 +259,7 @@ def tables(frame: Frame, cfg):
             tot += consensus_clutter.terms(frame, opt, second, cfg)
     if cfg.p_absent > 0:
         with_absence(tot, (tup < 0).all(axis=2), cfg.p_absent)
-    return tot, tup
+    return tot, tup, opt
 
 
 def groups(tot: np.ndarray, tup: np.ndarray) -> list:

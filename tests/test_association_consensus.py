@@ -174,3 +174,18 @@ def test_empty_cameras_and_unseen_markers(changes):
         assert np.array_equal(a[0].assign, b[0].assign)
         assert (a[0].assign[:, 4] == -1).all() and (a[0].assign[2] == -1).all()
         assert len(a) <= cfg.n_best and abs(sum(h.prob for h in a) - 1.0) < 1e-9
+
+
+def test_never_costlier_than_the_capped_search_at_twelve_cameras():
+    """Golf (two arms, hands together) seen by 12 cameras with loose predictions: the
+    exhaustive tables exceed their cap there (the Murty and beam path); the consensus path's
+    best hypothesis never costs more than that search's (it re-centres where a neighbour beats
+    its centre: two poorly triangulating views once made two right views look expensive)."""
+    case = simulate_case("golf", cameras=12, frames=40, seed=0)
+    pred = _Predictor(case.module, case.cams, 0.03, np.random.default_rng(1))
+    sizes = np.array([c.size for c in case.cams], dtype=float)
+    inputs = [pred(q) + (case.detections[t], pred.packed, sizes) for t, q in enumerate(case.Q_true)]
+    cfg = AssociationConfig().for_model(case.module.MEASUREMENT_NOISE_PX)
+    new, old = _best(cfg, inputs), _best(cfg.__class__(**{**cfg.__dict__, **EXHAUSTIVE}), inputs)
+    gain = np.array([a.log_score - b.log_score for a, b in zip(new, old)])
+    assert gain.min() > -1e-6

@@ -133,8 +133,10 @@ def context(model: Model, plan: Plan, lang: str, regen: str) -> dict:
         "default_params": [_num(s.value) for s in model.params],
         "marker_segment": [model.segment_index(mk.segment) for mk in model.markers],
         "segments": [{"name": esc(s.name), "parent": esc(s.parent), "proximal": r[0], "distal": r[1],
-                      "radius": _num(s.radius)} for s, r in zip(model.segments, rows)],
-        "limits": _limits(model), "noise": _noise(model),
+                      "radius": _num(s.radius), "joint": esc(s.joint.type), "states": (sl.start, sl.stop)}
+                     for s, r, sl in zip(model.segments, rows, chain.state_slices(model))],
+        "limits": _limits(model), "noise": _noise(model), "gauge": _gauge(model),
+        "gauge_sigma": _num(model.origin.gauge_sigma), "can_turn": model.can_turn,
         "measurement_noise": _num(model.measurement_noise),
     }
 
@@ -148,17 +150,26 @@ def _num(x) -> str:
 
 def _limits(model: Model) -> list:
     rows = [("-_INF", "_INF")] * 3
-    for seg in model.segments:
-        lim = list(seg.joint.limits) + [(-math.inf, math.inf)] * seg.joint.dof
-        rows += [(_num(lo), _num(hi)) for lo, hi in lim[:seg.joint.dof]]
+    for joint in model.joints:
+        lim = list(joint.limits) + [(-math.inf, math.inf)] * joint.dof
+        rows += [(_num(lo), _num(hi)) for lo, hi in lim[:joint.dof]]
     return rows
+
+
+def _gauge(model: Model) -> list:
+    """The gauge row (N_STATE coefficients: the mean of the gauge angles), or none."""
+    names = list(model.state_names)
+    row = [0.0] * len(names)
+    for g in model.origin.gauge:
+        row[names.index(g)] += 1.0 / len(model.origin.gauge)
+    return [[_num(c) for c in row]] if model.origin.gauge else []
 
 
 def _noise(model: Model) -> list:
     out = [_num(model.origin.noise)] * 3
-    for seg in model.segments:
-        vals = list(seg.joint.noise) + [1.0] * seg.joint.dof
-        out += [_num(v) for v in vals[:seg.joint.dof]]
+    for joint in model.joints:
+        vals = list(joint.noise) + [1.0] * joint.dof
+        out += [_num(v) for v in vals[:joint.dof]]
     return out
 
 

@@ -41,7 +41,7 @@ def test_check_reports_stale_and_missing_files(tmp_path, capsys):
         (tmp_path / name).write_text((ROOT / "generated" / name).read_text())
     code, out, _ = cli(capsys, "generate", "leg", "two_legs", "--out", str(tmp_path), "--check")
     assert code == 1 and "two_legs.py: missing" in out and "leg.py:" not in out
-    text = (tmp_path / "leg.py").read_text().replace("N_STATE = 10", "N_STATE = 11")
+    text = (tmp_path / "leg.py").read_text().replace("N_STATE = 11", "N_STATE = 12")
     (tmp_path / "leg.py").write_text(text)
     code, out, _ = cli(capsys, "generate", "leg", "--out", str(tmp_path), "--check")
     assert code == 1 and "leg.py: stale (+1 -1 lines" in out

@@ -54,7 +54,7 @@ def data(run_dirs):
 def test_load_run_reads_everything(data):
     assert data.T == 90 and data.fps == 60.0
     assert data.est.shape == (90, 8, 3) and np.isfinite(data.est).all()
-    assert data.truth.shape == data.est.shape and data.truth_q.shape == (90, 17)
+    assert data.truth.shape == data.est.shape and data.truth_q.shape == (90, 18)
     assert data.assign.shape == (90, 3, 8) and (data.assign >= 0).mean() > 0.8
     err = np.linalg.norm(data.est - data.truth, axis=-1)
     assert np.sqrt(np.mean(err**2)) < 0.02  # the tracked run is a real one
@@ -156,7 +156,7 @@ def test_pf_histograms(tmp_path):
     res = tr.run(case.detections, init_state=(Q[0], (Q[1] - Q[0]) * case.fps))
     data = from_memory(case.module, case.fps, res, case, pm=tr.pm)
     check_png(pf_histograms(data, tmp_path / "pf.png", limb="r_hip"))
-    assert limb_states(case.module, "l_hip")[1] == list(range(3, 10))
+    assert limb_states(case.module, "l_hip")[1] == list(range(4, 11))
     with pytest.raises(InputError, match="limb"):
         pf_histograms(data, tmp_path / "pf2.png", limb="tail")
     with pytest.raises(InputError, match="samples"):

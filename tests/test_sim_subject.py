@@ -125,6 +125,9 @@ def _user_model(tmp_path, keep, rename=None, name="my_legs"):
     data["segments"] = [s for s in data["segments"] if s["name"] in keep]
     data["markers"] = [m for m in data["markers"] if m["segment"] in keep]
     rename = rename or (lambda n: n)
+    kept = {n for seg in data["segments"] for n in seg["joint"]["names"]}
+    rot = data["origin"]["rotation"]
+    rot["gauge"] = [rename(g) for g in rot["gauge"] if g in kept]
     for item in data["segments"] + data["markers"]:
         item.update({k: rename(item[k]) for k in ("name", "segment", "parent") if k in item})
         if "joint" in item:
@@ -143,7 +146,7 @@ def test_a_users_model_gets_the_motions_angles_by_state_name(tmp_path):
     assert case.module.STATE_NAMES == tuple(n for n in names if not n.startswith("r_"))
     for j, n in enumerate(case.module.STATE_NAMES):
         assert np.array_equal(case.Q_true[:, j], own[:, names.index(n)])
-    assert case.draw["driven_by"].startswith("motion mapped") and len(case.draw["mapped_states"]) == 10
+    assert case.draw["driven_by"].startswith("motion mapped") and len(case.draw["mapped_states"]) == 11
 
 
 def test_a_model_without_the_motions_states_exits_2_naming_it(tmp_path, capsys):

@@ -16,7 +16,7 @@ LEG = standard_model_path("leg").read_text()
 
 def test_standard_models_load():
     sizes = {name: load_model(name) for name in STANDARD_MODELS}
-    assert len(sizes["two_legs"].state_names) == 17
+    assert len(sizes["two_legs"].state_names) == 18  # the paper's 17 plus the root heading
     assert sizes["two_legs"].marker_names == ("l_hip", "l_knee", "l_ankle", "l_toe",
                                               "r_hip", "r_knee", "r_ankle", "r_toe")
     assert len(sizes["full_body"].segments) >= 15 and len(sizes["full_body"].markers) >= 20
@@ -40,8 +40,8 @@ def _err(text, name="models/bad.yaml"):
 
 
 @pytest.mark.parametrize("old,new,expected", [
-    ("type: hinge", "type: balll", ":44: segments[2].joint.type must be one of ball, swing, hinge, fixed (got 'balll')"),
-    ("{value: 0.43, estimate: true}", "-0.4", ":40: segments[2].length must be > 0 (got -0.4)"),
+    ("type: hinge", "type: balll", ":48: segments[2].joint.type must be one of ball, swing, hinge, fixed (got 'balll')"),
+    ("{value: 0.43, estimate: true}", "-0.4", ":44: segments[2].length must be > 0 (got -0.4)"),
     ("{value: 0.43, estimate: true}", "0", "segments[2].length must be > 0 (got 0)"),
     ("{value: 0.43, estimate: true}", ".nan", "segments[2].length must be a finite number (got nan)"),
     ("{value: 0.43, estimate: true}", "'long'", "segments[2].length must be a number (got 'long')"),

@@ -111,5 +111,10 @@ def test_labelling_search_respects_kinematic_bounds():
     b = labelling.pair_bounds(m, m.DEFAULT_PARAMS, 0.05, 0.02)
     S = labelling.labellings(labelling.compatibility(b, pts), labelling.excess_cost(b, pts), 5, keep=5)
     truth = np.argsort(perm)  # marker k is at point truth[k]
-    assert np.array_equal(S[0], truth)
+    # with a free heading the pair bounds cannot tell left from right (the mirror labelling
+    # ties); the 3D fit of label_frame does (a mirrored body is no pose of the model)
+    assert any(np.array_equal(a, truth) for a in S[:2])
     assert not np.any(S == m.N_MARKER)  # the ghost is never a marker
+    _, _, assign, rms = init.label_frame(m, pts, np.asarray(m.DEFAULT_PARAMS), False,
+                                         init.InitSettings())
+    assert np.array_equal(assign, truth) and rms < 1e-3

@@ -84,13 +84,15 @@ def detections_of(case):
 
 
 def track_default(module, model: str, case, association: str):
-    """(TrackResult, wall s, cpu s) of the default ``gamodel track`` on a take."""
+    """(TrackResult, wall s, cpu s, the module in the calibration's world) of the default
+    ``gamodel track`` on a take (its up axis found from the cameras, as gamodel track does)."""
     from gamodel.commands import track as cmd
     args = track_args(model, case.fps, association)
     cfg = cmd.tracker_config(args)
     wall, cpu = time.perf_counter(), time.process_time()
-    result, _, _ = cmd.track_take(args, cfg, module, case.cams, detections_of(case), None, None)
-    return result, time.perf_counter() - wall, time.process_time() - cpu
+    result, _, _, up = cmd.track_take(args, cfg, module, case.cams, detections_of(case), None, None)
+    return (result, time.perf_counter() - wall, time.process_time() - cpu,
+            cmd.world_module(module, up))
 
 
 def oracle_estimate(case, n_marker: int) -> np.ndarray:
@@ -105,17 +107,28 @@ def method_run(module, model: str, case, association: str, d_orc: np.ndarray) ->
     """A method's figures on a take (module docstring), with its (T, N) distances under "_d"."""
     from gamodel.track.post.outputs import marker_positions
     try:
-        result, wall, cpu = track_default(module, model, case, association)
+        result, wall, cpu, seen = track_default(module, model, case, association)
     except Exception as err:  # a crash is a result: reported in the row, the rest still run
         return {"error": f"{type(err).__name__}: {err}"[:160]}
-    d = gm.distances_mm(marker_positions(module, result), case.markers_true)
+    X = marker_positions(seen, result)
+    d = gm.distances_mm(X, case.markers_true)
+    d_ref = gm.distances_mm(refined(seen, result, case, X), case.markers_true)
     n_swaps, sustained, right = swaps(case, result.assign, module.MARKER_NAMES)
     out = {**gm.error_figures(d, case.markers_true), **gm.health_figures(d, result.status, d_orc),
            "assoc %": 100.0 * right, "swaps": n_swaps, "sustained": sustained,
            "lost": int((result.status == gm.LOST).sum()),
            "frames/s": case.n_frames / wall, "cpu frames/s": case.n_frames / max(cpu, 1e-9)}
-    out["_d"] = d
+    out.update({f"refined {k}": v for k, v in gm.error_figures(d_ref, case.markers_true).items()
+                if k != "coverage"})
+    out["_d"], out["_dref"] = d, d_ref
     return out
+
+
+def refined(module, result, case, X) -> np.ndarray:
+    """(T, N, 3) the run's markers_refined.csv (gamodel.track.post.refine: each marker's
+    assigned detections fused with the model), what a user reads besides the model's markers."""
+    from gamodel.track.post.outputs import refined_markers
+    return refined_markers(module, result, detections_of(case), case.cams, X).xyz
 
 
 def take_rows(module, model: str, case, base: dict) -> list:
@@ -129,6 +142,7 @@ def take_rows(module, model: str, case, base: dict) -> list:
         rows.append({**base, "method": name, **r, "oracle RMSE mm": orc["RMSE mm"],
                      "oracle coverage": orc["coverage"],
                      "ratio": gm.ratio(r.get("RMSE mm"), orc["RMSE mm"]),
+                     "refined ratio": gm.ratio(r.get("refined RMSE mm"), orc["RMSE mm"]),
                      "_orc": d_orc, "_truth": case.markers_true})
     return rows
 
@@ -247,11 +261,13 @@ def aggregate(rows: list, name: str, method: str) -> dict:
     ok = [r for r in rows if "error" not in r]
     mine, orc = gm.pooled([r["_d"] for r in ok], [r["_truth"] for r in ok]), gm.pooled(
         [r["_orc"] for r in ok], [r["_truth"] for r in ok])
+    ref = gm.pooled([r["_dref"] for r in ok if "_dref" in r], [r["_truth"] for r in ok if "_dref" in r])
     ratios = [r["ratio"] for r in ok if r.get("ratio") is not None]
     out = {"kind": "aggregate", "set": name, "method": method, "takes": len(rows),
            "crashed": len(rows) - len(ok), "fully tracked": sum(r["lost"] == 0 for r in ok),
            "RMSE mm": mine["RMSE mm"], "p95 mm": mine["p95 mm"], "oracle RMSE mm": orc["RMSE mm"],
            "ratio": gm.ratio(mine["RMSE mm"], orc["RMSE mm"]),
+           "refined RMSE mm": ref["RMSE mm"], "refined ratio": gm.ratio(ref["RMSE mm"], orc["RMSE mm"]),
            "ratio median": float(np.median(ratios)) if ratios else None,
            "ratio max": max(ratios) if ratios else None, "coverage": mine["coverage"],
            "oracle coverage": orc["coverage"],

@@ -48,6 +48,11 @@ def add_parser(subparsers) -> None:
     p.add_argument("--export", default="", metavar="FORMATS",
                    help="also write markers and markers_refined as trc and/or c3d (mm), e.g. "
                         "trc,c3d (default none)")
+    p.add_argument("--up", default="auto", metavar="AXIS",
+                   help="the calibration world's up axis: auto (default: read from the cameras, "
+                        "which are mounted upright; report.json says which it found) or one of "
+                        "z, y, x, -z, -y, -x. The tracker works Z-up; markers.csv is written in "
+                        "the calibration's world")
     p.add_argument("--export-up", choices=("z", "y"), default="z",
                    help="up axis of the exported files: z keeps the calibration's world (Z up), "
                         "y turns it to OpenSim's Y up (default z)")
@@ -155,8 +160,24 @@ def _config_and_associator(args, module, cfg=None):
 
 
 def track_take(args, cfg, module, cams, det, init, progress):
-    """(TrackResult, Tracker of the final pass, refit summary or None): one pass, or with a
-    refit span the two passes of gamodel.track.post.refit.track_two_pass."""
+    """(TrackResult, Tracker of the final pass, refit summary or None, report.json's ``up``):
+    one pass, or with a refit span the two passes of gamodel.track.post.refit.track_two_pass,
+    in the tracker's Z-up frame (the cameras rotated by ``up["R_up"]``, gamodel.vision.world)."""
+    from gamodel.vision import world
+
+    up = world.resolve_up(getattr(args, "up", "auto"), cams)
+    cams = world.to_zup(cams, np.array(up["R_up"])) if up["axis"] != "z" else cams
+    return (*_track_zup(args, cfg, module, cams, det, init, progress), up)
+
+
+def world_module(module, up: dict):
+    """The module as the calibration's world sees it (gamodel.vision.world.WorldModule), or
+    the module itself when the world is Z up."""
+    from gamodel.vision import world
+    return module if up["axis"] == "z" else world.WorldModule(module, np.array(up["R_up"]))
+
+
+def _track_zup(args, cfg, module, cams, det, init, progress):
     from gamodel.track.post.refit import track_two_pass
     from gamodel.track.tracker import Tracker
 
@@ -244,6 +265,10 @@ class Tracked(NamedTuple):
     fps: float
 
 
+FACING_WARNING = ("the model can only face the way its YAML directions point (+X for the "
+                  "standard layout): it has no origin.rotation (docs/models.md)")
+
+
 def track_in_memory(args, cams=None, det=None) -> Tracked:
     """Track as ``gamodel track`` does, writing nothing; ``cams`` (list of Camera) and ``det``
     (gamodel.io.Detections) replace reading --calib and --detections when given."""
@@ -259,11 +284,14 @@ def track_in_memory(args, cams=None, det=None) -> Tracked:
     if det is None:
         det = io.read_detections(args.detections, cameras=[c.name for c in cams])
     init = read_init_state(args.init_state, module, args.fps) if args.init_state else None
-    result, tracker, refit = _track_with_bars(args, cfg, module, cams, det, init)
+    result, tracker, refit, up = _track_with_bars(args, cfg, module, cams, det, init)
     if args.smooth:
         result = outputs.smooth(result, tracker.pm)
     report = outputs.run_report(module, result, settings(args, cfg))
-    report.update(model_source(args.model), health=health.summary(result))
+    report.update(model_source(args.model), health=health.summary(result), up=up)
+    module = world_module(module, up)
+    if not getattr(module, "CAN_TURN", True):  # a user's model without a root heading
+        report["health"]["warnings"].insert(0, FACING_WARNING)
     if refit is not None:
         report["refit"] = refit
     return Tracked(module, cams, det, tracker, result, report, float(args.fps))

@@ -23,8 +23,8 @@ import numpy as np
 
 from gamodel.errors import InputError
 from gamodel.runtime.backend import packed_cameras
-from gamodel.fitting.lsq import (Problem2D, Problem3D, solve_lm, state_bounds, union_directions,
-                         unobservable_directions)
+from gamodel.fitting.lsq import (Problem2D, Problem3D, joint_states, observability_states,
+                                 solve_lm, state_bounds, union_directions, unobservable_directions)
 
 
 @dataclass
@@ -101,8 +101,11 @@ def fit_pose_3d(module, X: np.ndarray, q0: np.ndarray, p=None, loss: str = "line
         raise InputError(f"fit_pose_3d needs at least 2 observed markers (got {int(ok.sum())})")
     lo, hi = state_bounds(module)
     target, n_r = X[ok].ravel(), 3 * int(ok.sum())
-    w = np.zeros(module.N_STATE) if pose_scale is None else pose_scale / half_ranges(module)
-    w[:3], q_n = 0.0, neutral_pose(module)
+    w = np.zeros(module.N_STATE)
+    if pose_scale is not None:
+        j = joint_states(module)  # not the origin nor its heading
+        w[j] = pose_scale / half_ranges(module)[j]
+    q_n = neutral_pose(module)
     rows = np.flatnonzero(w)
 
     def fun(q):
@@ -176,7 +179,7 @@ def initial_poses_3d(module, X: np.ndarray, p=None, restart_rms: float = 0.03, s
 _HOLD_CACHE: dict = {}
 
 
-def unobservable_params(module, n_poses: int = 12, seed: int = 0) -> np.ndarray:
+def unobservable_params(module, n_poses: int = 12, seed: int = 0, rigid_rods: bool = False) -> np.ndarray:
     """Parameter directions (N_PARAM, k), orthonormal, that the markers never determine: the null
     space of the Schur complement on p (:func:`gamodel.fitting.lsq.unobservable_directions`) over
     ``n_poses`` poses sampled within the joint limits, every marker seen, every pose free.
@@ -184,16 +187,20 @@ def unobservable_params(module, n_poses: int = 12, seed: int = 0) -> np.ndarray:
     A property of the model, not of a recording (cached per model). Example: in ``two_arms`` and
     ``two_legs`` no marker sits on the origin a, so a can slide between the two shoulder (hip)
     markers while both rods from a change length: those two lengths are returned, and a fit
-    holds them at their YAML values instead of letting them wander with the origin.
+    holds them at their start values instead of letting them wander with the origin.
+    ``rigid_rods``: the swings of the rods on the origin held at rest
+    (:func:`gamodel.fitting.lsq.observability_states`): then only their split is returned.
     """
     key = (getattr(module, "MODEL_NAME", ""), getattr(module, "SOURCE_SHA256", ""),
-           module.N_PARAM, tuple(np.round(module.DEFAULT_PARAMS, 9)), n_poses, seed)
+           module.N_PARAM, tuple(np.round(module.DEFAULT_PARAMS, 9)), n_poses, seed, rigid_rods)
     if key not in _HOLD_CACHE:
         p = np.asarray(module.DEFAULT_PARAMS, float)
         Q = random_poses(module, n_poses, np.random.default_rng(seed))
         Q[:, 2] = 1.0
         n = module.N_STATE
-        blocks_q = [module.markers_jacobian(q, p).reshape(-1, n) for q in Q]
+        keep = observability_states(module) if rigid_rods else np.arange(n)
+        Q[:, np.setdiff1d(np.arange(n), keep)] = 0.0  # those rods at rest (collinear)
+        blocks_q = [module.markers_jacobian(q, p).reshape(-1, n)[:, keep] for q in Q]
         blocks_p = [module.params_jacobian(q, p).reshape(-1, module.N_PARAM) for q in Q]
         _HOLD_CACHE[key] = (unobservable_directions(blocks_q, blocks_p) if module.N_PARAM
                             else np.zeros((0, 0)))
@@ -202,13 +209,18 @@ def unobservable_params(module, n_poses: int = 12, seed: int = 0) -> np.ndarray:
 
 def _apply_hold(module, prob, hold) -> None:
     """hold: "auto" (the model's :func:`unobservable_params` plus the directions this problem's
+    data does not see at its start), "rigid" (the same with the rods on the origin rigid: only
+    their split held, their sum fitted -- a subject whose hips or shoulders are far wider or
+    narrower than the YAML's
     data does not see at its start), None/False (nothing held) or an (N_PARAM, k) basis."""
     if not prob.np or hold is None or hold is False:
         return
     if isinstance(hold, str):
-        if hold != "auto":
-            raise InputError(f"hold must be 'auto', None or an array (got {hold!r})")
-        hold = union_directions(unobservable_params(module), prob.unobservable())
+        if hold not in ("auto", "rigid"):
+            raise InputError(f"hold must be 'auto', 'rigid', None or an array (got {hold!r})")
+        rigid = hold == "rigid"
+        hold = union_directions(unobservable_params(module, rigid_rods=rigid),
+                                prob.unobservable(rigid_rods=rigid))
     prob.hold(hold)
 
 
@@ -224,7 +236,8 @@ def fit_3d(module, X: np.ndarray, Q0=None, p0=None, fit_params: bool = True,
     X: (T, N_MARKER, 3) metres, NaN where a marker is missing. Q0: (T, N_STATE) starting poses
     (None: :func:`initial_poses_3d`). p0: (N_PARAM,) start (None: DEFAULT_PARAMS).
     fit_params: estimate p (else keep p0). loss: "linear" or "soft_l1" etc. (scipy), with
-    f_scale in units of ``sigma`` (metres, the expected residual). prior_sigma: std (metres) of
+    f_scale in units of ``sigma`` (metres, the expected residual). prior_sigma: std (metres; one,
+    or one per parameter (N_PARAM,)) of
     a Gaussian prior pulling p toward the YAML values (None: no prior). solver: "lm"
     (:func:`solve_lm` on the sparse normal equations: less overhead per call) or "scipy"
     (``least_squares``, trf, sparse Jacobian with lsmr). hold: parameter directions kept at

@@ -51,6 +51,31 @@ def param_bounds(module) -> tuple[np.ndarray, np.ndarray]:
     return lo, hi
 
 
+def joint_states(module) -> np.ndarray:
+    """Indices (k,) of the segments' joint angles in q: neither the origin's position nor its
+    rotation (a heading has no neutral value: a subject faces any way)."""
+    segs = getattr(module, "SEGMENTS", ())
+    if segs and all("states" in seg for seg in segs):
+        return np.array([i for seg in segs for i in range(*seg["states"])], int)
+    return np.arange(3, module.N_STATE)  # a module generated before the root rotation
+
+
+def gauge_rows(module) -> np.ndarray:
+    """(n_g, N_STATE) the model's gauge rows divided by their std (GAUGE / GAUGE_SIGMA; none
+    without a gauge): residuals ``G q`` of unit variance (docs/models.md)."""
+    G = np.asarray(getattr(module, "GAUGE", np.zeros((0, module.N_STATE))), float)
+    return G / float(module.GAUGE_SIGMA) if len(G) else G.reshape(0, module.N_STATE)
+
+
+def prior_sigmas(module, sigma: float, length_rel: float = 0.0) -> np.ndarray:
+    """(N_PARAM,) std of a prior on p toward the YAML values, metres: ``sigma`` for offsets,
+    ``max(sigma, length_rel x the YAML length)`` for lengths -- an anthropometric spread, so
+    that a subject 20 % taller than the YAML is not held at its values."""
+    p0 = np.abs(np.asarray(module.DEFAULT_PARAMS, float))
+    is_len = np.array([n.endswith(".length") for n in module.PARAM_NAMES], bool)
+    return np.where(is_len, np.maximum(sigma, length_rel * p0), sigma)
+
+
 def clip_inside(x: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """x clipped strictly inside [lo, hi] (same shapes, broadcastable)."""
     span = np.where(np.isfinite(hi - lo), hi - lo, 1.0)
@@ -182,14 +207,21 @@ class Problem:
         return lo, hi
 
     def _linear_terms(self, prior_sigma, smooth_sigma):
-        """Constant-Jacobian residuals C z - d: the prior on p and first differences of q."""
+        """Constant-Jacobian residuals C z - d: the prior on p, the model's gauge rows and first
+        differences of q."""
         N, blocks, d = len(self.z0), [], []
         self.smooth = bool(smooth_sigma and self.T > 1)
-        if self.fit_params and prior_sigma:
+        if self.fit_params and prior_sigma is not None and np.all(np.asarray(prior_sigma) > 0):
+            # prior_sigma: one std for every parameter, or one each (N_PARAM,)
+            w = np.broadcast_to(1.0 / np.asarray(prior_sigma, float), (self.np,))
             cols = self.T * self.n + np.arange(self.np)
-            blocks.append(sp.csr_matrix((np.full(self.np, 1.0 / prior_sigma),
-                                         (np.arange(self.np), cols)), shape=(self.np, N)))
-            d.append(self.p_prior[: self.np] / prior_sigma)
+            blocks.append(sp.csr_matrix((w, (np.arange(self.np), cols)), shape=(self.np, N)))
+            d.append(self.p_prior[: self.np] * w)
+        G = gauge_rows(self.m)
+        if len(G):  # every frame's gauge rows G q_t / GAUGE_SIGMA (docs/models.md), target 0
+            g = sp.kron(sp.eye(self.T), sp.csr_matrix(G))
+            blocks.append(sp.hstack([g, sp.csr_matrix((g.shape[0], self.np))]))
+            d.append(np.zeros(g.shape[0]))
         if smooth_sigma and self.T > 1:
             k = (self.T - 1) * self.n
             D = sp.diags([-np.ones(k), np.ones(k)], [0, self.n], shape=(k, self.T * self.n))
@@ -198,34 +230,40 @@ class Problem:
         self.C = sp.vstack(blocks, format="csr") if blocks else sp.csr_matrix((0, N))
         self.d = np.concatenate(d) if d else np.zeros(0)
 
-    def unobservable(self, rel_tol: float = 1e-6) -> np.ndarray:
+    def unobservable(self, rel_tol: float = 1e-6, rigid_rods: bool = False) -> np.ndarray:
         """Parameter directions (np, k) this problem's data does not determine at its start z0
-        (:func:`unobservable_directions`)."""
+        (:func:`unobservable_directions`; ``rigid_rods``: the swings of the rods on the origin
+        held, :func:`observability_states`)."""
         if not self.np:
             return np.zeros((0, 0))
-        return unobservable_directions(*self.blocks(*self.split(self.z0)), rel_tol)
+        A, B = self.blocks(*self.split(self.z0))
+        keep = observability_states(self.m) if rigid_rods else np.arange(self.n)
+        return unobservable_directions([a.reshape(len(a), self.n)[:, keep] for a in A], B, rel_tol)
 
     def hold(self, V) -> None:
-        """Hold the parameter directions V (N_PARAM, k) (orthonormal columns) at their YAML
-        values: rows ``V^T (p - p_yaml) / HOLD_SIGMA`` join the constant-Jacobian terms."""
+        """Hold the parameter directions V (N_PARAM, k) (orthonormal columns) at their start
+        values p0: rows ``V^T (p - p0) / HOLD_SIGMA`` join the constant-Jacobian terms."""
         V = np.asarray(V, float).reshape(self.m.N_PARAM, -1)[: self.np]
         if not self.np or not V.shape[1]:
             return
         rows = sp.hstack([sp.csr_matrix((V.shape[1], self.T * self.n)), sp.csr_matrix(V.T)])
         self.C = sp.vstack([self.C, rows / HOLD_SIGMA], format="csr")
-        self.d = np.concatenate([self.d, V.T @ self.p_prior[: self.np] / HOLD_SIGMA])
+        # at the start values: what the data cannot tell does not move (the YAML values unless
+        # the start-up estimated that direction, e.g. the sum of two rods with "rigid")
+        self.d = np.concatenate([self.d, V.T @ self.p_fixed[: self.np] / HOLD_SIGMA])
         self.held = V
 
     def pose_prior(self, q_ref, sigma: float) -> None:
-        """A weak prior ``(q_t - q_ref) / sigma`` on every frame's joint angles (not the origin):
+        """A weak prior ``(q_t - q_ref) / sigma`` on every frame's joint angles (not the origin
+        nor its rotation, :func:`joint_states`):
         it decides the directions of q the data leaves free (e.g. a hand's twist about a rod
         whose marker sits on its axis), choosing the pose closest to q_ref (N_STATE,)."""
-        k = self.n - 3
-        idx = (np.arange(self.T)[:, None] * self.n + 3 + np.arange(k)).ravel()
+        j = joint_states(self.m)
+        idx = (np.arange(self.T)[:, None] * self.n + j).ravel()
         rows = sp.csr_matrix((np.full(len(idx), 1.0 / sigma), (np.arange(len(idx)), idx)),
                              shape=(len(idx), len(self.z0)))
         self.C = sp.vstack([self.C, rows], format="csr")
-        self.d = np.concatenate([self.d, np.tile(np.asarray(q_ref, float)[3:], self.T) / sigma])
+        self.d = np.concatenate([self.d, np.tile(np.asarray(q_ref, float)[j], self.T) / sigma])
 
     def fun(self, z):
         Q, p = self.split(z)
@@ -323,6 +361,20 @@ class Problem2D(Problem):
 
 
 # ----------------------------------------------------------------------------- observability
+
+
+def observability_states(module) -> np.ndarray:
+    """Indices of the states :func:`gamodel.fitting.fit.unobservable_params` and :meth:`Problem.unobservable` let vary: all but the swing angles of
+    the rods on the origin (the paper's hip and shoulder rods), which it holds at rest. Free,
+    those swings trade
+    against the sum of the two rods' lengths (both rods swinging forward bring their ends
+    together), so that sum would be held at its YAML value and a subject with shoulders 20 %
+    wider could not be fitted (4 cm off at each shoulder); the fit's pose prior keeps the rods
+    near their rest directions unless the data moves them. The split of the sum between the two
+    rods stays unobservable (the origin slides between their ends) and is held."""
+    swing = {i for seg in getattr(module, "SEGMENTS", ()) if seg["proximal"] == 0
+             and seg.get("joint") == "swing" for i in range(*seg["states"])}
+    return np.array([i for i in range(module.N_STATE) if i not in swing], int)
 
 
 def unobservable_directions(blocks_q, blocks_p, rel_tol: float = 1e-6) -> np.ndarray:

@@ -1,6 +1,7 @@
 """Compose joint rotors down a model's segment tree: joint points and marker positions.
 
-Conventions (docs/architecture.md): ``R_seg = R_parent R_joint``; a rod runs from its proximal
+Conventions (docs/architecture.md): ``R_seg = R_parent R_joint``, the parent of a segment hanging
+from the origin being the origin's rotation (``R_root``, identity without one); a rod runs from its proximal
 point to ``proximal + R_seg (length * direction)``; a marker sits at ``anchor + R_seg offset``.
 
 Two implementations of the same chain:
@@ -35,9 +36,15 @@ def joint_axes(seg) -> str:
     return perp + rod if seg.joint.type == "ball" else perp
 
 
+def root_slice(model: Model) -> slice:
+    """Index range in q of the origin's rotation angles (empty without one): after q[0:3]."""
+    rot = model.origin.rotation
+    return slice(3, 3 + (rot.dof if rot is not None else 0))
+
+
 def state_slices(model: Model) -> list[slice]:
-    """Index range in q of each segment's joint angles (q[0:3] is the origin)."""
-    out, k = [], 3
+    """Index range in q of each segment's joint angles (q[0:3] is the origin, then its rotation)."""
+    out, k = [], root_slice(model).stop
     for seg in model.segments:
         out.append(slice(k, k + seg.joint.dof))
         k += seg.joint.dof
@@ -71,9 +78,9 @@ def reference(model: Model, q, p=None) -> tuple[np.ndarray, np.ndarray]:
     p = np.array([s.value for s in model.params]) if p is None else np.asarray(p, dtype=float)
     pindex, rows = param_index(model), segment_rows(model)
     points = [q[0:3].copy()]
-    rotors = []
+    rotors, root = [], reference_root_rotor(model, q)
     for seg, sl, (prox, _) in zip(model.segments, state_slices(model), rows):
-        parent = rotors[prox - 1] if prox else algebra.ONE
+        parent = rotors[prox - 1] if prox else root
         r = parent * reference_joint_rotor(seg, q[sl])
         rod = float(_value(seg.length, p, pindex)) * np.asarray(seg.direction, dtype=float)
         points.append(points[prox] + algebra.sandwich(r, rod))
@@ -90,6 +97,15 @@ def _reference_markers(model, points, rotors, rows, p, pindex) -> np.ndarray:
         offset = np.array([float(_value(c, p, pindex)) for c in m.offset])
         out.append(anchor + algebra.sandwich(rotors[i], offset))
     return np.array(out).reshape(len(model.markers), 3)
+
+
+def reference_root_rotor(model: Model, q):
+    """Numeric clifford rotor of the origin's rotation (``ONE`` without one)."""
+    r, rot = algebra.ONE, model.origin.rotation
+    if rot is not None:
+        for letter, angle in zip(rot.axes, q[root_slice(model)]):
+            r = r * algebra.rotor(AXES[letter], angle)
+    return r
 
 
 def reference_joint_rotor(seg, angles):
@@ -118,11 +134,12 @@ def generic(model: Model, q, p, cos=math.cos, sin=math.sin) -> tuple[list, list]
     """
     pindex, rows = param_index(model), segment_rows(model)
     points = [[q[0], q[1], q[2]]]
-    frames = []
+    frames, root = [], root_block(model, q, cos, sin)
     for seg, sl, (prox, _) in zip(model.segments, state_slices(model), rows):
         trig = [(cos(q[k]), sin(q[k])) for k in range(sl.start, sl.stop)]
         block = joint_block(seg, trig)
-        frame = block if not prox else algebra.matmul(frames[prox - 1], block)
+        parent = frames[prox - 1] if prox else root
+        frame = block if parent is None else algebra.matmul(parent, block)
         rod = _scale(_value(seg.length, p, pindex), seg.direction)
         points.append(_add(points[prox], algebra.matvec(frame, rod)))
         frames.append(frame)
@@ -138,6 +155,18 @@ def _generic_markers(model, points, frames, rows, p, pindex) -> list:
         offset = [_value(c, p, pindex) for c in m.offset]
         out.append(_add(anchor, algebra.matvec(frames[i], offset)))
     return out
+
+
+def root_block(model: Model, q, cos, sin):
+    """3x3 block of the origin's rotation over any scalar type, or None without one."""
+    rot = model.origin.rotation
+    if rot is None:
+        return None
+    block = None
+    for letter, k in zip(rot.axes, range(root_slice(model).start, root_slice(model).stop)):
+        b = algebra.axis_block(AXES[letter], cos(q[k]), sin(q[k]))
+        block = b if block is None else algebra.matmul(block, b)
+    return block
 
 
 def joint_block(seg, trig) -> list:

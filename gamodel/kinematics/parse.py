@@ -17,14 +17,16 @@ from pathlib import Path
 
 from gamodel.errors import ModelError
 from gamodel.io.safeload import yaml_tree
-from gamodel.kinematics.spec import (JOINT_DOF, Joint, Marker, Model, Origin, Scalar, Segment, available_models,
+from gamodel.kinematics.spec import (JOINT_DOF, ROOT_NAMES, Joint, Marker, Model, Origin, Scalar, Segment, available_models,
                                      standard_model_path)
 
 MAX_BYTES = 1_000_000  # a model is a few kB; refuse absurd files before parsing them
 MAX_NUMBER = 1e6  # no length (m), limit (deg) or noise of a model is larger; 1e308 only overflows
 AXES = "xyz"
 _TOP_KEYS = ("name", "description", "origin", "defaults", "measurement_noise", "segments", "markers")
-_ORIGIN_KEYS = ("name", "position", "noise")
+_ORIGIN_KEYS = ("name", "position", "noise", "rotation")
+_ROTATION_KEYS = ("axes", "limits", "names", "noise", "gauge", "gauge_sigma")
+ROOT_TILT_DEG = 30.0  # default bound of a root pitch or roll: a standing or walking trunk
 _DEFAULT_KEYS = ("joint_noise", "radius")
 _SEGMENT_KEYS = ("name", "parent", "length", "direction", "joint", "radius")
 _JOINT_KEYS = ("type", "order", "axes", "axis", "limits", "names", "noise")
@@ -166,7 +168,7 @@ def build_model(ctx, data) -> Model:
         if key not in data:
             ctx.fail((key,), "is required")
     defaults = _defaults(ctx, data.get("defaults", {}))
-    origin = _origin(ctx, data.get("origin", {}))
+    origin = _origin(ctx, data.get("origin", {}), defaults)
     segments = _segments(ctx, data["segments"], origin, defaults)
     markers = _markers(ctx, data["markers"], segments)
     model = Model(
@@ -175,7 +177,16 @@ def build_model(ctx, data) -> Model:
         measurement_noise=_number(ctx, ("measurement_noise",), data.get("measurement_noise", 0.5),
                                   positive=True))
     _check_unique_states(ctx, model)
+    _check_gauge(ctx, model)
     return model
+
+
+def _check_gauge(ctx, model):
+    joint_states = model.state_names[3 + (model.origin.rotation.dof if model.origin.rotation else 0):]
+    for i, name in enumerate(model.origin.gauge):
+        if name not in joint_states:
+            ctx.fail(("origin", "rotation", "gauge", i),
+                     f"must be a joint state name of a segment (got unknown {name!r})")
 
 
 def _defaults(ctx, value):
@@ -187,12 +198,45 @@ def _defaults(ctx, value):
     return out
 
 
-def _origin(ctx, value) -> Origin:
+def _origin(ctx, value, defaults) -> Origin:
     value = _mapping(ctx, ("origin",), value, _ORIGIN_KEYS)
     name = _name(ctx, ("origin", "name"), value.get("name", "a"))
     position = _vector(ctx, ("origin", "position"), value.get("position", [0, 0, 0]))
     noise = _number(ctx, ("origin", "noise"), value.get("noise", 1.0), positive=True)
-    return Origin(name, position, noise)
+    rot = value.get("rotation")
+    if rot is None:
+        return Origin(name, position, noise)
+    path = ("origin", "rotation")
+    rotation = _rotation(ctx, path, rot, name, defaults)
+    gauge = rot.get("gauge", [])
+    if not isinstance(gauge, list):
+        ctx.fail(path + ("gauge",), f"must be a list of joint state names (got {_got(gauge)})")
+    gauge = tuple(_name(ctx, path + ("gauge", i), g) for i, g in enumerate(gauge))
+    sigma = _number(ctx, path + ("gauge_sigma",), rot.get("gauge_sigma", 2.0), positive=True)
+    return Origin(name, position, noise, rotation, gauge, math.radians(sigma))
+
+
+def _rotation(ctx, path, value, origin_name, defaults) -> Joint:
+    """The origin's rotation: Euler angles about 1-3 different world axes (heading "z" first)."""
+    value = _mapping(ctx, path, value, _ROTATION_KEYS)
+    axes = value.get("axes", "z")
+    if not isinstance(axes, str) or not 1 <= len(axes) <= 3 or len(set(axes)) != len(axes) \
+            or set(axes) - set(AXES):
+        ctx.fail(path + ("axes",), f"must be 1-3 different axes from 'xyz' such as 'z' or 'zyx' (got {_got(axes)})")
+    names = _dof_names(ctx, path + ("names",),
+                       value.get("names", [f"{origin_name}_{ROOT_NAMES[a]}" for a in axes]), len(axes))
+    default = [None if a == "z" else [-ROOT_TILT_DEG, ROOT_TILT_DEG] for a in axes]
+    limits = _root_limits(ctx, path + ("limits",), value.get("limits", default), len(axes))
+    noise = _noise(ctx, path + ("noise",), value.get("noise", defaults["joint_noise"]), len(axes))
+    return Joint("root", axes, None, names, limits, noise)
+
+
+def _root_limits(ctx, path, value, dof):
+    """Like a joint's limits, but a ``null`` pair leaves that angle free (an unbounded heading)."""
+    if not isinstance(value, list) or len(value) != dof:
+        ctx.fail(path, f"must be a list of {dof} [min, max] pairs in degrees or null (got {_got(value)})")
+    free = (-math.inf, math.inf)
+    return tuple(free if pair is None else _pair(ctx, path + (i,), pair) for i, pair in enumerate(value))
 
 
 def _segments(ctx, value, origin, defaults) -> tuple[Segment, ...]:
@@ -301,15 +345,17 @@ def _limits(ctx, path, value, dof):
         value = [value]
     if not isinstance(value, list) or len(value) != dof:
         ctx.fail(path, f"must be a list of {dof} [min, max] pairs in degrees (got {_got(value)})")
-    out = []
-    for i, pair in enumerate(value):
-        if not isinstance(pair, list) or len(pair) != 2:
-            ctx.fail(path + (i,), f"must be a [min, max] pair in degrees (got {_got(pair)})")
-        lo, hi = (_number(ctx, path + (i, k), pair[k]) for k in (0, 1))
-        if lo >= hi:
-            ctx.fail(path + (i,), f"min must be < max (got [{lo:g}, {hi:g}])")
-        out.append((math.radians(lo), math.radians(hi)))
-    return tuple(out)
+    return tuple(_pair(ctx, path + (i,), pair) for i, pair in enumerate(value))
+
+
+def _pair(ctx, path, pair):
+    """One [min, max] limit pair in degrees -> (min, max) radians."""
+    if not isinstance(pair, list) or len(pair) != 2:
+        ctx.fail(path, f"must be a [min, max] pair in degrees (got {_got(pair)})")
+    lo, hi = (_number(ctx, path + (k,), pair[k]) for k in (0, 1))
+    if lo >= hi:
+        ctx.fail(path, f"min must be < max (got [{lo:g}, {hi:g}])")
+    return math.radians(lo), math.radians(hi)
 
 
 def _noise(ctx, path, value, dof):
@@ -358,8 +404,9 @@ def _check_unique_states(ctx, model):
     seen = set()
     for i, name in enumerate(model.state_names):
         if name in seen:
-            seg = next(k for k, s in enumerate(model.segments) if name in s.joint.dof_names)
-            ctx.fail(("segments", seg, "joint", "names"), f"state name {name!r} is used twice")
+            seg = next((k for k, s in enumerate(model.segments) if name in s.joint.dof_names), None)
+            where = ("origin", "rotation", "names") if seg is None else ("segments", seg, "joint", "names")
+            ctx.fail(where, f"state name {name!r} is used twice")
         seen.add(name)
 
 

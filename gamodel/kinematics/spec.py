@@ -15,6 +15,8 @@ import yaml
 
 
 JOINT_DOF = {"ball": 3, "swing": 2, "hinge": 1, "fixed": 0}
+# The root rotation's Euler letters and their default state-name suffixes (Z up, facing +X).
+ROOT_NAMES = {"z": "heading", "y": "pitch", "x": "roll"}
 
 
 @dataclass(frozen=True)
@@ -28,8 +30,8 @@ class Scalar:
 
 @dataclass(frozen=True)
 class Joint:
-    type: str  # ball | swing | hinge | fixed
-    axes: str = ""  # ball: Euler order, e.g. "yxz"; swing: two axes, e.g. "xz"; else ""
+    type: str  # ball | swing | hinge | fixed | root (the origin's rotation)
+    axes: str = ""  # ball: Euler order, e.g. "yxz"; swing: two axes, e.g. "xz"; root: 1-3 letters; else ""
     axis: tuple[float, float, float] | None = None  # hinge axis (unit, parent frame)
     dof_names: tuple[str, ...] = ()
     limits: tuple[tuple[float, float], ...] = ()  # radians, one (min, max) per DOF
@@ -37,7 +39,7 @@ class Joint:
 
     @property
     def dof(self) -> int:
-        return JOINT_DOF[self.type]
+        return len(self.axes) if self.type == "root" else JOINT_DOF[self.type]
 
 
 @dataclass(frozen=True)
@@ -63,6 +65,15 @@ class Origin:
     name: str = "a"
     position: tuple[float, float, float] = (0.0, 0.0, 0.0)  # typical start, metres
     noise: float = 1.0  # random-walk std, m / sqrt(s)
+    # The root orientation (a Joint of type "root": intrinsic Euler angles about the world axes
+    # ``axes``, heading first), applied to every segment hanging from the origin; None: the
+    # model can only face the way its YAML directions point (the paper's models: +X).
+    rotation: Joint | None = None
+    # Joint angles whose mean is held near 0 (std ``gauge_sigma`` rad) so that the rotation
+    # carries their common part: the paper's hip rods each swing about the vertical, so with a
+    # heading their common yaw would be unobservable and drift.
+    gauge: tuple[str, ...] = ()
+    gauge_sigma: float = math.radians(2.0)
 
 
 @dataclass(frozen=True)
@@ -80,9 +91,15 @@ class Model:
     @property
     def state_names(self) -> tuple[str, ...]:
         names = [f"{self.origin.name}_{c}" for c in "xyz"]
-        for seg in self.segments:
-            names.extend(seg.joint.dof_names)
+        for joint in self.joints:
+            names.extend(joint.dof_names)
         return tuple(names)
+
+    @property
+    def joints(self) -> tuple[Joint, ...]:
+        """Every joint in state order: the origin's rotation (if any), then each segment's."""
+        root = (self.origin.rotation,) if self.origin.rotation is not None else ()
+        return root + tuple(s.joint for s in self.segments)
 
     @property
     def params(self) -> tuple[Scalar, ...]:
@@ -99,8 +116,29 @@ class Model:
     def marker_names(self) -> tuple[str, ...]:
         return tuple(m.name for m in self.markers)
 
+    @property
+    def can_turn(self) -> bool:
+        """Whether the model can face any way about the vertical (Z): a root rotation with a
+        heading, or every segment on the origin turning about Z over a full turn or more (a
+        pelvis ball joint whose first, yaw, angle is wide, as in hdm05_lower)."""
+        rot = self.origin.rotation
+        if rot is not None and "z" in rot.axes:
+            return True
+        top = [s for s in self.segments if s.parent == self.origin.name]
+        return bool(top) and all(_turns_about_z(s.joint) for s in top)
+
     def segment_index(self, name: str) -> int:
         return [s.name for s in self.segments].index(name)
+
+
+def _turns_about_z(j: Joint) -> bool:
+    if j.type == "ball" and j.axes[:1] == "z":
+        lo, hi = j.limits[0]
+    elif j.type == "hinge" and j.axis is not None and abs(abs(j.axis[2]) - 1.0) < 1e-9:
+        lo, hi = j.limits[0]
+    else:
+        return False
+    return hi - lo >= 2 * math.pi - 1e-9
 
 
 # ---------------------------------------------------------------------------- packaged models
@@ -135,11 +173,22 @@ def to_dict(model: Model) -> dict:
     return {
         "name": model.name, "description": model.description,
         "measurement_noise": model.measurement_noise,
-        "origin": {"name": model.origin.name, "position": list(model.origin.position),
-                   "noise": model.origin.noise},
+        "origin": _origin_dict(model.origin),
         "segments": [_segment_dict(s, model.origin.name) for s in model.segments],
         "markers": [_marker_dict(m) for m in model.markers],
     }
+
+
+def _origin_dict(o: Origin) -> dict:
+    out = {"name": o.name, "position": list(o.position), "noise": o.noise}
+    if o.rotation is not None:
+        r = o.rotation
+        out["rotation"] = {"axes": r.axes, "names": list(r.dof_names), "noise": list(r.noise),
+                           "limits": [None if math.isinf(lo) else [math.degrees(lo), math.degrees(hi)]
+                                      for lo, hi in r.limits]}
+        if o.gauge:
+            out["rotation"].update(gauge=list(o.gauge), gauge_sigma=math.degrees(o.gauge_sigma))
+    return out
 
 
 def _segment_dict(s: Segment, root: str) -> dict:

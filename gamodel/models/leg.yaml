@@ -1,5 +1,5 @@
 # The paper's leg (Ringer & Lasenby, BMVC 2000, Fig. 1). Units: metres, degrees, rad/s^2, pixels.
-# World: Z up, subject faces +X, +Y is the subject's left.
+# World: Z up; at heading 0 the subject faces +X and +Y is its left.
 name: leg
 description: 'The paper''s Fig. 1 leg: origin a at mid-hip, hip rod (swing, 2 DOF), upper leg (ball, 3 DOF), knee
   and ankle hinges keeping thigh, shank and foot in one plane.'
@@ -7,6 +7,10 @@ origin:
   name: a
   position: [0.0, 0.0, 0.92]
   noise: 1.0
+  # The root heading (not in the paper: its models face +X only); below the root the paper's joints
+  # are unchanged. Free (no limits), so a turning subject never wraps. The gauge holds the mean
+  # yaw of the rods below it near 0 (the heading is their common part); tilt is the hips' swing.
+  rotation: {axes: z, noise: 10.0, gauge: [l_hip_z]}
 defaults: {joint_noise: 30.0, radius: 0.05}
 measurement_noise: 0.5
 segments:

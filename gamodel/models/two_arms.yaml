@@ -1,5 +1,5 @@
 # Two arms from the mid-shoulder origin a (the paper's golf swing).
-# Units: metres, degrees, rad/s^2, pixels. World: Z up, subject faces +X, +Y is the subject's left.
+# Units: metres, degrees, rad/s^2, pixels. World: Z up; at heading 0 the subject faces +X and +Y is its left.
 name: two_arms
 description: 'Both arms from an origin at mid-shoulders (the paper''s golf swing): shoulder rods (swing), upper
   arms (ball), elbows (hinge), hands (ball: forearm twist, wrist flexion, deviation).'
@@ -7,6 +7,10 @@ origin:
   name: a
   position: [0.0, 0.0, 1.4]
   noise: 0.5
+  # The root heading (not in the paper: its models face +X only); below the root the paper's joints
+  # are unchanged. Free (no limits), so a turning subject never wraps. The gauge holds the mean
+  # yaw of the rods below it near 0 (the heading is their common part); tilt is the shoulders' swing.
+  rotation: {axes: z, noise: 10.0, gauge: [l_shoulder_z, r_shoulder_z]}
 defaults: {joint_noise: 60.0, radius: 0.045}
 measurement_noise: 0.5
 segments:

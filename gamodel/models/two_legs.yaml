@@ -1,11 +1,15 @@
 # Two legs sharing the mid-hip origin a (the paper's walking and tap-dance model, 8 markers).
-# Units: metres, degrees, rad/s^2, pixels. World: Z up, subject faces +X, +Y is the subject's left.
+# Units: metres, degrees, rad/s^2, pixels. World: Z up; at heading 0 the subject faces +X and +Y is its left.
 name: two_legs
 description: Both legs sharing the origin a at mid-hip (the paper's N = 8 markers).
 origin:
   name: a
   position: [0.0, 0.0, 0.92]
   noise: 1.0
+  # The root heading (not in the paper: its models face +X only); below the root the paper's joints
+  # are unchanged. Free (no limits), so a turning subject never wraps. The gauge holds the mean
+  # yaw of the rods below it near 0 (the heading is their common part); tilt is the hips' swing.
+  rotation: {axes: z, noise: 10.0, gauge: [l_hip_z, r_hip_z]}
 defaults: {joint_noise: 30.0, radius: 0.05}
 measurement_noise: 0.5
 segments:

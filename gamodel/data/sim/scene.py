@@ -337,19 +337,24 @@ def _drive(opts, motion: str, body, spec, frames, fps, duration, seed, onwards: 
     from gamodel.data.sim.motions import MOTIONS
     from gamodel.data.sim.subject import map_states, read_drive
     from gamodel.errors import InputError
+    from gamodel.kinematics import chain
+    from gamodel.kinematics.parse import load_model
     from gamodel.runtime import loader
     if opts.states is not None:
         return read_drive(opts.states, spec.state_names, frames), {"driven_by": "states", "states": str(opts.states)}
     model_name, fn = MOTIONS[motion]
     extra = {"path": "onwards"} if onwards else {}
     own = loader.load(model_name)
+    own_spec = load_model(model_name)
     if set(own.STATE_NAMES) <= set(body.STATE_NAMES) and set(own.MARKER_NAMES) <= set(body.MARKER_NAMES):
         return fn(body, fps=fps, duration=duration, seed=seed, **extra), {"driven_by": "motion"}
     Q, matched = map_states(fn(own, fps=fps, duration=duration, seed=seed, **extra), own.STATE_NAMES,
                             body.STATE_NAMES)
-    if not set(matched) - set(own.STATE_NAMES[:3]):
+    root = set(own.STATE_NAMES[:chain.root_slice(own_spec).stop])  # the origin and its heading
+    joints = [n for n in own.STATE_NAMES if n not in root]
+    if not set(matched) - root:
         raise InputError(f"has none of the joint states {motion} drives (expected names such as "
-                         f"{', '.join(own.STATE_NAMES[3:6])})", file=str(opts.model), key="--model")
+                         f"{', '.join(joints[:3])})", file=str(opts.model), key="--model")
     if motion != "golf" and has_feet(body):
         Q = refloor(body, Q)
     return Q, {"driven_by": "motion mapped by state name", "mapped_states": matched}

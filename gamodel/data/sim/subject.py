@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gamodel.kinematics.chain import AXES, joint_axes, segment_rows, state_slices
+from gamodel.kinematics.chain import AXES, joint_axes, root_slice, segment_rows, state_slices
 
 LENGTH_SCALE = (0.75, 1.25)   # independent factor per segment (left and right differ)
 OFFSET_MOVE = 0.03            # m: a marker moves up to this far from the model's offset
@@ -129,16 +129,25 @@ def joint_rotation(seg, angles) -> np.ndarray:
     return R if kind == "ball" else twist_free(seg.direction, R)
 
 
+def root_rotation(model, Q) -> np.ndarray:
+    """(T, 3, 3) rotation of the origin for states Q (T, N_STATE) (identity without one)."""
+    R = np.broadcast_to(np.eye(3), (len(Q), 3, 3))
+    rot = model.origin.rotation
+    for k, letter in enumerate(rot.axes if rot is not None else ""):
+        R = R @ axis_rotation(AXES[letter], Q[:, root_slice(model).start + k])
+    return R
+
+
 def pose(model, subject: Subject, Q) -> tuple[np.ndarray, np.ndarray]:
     """Pose ``model`` (kinematics.spec.Model) at ``subject`` for states Q (T, N_STATE) ->
     (joints (T, N_SEG + 1, 3), markers (T, N_MARKER, 3)) m; joint row 0 the origin, row i + 1
     segment i's distal point."""
     Q = np.atleast_2d(np.asarray(Q, float))
     rows = segment_rows(model)
-    points, frames = [Q[:, 0:3]], []
+    points, frames, root = [Q[:, 0:3]], [], root_rotation(model, Q)
     for i, (seg, sl, (prox, _)) in enumerate(zip(model.segments, state_slices(model), rows)):
         R = joint_rotation(seg, Q[:, sl])
-        R = R if not prox else frames[prox - 1] @ R
+        R = (frames[prox - 1] if prox else root) @ R
         points.append(points[prox] + R @ (subject.lengths[i] * np.asarray(seg.direction, float)))
         frames.append(R)
     index = {s.name: i for i, s in enumerate(model.segments)}
@@ -164,7 +173,7 @@ class SubjectBody:
         self.MARKER_SEGMENT = tuple(index[m.segment] for m in model.markers)
         self.SEGMENT_ENDS = np.array(segment_rows(model), int).reshape(-1, 2)
         self.SEGMENT_RADII = np.array(self.subject.radii, float)
-        lims = [(-np.inf, np.inf)] * 3 + [lim for s in model.segments for lim in s.joint.limits]
+        lims = [(-np.inf, np.inf)] * 3 + [lim for j in model.joints for lim in j.limits]
         self.LIMITS = np.array(lims, float).reshape(-1, 2)
         self.N_STATE, self.N_MARKER = len(self.STATE_NAMES), len(self.MARKER_NAMES)
 

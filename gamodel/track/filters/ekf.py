@@ -154,10 +154,20 @@ class EKFStage(Stage):
         if self._d0 < self.pm.n_x and k.size:
             H = self._full_rows(H, k)
         self.ekf.update(z, self._y.reshape(-1, 2)[k].ravel(), H, self.r_var)
-        self._enforce_limits()
         # y^T S^-1 y of the whole update per pair (2 expected), as mean_nis but with the
         # cross-pair correlations of S
-        return assign, 2.0 * self.ekf.nis / len(z) if len(z) else 0.0
+        nis = 2.0 * self.ekf.nis / len(z) if len(z) else 0.0
+        self.update_gauge()
+        self._enforce_limits()
+        return assign, nis
+
+    def update_gauge(self) -> None:
+        """The gauge pseudo-measurement ``0 = G q + w``, w ~ N(0, GAUGE_SIGMA^2) (module.GAUGE,
+        docs/models.md): keeps the angles the root rotation makes redundant from drifting."""
+        G = getattr(self.module, "GAUGE", None)
+        if G is not None and len(G):
+            q = self.ekf.x[: self.nq]
+            self.ekf.update(np.zeros(len(G)), G @ q, G, self.module.GAUGE_SIGMA ** 2)
 
     def _full_rows(self, Hq, k):
         """Jacobian rows (2K, n_x) of the chosen pairs k (K,) with their displacement columns."""

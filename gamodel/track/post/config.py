@@ -14,7 +14,8 @@ class RefitSettings:
     fraction of the span, raise RefitSkipped (a first pass mostly lost or thinly seen has
     untrustworthy associations); min_marker_frac: a usable frame has this fraction of the
     markers assigned in >= 2 cameras; f_scale in sigmas (the model's
-    MEASUREMENT_NOISE_PX); prior_sigma m (toward the YAML values); pose_sigma rad (toward
+    MEASUREMENT_NOISE_PX); prior_sigma m (toward the YAML values; length_prior relative, for
+    lengths: anthropometric); pose_sigma rad (toward
     neutral, for directions the data leaves free); outlier_px: observations with a larger
     residual after the first fit are dropped before the second (0: one fit only); rounds:
     refit-and-track rounds in :func:`track_two_pass` (each refit starts from the previous
@@ -28,6 +29,8 @@ class RefitSettings:
     loss: Literal["linear", "soft_l1", "huber", "cauchy", "arctan"] = "soft_l1"
     f_scale: float = 3.0
     prior_sigma: float | None = 0.02
+    length_prior: float = 0.12  # relative: with the YAML values as the prior's centre, a
+                                # length's std is max(prior_sigma, this x its value)
     pose_sigma: float | None = 1.0
     max_nfev: int = 30
     outlier_px: float = 4.0

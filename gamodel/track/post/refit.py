@@ -35,7 +35,7 @@ import time
 
 import numpy as np
 
-from gamodel.fitting import fit
+from gamodel.fitting import fit, lsq
 from gamodel.runtime.backend import packed_cameras
 from gamodel.track.post.config import RefitSettings
 
@@ -107,7 +107,10 @@ def refit_params(module, cams, detections, result, settings: RefitSettings | Non
     Q0 = np.asarray(result.x[frames, :module.N_STATE], float)
     p0 = np.asarray(result.p, float)
     before = np.concatenate(_residuals(module, packed, obs, Q0, p0))
-    kw = {"fit_params": True, "loss": s.loss, "f_scale": s.f_scale, "prior_sigma": s.prior_sigma,
+    prior = s.prior_sigma
+    if p_prior is None and prior:  # toward the YAML values: a population's spread of lengths
+        prior = lsq.prior_sigmas(module, prior, s.length_prior)
+    kw = {"fit_params": True, "loss": s.loss, "f_scale": s.f_scale, "prior_sigma": prior,
           "max_nfev": s.max_nfev, "solver": "lm", "smooth_sigma": None, "hold": "auto",
           "pose_sigma": s.pose_sigma, "p_prior": p_prior}
     res = fit.fit_2d(module, packed, obs, Q0, p0, **kw)

@@ -14,8 +14,9 @@ class InitSettings:
     epipolar_px: float = 3.0        # pair match: symmetric epipolar distance
     reproj_px: float = 3.0          # 3D candidate: max reprojection residual per view
     extend_px: float = 4.0          # gate for adding a third (fourth, ...) view
-    length_tol: float = 0.15        # relative tolerance on kinematic distances (label_frame with
-                                    # fit_lengths; initialise labels with lengths fixed)
+    length_tol: float = 0.3         # relative tolerance on kinematic distances with the lengths
+                                    # free (label_frame with fit_lengths: when the YAML lengths
+                                    # fail, any subject 0.75-1.25x them)
     fixed_tol: float = 0.05         # the same with lengths fixed
     abs_tol: float = 0.02           # metres added to every bound
     fit3d_rms: float = 0.02         # metres: a labelled 3D fit must be this good
@@ -30,6 +31,12 @@ class InitSettings:
     samples: int = 3000             # poses sampled for the kinematic bounds
     smooth: float = 0.05            # std of q_t - q_{t-1} in the window fit (m, rad per frame)
     prior_sigma: float = 0.02       # m: prior on p toward the YAML values (weakly seen parts)
+    length_prior: float = 0.12      # relative: a length's prior std is this x its YAML value
+                                    # (if larger than prior_sigma): adult segments vary by about
+                                    # +-12 % (1 sd) across people, so 0.75-1.25x is ~2 sd
+    n_window_checks: int = 4        # labellings of that search checked on the whole window
+    complete_frac: float = 0.9      # a start-up with the YAML lengths that associates fewer
+                                    # of the window's (frame, marker) pairs also tries that search
     pose_sigma: float | None = 1.0  # rad: prior on the angles toward neutral (free directions)
     noise_floor: float = 0.005      # m: labelling fits below this residual tie ...
     plausibility: float = 1.0       # ... and are told apart by the pose (labelling.implausibility)

@@ -39,7 +39,7 @@ from gamodel.runtime.backend import packed_cameras
 from gamodel.vision.projection import depth, project
 from gamodel.track.startup import labelling
 from gamodel.track.startup.config import InitSettings
-from gamodel.track.startup.window import associate, inlier_rms, start_frame, window_fit
+from gamodel.track.startup.window import associate, inlier_rms, param_prior, start_frame, window_fit
 from gamodel.vision.triangulate import epipolar_distance_ideal, ideal_pixels, triangulate_batch
 
 
@@ -62,6 +62,8 @@ class InitResult:
     labels: list
     Q: np.ndarray = field(repr=False)
     per_marker_px: np.ndarray = field(repr=False)
+    markers_seen: int = 0  # (frame, marker) pairs of the window its fit associated
+    cost: float = 0.0      # the window fit's final objective (residuals, priors, smoothness)
 
 
 # ----------------------------------------------------------------------------- 3D candidates
@@ -145,52 +147,63 @@ def _greedy(rows, X, rms):
 # ----------------------------------------------------------------------------- one frame, 3D
 
 
-def label_frame(module, X_points, p, fit_lengths, s: InitSettings):
+def label_frame(module, X_points, p, fit_lengths, s: InitSettings, keep: int = 1):
     """Label one frame's 3D points (P, 3) and fit its pose.
 
     Labellings allowed by the kinematic bounds are ranked by branch and bound on the summed
     distance excess beyond the sampled ranges plus a penalty per missing marker
     (:func:`labellings`); the best ``n_labellings`` are fitted in 3D and scored by
     ``sum(residual^2) / sigma^2 + 9 * missing`` (sigma 5 mm; a missing marker costs a 3-sigma
-    residual). Returns (q (N_STATE,), p (N_PARAM,), assign (N_MARKER,) point or -1, rms m).
-    Raises InitFailed when no labelling with enough markers fits within ``fit3d_rms``.
+    residual). With ``fit_lengths`` the bounds allow any subject within ``length_tol`` of
+    the YAML lengths and each labelling's fit estimates them (the prior of
+    :func:`gamodel.track.startup.window.param_prior`). Returns (q (N_STATE,), p (N_PARAM,),
+    assign (N_MARKER,) point or -1, rms m), or with ``keep`` > 1 a list of up to ``keep`` of
+    them, best first. Raises InitFailed when no labelling with enough markers fits within
+    ``fit3d_rms``.
     """
     need = _min_markers(module, s)
     if len(X_points) < need:
         raise InitFailed(f"only {len(X_points)} 3D points (need {need})")
     rel = s.length_tol if fit_lengths else s.fixed_tol
     b = labelling.pair_bounds(module, p, rel, s.abs_tol, s.samples, s.seed)
+    if fit_lengths:
+        b = labelling.widened(b, rel)
     S = labelling.labellings(labelling.compatibility(b, X_points),
                                labelling.excess_cost(b, X_points), need, s.n_labellings,
                                max_nodes=s.max_nodes)
     if not len(S):
         raise InitFailed("no labelling of the 3D points fits the model's kinematics")
-    best = _best_labelling(module, X_points, S, p, fit_lengths, s)
-    if best is None:
+    ranked = _ranked_labellings(module, X_points, S, p, fit_lengths, s, keep)
+    if not ranked:
         raise InitFailed(f"no labelled 3D fit within {s.fit3d_rms * 1e3:.0f} mm")
-    return best
+    return ranked if keep > 1 else ranked[0]
 
 
-def _best_labelling(module, X_points, S, p, fit_lengths, s):
-    """Fit each assignment of S (in order); return the best (q, p, assign, rms) or None."""
-    rng, best, best_cost = np.random.default_rng(s.seed), None, np.inf
+def _ranked_labellings(module, X_points, S, p, fit_lengths, s, keep):
+    """Fit each assignment of S (in order); the ``keep`` best (q, p, assign, rms), best first."""
+    rng, found = np.random.default_rng(s.seed), []
     for a in S:
         n_miss = int((a < 0).sum())
-        if (len(a) - n_miss) * (s.noise_floor / 0.005) ** 2 + 9.0 * n_miss >= best_cost:
+        bound = found[min(keep, len(found)) - 1][0] if len(found) >= keep else np.inf
+        if (len(a) - n_miss) * (s.noise_floor / 0.005) ** 2 + 9.0 * n_miss >= bound:
             continue  # the least this labelling can cost
         q, rms = labelling.fit_labelling(module, X_points, a, p, s, rng)
         p_a = p
-        if fit_lengths and module.N_PARAM and rms < 3 * s.fit3d_rms:
-            Xm = labelling.marker_array(module, X_points, a)[None]
-            r = fit.fit_3d(module, Xm, q[None], p, True, sigma=0.002, prior_sigma=s.prior_sigma,
-                           solver="lm", max_nfev=20)
-            q, p_a, rms = r.Q[0], r.p, r.rms * 1e-3
+        if fit_lengths and module.N_PARAM:
+            q, p_a, rms = _fit_subject(module, X_points, a, q, p, s)
         if rms >= s.fit3d_rms:
             continue
-        cost = _labelling_cost(module, X_points, a, q, p_a, rms, s, best_cost)
-        if cost < best_cost:
-            best, best_cost = (q, p_a, a, rms), cost
-    return best
+        cost = _labelling_cost(module, X_points, a, q, p_a, rms, s, bound)
+        found = sorted(found + [(cost, len(found), (q, p_a, a, rms))], key=lambda f: f[:2])[:keep]
+    return [f[2] for f in found]
+
+
+def _fit_subject(module, X_points, a, q, p, s):
+    """One labelling's pose and subject parameters in 3D (the anthropometric prior)."""
+    Xm = labelling.marker_array(module, X_points, a)[None]
+    r = fit.fit_3d(module, Xm, q[None], p, True, sigma=0.002, prior_sigma=param_prior(module, s),
+                   solver="lm", max_nfev=30, hold="rigid")
+    return r.Q[0], r.p, r.rms * 1e-3
 
 
 def _labelling_cost(module, X_points, a, q, p, rms, s: InitSettings, bound=np.inf) -> float:
@@ -222,9 +235,10 @@ def _fit_frame(module, cams, q0, p, dets, s: InitSettings):
         if len(obs.pairs) < 3:
             return q0
         target = obs.uv.ravel()
-        q = lsq.solve_lm(lambda x: module.measure(x, cams, obs.pairs, p)[0] - target,
-                         lambda x: module.measure(x, cams, obs.pairs, p)[1], q, lo, hi,
-                         "soft_l1", 3.0 * sigma, max_iter=15)[0]
+        G = lsq.gauge_rows(module) * sigma  # in pixels of the measurement noise
+        q = lsq.solve_lm(lambda x: np.r_[module.measure(x, cams, obs.pairs, p)[0] - target, G @ x],
+                         lambda x: np.vstack([module.measure(x, cams, obs.pairs, p)[1], G]), q,
+                         lo, hi, "soft_l1", 3.0 * sigma, max_iter=15)[0]
     return q
 
 
@@ -289,12 +303,62 @@ def initialise(module, cams, detections_window, fps: float, fit_lengths: bool = 
 
 
 def _from_reference(module, cams, window, fps, r, pts, p0, fit_lengths, s):
-    # Lengths fixed here even with fit_lengths: the fit-length bounds plus a one-frame refit of
-    # pose and all parameters to the few labelled points no longer tell labellings apart (a
-    # wrong labelling can fit as well); the window fit estimates the parameters.
-    q_r, p, _, _ = label_frame(module, pts[r][0], p0, False, s)
+    # The YAML lengths first, fixed while labelling even with fit_lengths (tight bounds tell
+    # labellings apart best; the window fit then estimates the parameters). Unless that
+    # explains nearly every marker of the window, also the population search: loose bounds,
+    # lengths fitted per labelling (a subject far from the YAML values, whom the YAML lengths
+    # label wrongly yet within the residual threshold: a few markers fitted, the rest left out);
+    # since a wrong labelling can then fit its own frame as well, its best few are each
+    # checked on the whole window, and the result seeing most markers wins.
+    found, first = [], None
+    try:
+        found.append(label_frame(module, pts[r][0], p0, False, s))
+        fast = _window_result(module, cams, window, fps, r, pts, *found[0][:2], fit_lengths, s)
+        if not (fit_lengths and module.N_PARAM) or _complete(module, window, fast, s):
+            return fast
+    except InitFailed as err:
+        if not (fit_lengths and module.N_PARAM):
+            raise
+        first, fast = str(err), None
+    try:
+        found = label_frame(module, pts[r][0], p0, True, s, keep=s.n_window_checks)
+    except InitFailed as err:
+        if fast is not None:
+            return fast
+        raise InitFailed(f"{first}; with the lengths free: {err}") from None
+    return _best_on_window(module, cams, window, fps, r, pts, found, s, fast)
+
+
+def _complete(module, window, res, s) -> bool:
+    """The window fit associated at least ``complete_frac`` of its (frame, marker) pairs."""
+    return res.markers_seen >= s.complete_frac * len(window) * module.N_MARKER
+
+
+def _best_on_window(module, cams, window, fps, r, pts, found, s, best=None):
+    """The labelling of ``found`` whose window fit sees the most markers, then has the lowest
+    objective (its residuals and the anthropometric prior: of two labellings that fit as well,
+    the one needing the less unusual subject), or ``best``, an InitResult already made, if
+    none beats it."""
+    key, errors = None if best is None else (-best.markers_seen, best.cost), []
+    for q_r, p, _, _ in found:
+        try:
+            res = _window_result(module, cams, window, fps, r, pts, q_r, p, True, s, "rigid")
+        except InitFailed as err:
+            errors.append(str(err))
+            continue
+        k = (-res.markers_seen, res.cost)
+        if key is None or k < key:
+            best, key = res, k
+    if best is None:
+        raise InitFailed("with the lengths free: " + "; ".join(errors))
+    return best
+
+
+def _window_result(module, cams, window, fps, r, pts, q_r, p, fit_lengths, s, hold="auto"):
+    """The labelling of frame r (pose q_r, parameters p) propagated and fitted over the window
+    (``hold``: "rigid" for the population search, gamodel.fitting.fit.fit_3d)."""
     Q = _propagate(module, cams, window, r, q_r, p, s)
-    res, obs = window_fit(module, cams, window, Q, p, fit_lengths, s, [v for _, v, _ in pts])
+    res, obs = window_fit(module, cams, window, Q, p, fit_lengths, s, [v for _, v, _ in pts], hold)
     counts = [len(np.unique(o.pairs[:, 1])) if len(o.pairs) else 0 for o in obs]
     rms = inlier_rms(res, s.gate_px)
     need = _min_markers(module, s)
@@ -303,4 +367,5 @@ def _from_reference(module, cams, window, fps, r, pts, p0, fit_lengths, s):
     t0 = start_frame(module, res.Q, res.p, np.array(counts) >= need)
     _, labels = associate(module, cams, res.Q[t0], res.p, window[t0], s.gate_px)
     return InitResult(q=res.Q[t0], qdot=_velocity(res.Q, fps, t0), p=res.p, frame_offset=t0,
-                      residual_px=rms, labels=labels, Q=res.Q, per_marker_px=res.per_marker)
+                      residual_px=rms, labels=labels, Q=res.Q, per_marker_px=res.per_marker,
+                      markers_seen=int(np.sum(counts)), cost=float(res.cost))

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gamodel.fitting import fit
+from gamodel.fitting import fit, lsq
 
 
 # ----------------------------------------------------------------------------- kinematic bounds
@@ -54,6 +54,14 @@ def pair_bounds(module, p, rel: float, abs_tol: float, samples: int = 3000,
                                         D.min(0) - pad[..., None], D.max(0) + pad[..., None],
                                         d.min(0), d.max(0))
     return _BOUNDS_CACHE[key]
+
+
+def widened(b: PairBounds, rel: float) -> PairBounds:
+    """``b`` with its raw distance ranges (what :func:`excess_cost` measures against) widened by
+    ``rel`` each way: with the subject's lengths unknown, a pair 20 % longer than the YAML's
+    range is no cue against a labelling (a tall subject), and ranking by the excess beyond
+    the YAML ranges puts the true labelling of a tall subject behind hundreds of wrong ones."""
+    return PairBounds(b.dmin, b.dmax, b.cmin, b.cmax, b.rmin * (1 - rel), b.rmax * (1 + rel))
 
 
 def compatibility(b: PairBounds, X: np.ndarray) -> np.ndarray:
@@ -143,7 +151,8 @@ def implausibility(module, X_points, assign, q, p, pose_scale: float = 0.005) ->
     labellings that fit the points equally well (a foot read backwards)."""
     Xm = marker_array(module, X_points, assign)
     q, _ = fit.fit_pose_3d(module, Xm, q, p, pose_scale=pose_scale, max_iter=15)
-    return float(np.sum(((q - fit.neutral_pose(module)) / fit.half_ranges(module))[3:] ** 2))
+    j = lsq.joint_states(module)  # a heading has no neutral value
+    return float(np.sum(((q - fit.neutral_pose(module)) / fit.half_ranges(module))[j] ** 2))
 
 
 def fit_labelling(module, X_points, assign, p, s, rng):

@@ -65,28 +65,36 @@ def _other_views(obs, labels, rows, dets):
                             np.concatenate(uv).reshape(-1, 2))
 
 
-def window_fit(module, cams, window, Q, p, fit_lengths, s, rows=None):
+def window_fit(module, cams, window, Q, p, fit_lengths, s, rows=None, hold="auto"):
     """Joint 2D fit of all window frames (shared p when fit_lengths), on the gated associations
     completed by :func:`_other_views` (rows: per frame the candidate points' detection rows).
     With fit_lengths: a first pass at ``s.first_gate_px``, then a second from its poses and
-    parameters at ``s.gate_px`` (module docstring). Returns FitResult, obs."""
+    parameters at ``s.gate_px`` (module docstring); ``hold`` as in gamodel.fitting.fit.fit_3d.
+    Returns FitResult, obs."""
     if fit_lengths and s.first_gate_px and s.first_gate_px > s.gate_px:
         res, _ = _one_pass(module, cams, window, Q, p, True, replace(s, gate_px=s.first_gate_px),
-                           rows)
+                           rows, hold)
         Q, p = res.Q, res.p
-    return _one_pass(module, cams, window, Q, p, fit_lengths, s, rows)
+    return _one_pass(module, cams, window, Q, p, fit_lengths, s, rows, hold)
 
 
-def _one_pass(module, cams, window, Q, p, fit_lengths, s, rows=None):
+def _one_pass(module, cams, window, Q, p, fit_lengths, s, rows=None, hold="auto"):
     """Associate every frame at ``s.gate_px`` (plus :func:`_other_views`), fit jointly."""
     obs = []
     for t, (q, d) in enumerate(zip(Q, window)):
         o, labels = associate(module, cams, q, p, d, s.gate_px)
         obs.append(o if rows is None else _other_views(o, labels, rows[t], d))
     res = fit.fit_2d(module, cams, obs, Q, p, fit_params=fit_lengths, loss="soft_l1",
-                     solver="lm", max_nfev=20, prior_sigma=s.prior_sigma, smooth_sigma=s.smooth,
-                     pose_sigma=s.pose_sigma)
+                     solver="lm", max_nfev=20, prior_sigma=param_prior(module, s), smooth_sigma=s.smooth,
+                     pose_sigma=s.pose_sigma, hold=hold)
     return res, obs
+
+
+def param_prior(module, s) -> np.ndarray:
+    """(N_PARAM,) std of the start-up's prior on p toward the YAML values, metres
+    (gamodel.fitting.lsq.prior_sigmas with ``prior_sigma`` and ``length_prior``)."""
+    from gamodel.fitting.lsq import prior_sigmas
+    return prior_sigmas(module, s.prior_sigma, s.length_prior)
 
 
 def start_frame(module, Q, p, enough) -> int:

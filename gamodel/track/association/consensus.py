@@ -3,29 +3,35 @@
 With M cameras a marker's exhaustive table has J^M tuples (J options per camera: miss or one of
 its gated detections), 4,096 at 12 cameras. Many cameras make that search unnecessary: a
 marker's true views triangulate to one point, so the point found from its unambiguous views
-(one gated detection, gated by no other marker) tells which option every camera should take.
-Per marker, vectorised over all markers of the frame:
+tells which option every camera should take. Per marker, vectorised over all markers:
 
 1. the *centre* tuple: triangulate the sure views (a marker's only candidate in a camera,
    gated by no other marker), then in every camera take the option minimising its pair or
    miss cost plus the reprojection term ``r^2 / (2 sigma^2)`` of the point (px, the P_R
-   residual of that view). Markers with fewer than three sure views (few cameras, or markers
-   close together in many) instead try the points of every pair of their cheapest candidates
-   (RANSAC-like) and keep the one the other views agree with best; then once more from the
-   centre's own point;
+   residual of that view); again from the centre's own point where it dropped a seed view.
+   Markers with fewer than three sure views whose centre leaves candidates out try the points
+   of every pair of their cheapest candidates instead (RANSAC-like) and keep the one the
+   other views agree with best;
 2. its *neighbours*: the centre with one camera's option changed (to miss, to another
-   candidate, or a view added), the all-miss tuple, and a second point triangulated from the
-   candidates the centre leaves (:func:`consensus_clutter.second_point`): 3 + M (J - 1) tuples;
+   candidate, or a view added), kept where their cost estimated from the centre's point
+   (O(1) each) is within ``prune_gap`` + PRUNE_MARGIN of the centre's; the all-miss tuple; a
+   second point from the candidates the centre leaves
+   (:func:`consensus_clutter.second_point`); and, for markers whose centres compete for a
+   detection, the centre among the detections no other centre takes (:func:`exclusive`):
+   at most 4 + M (J - 1) tuples;
 3. every kept tuple scored by the paper's terms exactly as the tables score theirs (per-camera
    P_C, P_D and P_FA costs, ``-ln P_R`` by triangulation, the 3D-clutter arbitration
-   (:mod:`~gamodel.track.association.consensus_clutter`) and the absence term).
+   (:mod:`~gamodel.track.association.consensus_clutter`) and the absence term). Where a
+   neighbour beats its centre, the marker re-centres on it and its list is built again.
 
-The per-marker lists then enter the tables' search unchanged (lone markers' n-best merge,
-conflict-free picks of coupled groups; :mod:`~gamodel.track.association.search`). The tuples
-scored grow linearly in M (and in the candidates), each triangulated over its M views, instead
-of J^M. Hypotheses two or more camera changes away from the centre are not scored: each such
-change costs a consistent view (about 15 nats against ``prune_gap`` = 10) or a swap the
-reprojection term rejects. Tested against the exhaustive tables where those are small.
+The per-marker lists then enter the tables' search (lone markers' n-best merge; conflict-free
+picks for markers whose listed tuples share a detection;
+:mod:`~gamodel.track.association.search`). The work per marker is O(M J) for the centre and the
+estimates plus O(M) per kept tuple (a few kept per marker), instead of J^M triangulations.
+Hypotheses two or more camera changes away from a centre are not listed: such a change costs
+a consistent view (about 15 nats against ``prune_gap`` = 10) or a swap the reprojection term
+rejects. Tested against the exhaustive tables where those are small, and against the capped
+search where they are not.
 """
 
 from __future__ import annotations
@@ -72,11 +78,12 @@ def _seed(frame: Frame):
 
 
 def _pair_centre(frame: Frame, rows: np.ndarray, allowed=None):
-    """(option tuples (n, M), option scores (n, M, J) as :func:`best_options`) of the markers ``rows`` (n,) built around the best point of a pair
-    of their candidates (RANSAC-like, over every pair in two cameras of their PAIR_CANDIDATES
-    cheapest candidates): a pair's point scores the sum over cameras of the least option cost
-    plus reprojection term, and the lowest sum's options win; then once more from that tuple's
-    point. Only options ``allowed`` (M, N, J) bool (None: all) take part."""
+    """(option tuples (n, M), option scores (n, M, J) as :func:`best_options`) of the markers
+    ``rows`` (n,) built around the best point of a pair of their candidates (RANSAC-like, over
+    every pair in two cameras of their PAIR_CANDIDATES cheapest candidates): a pair's point
+    scores the sum over cameras of the least option cost plus reprojection term, and the
+    lowest sum's options win; then once more from that tuple's point. Only options
+    ``allowed`` (M, N, J) bool (None: all) take part."""
     M, N, J = frame.det.shape
     cost = frame.cost if allowed is None else np.where(allowed, frame.cost, np.inf)
     flat = cost[:, rows, 1:].transpose(1, 0, 2).reshape(rows.size, -1)   # (n, M (J-1))
@@ -100,10 +107,9 @@ def _pair_centre(frame: Frame, rows: np.ndarray, allowed=None):
 def centre(frame: Frame):
     """(centre option tuples (N, M), the option scores (N, M, J) they were chosen by): from the
     seed's point, per camera the option of least cost plus reprojection term (again from the
-    centre's own point where it dropped a seed view). A marker with
-    fewer than three sure views (too few to outvote a wrong one) whose centre then leaves two
-    or more of its cameras' candidates out (or has fewer than two views) takes the pair
-    search's tuple instead."""
+    centre's own point where it dropped a seed view). A marker with fewer than three sure views
+    (too few to outvote a wrong one) whose centre then leaves two or more of its cameras'
+    candidates out (or has fewer than two views) takes the pair search's tuple instead."""
     seed, sure = _seed(frame)
     opt, sc = best_options(frame, *points(frame, seed))
     # a seed view the centre drops was wrong and pulled the seed's point, which may have

@@ -152,6 +152,14 @@ def exclusive(frame: Frame, mid: np.ndarray) -> np.ndarray:
     return out
 
 
+def pick(arr: np.ndarray, idx: np.ndarray) -> np.ndarray:
+    """``np.take_along_axis(arr, idx, axis=2)`` for arr (N, M, J) and idx (N, M, K), as one flat
+    take (take_along_axis builds its index grids at every call)."""
+    N, M, J = arr.shape
+    flat = (np.arange(N * M) * J).reshape(N, M, 1) + idx
+    return np.take(np.ascontiguousarray(arr).reshape(-1), flat)
+
+
 def alternatives(opt: np.ndarray, J: int) -> np.ndarray:
     """The J - 1 options (N, M, J - 1) other than opt (N, M) in every camera, in order."""
     k = np.arange(J - 1)
@@ -206,9 +214,7 @@ def _promising(frame: Frame, mid: np.ndarray, sc: np.ndarray, cfg, extra: int) -
     N, M = mid.shape
     J = frame.det.shape[2]
     sc = sc if cfg.use_pr else frame.cost.transpose(1, 0, 2)
-    own = np.take_along_axis(sc, mid[:, :, None], axis=2)                # (N, M, 1)
-    alt = alternatives(mid, J)
-    delta = (np.take_along_axis(sc, alt, axis=2) - own).reshape(N, -1)   # (N, M (J-1))
+    delta = (pick(sc, alternatives(mid, J)) - pick(sc, mid[:, :, None])).reshape(N, -1)
     keep = np.ones((N, 2 + M * (J - 1) + extra), dtype=bool)
     keep[:, 1:1 + delta.shape[1]] = ~(delta > cfg.prune_gap + PRUNE_MARGIN)   # NaN: keep
     return keep
@@ -219,10 +225,9 @@ def _camera_sums(frame: Frame, mid: np.ndarray, extra: np.ndarray) -> np.ndarray
     one camera's cost replaced: O(1) per neighbour) and of the ``extra`` tuples (N, E, M)."""
     M, N, J = frame.det.shape
     cost = frame.cost.transpose(1, 0, 2)                                 # (N, M, J)
-    own = np.take_along_axis(cost, mid[:, :, None], axis=2)              # (N, M, 1)
-    alt = alternatives(mid, J)
+    own = pick(cost, mid[:, :, None])                                    # (N, M, 1)
     base = own.sum(axis=(1, 2))[:, None]
-    swap = (np.take_along_axis(cost, alt, axis=2) - own).reshape(N, -1)
+    swap = (pick(cost, alternatives(mid, J)) - own).reshape(N, -1)
     more = gather(frame.cost, extra).sum(axis=2)                         # (N, E)
     return np.concatenate([base, base + swap, more], axis=1)
 

@@ -65,11 +65,11 @@ def terms(frame, opt: np.ndarray, second: np.ndarray, cfg) -> np.ndarray:
     (N, M) the second points' options, cfg the :class:`AssociationConfig` (clutter_density > 0)."""
     N, T, M = opt.shape
     out = np.zeros((N, T))
-    mid = opt[:, 0]
-    pts = (np.where(gather(_shared_options(frame), mid).astype(bool), 0, mid), second)
-    rows = np.flatnonzero((_candidates(frame) >= 4) & ((pts[1] > 0).sum(axis=1) >= 2))
+    rows = np.flatnonzero((_candidates(frame) >= 4) & ((second > 0).sum(axis=1) >= 2))
     if rows.size == 0:                           # the common frame: no marker has two points
         return out
+    mid = opt[:, 0]
+    pts = (np.where(gather(_shared_options(frame), mid).astype(bool), 0, mid), second)
     o = [opportunity(frame, F[rows][:, None], rows, cfg)[:, 0] for F in pts]
     two = (o[0] > 0) & (o[1] > 0)
     rows, o = rows[two], [x[two] for x in o]

@@ -98,24 +98,35 @@ def _camera_points(P: np.ndarray, X: np.ndarray) -> np.ndarray:
     return (X @ P[:, :, :3].reshape(-1, 3).T).reshape(X.shape[:-1] + (M, 3)) + P[:, :, 3]
 
 
-def gather(arr: np.ndarray, opt: np.ndarray, rows=None) -> np.ndarray:
-    """Per-option values arr (M, N, J, ...) of option tuples opt (n, ..., M) of the markers
-    ``rows`` (n,) (None: all N): (n, ..., M, ...). One flat ``np.take`` (a few times faster
-    than three broadcast fancy indices)."""
-    M, N, J = arr.shape[:3]
+def option_index(shape, opt: np.ndarray, rows=None) -> np.ndarray:
+    """Flat indices (n, ..., M) into per-option arrays of ``shape`` (M, N, J, ...) of option
+    tuples opt (n, ..., M) of the markers ``rows`` (n,) (None: all N)."""
+    M, N, J = shape[:3]
     rows = np.arange(N) if rows is None else np.asarray(rows)
     n = rows.reshape((rows.size,) + (1,) * (opt.ndim - 1))
-    flat = (np.arange(M) * N + n) * J + opt
-    return np.take(arr.reshape((M * N * J,) + arr.shape[3:]), flat, axis=0)
+    return (np.arange(M) * N + n) * J + opt
 
 
-def points(frame: Frame, opt, rows=None) -> tuple:
+def take(arr: np.ndarray, flat: np.ndarray) -> np.ndarray:
+    """Per-option values arr (M, N, J, ...) at :func:`option_index` indices: (n, ..., M, ...).
+    One flat ``np.take`` (a few times faster than three broadcast fancy indices)."""
+    return np.take(arr.reshape((-1,) + arr.shape[3:]), flat, axis=0)
+
+
+def gather(arr: np.ndarray, opt: np.ndarray, rows=None) -> np.ndarray:
+    """Per-option values arr (M, N, J, ...) of option tuples opt (n, ..., M) of the markers
+    ``rows`` (n,) (None: all N): (n, ..., M, ...)."""
+    return take(arr, option_index(arr.shape, opt, rows))
+
+
+def points(frame: Frame, opt, rows=None, flat=None) -> tuple:
     """Triangulated points (n, ..., 3) of option tuples opt (n, ..., M) (markers ``rows`` as
-    :func:`gather`) and which have two or more views (n, ...): the inhomogeneous DLT of
-    ``triangulate_lsq``, from the options' normal-equation terms (an option that does not
-    exist is no view)."""
-    ok = (gather(frame.det, opt, rows) >= 0).sum(axis=-1) >= 2
-    return _solve(gather(frame.gram, opt, rows).sum(axis=-3), ok), ok
+    :func:`gather`; ``flat`` their :func:`option_index` if known) and which have two or more
+    views (n, ...): the inhomogeneous DLT of ``triangulate_lsq``, from the options'
+    normal-equation terms (an option that does not exist is no view)."""
+    flat = option_index(frame.det.shape, opt, rows) if flat is None else flat
+    ok = (take(frame.det, flat) >= 0).sum(axis=-1) >= 2
+    return _solve(take(frame.gram, flat).sum(axis=-3), ok), ok
 
 
 def score(frame: Frame, opt, rows=None) -> tuple:
@@ -123,12 +134,13 @@ def score(frame: Frame, opt, rows=None) -> tuple:
     :func:`gather`) with two or more views, as ``TupleScorer.consistency`` (residuals in ideal
     pixels after triangulating the views; scale the mean depth / focal length, metres per
     pixel); 0 for tuples without."""
-    X, ok = points(frame, opt, rows)
+    flat = option_index(frame.det.shape, opt, rows)
+    X, ok = points(frame, opt, rows, flat)
     P, f = frame.rig[1], frame.rig[2]
     Xc = _camera_points(P, X)                                            # (n, T, M, 3)
-    views = gather(frame.det, opt, rows) >= 0
+    views = take(frame.det, flat) >= 0
     with np.errstate(divide="ignore", invalid="ignore"):
-        e = (Xc[..., :2] / Xc[..., 2:3] - gather(frame.cand, opt, rows)) * f
+        e = (Xc[..., :2] / Xc[..., 2:3] - take(frame.cand, flat)) * f
     r2 = np.where(views, (e * e).sum(axis=-1), 0.0).sum(axis=-1)
     depth = np.where(views, np.abs(Xc[..., 2]) / f.mean(axis=1), 0.0).sum(axis=-1)
     k = np.maximum(views.sum(axis=-1), 1)

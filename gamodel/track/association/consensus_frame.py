@@ -34,8 +34,9 @@ class Frame:
         self.log_fa = log_false_alarm(cfg.false_alarm_rate, image_sizes)
         self.det, self.cost = options(grid, self.pd, self.log_fa)
         xy = ideal_points(grid.pad, rig)
-        M = xy.shape[0]
-        self.cand = xy[np.arange(M)[:, None, None], np.maximum(self.det, 0)]
+        M, Q = xy.shape[:2]
+        at = (np.arange(M) * Q)[:, None, None] + np.maximum(self.det, 0)     # flat (camera, det)
+        self.cand = np.take(xy.reshape(-1, 2), at, axis=0)
         self.gram = _grams(self.cand, self.det >= 0, rig[1])
         self.shared = grid.inside.sum(axis=1) > 1
 
@@ -59,7 +60,7 @@ def options(grid, pd, log_fa):
     K = int(cnt.max(initial=0))
     order = np.argsort(np.where(ins, grid.d2, np.inf), axis=2, kind="stable")[:, :, :K]
     has = np.arange(K) < cnt[..., None]                                 # (M, N, K)
-    d2 = np.take_along_axis(grid.d2, order, axis=2)
+    d2 = np.take(grid.d2.reshape(-1), (np.arange(M * N) * Q).reshape(M, N, 1) + order)
     seen = cnt > 0
     with np.errstate(invalid="ignore"):                                  # NaN logdet: not valid
         pc = pair_costs(d2, np.where(seen, grid.logdet, 0.0)[..., None],

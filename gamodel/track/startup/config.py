@@ -26,6 +26,8 @@ class InitSettings:
     max_residual_px: float = 3.0    # final RMS reprojection residual (inliers)
     min_markers: int | None = None
     n_labellings: int = 12          # labellings fitted in 3D
+    n_free_labellings: int = 40     # the same in the population search (looser bounds rank
+                                    # the true labelling lower: 19th in a 12-camera walk)
     max_nodes: int = 100000         # labelling search budget (branch-and-bound nodes)
     n_starts: int = 3               # pose starts per labelling
     samples: int = 3000             # poses sampled for the kinematic bounds

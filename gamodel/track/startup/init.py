@@ -169,7 +169,8 @@ def label_frame(module, X_points, p, fit_lengths, s: InitSettings, keep: int = 1
     if fit_lengths:
         b = labelling.widened(b, rel)
     S = labelling.labellings(labelling.compatibility(b, X_points),
-                               labelling.excess_cost(b, X_points), need, s.n_labellings,
+                               labelling.excess_cost(b, X_points), need,
+                               s.n_free_labellings if fit_lengths else s.n_labellings,
                                max_nodes=s.max_nodes)
     if not len(S):
         raise InitFailed("no labelling of the 3D points fits the model's kinematics")

@@ -26,7 +26,11 @@ def test_silent_failures_are_bad_frames_the_tracker_vouched_for():
     status = np.array([0, 0, 3, 1, 1])           # tracked, tracked, backfilled, lost, lost
     d_orc = _distances([1.0, 1.0, 1.0, 1.0, 1.0])
     h = gm.health_figures(d, status, d_orc)
-    assert h == {"bad frames": 2, "silent": 2, "flagged good": 2, "frames": 5}
+    assert h == {"bad frames": 2, "silent": 2, "flagged good": 2, "good frames": 3,
+                 "uncertain": 0, "frames": 5}
+    # an uncertain frame (status 4) is flagged, not vouched for: a bad one is not silent
+    h = gm.health_figures(d, np.array([0, 4, 3, 1, 1]), d_orc)
+    assert h["silent"] == 1 and h["uncertain"] == 1
     # a frame without an estimate that the oracle cannot reconstruct well is not a good one
     h = gm.health_figures(d, status, _distances([1.0, 1.0, 1.0, 99.0, 1.0]))
     assert h["flagged good"] == 1

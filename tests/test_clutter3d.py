@@ -133,8 +133,9 @@ def test_point_terms_on_a_hand_made_table():
 
 def _paths(**kw):
     """The fast path, the tables path and the Murty path (every group, exhaustive) with
-    kw; their searches are exact here (no pruning)."""
-    kw = dict(B=1000, n_best=25, prune_gap=1e3, pr_sigma_px=0.7, **kw)
+    kw; their searches are exact here (no pruning, and not the consensus path, which lists
+    only the tuples near each marker's centre: tests/test_association_consensus.py)."""
+    kw = dict(B=1000, n_best=25, prune_gap=1e3, pr_sigma_px=0.7, consensus=False, **kw)
     return {"fast": Associator(PAPER, **kw), "tables": Associator(PAPER, fast=False, **kw),
             "murty": Associator(PAPER, tables=False, beam_width=10 ** 6, **kw)}
 

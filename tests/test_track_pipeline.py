@@ -116,15 +116,16 @@ class _StillSubject:
     a 50-frame stretch with 30 % of the markers missed."""
 
     def __init__(self, y_true, sizes, n_frames, seed=0):
-        self.y, self.sizes, self.n_frames = y_true, sizes, n_frames
-        self.rng = np.random.default_rng(seed)
+        self.y, self.sizes, self.n_frames, self.seed = y_true, sizes, n_frames, seed
 
     def __getitem__(self, k):
+        # the same frame each time it is read (the health flags read frames again after the run)
+        rng = np.random.default_rng((self.seed, int(k)))
         pd = 0.7 if k % 500 < 50 else 0.95
         out = []
         for m, y in enumerate(self.y):
-            d = np.vstack([y[self.rng.random(len(y)) < pd], self.rng.random((1, 2)) * self.sizes[m]])
-            out.append(d + 0.5 * self.rng.standard_normal(d.shape))
+            d = np.vstack([y[rng.random(len(y)) < pd], rng.random((1, 2)) * self.sizes[m]])
+            out.append(d + 0.5 * rng.standard_normal(d.shape))
         return out
 
 

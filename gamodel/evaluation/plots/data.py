@@ -197,6 +197,7 @@ def load_run(run_dir, truth_dir=None, model=None) -> RunData:
     report = _read_json_if(run_dir / "report.json")
     case = _read_json_if(_first(folders, "case.json"))
     module, notes = run_model(report, case, run_dir, model)
+    module = _in_calibration_world(module, report)
     names = tuple(module.MARKER_NAMES)
     est = io.read_markers(run_dir / "markers.csv", names)
     frames = np.arange(int(est.frames.max()) + 1 if len(est.frames) else 0)
@@ -209,6 +210,16 @@ def load_run(run_dir, truth_dir=None, model=None) -> RunData:
     _load_truth(data, folders, io)
     _load_samples(data, run_dir / "samples.npz")
     return data
+
+
+def _in_calibration_world(module, report: dict):
+    """The module as the run's calibration world sees it: state.csv is in the tracker's Z-up
+    frame, markers.csv and the truth in the calibration's (report.json's ``up``)."""
+    up = report.get("up") or {}
+    if up.get("axis", "z") == "z" or "R_up" not in up:
+        return module
+    from gamodel.vision.world import WorldModule
+    return WorldModule(module, np.asarray(up["R_up"], float))
 
 
 def _load_state(data: RunData, path: Path, io) -> None:

@@ -1,5 +1,5 @@
 /* Generated measurement model full_body -- generated, do not edit.
- * Source: full_body (sha256 95fbf33b8259ecac25dbaceee32008e27872bee2a13a32959ddfec1c29f67794)
+ * Source: full_body (sha256 49829c900b4bfce735463f1cb2a777aec8e150b5c3d661c318a03d2ac7c9082b)
  * Generator: gamodel codegen 0.2.0
  * Regenerate with: gamodel generate full_body
  * Operation counts (C kernels, after cse): markers 3162, markers_jacobian 17382, params_jacobian 2732, joints 971

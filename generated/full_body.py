@@ -1,5 +1,5 @@
 # Generated measurement model full_body -- generated, do not edit.
-# Source: full_body (sha256 95fbf33b8259ecac25dbaceee32008e27872bee2a13a32959ddfec1c29f67794)
+# Source: full_body (sha256 49829c900b4bfce735463f1cb2a777aec8e150b5c3d661c318a03d2ac7c9082b)
 # Generator: gamodel codegen 0.2.0
 # Regenerate with: gamodel generate full_body
 # Operation counts (Python kernels, after cse): markers 3162, markers_jacobian 17382, params_jacobian 2732, joints 971
@@ -18,7 +18,7 @@ from gamodel.runtime import loader as _runtime
 _INF = float("inf")
 
 MODEL_NAME = 'full_body'
-SOURCE_SHA256 = '95fbf33b8259ecac25dbaceee32008e27872bee2a13a32959ddfec1c29f67794'
+SOURCE_SHA256 = '49829c900b4bfce735463f1cb2a777aec8e150b5c3d661c318a03d2ac7c9082b'
 GENERATOR_VERSION = "0.2.0"
 STATE_NAMES = ('a_x', 'a_y', 'a_z', 'a_heading', 'l_hip_x', 'l_hip_z', 'l_thigh_y', 'l_thigh_x', 'l_thigh_z', 'l_shank_angle', 'l_foot_angle', 'r_hip_x', 'r_hip_z', 'r_thigh_y', 'r_thigh_x', 'r_thigh_z', 'r_shank_angle', 'r_foot_angle', 'lumbar_y', 'lumbar_x', 'lumbar_z', 'thorax_y', 'thorax_x', 'thorax_z', 'neck_y', 'neck_x', 'head_y', 'head_x', 'head_z', 'l_clavicle_x', 'l_clavicle_z', 'l_upper_arm_y', 'l_upper_arm_x', 'l_upper_arm_z', 'l_forearm_angle', 'l_hand_z', 'l_hand_y', 'l_hand_x', 'r_clavicle_x', 'r_clavicle_z', 'r_upper_arm_y', 'r_upper_arm_x', 'r_upper_arm_z', 'r_forearm_angle', 'r_hand_z', 'r_hand_y', 'r_hand_x', )
 PARAM_NAMES = ('l_hip.length', 'l_thigh.length', 'l_shank.length', 'l_foot.length', 'r_hip.length', 'r_thigh.length', 'r_shank.length', 'r_foot.length', 'lumbar.length', 'thorax.length', 'neck.length', 'head.length', 'l_clavicle.length', 'l_upper_arm.length', 'l_forearm.length', 'l_hand.length', 'r_clavicle.length', 'r_upper_arm.length', 'r_forearm.length', 'r_hand.length', )
@@ -106,7 +106,7 @@ LIMITS = _np.array([
 GAUGE = _np.array([[0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0], ], dtype=float).reshape(-1, N_STATE)
 GAUGE_SIGMA = 0.03490658503988659
 CAN_TURN = True  # False: the model can only face its YAML directions (+X)
-PROCESS_NOISE = _np.array([1.0, 1.0, 1.0, 10.0, 15.0, 15.0, 40.0, 20.0, 20.0, 60.0, 60.0, 15.0, 15.0, 40.0, 20.0, 20.0, 60.0, 60.0, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0, 30.0, 30.0, 30.0, 30.0, 30.0, 40.0, 40.0, 80.0, 80.0, 60.0, 100.0, 150.0, 200.0, 150.0, 40.0, 40.0, 80.0, 80.0, 60.0, 100.0, 150.0, 200.0, 150.0], dtype=float)
+PROCESS_NOISE = _np.array([1.0, 1.0, 1.0, 15.0, 15.0, 15.0, 40.0, 20.0, 20.0, 60.0, 60.0, 15.0, 15.0, 40.0, 20.0, 20.0, 60.0, 60.0, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0, 30.0, 30.0, 30.0, 30.0, 30.0, 40.0, 40.0, 80.0, 80.0, 60.0, 100.0, 150.0, 200.0, 150.0, 40.0, 40.0, 80.0, 80.0, 60.0, 100.0, 150.0, 200.0, 150.0], dtype=float)
 MEASUREMENT_NOISE_PX = 0.5
 OP_COUNTS = { "markers": 3162, "markers_jacobian": 17382, "params_jacobian": 2732, "joints": 971, }
 

@@ -1,5 +1,5 @@
 /* Generated measurement model leg -- generated, do not edit.
- * Source: leg (sha256 c87336ebe959daf7ca68ab0367722e66f60dd8f417acf147b90150b679dd0b21)
+ * Source: leg (sha256 4c4f1b27046c685a9e2a477fa01abd7c7545640c3c02784964fbbcb221125bbc)
  * Generator: gamodel codegen 0.2.0
  * Regenerate with: gamodel generate leg
  * Operation counts (C kernels, after cse): markers 163, markers_jacobian 786, params_jacobian 146, joints 163

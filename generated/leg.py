@@ -1,5 +1,5 @@
 # Generated measurement model leg -- generated, do not edit.
-# Source: leg (sha256 c87336ebe959daf7ca68ab0367722e66f60dd8f417acf147b90150b679dd0b21)
+# Source: leg (sha256 4c4f1b27046c685a9e2a477fa01abd7c7545640c3c02784964fbbcb221125bbc)
 # Generator: gamodel codegen 0.2.0
 # Regenerate with: gamodel generate leg
 # Operation counts (Python kernels, after cse): markers 163, markers_jacobian 786, params_jacobian 146, joints 163
@@ -18,7 +18,7 @@ from gamodel.runtime import loader as _runtime
 _INF = float("inf")
 
 MODEL_NAME = 'leg'
-SOURCE_SHA256 = 'c87336ebe959daf7ca68ab0367722e66f60dd8f417acf147b90150b679dd0b21'
+SOURCE_SHA256 = '4c4f1b27046c685a9e2a477fa01abd7c7545640c3c02784964fbbcb221125bbc'
 GENERATOR_VERSION = "0.2.0"
 STATE_NAMES = ('a_x', 'a_y', 'a_z', 'a_heading', 'l_hip_x', 'l_hip_z', 'l_thigh_y', 'l_thigh_x', 'l_thigh_z', 'l_shank_angle', 'l_foot_angle', )
 PARAM_NAMES = ('l_hip.length', 'l_thigh.length', 'l_shank.length', 'l_foot.length', )
@@ -54,7 +54,7 @@ LIMITS = _np.array([
 GAUGE = _np.array([[0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0], ], dtype=float).reshape(-1, N_STATE)
 GAUGE_SIGMA = 0.03490658503988659
 CAN_TURN = True  # False: the model can only face its YAML directions (+X)
-PROCESS_NOISE = _np.array([1.0, 1.0, 1.0, 10.0, 15.0, 15.0, 40.0, 20.0, 20.0, 60.0, 60.0], dtype=float)
+PROCESS_NOISE = _np.array([1.0, 1.0, 1.0, 15.0, 15.0, 15.0, 40.0, 20.0, 20.0, 60.0, 60.0], dtype=float)
 MEASUREMENT_NOISE_PX = 0.5
 OP_COUNTS = { "markers": 163, "markers_jacobian": 786, "params_jacobian": 146, "joints": 163, }
 

@@ -1,5 +1,5 @@
 /* Generated measurement model two_arms -- generated, do not edit.
- * Source: two_arms (sha256 481b39579212e911bfe60774be55e7cae03179c07554ed1900acdcc14af91026)
+ * Source: two_arms (sha256 718dba2014ebdfd53bf4791c5210f3e44bb991f3fd96f20b2dd815e495c043b4)
  * Generator: gamodel codegen 0.2.0
  * Regenerate with: gamodel generate two_arms
  * Operation counts (C kernels, after cse): markers 402, markers_jacobian 1803, params_jacobian 371, joints 369

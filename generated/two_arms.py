@@ -1,5 +1,5 @@
 # Generated measurement model two_arms -- generated, do not edit.
-# Source: two_arms (sha256 481b39579212e911bfe60774be55e7cae03179c07554ed1900acdcc14af91026)
+# Source: two_arms (sha256 718dba2014ebdfd53bf4791c5210f3e44bb991f3fd96f20b2dd815e495c043b4)
 # Generator: gamodel codegen 0.2.0
 # Regenerate with: gamodel generate two_arms
 # Operation counts (Python kernels, after cse): markers 402, markers_jacobian 1803, params_jacobian 371, joints 369
@@ -18,7 +18,7 @@ from gamodel.runtime import loader as _runtime
 _INF = float("inf")
 
 MODEL_NAME = 'two_arms'
-SOURCE_SHA256 = '481b39579212e911bfe60774be55e7cae03179c07554ed1900acdcc14af91026'
+SOURCE_SHA256 = '718dba2014ebdfd53bf4791c5210f3e44bb991f3fd96f20b2dd815e495c043b4'
 GENERATOR_VERSION = "0.2.0"
 STATE_NAMES = ('a_x', 'a_y', 'a_z', 'a_heading', 'l_shoulder_x', 'l_shoulder_z', 'l_upper_arm_y', 'l_upper_arm_x', 'l_upper_arm_z', 'l_forearm_angle', 'l_hand_z', 'l_hand_y', 'l_hand_x', 'r_shoulder_x', 'r_shoulder_z', 'r_upper_arm_y', 'r_upper_arm_x', 'r_upper_arm_z', 'r_forearm_angle', 'r_hand_z', 'r_hand_y', 'r_hand_x', )
 PARAM_NAMES = ('l_shoulder.length', 'l_upper_arm.length', 'l_forearm.length', 'l_hand.length', 'r_shoulder.length', 'r_upper_arm.length', 'r_forearm.length', 'r_hand.length', )
@@ -69,7 +69,7 @@ LIMITS = _np.array([
 GAUGE = _np.array([[0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0], ], dtype=float).reshape(-1, N_STATE)
 GAUGE_SIGMA = 0.03490658503988659
 CAN_TURN = True  # False: the model can only face its YAML directions (+X)
-PROCESS_NOISE = _np.array([0.5, 0.5, 0.5, 10.0, 40.0, 40.0, 80.0, 80.0, 60.0, 100.0, 150.0, 200.0, 150.0, 40.0, 40.0, 80.0, 80.0, 60.0, 100.0, 150.0, 200.0, 150.0], dtype=float)
+PROCESS_NOISE = _np.array([0.5, 0.5, 0.5, 40.0, 40.0, 40.0, 80.0, 80.0, 60.0, 100.0, 150.0, 200.0, 150.0, 40.0, 40.0, 80.0, 80.0, 60.0, 100.0, 150.0, 200.0, 150.0], dtype=float)
 MEASUREMENT_NOISE_PX = 0.5
 OP_COUNTS = { "markers": 402, "markers_jacobian": 1803, "params_jacobian": 371, "joints": 369, }
 

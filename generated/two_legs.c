@@ -1,5 +1,5 @@
 /* Generated measurement model two_legs -- generated, do not edit.
- * Source: two_legs (sha256 9233e22f6aeebb95e97fb34e8cc73ae675dbae6d249f7232b67b14bf2568fe5d)
+ * Source: two_legs (sha256 2a9d1108e446075e74e7d316531ea4d44d9a8baf38aa1df4b52bf888d00817e2)
  * Generator: gamodel codegen 0.2.0
  * Regenerate with: gamodel generate two_legs
  * Operation counts (C kernels, after cse): markers 356, markers_jacobian 1667, params_jacobian 321, joints 324

@@ -1,5 +1,5 @@
 # Generated measurement model two_legs -- generated, do not edit.
-# Source: two_legs (sha256 9233e22f6aeebb95e97fb34e8cc73ae675dbae6d249f7232b67b14bf2568fe5d)
+# Source: two_legs (sha256 2a9d1108e446075e74e7d316531ea4d44d9a8baf38aa1df4b52bf888d00817e2)
 # Generator: gamodel codegen 0.2.0
 # Regenerate with: gamodel generate two_legs
 # Operation counts (Python kernels, after cse): markers 356, markers_jacobian 1667, params_jacobian 321, joints 324
@@ -18,7 +18,7 @@ from gamodel.runtime import loader as _runtime
 _INF = float("inf")
 
 MODEL_NAME = 'two_legs'
-SOURCE_SHA256 = '9233e22f6aeebb95e97fb34e8cc73ae675dbae6d249f7232b67b14bf2568fe5d'
+SOURCE_SHA256 = '2a9d1108e446075e74e7d316531ea4d44d9a8baf38aa1df4b52bf888d00817e2'
 GENERATOR_VERSION = "0.2.0"
 STATE_NAMES = ('a_x', 'a_y', 'a_z', 'a_heading', 'l_hip_x', 'l_hip_z', 'l_thigh_y', 'l_thigh_x', 'l_thigh_z', 'l_shank_angle', 'l_foot_angle', 'r_hip_x', 'r_hip_z', 'r_thigh_y', 'r_thigh_x', 'r_thigh_z', 'r_shank_angle', 'r_foot_angle', )
 PARAM_NAMES = ('l_hip.length', 'l_thigh.length', 'l_shank.length', 'l_foot.length', 'r_hip.length', 'r_thigh.length', 'r_shank.length', 'r_foot.length', )
@@ -65,7 +65,7 @@ LIMITS = _np.array([
 GAUGE = _np.array([[0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0], ], dtype=float).reshape(-1, N_STATE)
 GAUGE_SIGMA = 0.03490658503988659
 CAN_TURN = True  # False: the model can only face its YAML directions (+X)
-PROCESS_NOISE = _np.array([1.0, 1.0, 1.0, 10.0, 15.0, 15.0, 40.0, 20.0, 20.0, 60.0, 60.0, 15.0, 15.0, 40.0, 20.0, 20.0, 60.0, 60.0], dtype=float)
+PROCESS_NOISE = _np.array([1.0, 1.0, 1.0, 15.0, 15.0, 15.0, 40.0, 20.0, 20.0, 60.0, 60.0, 15.0, 15.0, 40.0, 20.0, 20.0, 60.0, 60.0], dtype=float)
 MEASUREMENT_NOISE_PX = 0.5
 OP_COUNTS = { "markers": 356, "markers_jacobian": 1667, "params_jacobian": 321, "joints": 324, }
 

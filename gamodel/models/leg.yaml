@@ -9,8 +9,9 @@ origin:
   noise: 1.0
   # The root heading (not in the paper: its models face +X only); below the root the paper's joints
   # are unchanged. Free (no limits), so a turning subject never wraps. The gauge holds the mean
-  # yaw of the rods below it near 0 (the heading is their common part); tilt is the hips' swing.
-  rotation: {axes: z, noise: 10.0, gauge: [l_hip_z]}
+  # yaw of the rods below it near 0 (the heading is their common part, so its noise is theirs:
+  # a golf swing turns the shoulders fast); tilt is the hips' swing.
+  rotation: {axes: z, noise: 15.0, gauge: [l_hip_z]}
 defaults: {joint_noise: 30.0, radius: 0.05}
 measurement_noise: 0.5
 segments:

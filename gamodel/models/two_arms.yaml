@@ -9,8 +9,9 @@ origin:
   noise: 0.5
   # The root heading (not in the paper: its models face +X only); below the root the paper's joints
   # are unchanged. Free (no limits), so a turning subject never wraps. The gauge holds the mean
-  # yaw of the rods below it near 0 (the heading is their common part); tilt is the shoulders' swing.
-  rotation: {axes: z, noise: 10.0, gauge: [l_shoulder_z, r_shoulder_z]}
+  # yaw of the rods below it near 0 (the heading is their common part, so its noise is theirs:
+  # a golf swing turns the shoulders fast); tilt is the shoulders' swing.
+  rotation: {axes: z, noise: 40.0, gauge: [l_shoulder_z, r_shoulder_z]}
 defaults: {joint_noise: 60.0, radius: 0.045}
 measurement_noise: 0.5
 segments:

@@ -85,6 +85,7 @@ class ParticleFilter:
         self.pm, self.n, self.proposal = process, int(n_particles), proposal
         self.rng = rng if rng is not None else np.random.default_rng(0)
         self.limits = None if limits is None else np.asarray(limits, dtype=float)
+        self.gauge = None  # (n_g, n_q) gauge rows over their std, or None (PFStage sets them)
         self.resample_threshold, self.keep_samples = resample_threshold, keep_samples
         # h^2 of the regularising kernel (linearised proposal). Near 1 on purpose: the
         # Gaussian-optimal bandwidth (4 / (P (n_x + 2)))^(2 / (n_x + 4)) shrinks a cloud of a few
@@ -212,6 +213,16 @@ class ParticleFilter:
         self._enforce_limits()
         self._finish(loglik)
 
+    def _gauge_loglik(self) -> np.ndarray:
+        """(P,) log N(G q; 0, 1) per particle for ``gauge`` rows G (n_g, n_q) already divided by
+        their std (module.GAUGE / GAUGE_SIGMA): the EKF's gauge pseudo-measurement as a
+        weight, so particles drifting along the direction a root heading makes redundant (its
+        and the hip rods' common yaw) are resampled away instead of spreading the cloud."""
+        if self.gauge is None or not len(self.gauge):
+            return np.zeros(self.n)
+        g = self.X[:, : self.gauge.shape[1]] @ self.gauge.T
+        return -0.5 * np.einsum("pg,pg->p", g, g)
+
     def _choose(self, alpha: np.ndarray) -> np.ndarray:
         """Per particle, a hypothesis index drawn with probabilities softmax(alpha[:, i])."""
         if alpha.shape[0] == 1:
@@ -221,8 +232,9 @@ class ParticleFilter:
         return np.minimum((np.cumsum(p, axis=0) < u).sum(axis=0), alpha.shape[0] - 1)
 
     def _finish(self, loglik: np.ndarray) -> None:
-        """Apply log-likelihoods (P,), record the evidence, resample if the ESS is low."""
-        logw = self.logw + loglik
+        """Apply log-likelihoods (P,) and the gauge's, record the evidence, resample if the ESS
+        is low."""
+        logw = self.logw + loglik + self._gauge_loglik()
         total = logsumexp(logw)
         if not np.isfinite(total):  # every particle impossible: keep the prior weights
             logw, total = self.logw.copy(), 0.0
@@ -288,6 +300,8 @@ class PFStage(Stage):
         super().__init__(module, be, pm, cams, sizes)
         self.pf = ParticleFilter(pm, n_particles, limits=module.LIMITS, rng=rng,
                                  proposal=proposal, keep_samples=keep_samples)
+        G = np.asarray(getattr(module, "GAUGE", np.zeros((0, module.N_STATE))), float)
+        self.pf.gauge = G / float(module.GAUGE_SIGMA) if len(G) else None
         self.estimate = estimate
 
     def reset(self, x, P, p) -> None:

@@ -40,8 +40,8 @@ def _err(text, name="models/bad.yaml"):
 
 
 @pytest.mark.parametrize("old,new,expected", [
-    ("type: hinge", "type: balll", ":48: segments[2].joint.type must be one of ball, swing, hinge, fixed (got 'balll')"),
-    ("{value: 0.43, estimate: true}", "-0.4", ":44: segments[2].length must be > 0 (got -0.4)"),
+    ("type: hinge", "type: balll", ":{line}: segments[2].joint.type must be one of ball, swing, hinge, fixed (got 'balll')"),
+    ("{value: 0.43, estimate: true}", "-0.4", ":{line}: segments[2].length must be > 0 (got -0.4)"),
     ("{value: 0.43, estimate: true}", "0", "segments[2].length must be > 0 (got 0)"),
     ("{value: 0.43, estimate: true}", ".nan", "segments[2].length must be a finite number (got nan)"),
     ("{value: 0.43, estimate: true}", "'long'", "segments[2].length must be a number (got 'long')"),
@@ -60,7 +60,8 @@ def _err(text, name="models/bad.yaml"):
 ])
 def test_rejections_name_line_and_key(old, new, expected):
     assert old in LEG
-    assert expected in _err(LEG.replace(old, new, 1))
+    line = LEG[: LEG.index(old)].count("\n") + 1  # the line the replaced text is on
+    assert expected.replace("{line}", str(line)) in _err(LEG.replace(old, new, 1))
 
 
 @pytest.mark.parametrize("text,expected", [

@@ -30,11 +30,7 @@ def test_top_level_help_imports_nothing_heavy():
     assert got["code"] == 0 and got["heavy"] == []
 
 
-@pytest.mark.parametrize("command", [
-    c if c != "simulate" else pytest.param(c, marks=pytest.mark.xfail(
-        strict=True, reason="simulate's parser takes its choices from gamodel.data.sim.motions, "
-                            "which imports scipy (another engineer's file)"))
-    for c in COMMANDS])
+@pytest.mark.parametrize("command", COMMANDS)
 def test_subcommand_help_imports_nothing_heavy(command):
     got = _help_imports(command, "--help")
     assert got["code"] == 0 and got["heavy"] == [], got
@@ -55,6 +51,12 @@ def test_top_level_help_lists_every_command_with_a_summary(capsys):
     text = capsys.readouterr().out
     assert "track a subject from unlabelled detections" in text
     assert all(f"    {c}" in text for c in COMMANDS)
+
+
+def test_simulate_lists_the_simulators_motions():
+    from gamodel.commands.simulate import MOTION_NAMES
+    from gamodel.data.sim.motions import MOTIONS
+    assert MOTION_NAMES == tuple(sorted(MOTIONS))
 
 
 def test_version(capsys):

@@ -16,11 +16,16 @@ from gamodel.commands.flags import add_detection_flags
 from gamodel.errors import InputError
 
 
+# gamodel.data.sim.motions.MOTIONS's keys, named here so that building the parser (every
+# gamodel command's --help) does not import the simulator and scipy with it;
+# tests/test_user_cli_help.py checks they agree.
+MOTION_NAMES = ("golf", "tap_dance", "walking")
+
+
 def add_parser(subparsers) -> None:
-    from gamodel.data.sim.motions import MOTIONS
     p = subparsers.add_parser("simulate", help="simulate a take: motion, cameras, detections, truth",
                               description=__doc__.splitlines()[0])
-    p.add_argument("motion", choices=sorted(MOTIONS), help="motion to simulate")
+    p.add_argument("motion", choices=MOTION_NAMES, help="motion to simulate")
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.add_argument("--overwrite", action="store_true", help="replace an existing --out folder")
     p.add_argument("--cameras", type=int, default=3, help="cameras on the default ring (default 3)")

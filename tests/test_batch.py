@@ -117,6 +117,8 @@ def test_every_trial_runs_and_a_corrupt_one_fails_alone(first_run):
         assert got[name]["status"] == "ok" and got[name]["error"] == ""
         assert int(got[name]["frames"]) == 60 and float(got[name]["rmse_mm"]) < 50
         assert (out / name / "report.json").is_file()
+        report = json.loads((out / name / "report.json").read_text())
+        assert int(got[name]["frames_uncertain"]) == report["frames_uncertain"]
     assert not (out / "bad").exists() and hidden(out) == []
     page = (out / "summary.html").read_text()
     assert "<table>" in page and page.count("<img") >= 3  # a figure per metric

@@ -14,7 +14,7 @@ from gamodel.batch.work import COLUMNS
 
 METRICS = (("coverage", "frames tracked / frames"), ("rmse_mm", "marker RMSE against truth, mm"),
            ("reinitialisations", "re-initialisations"), ("frames_lost", "frames lost"),
-           ("seconds", "seconds"))
+           ("frames_uncertain", "frames flagged uncertain"), ("seconds", "seconds"))
 
 
 def _cell(value) -> str:

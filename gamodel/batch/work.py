@@ -13,7 +13,7 @@ from gamodel.batch import jobs as J
 from gamodel.errors import GamodelError
 
 COLUMNS = ("name", "status", "error", "frames", "frames_tracked", "coverage", "rmse_mm",
-           "reinitialisations", "frames_lost", "seconds", "resumed")
+           "reinitialisations", "frames_lost", "frames_uncertain", "seconds", "resumed")
 
 
 def one_line(err: BaseException) -> str:
@@ -72,12 +72,14 @@ def run_track(job: J.Job) -> dict:
 
 
 def report_metrics(report: dict) -> dict:
-    """frames, frames tracked, their fraction, re-initialisations and frames lost."""
+    """frames, frames tracked, their fraction, re-initialisations, frames lost and frames flagged
+    uncertain (tracked, but not vouched for: markers.csv's health column)."""
     frames, tracked = int(report["frames"]), int(report["frames_tracked"])
     return {"frames": frames, "frames_tracked": tracked,
             "coverage": round(tracked / frames, 6) if frames else None,
             "reinitialisations": len(report.get("reinitialised_frames", [])),
-            "frames_lost": int(report.get("frames_lost", 0))}
+            "frames_lost": int(report.get("frames_lost", 0)),
+            "frames_uncertain": int(report.get("frames_uncertain", 0))}
 
 
 def rmse_mm(job: J.Job) -> float | None:

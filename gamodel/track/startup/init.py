@@ -311,14 +311,14 @@ def _from_reference(module, cams, window, fps, r, pts, p0, fit_lengths, s):
     # label wrongly yet within the residual threshold: a few markers fitted, the rest left out);
     # since a wrong labelling can then fit its own frame as well, its best few are each
     # checked on the whole window, and the result seeing most markers wins.
-    found, first = [], None
+    found, first, search = [], None, fit_lengths and _lengths_only(module)
     try:
         found.append(label_frame(module, pts[r][0], p0, False, s))
         fast = _window_result(module, cams, window, fps, r, pts, *found[0][:2], fit_lengths, s)
-        if not (fit_lengths and module.N_PARAM) or _complete(module, window, fast, s):
+        if not search or _complete(module, window, fast, s):
             return fast
     except InitFailed as err:
-        if not (fit_lengths and module.N_PARAM):
+        if not search:
             raise
         first, fast = str(err), None
     try:
@@ -328,6 +328,16 @@ def _from_reference(module, cams, window, fps, r, pts, p0, fit_lengths, s):
             return fast
         raise InitFailed(f"{first}; with the lengths free: {err}") from None
     return _best_on_window(module, cams, window, fps, r, pts, found, s, fast)
+
+
+def _lengths_only(module) -> bool:
+    """Whether the population search may run: the model estimates lengths and no marker
+    offsets. With offsets free too (a skin-marker set: hdm05_lower's 60 parameters) free
+    lengths let a wrong labelling fit the whole window (HDM05 walking, 3 cameras: thighs fitted
+    at 0.22 m, every marker 0.8 m off, within the residual threshold), so those models keep the
+    YAML-length labelling alone and wait for a window it labels (docs/fitting.md)."""
+    names = list(module.PARAM_NAMES)
+    return bool(names) and all(n.endswith(".length") for n in names)
 
 
 def _complete(module, window, res, s) -> bool:

@@ -199,12 +199,14 @@ class Run:
     def health(self):
         """DataFrame indexed by frame: status (tracked / lost / reinit / backfilled /
         uncertain), health (tracked / uncertain / lost, markers.csv's column), nis,
-        markers_seen, views (gamodel.track.post.health)."""
-        from gamodel.track.post import health, outputs
+        markers_seen, views (gamodel.track.post.health), cameras (the dark cameras and
+        false-alarm bursts covering the frame, "" when none: gamodel.track.post.cameras)."""
+        from gamodel.track.post import cameras, health, outputs
         h = health.per_frame(self.result)
         status = np.array(outputs.STATUS_NAMES, dtype=object)[h["status"]]
         data = {"status": status, "health": outputs.health_words(h["status"]),
-                **{k: h[k] for k in ("nis", "markers_seen", "views")}}
+                **{k: h[k] for k in ("nis", "markers_seen", "views")},
+                "cameras": cameras.per_frame(self.report["health"].get("cameras", []), h["frame"])}
         return _pandas().DataFrame(data, index=_pandas().Index(h["frame"], name="frame"))
 
     def save(self, folder, overwrite: bool = False, exports=(), up: str = "z") -> Path:

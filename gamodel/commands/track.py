@@ -288,7 +288,7 @@ def track_in_memory(args, cams=None, det=None) -> Tracked:
     if args.smooth:
         result = outputs.smooth(result, tracker.pm)
     report = outputs.run_report(module, result, settings(args, cfg))
-    report.update(model_source(args.model), health=health.summary(result), up=up)
+    report.update(model_source(args.model), health=health.summary(result, det, args.fps), up=up)
     module = world_module(module, up)
     if not getattr(module, "CAN_TURN", True):  # a user's model without a root heading
         report["health"]["warnings"].insert(0, FACING_WARNING)

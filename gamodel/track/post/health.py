@@ -31,10 +31,12 @@ def per_frame(result) -> dict:
             "markers_seen": assigned.any(axis=1).sum(axis=1), "views": assigned.sum(axis=(1, 2))}
 
 
-def summary(result) -> dict:
+def summary(result, det=None, fps: float | None = None) -> dict:
     """report.json's ``health``: the fractions and the median NIS above, ``frames`` (counts of
     the flags tracked / uncertain / lost), ``uncertain_frames`` and ``lost_frames`` ([first,
-    last] inclusive ranges), and ``warnings`` (one sentence each, empty when the model fits)."""
+    last] inclusive ranges), with the detections ``det`` and ``fps`` also ``cameras`` (dark
+    cameras and false-alarm bursts, gamodel.track.post.cameras), and ``warnings`` (one sentence
+    each, empty when the model fits and every camera behaved)."""
     h = per_frame(result)
     ok = h["status"] != LOST
     n_markers = np.asarray(result.assign).shape[2]
@@ -44,6 +46,10 @@ def summary(result) -> dict:
            "nis_median": _median(h["nis"][ok])}
     out.update(flag_counts(h["status"]))
     out["warnings"] = warnings(out)
+    if det is not None and fps:
+        from gamodel.track.post import cameras
+        out["cameras"] = cameras.events(result, det, fps)
+        out["warnings"] += cameras.warnings(out["cameras"])
     return out
 
 

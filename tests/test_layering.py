@@ -37,6 +37,9 @@ LAYERS = {
     # the refit runs a second pass of the tracker: the one part above the frame loop
     "gamodel.track.post.refit": ("gamodel.io", "gamodel.vision", "gamodel.runtime",
                                  "gamodel.fitting", "gamodel.data", "gamodel.track"),
+    # markerless input: keypoint readers, start-up and the keypoint tracker (docs/markerless.md)
+    "gamodel.markerless": ("gamodel.io", "gamodel.kinematics", "gamodel.vision", "gamodel.runtime",
+                           "gamodel.fitting", "gamodel.data", "gamodel.track"),
     "gamodel.evaluation": ("gamodel.io", "gamodel.kinematics", "gamodel.vision", "gamodel.runtime",
                            "gamodel.data", "gamodel.track"),
     # many trials: runs the commands a trial is (track, fit-model, render) on Dask workers

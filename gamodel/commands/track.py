@@ -18,13 +18,25 @@ import numpy as np
 from gamodel.commands.track_flags import FLAG, FLAGS, Flag, add_config_flags, refit_default
 from gamodel.errors import InputError
 
+KEYPOINT_LAYOUTS = ("body_25b", "body_25", "coco_17", "halpe_26")
+
 
 def add_parser(subparsers) -> None:
     p = subparsers.add_parser("track", help="track markers from unlabelled detections",
                               description=__doc__.splitlines()[0])
-    p.add_argument("--model", required=True, help="standard model name or a model .yaml / generated .py")
+    p.add_argument("--model", default=None,
+                   help="standard model name or a model .yaml / generated .py (with --keypoints "
+                        "default: the layout's keypoint model)")
     p.add_argument("--calib", type=Path, required=True, help="calibration TOML")
-    p.add_argument("--detections", type=Path, required=True, help="detections.csv")
+    p.add_argument("--detections", type=Path, default=None,
+                   help="detections.csv (unlabelled markers; or --keypoints)")
+    p.add_argument("--keypoints", type=Path, default=None, metavar="DIR_OR_CSV",
+                   help="2D keypoints of a pose estimator instead of --detections: a folder of "
+                        "OpenPose / Pose2Sim JSON camera folders, a folder of DeepLabCut .csv / "
+                        ".h5 files (one per camera) or a long CSV frame,camera,keypoint,u,v,"
+                        "confidence (docs/markerless.md)")
+    p.add_argument("--layout", default=None, choices=KEYPOINT_LAYOUTS,
+                   help="the keypoints' layout (needed with --keypoints)")
     p.add_argument("--fps", type=float, required=True, help="frames per second")
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.add_argument("--config", type=Path, default=None, metavar="FILE.toml",
@@ -77,6 +89,36 @@ def _check_args(args) -> None:
         path = getattr(args, key)
         if path is not None and not path.is_file():
             raise InputError("file not found", file=str(path))
+    _check_input_kind(args)
+
+
+def _check_input_kind(args) -> None:
+    """Exactly one of --detections and --keypoints; the model or the layout they need."""
+    keypoints = getattr(args, "keypoints", None)
+    if args.detections is not None and keypoints is not None:
+        raise InputError("give one of --detections and --keypoints, not both", key="--keypoints")
+    if keypoints is None:
+        if args.model is None:
+            raise InputError("is needed with --detections", key="--model")
+        return
+    if getattr(args, "layout", None) is None:
+        raise InputError(f"is needed with --keypoints (one of {', '.join(KEYPOINT_LAYOUTS)})",
+                         key="--layout")
+    if not keypoints.exists():
+        raise InputError("not found (a folder of camera folders or a CSV file)",
+                         file=str(keypoints))
+
+
+def _is_markerless(args) -> bool:
+    return getattr(args, "keypoints", None) is not None
+
+
+def model_arg(args) -> str:
+    """--model, or with --keypoints and no --model the layout's keypoint model."""
+    if args.model is None and _is_markerless(args):
+        from gamodel.markerless.layouts import model_name
+        return model_name(args.layout)
+    return args.model
 
 
 def tracker_config(args):
@@ -144,7 +186,8 @@ def refit_span(args, cfg) -> int:
     if args.refit_span is not None:
         return int(args.refit_span)
     auto = args.init_state is None and cfg.startup.fit_lengths
-    return int(cfg.refit.span) if auto else 0
+    # keypoints: the start-up fits the lengths on triangulated keypoints; no second pass
+    return int(cfg.refit.span) if auto and not _is_markerless(args) else 0
 
 
 def _config_and_associator(args, module, cfg=None):
@@ -183,6 +226,10 @@ def _track_zup(args, cfg, module, cams, det, init, progress):
 
     cfg, make = _config_and_associator(args, module, cfg)
     span = refit_span(args, cfg)
+    if _is_markerless(args):
+        from gamodel.markerless.tracking import KeypointTracker
+        tracker = KeypointTracker(module, cams, args.fps, cfg)
+        return tracker.run(det, init_state=init, progress=progress), tracker, None
     if not span:
         tracker = Tracker(module, cams, args.fps, cfg, associator=make())
         return tracker.run(det, init_state=init, progress=progress), tracker, None
@@ -212,10 +259,11 @@ def model_source(text: str) -> dict:
 def settings(args, cfg) -> dict:
     """report.json's settings: the command's arguments, the flags' effective values (from the
     file or the defaults when not given) and the whole configuration."""
-    keys = ("model", "calib", "detections", "fps", "config", "smooth", "init_state",
-            "association", "export", "export_up")
-    out = {k: (str(getattr(args, k)) if isinstance(getattr(args, k), Path) else getattr(args, k))
-           for k in keys}
+    keys = ("model", "calib", "detections", "keypoints", "layout", "fps", "config", "smooth",
+            "init_state", "association", "export", "export_up")
+    out = {k: (str(getattr(args, k, None)) if isinstance(getattr(args, k, None), Path)
+               else getattr(args, k, None)) for k in keys}
+    out["model"] = model_arg(args)
     out.update({f.dest: f.from_config(cfg.get(f.path)) for f in FLAGS})
     out["refit_span"] = refit_span(args, cfg)
     out["tracker"] = cfg.to_dict()
@@ -245,6 +293,8 @@ def run_track(args) -> dict:
     from gamodel import io
 
     _check_args(args)
+    if args.detections is None and not _is_markerless(args):
+        raise InputError("give one of --detections and --keypoints", key="--detections")
     io.check_output_dir(args.out, args.overwrite)  # before any work, not after the tracking
     take = track_in_memory(args)
     save_run(take, args.out, args.overwrite, export_formats(args), args.export_up)
@@ -279,16 +329,22 @@ def track_in_memory(args, cams=None, det=None) -> Tracked:
 
     _check_args(args)
     cfg = tracker_config(args)
-    module = model.load(args.model)
+    module = model.load(model_arg(args))
     cams = cams if cams is not None else load_calibration(args.calib)
-    if det is None:
+    if det is None and _is_markerless(args):
+        from gamodel.markerless.session import load_frames
+        det = load_frames(args.keypoints, args.layout, module, cams)
+    elif det is None:
         det = io.read_detections(args.detections, cameras=[c.name for c in cams])
     init = read_init_state(args.init_state, module, args.fps) if args.init_state else None
     result, tracker, refit, up = _track_with_bars(args, cfg, module, cams, det, init)
     if args.smooth:
         result = outputs.smooth(result, tracker.pm)
     report = outputs.run_report(module, result, settings(args, cfg))
-    report.update(model_source(args.model), health=health.summary(result, det, args.fps), up=up)
+    report.update(model_source(model_arg(args)), health=health.summary(result, det, args.fps), up=up)
+    if _is_markerless(args):
+        from gamodel.markerless.report import markerless_report
+        report["markerless"] = markerless_report(module, tracker, result, det, up)
     module = world_module(module, up)
     if not getattr(module, "CAN_TURN", True):  # a user's model without a root heading
         report["health"]["warnings"].insert(0, FACING_WARNING)

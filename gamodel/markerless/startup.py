@@ -1,0 +1,148 @@
+"""Start-up from labelled keypoints: the subject chosen across cameras, triangulated, fitted.
+
+Per window frame, every combination of one person per camera (at most ``max_combos``, else the
+cameras with the most people are fixed greedily) is triangulated keypoint by keypoint
+(gamodel.vision.triangulate), the views farther than ``gate_px`` from the point dropped and the
+rest re-triangulated; the combination whose keypoints gather the most agreeing views (ties: the
+lowest residual) is the subject -- a bystander seen in one camera agrees with no other camera's
+subject. The model is fitted to those 3D keypoints (gamodel.fitting.fit_3d: poses, and the
+lengths and offsets on the first start-up), then to their pixels (fit_2d), and the detector
+noise scale s0 of sigma = s0 / conf is fitted on the 2D residuals by maximum likelihood:
+s0^2 = mean over views of (conf r)^2 / 2 (r the pixel distance, 2 axes).
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+import numpy as np
+
+from gamodel.fitting import fit
+from gamodel.runtime.backend import packed_cameras
+from gamodel.track.startup.init import InitFailed
+from gamodel.vision.projection import project
+from gamodel.vision.triangulate import triangulate_batch
+
+
+@dataclass
+class KeypointStartResult:
+    """What the tracker needs from a start-up (gamodel.track.interfaces.StartResult), plus the
+    persons chosen (F, M) (-1: none) and the fitted noise scale s0 (px)."""
+
+    q: np.ndarray
+    qdot: np.ndarray
+    p: np.ndarray
+    frame_offset: int
+    residual_px: float
+    people: np.ndarray
+    s0: float
+
+
+def frame_views(dets, choice, N: int):
+    """uv (N, M, 2), conf (N, M) and the used mask (N, M) of one person per camera
+    (``choice`` (M,), -1: none) from a frame's LabelledPoints."""
+    M = len(dets)
+    uv, conf = np.zeros((N, M, 2)), np.zeros((N, M))
+    for m, (d, p) in enumerate(zip(dets, choice)):
+        if p < 0 or not len(d):
+            continue
+        rows = np.flatnonzero(d.person == p)
+        uv[d.kp[rows], m], conf[d.kp[rows], m] = np.asarray(d)[rows], d.conf[rows]
+    return uv, conf, conf > 0
+
+
+def robust_points(uv, mask, cams, gate_px: float):
+    """Triangulate (N,) points, drop views beyond gate_px, re-triangulate: X (N, 3) (NaN with
+    fewer than 2 agreeing views), residuals (N, M) px and the kept mask (N, M)."""
+    X, res = triangulate_batch(uv, cams, mask)
+    keep = mask & (np.nan_to_num(res, nan=np.inf) < gate_px)
+    X, res = triangulate_batch(uv, cams, keep)
+    keep &= np.nan_to_num(res, nan=np.inf) < gate_px
+    X[keep.sum(axis=1) < 2] = np.nan
+    return X, res, keep
+
+
+def _combos(dets, max_combos: int):
+    """Candidate person choices (tuples over cameras)."""
+    options = [sorted(set(d.person.tolist())) or [-1] for d in dets]
+    if np.prod([len(o) for o in options]) > max_combos:  # the biggest crowds: first person only
+        while np.prod([len(o) for o in options]) > max_combos:
+            big = int(np.argmax([len(o) for o in options]))
+            options[big] = options[big][:1]
+    return itertools.product(*options)
+
+
+def choose_people(dets, cams, N: int, gate_px: float, max_combos: int = 256):
+    """(choice (M,), X (N, 3), keep (N, M)) of the frame's most consistent subject."""
+    best, best_key = None, (-1, np.inf)
+    for choice in _combos(dets, max_combos):
+        uv, _, mask = frame_views(dets, choice, N)
+        X, res, keep = robust_points(uv, mask, cams, gate_px)
+        good = keep & np.isfinite(X).all(axis=1)[:, None]
+        key = (int(good.sum()), float(np.nanmean(np.where(good, res, np.nan)))
+               if good.any() else np.inf)
+        if key[0] > best_key[0] or (key[0] == best_key[0] and key[1] < best_key[1]):
+            best, best_key = (np.array(choice), X, good), key
+    return best
+
+
+class KeypointStart:
+    """The Initialiser (gamodel.track.interfaces) for labelled keypoints; ``noise`` (the run's
+    ConfidenceNoise) gets the fitted s0 and median confidence on a length-fitting start."""
+
+    def __init__(self, noise, gate_px: float = 30.0, min_keypoints: int = 6):
+        self.noise, self.gate_px, self.min_keypoints = noise, float(gate_px), int(min_keypoints)
+        self.last: KeypointStartResult | None = None
+
+    def __call__(self, module, cams, frames_dets, fps, *, fit_lengths=True, p=None, **kwargs):
+        cams = packed_cameras(cams)
+        N = module.N_MARKER
+        picks = [choose_people(d, cams, N, self.gate_px) for d in frames_dets]
+        X = np.stack([x for _, x, _ in picks])
+        enough = np.isfinite(X).all(axis=2).sum(axis=1) >= self.min_keypoints
+        if enough.sum() < 2:
+            raise InitFailed(f"fewer than {self.min_keypoints} keypoints triangulated in 2 frames")
+        p0 = module.DEFAULT_PARAMS if p is None else p
+        X[~enough] = np.nan
+        res3 = fit.fit_3d(module, X, p0=p0, fit_params=fit_lengths, loss="soft_l1",
+                          sigma=0.02, prior_sigma=0.1)
+        obs, conf = self._observations(frames_dets, picks)
+        res2 = fit.fit_2d(module, cams, obs, res3.Q, res3.p, fit_params=fit_lengths,
+                          loss="soft_l1", sigma=self.noise.s0, f_scale=3.0, prior_sigma=0.1)
+        if fit_lengths:
+            self._fit_noise(module, cams, res2, obs, conf)
+        self.last = self._result(module, res2, fps, enough, picks)
+        return self.last
+
+    def _observations(self, frames_dets, picks):
+        """fit_2d's Observations of the agreeing views, and their confidences."""
+        obs, conf = [], []
+        for dets, (choice, _, keep) in zip(frames_dets, picks):
+            uv, c, _ = frame_views(dets, choice, keep.shape[0])
+            n, m = np.nonzero(keep)
+            obs.append(fit.Observations(np.stack([m, n], axis=1), uv[n, m]))
+            conf.append(c[n, m])
+        return obs, conf
+
+    def _fit_noise(self, module, cams, res, obs, conf) -> None:
+        """s0 by maximum likelihood on the fitted pixels (module docstring)."""
+        r, c = [], []
+        for q, o, cf in zip(res.Q, obs, conf):
+            X = module.markers(q, res.p)
+            for m in np.unique(o.pairs[:, 0]):
+                sel = o.pairs[:, 0] == m
+                r.append(np.linalg.norm(project(X[o.pairs[sel, 1]], cams[m]) - o.uv[sel], axis=1))
+                c.append(cf[sel])
+        r, c = np.concatenate(r), np.concatenate(c)
+        ok = r < self.gate_px
+        if ok.sum() >= 10:
+            self.noise.s0 = float(np.sqrt(np.mean((r[ok] * c[ok]) ** 2) / 2.0))
+            self.noise.c_ref = float(np.median(c[ok]))
+
+    def _result(self, module, res, fps, enough, picks) -> KeypointStartResult:
+        k = int(np.flatnonzero(enough)[0])
+        nxt = k + 1 if k + 1 < len(res.Q) else k - 1
+        qdot = (res.Q[nxt] - res.Q[k]) * fps / (nxt - k)
+        return KeypointStartResult(res.Q[k], qdot, res.p, k, float(res.rms),
+                                   np.stack([c for c, _, _ in picks]), self.noise.s0)

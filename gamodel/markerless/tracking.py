@@ -1,0 +1,79 @@
+"""The tracker with keypoints: the usual frame loop, filters and outputs, with three parts swapped.
+
+- association: :class:`gamodel.track.association.keypoints.KeypointAssociator` (labels known,
+  person and left/right flips chosen against the prediction);
+- start-up: :class:`gamodel.markerless.startup.KeypointStart` (triangulated keypoints, lengths
+  fitted with gamodel.fitting);
+- measurement noise: the detector's confidence sets each pair's variance (sigma = s0 / conf,
+  :class:`ConfidenceNoise`) in the EKF update; the predicted S (gating, health flags) carries the
+  variance at the start-up's median confidence. The particle filter keeps a constant variance
+  (that same one).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gamodel.markerless.layouts import mirror
+from gamodel.markerless.startup import KeypointStart
+from gamodel.track.association.keypoints import ConfidenceNoise, KeypointAssociator
+from gamodel.track.filters.ekf import EKFStage
+from gamodel.track.filters.stage import chosen_pairs
+from gamodel.track.tracker import Tracker
+
+
+class ConfidenceEKFStage(EKFStage):
+    """EKFStage whose update weighs each chosen pair by its detector confidence."""
+
+    noise: ConfidenceNoise
+
+    def predicted(self, p):
+        self.r_var = self.noise.ref_var
+        return super().predicted(p)
+
+    def update(self, hyps, dets, uv, S):
+        assign = hyps[0].assign if hyps else np.full((self.M, self.N), -1)
+        conf = _pair_confidence(assign, dets)
+        if conf is None:
+            return super().update(hyps, dets, uv, S)
+        # EKF.update takes a diagonal R (2K,): the variance of each chosen pair, u and v alike
+        self.r_var = np.repeat(self.noise.var(conf), 2)
+        try:
+            return super().update(hyps, dets, uv, S)
+        finally:
+            self.r_var = self.noise.ref_var
+
+
+def _pair_confidence(assign: np.ndarray, dets: list):
+    """Confidence (K,) of the chosen pairs in chosen_pairs' order, None without labels."""
+    if not all(hasattr(d, "conf") and len(d.conf) == len(d) for d in dets):
+        return None
+    k, _ = chosen_pairs(assign, dets)
+    if k.size == 0:
+        return None
+    conf = np.concatenate([d.conf for d in dets])
+    offs = np.cumsum([0] + [len(d) for d in dets[:-1]])
+    return conf[offs[k // assign.shape[1]] + assign.ravel()[k]]
+
+
+class KeypointTracker(Tracker):
+    """Tracker with the keypoint associator, start-up and confidence-weighted EKF."""
+
+    def __init__(self, module, cams, fps, config=None, noise: ConfidenceNoise | None = None,
+                 min_inliers: int = 3):
+        self.noise = noise or ConfidenceNoise(s0=float(module.MEASUREMENT_NOISE_PX))
+        names = list(module.MARKER_NAMES)
+        mir = [names.index(mirror(n)) if mirror(n) in names else i for i, n in enumerate(names)]
+        gate = (config.association.gate_prob if config is not None else 0.999)
+        assoc = KeypointAssociator(mir, self.noise, gate, min_inliers)
+        super().__init__(module, cams, fps, config, associator=assoc,
+                         initialiser=KeypointStart(self.noise))
+
+    def make_stage(self, rng=None, samples: bool = True):
+        if self.cfg.filter.kind == "ekf":
+            stage = ConfidenceEKFStage(self.module, self.be, self.pm, self.cams_packed, self.sizes)
+        else:
+            stage = super().make_stage(rng, samples)
+        stage.noise = self.noise
+        stage.r_var = self.noise.ref_var
+        return stage

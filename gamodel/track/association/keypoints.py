@@ -1,0 +1,138 @@
+"""Association of labelled keypoints (markerless input): the label is known, the person is not.
+
+A pose estimator names every keypoint (LHip, LKnee, ...) but reports several people per image
+(the subject, bystanders, spurious skeletons) and sometimes swaps a left/right pair. Each camera's
+detections are a :class:`gamodel.markerless.frames.LabelledPoints` table (per row the marker index
+``kp``, the ``person`` and the detector confidence ``conf``). Per camera:
+
+1. every detection's Mahalanobis distance d^2 to its own marker's prediction, with the
+   innovation covariance S_mn = H P H^T + sigma(conf)^2 I, sigma(conf) = s0 / max(conf, c_min)
+   (the detector noise model, :class:`ConfidenceNoise`), and to its mirror marker's (LHip <-> RHip);
+2. for each symmetric pair of the person both labellings are scored (sum of d^2, each capped at
+   the gate) and the lower kept (a left/right flip is relabelled, never dropped);
+3. the person with the most keypoints inside the gate (ties: the lowest capped cost) is the
+   subject in this camera -- the prediction comes from the one tracked body, so the choice is the
+   same person across cameras and frames (the reprojection consistency of the track); a camera
+   where no person has ``min_inliers`` gated keypoints gives nothing (the subject is not there);
+4. that person's keypoints inside the gate are assigned, one person per camera (never two mixed).
+One hypothesis with probability 1 is returned (the labels leave no combinatorics worth Murty).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from gamodel.track.association.hypotheses import JointHypothesis
+
+__all__ = ["ConfidenceNoise", "KeypointAssociator"]
+
+
+@dataclass
+class ConfidenceNoise:
+    """Detector noise model: sigma(conf) = s0 / max(conf, c_min) px per image axis. ``s0`` (px
+    at confidence 1) is fitted on the start-up's reprojection residuals
+    (gamodel.markerless.startup); ``c_ref``: the confidence whose sigma the filter's predicted
+    S carries (the median of the start-up's keypoints)."""
+
+    s0: float = 4.0
+    c_min: float = 0.1
+    c_ref: float = 0.6
+
+    def var(self, conf: np.ndarray) -> np.ndarray:
+        """sigma(conf)^2 (px^2) of confidences (K,)."""
+        return (self.s0 / np.maximum(np.asarray(conf, float), self.c_min)) ** 2
+
+    @property
+    def ref_var(self) -> float:
+        return float(self.var(np.array([self.c_ref]))[0])
+
+
+def _d2(res: np.ndarray, S: np.ndarray) -> np.ndarray:
+    """r^T S^-1 r for residuals (K, 2) and covariances (K, 2, 2)."""
+    a, b, c = S[:, 0, 0], S[:, 0, 1], S[:, 1, 1]
+    return (c * res[:, 0] ** 2 - 2 * b * res[:, 0] * res[:, 1] + a * res[:, 1] ** 2) / (a * c - b * b)
+
+
+class KeypointAssociator:
+    """Per-keypoint gating with person choice and left/right flip tests (module docstring).
+
+    mirror (N,) int: the marker index of every marker's other side (itself when none);
+    noise: the shared ConfidenceNoise; gate_prob: the chi^2 (2 dof) gate; min_inliers: gated
+    keypoints a person needs to be the subject in a camera. After each call ``last_people``
+    (M,) holds the person chosen per camera (-1: none) and ``last_flips`` the pairs relabelled."""
+
+    def __init__(self, mirror, noise: ConfidenceNoise, gate_prob: float = 0.999,
+                 min_inliers: int = 3):
+        self.mirror = np.asarray(mirror, dtype=np.intp)
+        self.noise, self.min_inliers = noise, int(min_inliers)
+        self.gate = -2.0 * math.log(1.0 - gate_prob)  # chi^2 quantile, 2 dof (closed form)
+        self.last_timings: dict = {}
+        self.last_people = np.zeros(0, dtype=np.intp)
+        self.last_flips = 0
+
+    def associate(self, uv_pred, S, pd, valid, detections, cams_packed, image_sizes):
+        """See :class:`gamodel.track.interfaces.Associator`; ``pd``, ``cams_packed`` and
+        ``image_sizes`` unused (the labels replace the search they serve)."""
+        t0 = time.perf_counter()
+        M, N = np.asarray(valid).shape
+        assign = np.full((M, N), -1, dtype=int)
+        self.last_people, self.last_flips, total = np.full(M, -1, dtype=np.intp), 0, 0.0
+        S_det = np.asarray(S, float) - np.eye(2) * self.noise.ref_var  # H P H^T alone
+        for m, det in enumerate(detections):
+            if len(det) and hasattr(det, "kp") and len(det.kp) == len(det):
+                total += self._camera(m, det, uv_pred[m], S_det[m], np.asarray(valid[m]), assign)
+        dt = time.perf_counter() - t0
+        self.last_timings = {"total": dt, "n_blocks": 0}
+        return [JointHypothesis(assign, -0.5 * total, 1.0)]
+
+    def _distances(self, det, uv, S_det, valid, labels):
+        """d^2 (K,) of each row as marker ``labels`` (inf where that marker is not valid)."""
+        var = self.noise.var(det.conf)
+        S = S_det[labels] + var[:, None, None] * np.eye(2)
+        d2 = _d2(np.asarray(det) - uv[labels], S)
+        return np.where(valid[labels], d2, np.inf)
+
+    def _camera(self, m, det, uv, S_det, valid, assign) -> float:
+        """Assign camera m's subject keypoints; returns their summed d^2."""
+        own = self._distances(det, uv, S_det, valid, det.kp)
+        flip = self._distances(det, uv, S_det, valid, self.mirror[det.kp])
+        best = (-1, 0, np.inf, None)
+        for p in np.unique(det.person):
+            rows = np.flatnonzero(det.person == p)
+            labels, d2 = self._labelling(det.kp[rows], own[rows], flip[rows])
+            n_in, cost = int((d2 < self.gate).sum()), float(np.minimum(d2, self.gate).sum())
+            if n_in > best[1] or (n_in == best[1] and cost < best[2]):
+                best = (int(p), n_in, cost, (rows, labels, d2))
+        if best[1] < self.min_inliers:
+            return 0.0
+        rows, labels, d2 = best[3]
+        self.last_people[m] = best[0]
+        keep = d2 < self.gate
+        assign[m, labels[keep]] = rows[keep]
+        self.last_flips += int((labels != det.kp[rows]).sum())
+        return float(d2[keep].sum())
+
+    def _labelling(self, kp, own, flip):
+        """(labels, d^2) of one person's rows: every symmetric pair (both or one side seen) as
+        detected or swapped, whichever costs less; a label used twice keeps the lower d^2."""
+        capped = lambda d: np.minimum(d, self.gate)
+        labels, d2 = kp.copy(), own.copy()
+        row_of = {int(k): i for i, k in enumerate(kp)}
+        for i, k in enumerate(kp.tolist()):
+            j_mark = int(self.mirror[k])
+            if j_mark <= k and j_mark != k and j_mark in row_of:
+                continue  # the pair is decided from its first side
+            if j_mark == k:
+                continue
+            j = row_of.get(j_mark)
+            straight = capped(own[i]) + (capped(own[j]) if j is not None else 0.0)
+            swapped = capped(flip[i]) + (capped(flip[j]) if j is not None else 0.0)
+            if swapped < straight and (j is not None or flip[i] < self.gate):
+                labels[i], d2[i] = j_mark, flip[i]
+                if j is not None:
+                    labels[j], d2[j] = k, flip[j]
+        return labels, d2

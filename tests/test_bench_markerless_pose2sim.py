@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-import tomllib
-
 import numpy as np
 import pytest
+import tomllib
 
 from gamodel.bench import pose2sim_ref
 from gamodel.data.sim import keypoint_truth as kt

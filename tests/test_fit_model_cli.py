@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 import gamodel.runtime.loader as gm
-from gamodel.fitting import fit
 from gamodel.cli import main
 from gamodel.data.recording import Recording, write_trc
+from gamodel.fitting import fit
 from gamodel.kinematics.parse import load_model
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data"
@@ -89,3 +89,45 @@ def test_fit_model_on_real_hdm05_walking(tmp_path, capsys):
     model = load_model(out)
     lengths = {s.name: s.length.value for s in model.segments if s.length.estimate}
     assert 0.35 < lengths["l_thigh"] < 0.55 and 0.35 < lengths["r_shank"] < 0.55
+
+
+def test_fit_model_without_model_picks_the_best_match_and_reports_it(trc, tmp_path, capsys):
+    path, _ = trc
+    out, js = tmp_path / "subject.yaml", tmp_path / "fit.json"
+    rc = main(["fit-model", "--c3d", str(path), "--max-frames", "20", "--out", str(out),
+               "--json", str(js), "--warn-change", "0.02"])
+    text = capsys.readouterr()
+    assert rc == 0 and load_model(out).name == "two_legs"
+    assert "model: two_legs (matches 7 of its 8 markers; runners-up: full_body (7)" in text.out
+    assert "missing (no label in the recording): l_toe" in text.out
+    assert "extra (recording labels not in the model): LTOE" in text.out
+    import json
+    report = json.loads(js.read_text())
+    assert report["missing"] == ["l_toe"] and report["per_marker_mm"]["l_toe"] is None
+    # the simulated limbs are within 10 % of the YAML: inside the 20 % a length may move
+    assert not any(p["moved"] for p in report["params"]) and not report["warnings"]
+    assert report["rms_mm"] < 4.0  # 2 mm noise per coordinate
+
+
+def test_a_value_moved_beyond_its_range_warns_on_stderr(trc, tmp_path, capsys):
+    path, p_true = trc
+    start = tmp_path / "short.yaml"  # the YAML shank 30 % shorter than the subject's
+    from gamodel.kinematics.spec import dump_model, with_params
+    spec = load_model("two_legs")
+    start.write_text(dump_model(with_params(spec, {"l_shank.length": 0.7 * p_true[2]})))
+    rc = main(["fit-model", "--model", str(start), "--c3d", str(path), "--map", "l_toe=LTOE",
+               "--out", str(tmp_path / "s.yaml"), "--quiet"])
+    err = capsys.readouterr().err
+    assert rc == 0 and "warning: l_shank.length moved" in err and "range" in err
+
+
+def test_fit_model_classes_the_hip_rods_held_and_the_limbs_well_determined(trc, tmp_path):
+    import json
+    path, _ = trc
+    js = tmp_path / "fit.json"
+    main(["fit-model", "--model", "two_legs", "--c3d", str(path), "--map", "l_toe=LTOE",
+          "--out", str(tmp_path / "s.yaml"), "--json", str(js), "--quiet"])
+    status = {p["name"]: p["status"] for p in json.loads(js.read_text())["params"]}
+    # no marker on the origin: the hip rods' split is unobservable (fit.unobservable_params)
+    assert status["l_hip.length"] == "held" and status["r_hip.length"] == "held"
+    assert status["l_thigh.length"] == "well" and status["r_shank.length"] == "well"

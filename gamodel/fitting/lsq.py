@@ -384,6 +384,14 @@ def unobservable_directions(blocks_q, blocks_p, rel_tol: float = 1e-6) -> np.nda
     block ``blocks_q[t]`` (r_t, n), ``B_t = blocks_p[t]`` (r_t, n_p)), whose eigenvalue is below
     ``rel_tol`` x the largest. Frames without rows are skipped; no rows at all: every direction.
     """
+    w, V = np.linalg.eigh(schur_information(blocks_q, blocks_p))
+    return V[:, w <= rel_tol * max(w.max(initial=0.0), 1e-300)]
+
+
+def schur_information(blocks_q, blocks_p) -> np.ndarray:
+    """The information on p (n_p, n_p) with every frame's pose free: the Schur complement
+    ``S = sum_t B_t^T (I - P_t) B_t`` of :func:`unobservable_directions` (in the blocks' units:
+    divided by the noise scale, S is the inverse covariance of p from the data alone)."""
     n_p = blocks_p[0].shape[1] if len(blocks_p) else 0
     S = np.zeros((n_p, n_p))
     for A, B in zip(blocks_q, blocks_p):
@@ -393,8 +401,7 @@ def unobservable_directions(blocks_q, blocks_p, rel_tol: float = 1e-6) -> np.nda
         U = U[:, s > 1e-9 * max(s[0], 1e-300)]
         Bp = B - U @ (U.T @ B)
         S += Bp.T @ Bp
-    w, V = np.linalg.eigh(S)
-    return V[:, w <= rel_tol * max(w.max(initial=0.0), 1e-300)]
+    return S
 
 
 def union_directions(*bases: np.ndarray, tol: float = 1e-6) -> np.ndarray:

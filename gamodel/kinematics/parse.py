@@ -30,7 +30,7 @@ ROOT_TILT_DEG = 30.0  # default bound of a root pitch or roll: a standing or wal
 _DEFAULT_KEYS = ("joint_noise", "radius")
 _SEGMENT_KEYS = ("name", "parent", "length", "direction", "joint", "radius")
 _JOINT_KEYS = ("type", "order", "axes", "axis", "limits", "names", "noise")
-_MARKER_KEYS = ("name", "segment", "at", "offset", "estimate_offset")
+_MARKER_KEYS = ("name", "segment", "at", "offset", "estimate_offset", "aliases")
 
 
 def load_model(source) -> Model:
@@ -397,7 +397,17 @@ def _marker(ctx, path, value, seg_names) -> Marker:
     vec = _vector(ctx, path + ("offset",), value.get("offset", [0, 0, 0]))
     offset = tuple(Scalar(c, estimate, f"{name}.offset_{a}" if estimate else "")
                    for c, a in zip(vec, AXES))
-    return Marker(name, segment, at, offset)
+    return Marker(name, segment, at, offset, _aliases(ctx, path + ("aliases",), value.get("aliases", [])))
+
+
+def _aliases(ctx, path, value) -> tuple[str, ...]:
+    """Other recording labels of a marker: a list of non-empty strings (gamodel.fitting.labels)."""
+    if not isinstance(value, list):
+        ctx.fail(path, f"must be a list of labels (got {_got(value)})")
+    for i, label in enumerate(value):
+        if not isinstance(label, str) or not label.strip() or len(label) > 100:
+            ctx.fail(path + (i,), f"must be a label of 1-100 characters (got {_got(label)})")
+    return tuple(value)
 
 
 def _check_unique_states(ctx, model):

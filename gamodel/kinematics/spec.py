@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import sys
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -58,6 +59,8 @@ class Marker:
     segment: str
     at: str = "distal"  # distal | proximal
     offset: tuple[Scalar, Scalar, Scalar] = (Scalar(0.0), Scalar(0.0), Scalar(0.0))
+    # other labels a recording may give this marker (gamodel.fitting.labels matches them)
+    aliases: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -146,15 +149,43 @@ def _turns_about_z(j: Joint) -> bool:
 STANDARD_MODELS = ("leg", "two_legs", "two_arms", "full_body")
 
 
+# Old names of packaged models, still accepted with a warning: {old name: (new name, why)}.
+MODEL_ALIASES = {
+    "pig_lower": ("bts_davis_lower",
+                  "it is the BTS/Davis marker set, not Plug-in Gait (plugin_gait_lower is)"),
+}
+_WARNED: set = set()
+
+
+def resolve_model_name(name: str) -> str:
+    """The packaged model name ``name`` stands for: itself, or (with a one-line warning on
+    stderr, once per process) the new name of a renamed model."""
+    if name not in MODEL_ALIASES:
+        return name
+    new, why = MODEL_ALIASES[name]
+    if name not in _WARNED:
+        _WARNED.add(name)
+        print(f"gamodel: warning: model {name!r} is deprecated: {why}; use {new!r}",
+              file=sys.stderr)
+    return new
+
+
 def standard_model_path(name: str) -> Path:
     """Path of a packaged standard model YAML, e.g. ``standard_model_path("two_legs")``."""
+    name = resolve_model_name(name)
     return Path(str(resources.files("gamodel") / "models" / f"{name}.yaml"))
 
 
-def available_models() -> tuple[str, ...]:
-    """Names of the packaged models (the standard ones and the real marker sets)."""
+def shipped_models() -> tuple[str, ...]:
+    """Names of the packaged model files (no deprecated aliases)."""
     folder = resources.files("gamodel") / "models"
     return tuple(sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml")))
+
+
+def available_models() -> tuple[str, ...]:
+    """Names a packaged model is known by: the standard ones, the real marker sets and the
+    deprecated aliases of renamed ones (:data:`MODEL_ALIASES`)."""
+    return tuple(sorted(shipped_models() + tuple(MODEL_ALIASES)))
 
 
 # ---------------------------------------------------------------------------- writing back
@@ -210,6 +241,8 @@ def _marker_dict(m: Marker) -> dict:
     out = {"name": m.name, "segment": m.segment, "at": m.at, "offset": [c.value for c in m.offset]}
     if any(c.estimate for c in m.offset):
         out["estimate_offset"] = True
+    if m.aliases:
+        out["aliases"] = list(m.aliases)
     return out
 
 

@@ -1,12 +1,17 @@
-# Lower body for the BTS / Davis-protocol marker set of the BTS gait trial (Plug-in-Gait-like):
-# pelvis SACR (sacrum), RASI/LASI (ASIS); thigh KNE (lateral knee) and KNB (knee bar); shank TTU
-# (tibial tuberosity, BTS RATT/LATT), SC1/SC2 (BTS SCR1/SCR2, SCL1/SCL2) and SHB (shank bar, BTS
-# 'r bar 2'); foot HEE (heel) and MET (5th metatarsal head). The model-name -> C3D-label map is
-# gamodel.bench.realdata.BTS_LABELS (e.g. RKNE = 'r knee 1'). The BTS file is Y up: render and fit
-# turn it Z up first. Every marker has an estimated offset in its segment frame; lengths are
-# estimated. Units: metres, degrees, rad/s^2, pixels. World: Z up, subject faces +X, +Y is left.
-name: pig_lower
-description: 'Plug-in-Gait-like lower body (BTS/Davis labels): pelvis (SACR, RASI, LASI), thighs (KNE,
+# Lower body for the BTS / Davis-protocol marker set (Davis, Ounpuu, Tyburski & Gage 1991, Hum.
+# Mov. Sci. 10:575-587, as the BTS SMART gait software labels it; often called "Plug-in-Gait-like",
+# but it is not Plug-in Gait: that is plugin_gait_lower). Formerly named pig_lower (that name still
+# loads this model, with a warning). Markers: pelvis SACR (sacrum), RASI/LASI (ASIS); thigh KNE
+# (lateral femoral epicondyle) and KNB (the thigh wand/bar); shank TTU (tibial tuberosity, BTS
+# RATT/LATT), SC1/SC2 (BTS SCR1/SCR2, SCL1/SCL2: shank markers) and SHB (the shank bar, BTS
+# 'r bar 2'); foot HEE (heel) and MET (5th metatarsal head). The BTS labels ('r knee 1', 'l heel',
+# ...) are each marker's aliases, so fit-model matches a BTS C3D without --map. The shared BTS file
+# is Y up: render and fit turn it Z up first. Every marker has an estimated offset in its segment
+# frame; lengths are estimated. The default offsets are rounded typical values placed by the
+# marker descriptions above (not a fit to a subject): fit-model fits the subject's own. Units: metres, degrees, rad/s^2, pixels. World: Z up,
+# subject faces +X, +Y is the subject's left (at zero angles).
+name: bts_davis_lower
+description: 'BTS/Davis-protocol lower body: pelvis (SACR, RASI, LASI), thighs (KNE,
   KNB), shanks (TTU, SC1, SC2, SHB), feet (HEE, MET); per-marker offsets and lengths estimated.'
 origin:
   name: a
@@ -111,22 +116,22 @@ segments:
     - [-40, 40]
     noise: 60.0
 markers:
-- {name: SACR, segment: pelvis, offset: [-0.1, 0.0, 0.06], estimate_offset: true}
-- {name: RASI, segment: pelvis, offset: [0.09, -0.11, 0.03], estimate_offset: true}
-- {name: LASI, segment: pelvis, offset: [0.09, 0.11, 0.03], estimate_offset: true}
-- {name: LKNE, segment: l_thigh, offset: [-0.01, 0.05, 0.0], estimate_offset: true}
-- {name: LKNB, segment: l_thigh, offset: [0.06, 0.02, 0.02], estimate_offset: true}
-- {name: LTTU, segment: l_shank, offset: [0.04, 0.01, 0.29], estimate_offset: true}
-- {name: LSC1, segment: l_shank, offset: [0.0, 0.03, 0.16], estimate_offset: true}
-- {name: LSC2, segment: l_shank, offset: [0.0, 0.0, 0.11], estimate_offset: true}
-- {name: LSHB, segment: l_shank, offset: [0.03, 0.02, 0.1], estimate_offset: true}
-- {name: LHEE, segment: l_foot, at: proximal, offset: [-0.06, 0.0, -0.05], estimate_offset: true}
-- {name: LMET, segment: l_foot, offset: [0.02, 0.03, -0.04], estimate_offset: true}
-- {name: RKNE, segment: r_thigh, offset: [-0.01, -0.05, 0.0], estimate_offset: true}
-- {name: RKNB, segment: r_thigh, offset: [0.06, -0.02, 0.02], estimate_offset: true}
-- {name: RTTU, segment: r_shank, offset: [0.04, -0.01, 0.29], estimate_offset: true}
-- {name: RSC1, segment: r_shank, offset: [0.0, -0.03, 0.16], estimate_offset: true}
-- {name: RSC2, segment: r_shank, offset: [0.0, -0.0, 0.11], estimate_offset: true}
-- {name: RSHB, segment: r_shank, offset: [0.03, -0.02, 0.1], estimate_offset: true}
-- {name: RHEE, segment: r_foot, at: proximal, offset: [-0.06, -0.0, -0.05], estimate_offset: true}
-- {name: RMET, segment: r_foot, offset: [0.02, -0.03, -0.04], estimate_offset: true}
+- {name: SACR, segment: pelvis, offset: [-0.1, 0.0, 0.06], estimate_offset: true, aliases: ['sacrum']}
+- {name: RASI, segment: pelvis, offset: [0.09, -0.11, 0.03], estimate_offset: true, aliases: ['r asis']}
+- {name: LASI, segment: pelvis, offset: [0.09, 0.11, 0.03], estimate_offset: true, aliases: ['l asis']}
+- {name: LKNE, segment: l_thigh, offset: [-0.01, 0.05, 0.0], estimate_offset: true, aliases: ['l knee 1']}
+- {name: LKNB, segment: l_thigh, offset: [0.06, 0.02, 0.02], estimate_offset: true, aliases: ['l bar 1']}
+- {name: LTTU, segment: l_shank, offset: [0.04, 0.01, 0.29], estimate_offset: true, aliases: ['LATT']}
+- {name: LSC1, segment: l_shank, offset: [0.0, 0.03, 0.16], estimate_offset: true, aliases: ['SCL1']}
+- {name: LSC2, segment: l_shank, offset: [0.0, 0.0, 0.11], estimate_offset: true, aliases: ['SCL2']}
+- {name: LSHB, segment: l_shank, offset: [0.03, 0.02, 0.1], estimate_offset: true, aliases: ['l bar 2']}
+- {name: LHEE, segment: l_foot, at: proximal, offset: [-0.06, 0.0, -0.05], estimate_offset: true, aliases: ['l heel']}
+- {name: LMET, segment: l_foot, offset: [0.02, 0.03, -0.04], estimate_offset: true, aliases: ['l met']}
+- {name: RKNE, segment: r_thigh, offset: [-0.01, -0.05, 0.0], estimate_offset: true, aliases: ['r knee 1']}
+- {name: RKNB, segment: r_thigh, offset: [0.06, -0.02, 0.02], estimate_offset: true, aliases: ['r bar 1']}
+- {name: RTTU, segment: r_shank, offset: [0.04, -0.01, 0.29], estimate_offset: true, aliases: ['RATT']}
+- {name: RSC1, segment: r_shank, offset: [0.0, -0.03, 0.16], estimate_offset: true, aliases: ['SCR1']}
+- {name: RSC2, segment: r_shank, offset: [0.0, -0.0, 0.11], estimate_offset: true, aliases: ['SCR2']}
+- {name: RSHB, segment: r_shank, offset: [0.03, -0.02, 0.1], estimate_offset: true, aliases: ['r bar 2']}
+- {name: RHEE, segment: r_foot, at: proximal, offset: [-0.06, -0.0, -0.05], estimate_offset: true, aliases: ['r heel']}
+- {name: RMET, segment: r_foot, offset: [0.02, -0.03, -0.04], estimate_offset: true, aliases: ['r met']}

@@ -69,18 +69,34 @@ class InitResult:
 # ----------------------------------------------------------------------------- 3D candidates
 
 
+def camera_pairs(cams, all_up_to: int = 12, partners: int = 6) -> list[tuple[int, int]]:
+    """The camera pairs whose epipolar matches seed the 3D candidates: every pair of a rig of up
+    to ``all_up_to`` cameras; in a larger rig each camera with its ``partners`` best-placed
+    others (optical axes closest to 90 degrees apart: the best-conditioned rays), so the pairs
+    grow linearly with the cameras instead of quadratically (65 cameras: 2,080 pairs -> < 390);
+    the other views of a point join it afterwards (:func:`_extend`)."""
+    M = len(cams)
+    if M <= all_up_to:
+        return [(a, b) for a in range(M) for b in range(a + 1, M)]
+    axes = np.asarray(cams)[:, 15:18]  # the third row of R: each optical axis in the world
+    sin = np.sqrt(np.clip(1.0 - (axes @ axes.T) ** 2, 0.0, 1.0))
+    np.fill_diagonal(sin, -1.0)
+    best = np.argsort(-sin, axis=1, kind="stable")[:, :partners]
+    return sorted({(min(a, b), max(a, b)) for a in range(M) for b in best[a]})
+
+
 def _pair_rows(cams, dets, epi_px) -> np.ndarray:
-    """Detection index rows (R, M) (-1 = view unused) of every epipolar-consistent camera pair."""
+    """Detection index rows (R, M) (-1 = view unused) of every epipolar-consistent camera pair
+    of :func:`camera_pairs`."""
     M, rows = len(cams), []
     ideal = [ideal_pixels(d, c) if len(d) else None for d, c in zip(dets, cams)]
-    for a in range(M):
-        for b in range(a + 1, M):
-            if len(dets[a]) and len(dets[b]):
-                d = epipolar_distance_ideal(ideal[a], ideal[b], cams[a], cams[b])
-                ia, ib = np.nonzero(d < epi_px)
-                r = np.full((len(ia), M), -1)
-                r[:, a], r[:, b] = ia, ib
-                rows.append(r)
+    for a, b in camera_pairs(cams):
+        if len(dets[a]) and len(dets[b]):
+            d = epipolar_distance_ideal(ideal[a], ideal[b], cams[a], cams[b])
+            ia, ib = np.nonzero(d < epi_px)
+            r = np.full((len(ia), M), -1)
+            r[:, a], r[:, b] = ia, ib
+            rows.append(r)
     return np.concatenate(rows) if rows else np.zeros((0, M), int)
 
 

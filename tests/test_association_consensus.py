@@ -189,3 +189,27 @@ def test_never_costlier_than_the_capped_search_at_twelve_cameras():
     new, old = _best(cfg, inputs), _best(cfg.__class__(**{**cfg.__dict__, **EXHAUSTIVE}), inputs)
     gain = np.array([a.log_score - b.log_score for a, b in zip(new, old)])
     assert gain.min() > -1e-6
+
+
+def test_distinct_tuples_without_integer_keys_where_they_would_overflow():
+    """24 cameras x 7 hypotheses: a key space of 7**24 x N markers does not fit int64 (it raised
+    OverflowError); the row-unique path must give what the key path gives on a small rig."""
+    from gamodel.track.association.blocks import _distinct_rows, _distinct_tuples
+    rng = np.random.default_rng(5)
+    N, B = 6, 7
+    A = [rng.integers(-1, 4, size=(B, N)) for _ in range(24)]
+    combos = rng.integers(0, B, size=(50, 24))
+    n_u, tuples, inv = _distinct_tuples(combos, A, list(range(24)))
+    assert inv.shape == (50, N) and len(n_u) == len(tuples)
+    for c in range(0, 50, 7):  # every (combo, marker) maps to the tuple it receives
+        for n in range(N):
+            want = [A[m][combos[c, m], n] for m in range(24)]
+            assert n_u[inv[c, n]] == n and list(tuples[inv[c, n]]) == want
+    small = list(range(3))
+    firsts = [np.argmax(A[m][:, None, :] == A[m][None, :, :], axis=1) for m in small]
+    by_key = _distinct_tuples(combos[:, :3], A, small)
+    by_rows = _distinct_rows(combos[:, :3], A, small, firsts)
+    for (n_a, t_a, i_a), (n_b, t_b, i_b) in [(by_key, by_rows)]:  # the same sets, any order
+        assert len(n_a) == len(n_b)
+        np.testing.assert_array_equal(n_a[i_a], n_b[i_b])
+        np.testing.assert_array_equal(t_a[i_a], t_b[i_b])

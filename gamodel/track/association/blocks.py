@@ -120,14 +120,27 @@ def _distinct_tuples(combos, A, cams):
     N = A[cams[0]].shape[1]
     firsts = [np.argmax(A[m][:, None, :] == A[m][None, :, :], axis=1) for m in cams]
     sizes = [A[m].shape[0] for m in cams]
+    space = int(prod(sizes))
+    if space * N >= 1 << 62:  # many cameras: the mixed-radix keys would overflow int64
+        return _distinct_rows(combos, A, cams, firsts)
     strides = np.cumprod([1] + sizes[:-1])
     key = sum(firsts[k][combos[:, k]] * int(strides[k]) for k in range(len(cams)))
-    space = int(prod(sizes))
     uk, inv = _unique_keys(key + np.arange(N) * space, N * space)
     n_u, loc = uk // space, uk % space
     tuples = np.stack([A[m][(loc // int(strides[k])) % sizes[k], n_u]
                        for k, m in enumerate(cams)], axis=1)
     return n_u, tuples, inv
+
+
+def _distinct_rows(combos, A, cams, firsts):
+    """:func:`_distinct_tuples` by unique rows (marker, first hypothesis per camera), for a key
+    space too large for one integer."""
+    C, N = combos.shape[0], A[cams[0]].shape[1]
+    cols = [np.repeat(np.arange(N)[None], C, axis=0).ravel()]
+    cols += [firsts[k][combos[:, k]].ravel() for k in range(len(cams))]
+    rows, inv = np.unique(np.stack(cols, axis=1), axis=0, return_inverse=True)
+    tuples = np.stack([A[m][rows[:, k + 1], rows[:, 0]] for k, m in enumerate(cams)], axis=1)
+    return rows[:, 0], tuples, inv.reshape(C, N)
 
 
 def _score(combos, A, c, cams, score_terms, cfg):

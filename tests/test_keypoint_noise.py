@@ -119,7 +119,7 @@ def test_long_csv_round_trip(tmp_path):
     path = tmp_path / "k.csv"
     write_long_csv(path, r.uv, r.conf, names, cams, r.extra, r.subject_slot)
     rows = list(csv.DictReader(path.open()))
-    assert list(rows[0]) == ["frame", "camera", "keypoint", "u", "v", "confidence"]
+    assert list(rows[0]) == ["frame", "camera", "keypoint", "u", "v", "confidence", "person"]
     n_extra = int(np.isfinite(r.extra[..., 0]).sum())
     assert len(rows) == int((r.conf > 0).sum()) + n_extra
     f, c, k = np.argwhere(r.conf > 0)[3]
@@ -142,3 +142,26 @@ def test_openpose_json_subject_at_its_slot(tmp_path):
             seen = r.conf[f, c] > 0
             assert np.allclose(me[slots][seen, :2], r.uv[f, c][seen], atol=1e-3)
             assert (me[slots][~seen] == 0).all() and (me[[5, 6, 24]] == 0).all()
+
+
+def _subject_of(kp, r):
+    """The subject's (T, C, K, 2) from a reader's (T, C, P, K, 2), by the writer's slots."""
+    T, C = r.subject_slot.shape
+    return kp.uv[np.arange(T)[:, None], np.arange(C)[None, :], r.subject_slot]
+
+
+def test_the_core_reader_reads_both_writers(tmp_path):
+    readers = pytest.importorskip("gamodel.markerless.readers")
+    r, names, cams = _noisy_take(), ["LHip", "RHip", "LKnee", "RKnee", "LAnkle", "Neck"], \
+        ["c1", "c2", "c3", "c4"]
+    layout = pytest.importorskip("gamodel.markerless.layouts").BODY_25B
+    slots = [layout.index(n) for n in names]
+    write_long_csv(tmp_path / "k.csv", r.uv, r.conf, names, cams, r.extra, r.subject_slot)
+    write_openpose_json(tmp_path / "json", r.uv, r.conf, cams, slots, 25, r.extra, r.subject_slot)
+    from_csv = readers.read_keypoints(tmp_path / "k.csv", names)
+    from_json = readers.read_keypoints(tmp_path / "json", layout)
+    assert from_csv.cameras == tuple(cams) and from_json.cameras == tuple(cams)
+    seen = r.conf > 0
+    assert np.allclose(_subject_of(from_csv, r)[seen], r.uv[seen], atol=1e-3)
+    got = _subject_of(from_json, r)[:, :, slots]
+    assert np.allclose(got[seen], r.uv[seen], atol=1e-3) and np.isnan(got[~seen]).all()

@@ -216,15 +216,15 @@ def _people(uv, conf, extra, slot, f: int, c: int) -> list[np.ndarray]:
 
 
 def write_long_csv(path, uv, conf, names, cameras, extra=None, subject_slot=None) -> None:
-    """The long CSV ``frame,camera,keypoint,u,v,confidence``: one row per detected keypoint and
-    person (several rows share a frame, camera and keypoint when several people are seen;
-    missing keypoints have no row)."""
-    lines = ["frame,camera,keypoint,u,v,confidence"]
+    """The long CSV ``frame,camera,keypoint,u,v,confidence,person``: one row per detected
+    keypoint and person (``person`` numbers the people of a frame and camera, as a JSON frame's
+    list does; missing keypoints have no row)."""
+    lines = ["frame,camera,keypoint,u,v,confidence,person"]
     F, C = np.shape(conf)[:2]
     for f in range(F):
         for c in range(C):
-            for person in _people(uv, conf, extra, subject_slot, f, c):
-                lines += [f"{f},{cameras[c]},{names[k]},{p[0]:.3f},{p[1]:.3f},{p[2]:.4f}"
+            for i, person in enumerate(_people(uv, conf, extra, subject_slot, f, c)):
+                lines += [f"{f},{cameras[c]},{names[k]},{p[0]:.3f},{p[1]:.3f},{p[2]:.4f},{i}"
                           for k, p in enumerate(person) if np.isfinite(p).all() and p[2] > 0]
     with atomic_write(path) as fh:
         fh.write("\n".join(lines) + "\n")

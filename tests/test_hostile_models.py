@@ -98,6 +98,15 @@ def test_track_refuses_a_yaml_bomb_as_model_quickly(tmp_path, capsys, track_inpu
     assert time.perf_counter() - start < 20.0
 
 
+def test_track_names_a_bad_models_file_once(tmp_path, capsys, track_inputs):
+    """The generator's error already names the file; the loader must not prefix it again."""
+    path = tmp_path / "bad.yaml"
+    path.write_text("name: bad\nsegments: 3\n")
+    code, err, _ = _track(capsys, tmp_path, track_inputs, "--model", path)
+    one_line(code, err, "bad.yaml:1:")
+    assert err.count("bad.yaml") == 1, err
+
+
 def test_track_refuses_a_config_nested_20000_deep(tmp_path, capsys, track_inputs):
     config = tmp_path / "config.toml"
     config.write_text("[filter]\nx = " + "[" * 20000 + "]" * 20000 + "\n")

@@ -89,7 +89,9 @@ def _generate_cached(yaml_path: Path) -> Path:
         with progress.step(f"generating {yaml_path.stem} (about 5 s, once; compiled next)", 5.0):
             res = subprocess.run(cmd, capture_output=True, text=True, check=False)
         if res.returncode:
-            raise ModelError(_generation_error(res.stderr or res.stdout), file=str(yaml_path))
+            text = _generation_error(res.stderr or res.stdout)
+            named = text.startswith(f"{yaml_path}:")  # the generator already names the file
+            raise ModelError(text, file=None if named else str(yaml_path))
         found = sorted(out.glob("*.py"))
     return found[0]
 

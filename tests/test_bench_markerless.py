@@ -112,3 +112,30 @@ def test_quick_truth_take_end_to_end(monkeypatch):
     g = by[("tennis_serve (4 cams)", "gamodel")]
     assert "RMSE mm" in g, g.get("note")
     assert 0 < g["RMSE mm"] < 100 and g["complete %"] > 50  # a tracked body, not a wild one
+
+
+def test_docs_page_is_what_the_json_gives():
+    from gamodel.bench import docs, markerless_docs
+    if not (docs.DATA / "bench_markerless.json").is_file():
+        pytest.skip("docs/data/bench_markerless.json not recorded yet")
+    text = markerless_docs.PAGE.read_text(encoding="utf-8")
+    assert markerless_docs.render(text, docs.Data()) == text
+    for name in markerless_docs.SECTIONS:
+        assert f"<!-- bench:{name} -->" in text
+    # no measured-looking figure typed outside the generated sections
+    import re
+    assert not re.search(r"\d+(\.\d+)? ?(mm|px)\b", docs.outside(text).replace("3-10 px", ""))
+
+
+def test_docs_tables_render_from_rows(tmp_path):
+    import json
+
+    from gamodel.bench import docs, markerless_docs
+    rows = [{"section": "S00 balancing (real, 4 cams)", "item": "gamodel", "reproj px": 12.5},
+            {"section": "tennis_serve (4 cams)", "item": "Pose2Sim", "RMSE mm": 9.0}]
+    (tmp_path / "bench_markerless.json").write_text(json.dumps({"rows": rows}))
+    data = docs.Data(tmp_path)
+    assert "| gamodel | 12.5 |" in markerless_docs.real_table(data)
+    assert "| tennis_serve (4 cams) | Pose2Sim | 9 |" in markerless_docs.truth_table(data)
+    page = "a\n<!-- bench:markerless.real -->\nold\n<!-- /bench -->\nb\n"
+    assert "old" not in markerless_docs.render(page, data) and "12.5" in markerless_docs.render(page, data)

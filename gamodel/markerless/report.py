@@ -1,9 +1,10 @@
 """report.json's ``markerless`` section: what a keypoint run chose and how well it fits.
 
 - ``noise``: the detector noise model sigma = s0 / max(conf, c_min) px and its fitted s0;
-- ``people``: per camera, how many tracked frames took each detected person (the keypoints the
-  association gave the subject), and ``mixed_frames``: frames where a camera's assigned
-  keypoints came from two people (0 by construction; counted from the output, not assumed);
+- ``people``: per camera, how many frames not lost took keypoints of each detected person (the
+  detector's index in that frame), and ``fragment_frames``: (frame, camera) pairs whose
+  assigned keypoints came from two detected skeletons -- the detector's split of one body, which
+  the association admits only without a keypoint in common (counted from the output);
 - ``reprojection_px``: per keypoint, the median and RMS pixel distance between the estimate's
   projection and the keypoints assigned to it, and their count (frames not lost);
 - ``bone_cv``: per bone (Pose2Sim's skeleton edges), the coefficient of variation std / mean of
@@ -43,15 +44,15 @@ def _markers(tracker, result) -> np.ndarray:
 
 def _people(result, det, ok, cam_names) -> dict:
     counts: list[dict] = [{} for _ in cam_names]
-    mixed = 0
+    fragments = 0
     for k in np.flatnonzero(ok):
         for m, d in enumerate(det.per_camera(int(k))):
             a = result.assign[k, m]
             who = np.unique(d.person[a[a >= 0]])
-            mixed += int(len(who) > 1)
+            fragments += int(len(who) > 1)
             for p in who.tolist():
                 counts[m][str(p)] = counts[m].get(str(p), 0) + 1
-    return {"people": dict(zip(cam_names, counts)), "mixed_frames": mixed}
+    return {"people": dict(zip(cam_names, counts)), "fragment_frames": fragments}
 
 
 def reprojection(module, tracker, result, det, X, ok) -> dict:

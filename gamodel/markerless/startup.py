@@ -106,10 +106,11 @@ class KeypointStart:
         p0 = module.DEFAULT_PARAMS if p is None else p
         X[~enough] = np.nan
         res3 = fit.fit_3d(module, X, p0=p0, fit_params=fit_lengths, loss="soft_l1",
-                          sigma=0.02, prior_sigma=0.1)
+                          sigma=0.02, prior_sigma=0.1, hold="rigid")
         obs, conf = self._observations(frames_dets, picks)
         res2 = fit.fit_2d(module, cams, obs, res3.Q, res3.p, fit_params=fit_lengths,
-                          loss="soft_l1", sigma=self.noise.s0, f_scale=3.0, prior_sigma=0.1)
+                          loss="soft_l1", sigma=self.noise.s0, f_scale=3.0, prior_sigma=0.1,
+                          hold="rigid", smooth_sigma=0.05)
         if fit_lengths:
             self._fit_noise(module, cams, res2, obs, conf)
         self.last = self._result(module, res2, fps, enough, picks)
@@ -142,7 +143,20 @@ class KeypointStart:
 
     def _result(self, module, res, fps, enough, picks) -> KeypointStartResult:
         k = int(np.flatnonzero(enough)[0])
-        nxt = k + 1 if k + 1 < len(res.Q) else k - 1
-        qdot = (res.Q[nxt] - res.Q[k]) * fps / (nxt - k)
-        return KeypointStartResult(res.Q[k], qdot, res.p, k, float(res.rms),
-                                   np.stack([c for c, _, _ in picks]), self.noise.s0)
+        return KeypointStartResult(res.Q[k], window_velocity(res.Q, enough, k, fps), res.p, k,
+                                   float(res.rms), np.stack([c for c, _, _ in picks]),
+                                   self.noise.s0)
+
+
+def window_velocity(Q: np.ndarray, enough: np.ndarray, k: int, fps: float) -> np.ndarray:
+    """dq/dt (N_STATE,) at window frame k: the origin's (states 0-2) from a quadratic fitted
+    over the frames with enough keypoints (numpy.polynomial), the angles' 0. The per-frame fits
+    split a pose between redundant angles (the heading and the hips' yaw, a hip's swing and its
+    thigh's abduction) differently from frame to frame, so their differences are no velocity:
+    started with them the filter diverged on a simulated walk; from 0 it converges in a few
+    frames (the initial velocity covariance allows it)."""
+    t = np.flatnonzero(enough)
+    qdot = np.zeros(Q.shape[1])
+    if len(t) >= 3:
+        qdot[:3] = np.polynomial.polynomial.polyfit((t - k) / fps, Q[t, :3], 2)[1]
+    return qdot

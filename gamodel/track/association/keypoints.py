@@ -14,7 +14,9 @@ detections are a :class:`gamodel.markerless.frames.LabelledPoints` table (per ro
    subject in this camera -- the prediction comes from the one tracked body, so the choice is the
    same person across cameras and frames (the reprojection consistency of the track); a camera
    where no person has ``min_inliers`` gated keypoints gives nothing (the subject is not there);
-4. that person's keypoints inside the gate are assigned, one person per camera (never two mixed).
+4. that person's keypoints inside the gate are assigned; another detected skeleton joins only
+   as a fragment of the same body (the detector split it: no keypoint in common with the
+   subject's, nearly all inside the gate), so two people are never mixed.
 One hypothesis with probability 1 is returned (the labels leave no combinatorics worth Murty).
 """
 
@@ -72,7 +74,7 @@ class KeypointAssociator:
         self.gate = -2.0 * math.log(1.0 - gate_prob)  # chi^2 quantile, 2 dof (closed form)
         self.last_timings: dict = {}
         self.last_people = np.zeros(0, dtype=np.intp)
-        self.last_flips = 0
+        self.last_flips = self.last_fragments = 0
 
     def associate(self, uv_pred, S, pd, valid, detections, cams_packed, image_sizes):
         """See :class:`gamodel.track.interfaces.Associator`; ``pd``, ``cams_packed`` and
@@ -81,6 +83,7 @@ class KeypointAssociator:
         M, N = np.asarray(valid).shape
         assign = np.full((M, N), -1, dtype=int)
         self.last_people, self.last_flips, total = np.full(M, -1, dtype=np.intp), 0, 0.0
+        self.last_fragments = 0
         S_det = np.asarray(S, float) - np.eye(2) * self.noise.ref_var  # H P H^T alone
         for m, det in enumerate(detections):
             if len(det) and hasattr(det, "kp") and len(det.kp) == len(det):
@@ -100,21 +103,36 @@ class KeypointAssociator:
         """Assign camera m's subject keypoints; returns their summed d^2."""
         own = self._distances(det, uv, S_det, valid, det.kp)
         flip = self._distances(det, uv, S_det, valid, self.mirror[det.kp])
-        best = (-1, 0, np.inf, None)
+        people = []
         for p in np.unique(det.person):
             rows = np.flatnonzero(det.person == p)
             labels, d2 = self._labelling(det.kp[rows], own[rows], flip[rows])
             n_in, cost = int((d2 < self.gate).sum()), float(np.minimum(d2, self.gate).sum())
-            if n_in > best[1] or (n_in == best[1] and cost < best[2]):
-                best = (int(p), n_in, cost, (rows, labels, d2))
-        if best[1] < self.min_inliers:
+            people.append((-n_in, cost, int(p), rows, labels, d2))
+        people.sort(key=lambda x: (x[0], x[1]))
+        if not people or -people[0][0] < self.min_inliers:
             return 0.0
-        rows, labels, d2 = best[3]
-        self.last_people[m] = best[0]
-        keep = d2 < self.gate
-        assign[m, labels[keep]] = rows[keep]
-        self.last_flips += int((labels != det.kp[rows]).sum())
-        return float(d2[keep].sum())
+        self.last_people[m] = people[0][2]
+        total, taken = 0.0, np.zeros(len(valid), dtype=bool)
+        for i, (neg_in, _, _, rows, labels, d2) in enumerate(people):
+            if i and not self._fragment(-neg_in, labels, d2, taken):
+                continue
+            keep = d2 < self.gate
+            assign[m, labels[keep]] = rows[keep]
+            taken[labels[keep]] = True
+            self.last_flips += int((labels != det.kp[rows]).sum())
+            self.last_fragments += int(i > 0)
+            total += float(d2[keep].sum())
+        return total
+
+    def _fragment(self, n_in, labels, d2, taken) -> bool:
+        """A further skeleton of the subject's own body: the detector split one person into
+        parts (seen on real OpenPose output: upper and lower body as two people). None of its
+        keypoints in the gate is one the subject already has there, and most of its keypoints
+        are in the gate; a bystander's fall outside it."""
+        inside = d2 < self.gate
+        return (n_in >= self.min_inliers and not taken[labels[inside]].any()
+                and n_in >= 0.6 * len(labels))
 
     def _labelling(self, kp, own, flip):
         """(labels, d^2) of one person's rows: every symmetric pair (both or one side seen) as

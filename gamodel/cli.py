@@ -103,6 +103,14 @@ def _project_defaults(parser, command: str) -> None:
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     command = _command(argv)
+    try:  # from the first line on: an interrupt while a command's modules import is one line too
+        return _main(argv, command)
+    except KeyboardInterrupt:
+        print(f"gamodel{' ' + command if command else ''}: interrupted", file=sys.stderr)
+        return 130
+
+
+def _main(argv: list[str], command: str) -> int:
     parser = build_parser(command)
     try:
         _project_defaults(parser, command)
@@ -121,9 +129,6 @@ def main(argv: list[str] | None = None) -> int:
         where = f"{err.filename}: " if err.filename else ""
         print(f"gamodel {args.command}: error: {where}{err.strerror or err}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print(f"gamodel {args.command}: interrupted", file=sys.stderr)
-        return 130
 
 
 if __name__ == "__main__":

@@ -22,16 +22,17 @@ def test_interrupt_before_main_is_one_line():
     """The console script's module takes Ctrl-C over as its first statement."""
     code = ("import os, signal, time, gamodel._console; os.kill(os.getpid(), signal.SIGINT); "
             "time.sleep(5); print('not interrupted')")
-    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    res = subprocess.run([sys.executable, "-c", code], check=False, capture_output=True,
+                         text=True, timeout=60)
     assert res.returncode == 130 and res.stderr == "gamodel: interrupted\n" and not res.stdout
 
 
 def test_interrupt_during_a_command_leaves_nothing(tmp_path):
     """A real demo interrupted after its modules have loaded: one line, 130, no output folder."""
     out = tmp_path / "demo"
-    proc = subprocess.Popen([sys.executable, "-c", "import sys, gamodel._console as c; "
-                             "sys.argv = ['gamodel', 'demo', '--out', sys.argv[1]]; "
-                             "sys.exit(c.run())", str(out)],
+    code = ("import sys, gamodel._console as c; "
+            "sys.argv = ['gamodel', 'demo', '--out', sys.argv[1]]; sys.exit(c.run())")
+    proc = subprocess.Popen([sys.executable, "-c", code, str(out)],
                             stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
     time.sleep(3.0)
     proc.send_signal(signal.SIGINT)

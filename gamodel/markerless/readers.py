@@ -188,6 +188,7 @@ def _dlc_camera(path: Path, names) -> np.ndarray:
         for j, n in enumerate(names):
             if n in parts:
                 block = sub.xs(n, axis=1, level=-2)
+                block.columns = block.columns.get_level_values(-1)  # the coords alone
                 out[:, i, j] = block[["x", "y", "likelihood"]].to_numpy(float)
     return out
 

@@ -10,15 +10,15 @@ from contextlib import nullcontext
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import pytest
 
 from gamodel.cli import main
 from gamodel.data.sim import keypoint_noise
-from gamodel.markerless.frames import KeypointFrames, marker_index
+from gamodel.io import read_markers
+from gamodel.markerless.frames import KeypointFrames
 from gamodel.markerless.layouts import keypoint_names
 from gamodel.markerless.readers import read_keypoints
-from gamodel.markerless.simulate import simulate
+from gamodel.markerless.simulate import score, simulate, triangulated
 from gamodel.markerless.startup import choose_people
 from gamodel.vision.camera import load_calibration, pack_cameras, save_calibration
 
@@ -40,23 +40,6 @@ def take(tmp_path_factory):
     return d, s
 
 
-def _markers(path: Path, names) -> np.ndarray:
-    m = pd.read_csv(path)
-    T = m["frame"].max() + 1
-    return m.set_index(["frame", "marker"])[["x", "y", "z"]].unstack("marker").reindex(
-        columns=pd.MultiIndex.from_product([["x", "y", "z"], names])).to_numpy().reshape(
-        T, 3, len(names)).transpose(0, 2, 1)
-
-
-def _triangulated(s) -> np.ndarray:
-    """Per-frame robust triangulation of the same keypoints (the baseline the model must beat)."""
-    det = KeypointFrames(s.keypoints, marker_index(s.keypoints.names, s.module.MARKER_NAMES),
-                         range(len(s.cams)))
-    cams = pack_cameras(s.cams)
-    return np.stack([choose_people(det.per_camera(k), cams, 25, 30.0)[1]
-                     for k in range(det.n_frames)])
-
-
 def test_simulated_walk_beats_triangulation(take, tmp_path, capsys):
     d, s = take
     out = tmp_path / "run"
@@ -64,9 +47,9 @@ def test_simulated_walk_beats_triangulation(take, tmp_path, capsys):
                  str(d / "calib.toml"), "--fps", "60", "--out", str(out), "--export", "trc",
                  "--export-up", "y"]) == 0
     assert "tracked 120/120 frames" in capsys.readouterr().out
-    X = _markers(out / "markers.csv", list(s.module.MARKER_NAMES))
+    X = read_markers(out / "markers.csv", s.module.MARKER_NAMES).xyz
     ours = np.sqrt(np.nanmean(np.sum((X - s.truth) ** 2, axis=2))) * 1e3
-    tri = np.sqrt(np.nanmean(np.sum((_triangulated(s) - s.truth) ** 2, axis=2))) * 1e3
+    tri = score(s, triangulated(s))["rmse_mm"]
     assert ours < 35.0 and ours < 0.8 * tri, (ours, tri)
     report = json.loads((out / "report.json").read_text())["markerless"]
     cv = [v for v in report["bone_cv"].values() if v is not None]
@@ -128,3 +111,15 @@ def test_real_pose2sim_session(tmp_path):
         assert chosen.get(str(main_pick), 0) >= 98, (cam.name, chosen)
     med = np.median([v["median_px"] for v in ml["reprojection_px"].values()])
     assert med < 20.0, med
+
+
+def test_demo_markerless_end_to_end(tmp_path, capsys):
+    out = tmp_path / "demo"
+    assert main(["demo", "--markerless", "--duration", "1.5", "--cameras", "4", "--out",
+                 str(out)]) == 0
+    assert "per-frame triangulation" in capsys.readouterr().out
+    m = json.loads((out / "metrics.json").read_text())
+    assert m["frames"] == 90 and m["frames_lost"] == 0
+    assert m["gamodel"]["rmse_mm"] < m["triangulation"]["rmse_mm"]
+    assert len(list((out / "keypoints").glob("*_json"))) == 4
+    assert (out / "run" / "markers.csv").is_file() and (out / "truth_markers.csv").is_file()

@@ -28,6 +28,10 @@ def add_parser(subparsers) -> None:
     p.add_argument("--particles", type=int, default=500, help="particles for --filter pf (default 500)")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     p.add_argument("--quiet", action="store_true", help="print nothing on success")
+    p.add_argument("--markerless", action="store_true",
+                   help="2D keypoints instead of markers: walking keypoints (BODY_25B) with "
+                        "detector-like errors, tracked by gamodel track --keypoints "
+                        "(docs/markerless.md)")
     p.set_defaults(run=run)
 
 
@@ -87,9 +91,9 @@ def detections(case):
 
 def write_outputs(folder: Path, case, tracker, result, sett: dict) -> dict:
     """Every file of the demo into ``folder`` (a fresh, empty folder); returns the metrics."""
-    from gamodel.evaluation import evaluate
     from gamodel import io
     from gamodel.commands.simulate import write_case
+    from gamodel.evaluation import evaluate
     from gamodel.track.post import health, outputs
     write_case(case, folder, overwrite=True)  # fills the empty folder atomically
     report = outputs.run_report(case.module, result, sett)
@@ -142,6 +146,8 @@ def run(args) -> int:
     from gamodel.data.sim.detections import simulate_case
     from gamodel.io import progress
     _check(args)
+    if getattr(args, "markerless", False):
+        return run_markerless(args)
     t0 = time.perf_counter()
     with progress.step(f"simulating {args.duration:g} s of {args.motion}"):
         case = simulate_case(args.motion, cameras=args.cameras, duration=args.duration,
@@ -156,3 +162,84 @@ def run(args) -> int:
         print(f"gamodel demo: {_summary(case, metrics)}")
         print(f"wrote {args.out}/ in {time.perf_counter() - t0:.1f} s; open {Path(args.out) / 'report.html'}")
     return 0
+
+
+# ---------------------------------------------------------------------------- --markerless
+
+
+def run_markerless(args) -> int:
+    """``gamodel demo --markerless``: simulated walking keypoints (gamodel.markerless.simulate:
+    BODY_25B, gamodel.data.sim.keypoint_noise's detector errors, a second person) written as
+    OpenPose JSON folders with the calibration, tracked by ``gamodel track --keypoints`` into
+    run/, and scored against the truth beside per-frame triangulation (metrics.json)."""
+    from gamodel import io
+    from gamodel.io import progress
+    from gamodel.markerless import simulate as sim
+
+    t0 = time.perf_counter()
+    with progress.step(f"simulating {args.duration:g} s of walking keypoints"):
+        take = sim.simulate("body_25b", args.cameras, args.duration, 60.0, args.seed)
+    with io.output_dir(args.out, overwrite=args.overwrite) as folder:
+        _write_keypoint_inputs(folder, take)
+        report = _track_keypoints(folder, take, args)
+        metrics = _markerless_metrics(folder, take, report)
+        io.write_json(folder / "metrics.json", metrics)
+    if not args.quiet:
+        print(f"gamodel demo --markerless: {_markerless_summary(metrics)}")
+        print(f"wrote {args.out}/ in {time.perf_counter() - t0:.1f} s (run/ is gamodel track's)")
+    return 0
+
+
+def _write_keypoint_inputs(folder: Path, take) -> None:
+    """keypoints/<camera>_json/*.json, calib.toml and truth_markers.csv."""
+    import numpy as np
+
+    from gamodel import io
+    from gamodel.data.sim import keypoint_noise
+    from gamodel.markerless.layouts import keypoint_names
+    from gamodel.vision.camera import save_calibration
+
+    d, names = take.draws, keypoint_names("body_25b")
+    keypoint_noise.write_openpose_json(folder / "keypoints", d.uv, d.conf,
+                                       [c.name for c in take.cams], np.arange(len(names)),
+                                       len(names), d.extra, d.subject_slot)
+    save_calibration(folder / "calib.toml", take.cams)
+    io.write_markers(folder / "truth_markers.csv", np.arange(len(take.truth)),
+                     take.module.MARKER_NAMES, take.truth)
+
+
+def _track_keypoints(folder: Path, take, args) -> dict:
+    """``gamodel track --keypoints`` on the written take, through its own parser; report.json."""
+    import argparse
+
+    from gamodel.commands import track as track_command
+
+    sub = argparse.ArgumentParser().add_subparsers()
+    track_command.add_parser(sub)
+    argv = ["--keypoints", str(folder / "keypoints"), "--layout", "body_25b", "--calib",
+            str(folder / "calib.toml"), "--fps", str(take.fps), "--out", str(folder / "run"),
+            "--filter", args.filter, "--seed", str(args.seed), "--quiet"]
+    if args.filter == "pf":
+        argv += ["--particles", str(args.particles)]
+    return track_command.run_track(sub.choices["track"].parse_args(argv))
+
+
+def _markerless_metrics(folder: Path, take, report: dict) -> dict:
+    """The run's and per-frame triangulation's scores against the truth, and the run's
+    bone-length CV and reprojection (report.json's markerless section)."""
+    from gamodel import io
+    from gamodel.markerless import simulate as sim
+
+    X = io.read_markers(folder / "run" / "markers.csv", take.module.MARKER_NAMES).xyz
+    ml = report["markerless"]
+    return {"gamodel": sim.score(take, X), "triangulation": sim.score(take, sim.triangulated(take)),
+            "frames": report["frames"], "frames_lost": report["frames_lost"],
+            "frames_uncertain": report["frames_uncertain"], "bone_cv": ml["bone_cv"],
+            "s0_px": ml["noise"]["s0_px"], "people": ml["people"]}
+
+
+def _markerless_summary(m: dict) -> str:
+    g, t = m["gamodel"], m["triangulation"]
+    return (f"{m['frames']} frames: keypoint RMSE {g['rmse_mm']:.1f} mm (per-frame triangulation "
+            f"{t['rmse_mm']:.1f} mm, {100 * t['complete']:.1f} % estimated); "
+            f"{m['frames_lost']} lost, {m['frames_uncertain']} flagged uncertain")

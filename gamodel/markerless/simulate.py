@@ -93,3 +93,26 @@ def _keypoints(d, names, cams) -> Keypoints:
                 ok = np.isfinite(p).all(axis=1) & (p[:, 2] > 0)
                 uv[f, c, i][ok], conf[f, c, i][ok] = p[ok, :2], p[ok, 2]
     return Keypoints(tuple(c.name for c in cams), tuple(names), uv, conf)
+
+
+def triangulated(take: SimulatedTake, gate_px: float = 30.0) -> np.ndarray:
+    """(T, N, 3) per-frame triangulation of the take's keypoints (the subject chosen per frame
+    as the start-up chooses it, gamodel.markerless.startup): the model-free baseline."""
+    from gamodel.markerless.frames import KeypointFrames, marker_index
+    from gamodel.markerless.startup import choose_people
+
+    kps, module = take.keypoints, take.module
+    det = KeypointFrames(kps, marker_index(kps.names, module.MARKER_NAMES), range(len(take.cams)))
+    cams = pack_cameras(take.cams)
+    return np.stack([choose_people(det.per_camera(k), cams, module.N_MARKER, gate_px)[1]
+                     for k in range(det.n_frames)])
+
+
+def score(take: SimulatedTake, X: np.ndarray) -> dict:
+    """RMSE (mm) of estimated markers X (T, N, 3) against the truth, overall and per keypoint,
+    and the share of (frame, keypoint) estimated."""
+    d2 = np.sum((np.asarray(X, float) - take.truth) ** 2, axis=2) * 1e6
+    with np.errstate(invalid="ignore"):
+        per = np.sqrt(np.nanmean(d2, axis=0))
+    return {"rmse_mm": float(np.sqrt(np.nanmean(d2))), "complete": float(np.isfinite(d2).mean()),
+            "per_keypoint_rmse_mm": dict(zip(take.module.MARKER_NAMES, np.round(per, 2).tolist()))}

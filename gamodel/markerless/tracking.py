@@ -69,6 +69,10 @@ class KeypointTracker(Tracker):
         super().__init__(module, cams, fps, config, associator=assoc,
                          initialiser=KeypointStart(self.noise))
 
+    def start(self, q, q_dot=None) -> None:
+        super().start(q, q_dot)
+        self.stage.r_var = self.noise.ref_var  # the start-up may have fitted s0 (the PF's R)
+
     def make_stage(self, rng=None, samples: bool = True):
         if self.cfg.filter.kind == "ekf":
             stage = ConfidenceEKFStage(self.module, self.be, self.pm, self.cams_packed, self.sizes)

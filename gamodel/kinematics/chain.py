@@ -16,12 +16,30 @@ Two implementations of the same chain:
 
 from __future__ import annotations
 
+import importlib.util
 import math
+import sys
 
 import numpy as np
 
-from gamodel.kinematics import algebra
 from gamodel.kinematics.spec import Model
+
+
+def _lazy(name: str):
+    """``name`` imported on first attribute use (the standard library's LazyLoader): clifford
+    JIT-compiles with numba for about 2 s at import, and the simulator and runtime need only this
+    module's index helpers (joint_axes, state_slices, ...), never a rotor."""
+    if name in sys.modules:
+        return sys.modules[name]
+    spec = importlib.util.find_spec(name)
+    spec.loader = importlib.util.LazyLoader(spec.loader)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+algebra = _lazy("gamodel.kinematics.algebra")
 
 AXES = {"x": (1, 0, 0), "y": (0, 1, 0), "z": (0, 0, 1)}
 IDENTITY = ((1, 0, 0), (0, 1, 0), (0, 0, 1))

@@ -41,3 +41,24 @@ def test_write_report_deterministic_and_refuses_missing_figure(tmp_path):
                                          ({"b": 1, "a": 2.0}, "a: 2; b: 1")])
 def test_format_value(value, text):
     assert format_value(value) == text
+
+
+def test_settings_table_in_millimetres():
+    """The configuration keeps metres; the page shows millimetres (and a unit on each number)."""
+    import re
+    from dataclasses import asdict
+
+    from gamodel.evaluation.report import settings_table
+    from gamodel.track.config import TrackerConfig
+    cfg = asdict(TrackerConfig())
+    page = settings_table({"fps": 100.0, "marker_diameter": 14.0, "tracker": cfg})
+    cells = dict(re.findall(r"<tr><th>([^<]+)</th><td[^>]*>([^<]+)</td></tr>", page))
+    assert cells["tracker.occlusion.marker_radius"] == "7 mm"
+    assert cells["tracker.startup.init.abs_tol"] == "20 mm"
+    assert cells["tracker.startup.init.fit3d_rms"] == "20 mm"
+    assert cells["tracker.refit.prior_sigma"] == "20 mm"
+    assert cells["tracker.startup.init.epipolar_px"] == "3 px"
+    assert cells["fps"] == "100 frames/s" and cells["marker_diameter"] == "14 mm"
+    assert cells["tracker.filter.sd0"].startswith("origin 10 mm, angles 0.02 rad")
+    assert all(not k.endswith(("radius", "_tol", "rms", "sigma")) or "mm" in v or "%" in v
+               or "rad" in v for k, v in cells.items()), cells

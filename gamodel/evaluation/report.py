@@ -81,6 +81,54 @@ def _flatten(doc: dict, prefix: str = "", ordered: bool = False) -> list:
     return rows
 
 
+# Settings kept in metres by the configuration (gamodel.track.config), shown in millimetres as
+# the rest of the page; by the key's last part, the same meaning wherever it sits.
+_METRES = {"marker_radius", "abs_tol", "fit3d_rms", "noise_floor", "pose_scale", "prior_sigma",
+           "soft_tissue_sd"}
+_UNITS = {"origin_accel": (1.0, "m/s^2"), "soft_tissue_tau": (1.0, "s"),
+          "fps": (1.0, "frames/s"), "marker_diameter": (1.0, "mm"), "soft_tissue": (1.0, "mm"),
+          "length_tol": (100.0, "%"), "fixed_tol": (100.0, "%"), "length_prior": (100.0, "%"),
+          "pose_sigma": (1.0, "rad"), "refit_span": (1.0, "frames"), "span": (1.0, "frames"),
+          "window": (1.0, "frames"), "retry_frames": (1.0, "frames")}
+
+
+def _setting_unit(name: str):
+    """(scale, unit) of a flattened settings key, or None when it has no unit."""
+    last = name.rsplit(".", 1)[-1]
+    if last in _METRES:
+        return 1000.0, "mm"
+    if last.endswith("_px"):
+        return 1.0, "px"
+    return _UNITS.get(last)
+
+
+def _leaves(doc: dict, prefix: str = "") -> list:
+    """(dotted key, value) of every non-dict value, keys sorted."""
+    out = []
+    for key in sorted(doc):
+        name, value = f"{prefix}{key}", doc[key]
+        out += _leaves(value, name + ".") if isinstance(value, dict) and value else [(name, value)]
+    return out
+
+
+def settings_table(settings: dict) -> str:
+    """The settings as :func:`table`, lengths in millimetres (the configuration keeps metres)
+    and every number with a unit named."""
+    rows, units = {}, {}
+    for name, value in _leaves(settings):
+        unit = _setting_unit(name)
+        number = isinstance(value, (int, float)) and not isinstance(value, bool)
+        if unit and number:
+            rows[name], units[name] = value * unit[0], unit[1]
+        elif name.endswith(".sd0") and isinstance(value, (list, tuple)) and len(value) == 4:
+            rows[name] = "origin {:g} mm, angles {:g} rad, origin velocity {:g} mm/s, angular " \
+                         "velocities {:g} rad/s".format(1e3 * value[0], value[1], 1e3 * value[2],
+                                                        value[3])
+        else:
+            rows[name] = value
+    return table(rows, units, ordered=True)
+
+
 def table(doc: dict, units: dict | None = None, ordered: bool = False) -> str:
     """Two-column HTML table of a (nested) dict, keys sorted (or in their order when
     ``ordered``); ``units`` name -> suffix."""
@@ -144,7 +192,7 @@ def render(title: str, settings: dict, metrics: dict, figures=(), notes=(), head
     view = f"<h2>The take in 3D</h2>\n{view}" if view else ""
     return _PAGE.substitute(title=html.escape(title), notes=note,
                             metrics=metrics_table(metrics, headline), view=view,
-                            settings=table(settings), figures="\n".join(figs) or "<p>(none)</p>")
+                            settings=settings_table(settings), figures="\n".join(figs) or "<p>(none)</p>")
 
 
 def write_report(path, title: str, settings: dict, metrics: dict, figures=(), notes=(),

@@ -56,9 +56,13 @@ def test_reprojection_nearest_person_and_confidence():
     people = np.concatenate([bystander, subject], axis=2)  # (T, C, P, K, 2), subject second
     conf = np.ones(people.shape[:-1])
     assert np.allclose(mm.reprojection_px(X, [cam], people, conf), (5.0, 5.0))
-    conf[:, :, 1, 0] = 0.1  # the subject's first keypoint unsure: only the bystander's counts
+    # the subject's first keypoint unsure: not counted, and the bystander's never is
+    conf[:, :, 1, 0] = 0.1
+    assert np.allclose(mm.reprojection_px(X, [cam], people, conf), (5.0, 5.0))
+    # one keypoint of the subject 45 px off in one frame: the mean shows it, the median not
+    people[0, 0, 1, 2] += [27.0, 36.0]
     mean, med = mm.reprojection_px(X, [cam], people, conf)
-    assert med == pytest.approx(5.0) and mean > 5.0
+    assert med == pytest.approx(5.0) and mean == pytest.approx((11 * 5.0 + 50.0) / 12, rel=0.03)
     assert all(np.isnan(mm.reprojection_px(np.full_like(X, np.nan), [cam], people, conf)))
 
 

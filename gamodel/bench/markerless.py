@@ -89,7 +89,8 @@ def truth_rows(name: str, quick: bool = False) -> list:
     """One truth take's rows, with 4 cameras and with :data:`TWO_CAMERAS`."""
     take = next(t for t in truth.TAKES if t.name == name)
     r = truth.make(take, quick=quick)
-    uv, conf = mm.people_arrays(r.noisy)
+    # the subject's own detections: here it is known which person is the subject
+    uv, conf = r.noisy.uv[:, :, None], r.noisy.conf[:, :, None]
     rows = [_truth_row(f"{name} (4 cams)", runs.Estimate("truth joint centres", r.joints), r,
                        uv, conf, r.cams)]
     with tempfile.TemporaryDirectory(prefix="markerless_truth_") as tmp:
@@ -115,7 +116,8 @@ def _truth_row(section: str, est: runs.Estimate, r, uv, conf, cams) -> dict:
                                  "reproj px": mean, "reproj med px": med})
 
 
-def rows(quick: bool = False) -> list:
+def all_rows(quick: bool = False) -> list:
+    """Every row: the real session's, then each truth take's (quick: one short take)."""
     out = real_rows(quick)
     if truth.available():
         for take in truth.TAKES:
@@ -126,6 +128,6 @@ def rows(quick: bool = False) -> list:
 
 def main(quick: bool = False) -> list:
     """The rows, with the issue's targets printed under them (MET / NOT MET / NOT MEASURED)."""
-    out = rows(quick)
+    out = all_rows(quick)
     print("\n".join(target_lines(out)))
     return out

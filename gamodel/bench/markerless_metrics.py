@@ -7,10 +7,10 @@ All take 3D keypoints X (T, K, 3) metres, NaN where a method gave none, in the n
 - ``complete``: the fraction of frames with every keypoint estimated;
 - ``rmse_mm``: root mean square 3D distance to a truth, over the estimated (keypoint, frame)s;
 - ``agreement_mm``: mean 3D distance between two runs (2 cameras vs 4), where both exist;
-- ``reprojection_px``: per camera, frame and keypoint with a detection of confidence >=
-  ``min_conf``, the pixel distance from the reprojected estimate to the nearest detected
-  person's keypoint (the nearest, so a method is not charged for a bystander it rightly
-  ignored); mean and median over those.
+- ``reprojection_px``: per camera and frame, the detected person nearest the reprojected
+  estimate (smallest median keypoint distance, so a method is not charged for a bystander it
+  rightly ignored), then per keypoint of that person with confidence >= ``min_conf`` the pixel
+  distance from the reprojected estimate; mean and median over those.
 """
 
 from __future__ import annotations
@@ -58,20 +58,26 @@ def agreement_mm(A, B) -> float:
 def reprojection_px(X, cams, uv, conf, min_conf: float = MIN_CONF) -> tuple[float, float]:
     """(mean, median) px; uv (T, C, P, K, 2) and conf (T, C, P, K) every person's detections."""
     X = np.asarray(X, float)
-    errs = []
-    for c, cam in enumerate(cams):
-        flat = X.reshape(-1, 3)
-        ok = np.isfinite(flat).all(axis=1)
-        proj = np.full((len(flat), 2), np.nan)
-        proj[ok] = cam.project(flat[ok])
-        proj = proj.reshape(X.shape[0], 1, X.shape[1], 2)
-        d = np.linalg.norm(uv[:, c] - proj, axis=-1)
-        d = np.where(conf[:, c] >= min_conf, d, np.nan)
-        with np.errstate(all="ignore"):
-            best = np.nanmin(np.where(np.isnan(d), np.inf, d), axis=1)
-        errs.append(best[np.isfinite(best)])
+    errs = [_person_errors(X, cam, uv[:, c], conf[:, c], min_conf) for c, cam in enumerate(cams)]
     e = np.concatenate(errs) if errs else np.array([])
     return (float(e.mean()), float(np.median(e))) if e.size else (float("nan"), float("nan"))
+
+
+def _person_errors(X, cam, uv, conf, min_conf: float) -> np.ndarray:
+    """One camera's keypoint distances (flat, finite) to the person nearest the estimate."""
+    import warnings
+    flat = X.reshape(-1, 3)
+    ok = np.isfinite(flat).all(axis=1)
+    proj = np.full((len(flat), 2), np.nan)
+    proj[ok] = cam.project(flat[ok])
+    d = np.linalg.norm(uv - proj.reshape(X.shape[0], 1, X.shape[1], 2), axis=-1)  # (T, P, K)
+    d = np.where(conf >= min_conf, d, np.nan)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # a person with no keypoint: NaN
+        score = np.nanmedian(d, axis=2)
+    nearest = np.argmin(np.where(np.isnan(score), np.inf, score), axis=1)
+    best = d[np.arange(len(d)), nearest]
+    return best[np.isfinite(best)]
 
 
 def read_openpose_people(folders, layout_size: int) -> tuple[np.ndarray, np.ndarray]:
@@ -88,11 +94,4 @@ def read_openpose_people(folders, layout_size: int) -> tuple[np.ndarray, np.ndar
                 data[t, c, p] = np.reshape(person["pose_keypoints_2d"], (layout_size, 3))
     conf = data[..., 2]
     uv = np.where((conf > 0)[..., None], data[..., :2], np.nan)
-    return uv, conf
-
-
-def people_arrays(noisy) -> tuple[np.ndarray, np.ndarray]:
-    """A simulated take's (uv (T, C, 1 + P, K, 2), conf) of the subject and the extra people."""
-    uv = np.concatenate([noisy.uv[:, :, None], noisy.extra[..., :2]], axis=2)
-    conf = np.concatenate([noisy.conf[:, :, None], np.nan_to_num(noisy.extra[..., 2])], axis=2)
     return uv, conf

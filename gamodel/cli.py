@@ -74,6 +74,9 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
     name and summary only; ``only=""``: none built, for ``gamodel --help``)."""
     parser = _Parser(prog="gamodel", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action=_Version)
+    parser.add_argument("--config", metavar="FILE.toml", help="a project file (as gamodel.toml, "
+                        "one table per command) read after those found from this folder up; "
+                        "flags still win")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
     for name in COMMANDS:
@@ -90,30 +93,51 @@ def _command(argv: list[str]) -> str:
     return first if first in COMMANDS else ""
 
 
-def _project_defaults(parser, command: str) -> None:
-    """The project files' values (gamodel.toml in this folder and those above it) as the
-    command's defaults (gamodel.commands.project)."""
+def _project_defaults(parser, command: str, extra=()) -> None:
+    """The project files' values (gamodel.toml in this folder and those above it, then the
+    ``gamodel --config FILE`` ones) as the command's defaults (gamodel.commands.project)."""
     if not command or command == "init":
         return
     from gamodel.commands import project
+    for path in extra:
+        if not Path(path).is_file():
+            raise GamodelError("--config: no such project file (a gamodel.toml with one table "
+                               "per command; gamodel init writes one)", file=str(path))
     sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
-    project.apply(sub.choices[command], command, Path.cwd())
+    project.apply(sub.choices[command], command, Path.cwd(), extra)
+
+
+def _global_config(argv: list[str]) -> tuple[list[str], list[str]]:
+    """(argv without them, files) of the ``--config FILE`` options given before the command
+    (after it, ``--config`` is the command's own flag: track's tracker settings)."""
+    rest, files, i = [], [], 0
+    while i < len(argv) and argv[i].startswith("-"):
+        if argv[i] == "--config" and i + 1 < len(argv):
+            files.append(argv[i + 1])
+            i += 2
+        elif argv[i].startswith("--config="):
+            files.append(argv[i].split("=", 1)[1])
+            i += 1
+        else:
+            rest.append(argv[i])
+            i += 1
+    return rest + argv[i:], files
 
 
 def main(argv: list[str] | None = None) -> int:
-    argv = sys.argv[1:] if argv is None else list(argv)
+    argv, files = _global_config(sys.argv[1:] if argv is None else list(argv))
     command = _command(argv)
     try:  # from the first line on: an interrupt while a command's modules import is one line too
-        return _main(argv, command)
+        return _main(argv, command, files)
     except KeyboardInterrupt:
         print(f"gamodel{' ' + command if command else ''}: interrupted", file=sys.stderr)
         return 130
 
 
-def _main(argv: list[str], command: str) -> int:
+def _main(argv: list[str], command: str, files=()) -> int:
     parser = build_parser(command)
     try:
-        _project_defaults(parser, command)
+        _project_defaults(parser, command, files)
     except GamodelError as err:
         print(f"gamodel {command}: error: {err}", file=sys.stderr)
         return 2

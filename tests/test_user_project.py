@@ -61,3 +61,20 @@ def test_init_writes_a_commented_loadable_file(tmp_path, capsys):
     assert main(["init", str(tmp_path)]) == 2  # exists
     uncommented = text.replace("# smooth = false", "smooth = true")
     assert tomllib.loads(uncommented)["track"] == {"smooth": True}
+
+
+def test_global_config_file_is_read_after_the_folders_and_flags_still_win(trial, take, capsys):
+    """``gamodel --config FILE track ...``: a project file from anywhere, over the folders' ones;
+    track's own ``--config`` (after the command) is still the tracker settings."""
+    extra = trial.parent.parent.parent / "elsewhere.toml"
+    extra.write_text('[track]\nfps = 40\nsmooth = true\n')
+    argv = ["track", "--detections", str(take / "detections.csv"), "--out", "run"]
+    assert main(["--config", str(extra), *argv]) == 0
+    s = json.loads((trial / "run" / "report.json").read_text())["settings"]
+    assert (s["fps"], s["smooth"], s["filter"]) == (40.0, True, "ekf")
+    assert main([f"--config={extra}", *argv[:-1], "run2", "--fps", "30"]) == 0
+    assert json.loads((trial / "run2" / "report.json").read_text())["settings"]["fps"] == 30.0
+    capsys.readouterr()
+    assert main(["--config", str(extra.with_name("missing.toml")), *argv]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "missing.toml" in err and "--config" in err and len(err.splitlines()) == 1

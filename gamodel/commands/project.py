@@ -24,10 +24,11 @@ def project_files(folder) -> list:
     return [d / NAME for d in reversed([here, *here.parents]) if (d / NAME).is_file()]
 
 
-def project_defaults(command: str, folder) -> dict:
+def project_defaults(command: str, folder, extra=()) -> dict:
     """{flag dest: (value, file)} of ``command``'s tables in the project files above ``folder``,
-    the innermost level winning."""
-    files = project_files(folder)
+    then in ``extra`` (``gamodel --config FILE``), the innermost level and then ``extra``
+    winning."""
+    files = project_files(folder) + [Path(f) for f in extra]
     if not files:  # the usual case: no TOML reader (numpy, via gamodel.io) for a --help
         return {}
     from gamodel.io.safeload import read_toml
@@ -40,12 +41,12 @@ def project_defaults(command: str, folder) -> dict:
     return out
 
 
-def apply(parser: argparse.ArgumentParser, command: str, folder) -> None:
+def apply(parser: argparse.ArgumentParser, command: str, folder, extra=()) -> None:
     """Make the project files' values ``parser``'s defaults (a flag given still wins); a key
     that is no flag of the command, or a value of the wrong kind, is a one-line InputError."""
     actions = {a.dest: a for a in parser._actions if a.option_strings and a.dest != "help"}
     values = {}
-    for dest, (value, path) in project_defaults(command, folder).items():
+    for dest, (value, path) in project_defaults(command, folder, extra).items():
         if dest not in actions:
             raise InputError(f"is not a flag of gamodel {command} (flags: "
                              f"{', '.join(sorted(actions))})", file=str(path), key=f"{command}.{dest}")

@@ -93,3 +93,14 @@ def test_step_without_terminal_or_quiet_starts_no_thread(monkeypatch):
             assert s.thread is None and s.bar is None
     finally:
         progress.set_quiet(False)
+
+
+def test_bars_in_a_notebook_kernel(take, tmp_path, capsys, monkeypatch):
+    """A Jupyter kernel's stderr is no terminal, yet the cell shows it: bars are on there."""
+    import sys
+    import types
+    monkeypatch.delenv("GAMODEL_PROGRESS", raising=False)
+    monkeypatch.setitem(sys.modules, "ipykernel", types.ModuleType("ipykernel"))
+    assert progress.in_notebook() and progress.enabled()
+    assert _track(take, tmp_path / "run") == 0
+    assert "frame/s]" in capsys.readouterr().err

@@ -2,7 +2,9 @@
 rate and ETA, and timed steps (a code generation, a fit) with their elapsed time and, where
 an estimate is known, the time left.
 
-Shown when stderr is a terminal (or ``GAMODEL_PROGRESS=1``, e.g. in a log or a test), never
+Shown when stderr is a terminal or in a Jupyter / IPython kernel (there tqdm.auto's notebook
+widget when ipywidgets is installed, else tqdm's text bar, which the notebook shows), or with
+``GAMODEL_PROGRESS=1`` (e.g. in a log or a test); never
 after :func:`set_quiet` (the commands' ``--quiet``) or with ``GAMODEL_PROGRESS=0``. tqdm is
 imported only when a bar is shown, so ``gamodel --help`` does not pay for it.
 """
@@ -40,10 +42,19 @@ def enabled() -> bool:
     forced = os.environ.get("GAMODEL_PROGRESS", "").strip()
     if _QUIET or forced == "0":
         return False
-    return forced == "1" or sys.stderr.isatty()
+    return forced == "1" or sys.stderr.isatty() or in_notebook()
+
+
+def in_notebook() -> bool:
+    """Whether this process is a Jupyter / IPython kernel (its stderr is no terminal, yet its
+    cells show what is written there)."""
+    return "ipykernel" in sys.modules
 
 
 def _tqdm(**kwargs):
+    if in_notebook():
+        from tqdm.auto import tqdm  # a widget where ipywidgets is installed, else text
+        return tqdm(leave=True, **kwargs)
     from tqdm import tqdm
     return tqdm(file=sys.stderr, dynamic_ncols=True, leave=True, **kwargs)
 

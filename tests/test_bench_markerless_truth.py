@@ -100,3 +100,4 @@ def test_real_joint_centres_are_anatomical(file):
         assert np.mean(inner < outer) > 0.9
         wrist = (get[s + "WRA"] + get[s + "WRB"]) / 2
         assert np.allclose(j[s + "Wrist"], wrist)
+        assert np.allclose(j[s + "Elbow"], get[s + "ELB"])  # the lateral marker (docstring)

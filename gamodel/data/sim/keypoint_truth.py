@@ -13,11 +13,14 @@ Joint centres (markers in metres; the rules are the ones gait labs use on these 
   PD the mid-ASIS-mid-PSIS distance; chosen because it needs no leg length and was the most
   accurate of the regressions Harrington compared against MRI. The CMU/HDM05 "waist" markers
   (FWT, BWT) stand in for ASIS and PSIS (they sit on the pelvis, a little above the spines).
-- knee, ankle, elbow: the Plug-in Gait chord rule: the centre C lies in the plane of the proximal
+- knee, ankle: the Plug-in Gait chord rule: the centre C lies in the plane of the proximal
   joint centre J, the segment's lateral wand marker W and the lateral marker M, on the far side
   of the line JM from W, with |C - M| = width / 2 + marker radius and (C - J) perpendicular to
-  (C - M). Widths: knee 100 mm, ankle 70 mm, elbow 70 mm (adult means; no subject measurements
-  ship with these files); marker radius 7 mm (14 mm balls).
+  (C - M). Widths: knee 100 mm, ankle 70 mm (adult means; no subject measurements ship with
+  these files); marker radius 7 mm (14 mm balls).
+- elbow: the lateral elbow marker itself. The chord rule with the upper-arm marker (UPA, not a
+  Plug-in Gait wand in the CMU/HDM05 set) doubled the forearm's length variation on these files
+  (CV 4-5 % -> 7-15 %): a made-up elbow wobble a rigid tracker would be charged for.
 - shoulder: Rab et al. 2002 (Gait Posture 15:113): 17 % of the acromion-acromion distance below
   the acromion marker along the thorax's up axis (mid T10/STRN -> mid C7/CLAV).
 - wrist: midpoint of the radial and ulnar styloid markers (WRA, WRB).
@@ -49,15 +52,15 @@ BONES = (("LHip", "LKnee"), ("LKnee", "LAnkle"), ("RHip", "RKnee"), ("RKnee", "R
          ("LShoulder", "RShoulder"))
 
 MARKER_RADIUS = 0.007  # m
-WIDTH = {"knee": 0.100, "ankle": 0.070, "elbow": 0.070}  # m
+WIDTH = {"knee": 0.100, "ankle": 0.070}  # m
 # marker roles -> label per marker set (the side letter is prefixed)
 MARKER_SETS = {
     "cmu41": {"asis": "FWT", "psis": "BWT", "thigh": "THI", "knee": "KNE", "shank": "SHN",
-              "ankle": "ANK", "heel": "HEE", "shoulder": "SHO", "upper_arm": "UPA",
-              "elbow": "ELB", "wrist_a": "WRA", "wrist_b": "WRB"},
+              "ankle": "ANK", "heel": "HEE", "shoulder": "SHO", "elbow": "ELB",
+              "wrist_a": "WRA", "wrist_b": "WRB"},
     "plugin_gait": {"asis": "ASI", "psis": "PSI", "thigh": "THI", "knee": "KNE", "shank": "TIB",
-                    "ankle": "ANK", "heel": "HEE", "shoulder": "SHO", "upper_arm": "UPA",
-                    "elbow": "ELB", "wrist_a": "WRA", "wrist_b": "WRB"},
+                    "ankle": "ANK", "heel": "HEE", "shoulder": "SHO", "elbow": "ELB",
+                    "wrist_a": "WRA", "wrist_b": "WRB"},
 }
 THORAX = ("C7", "CLAV", "T10", "STRN")
 
@@ -121,8 +124,7 @@ def joint_centres(labels, points) -> np.ndarray:
         out[s + "Ankle"] = chord(out[s + "Knee"], m[s + "shank"], m[s + "ankle"], _d("ankle"))
         out[s + "Heel"] = m[s + "heel"]
         out[s + "Shoulder"] = m[s + "shoulder"] - 0.17 * span * up
-        out[s + "Elbow"] = chord(out[s + "Shoulder"], m[s + "upper_arm"], m[s + "elbow"],
-                                 _d("elbow"))
+        out[s + "Elbow"] = m[s + "elbow"]
         out[s + "Wrist"] = (m[s + "wrist_a"] + m[s + "wrist_b"]) / 2
     out["Neck"] = (out["LShoulder"] + out["RShoulder"]) / 2
     return np.stack([out[n] for n in JOINTS], axis=1)

@@ -98,7 +98,7 @@ def test_fit_model_without_model_picks_the_best_match_and_reports_it(trc, tmp_pa
                "--json", str(js), "--warn-change", "0.02"])
     text = capsys.readouterr()
     assert rc == 0 and load_model(out).name == "two_legs"
-    assert "model: two_legs (matches 7 of its 8 markers; runners-up: full_body (7)" in text.out
+    assert "model: two_legs (matches 7 of its 8 markers; runners-up: leg (3 of 4), full_body (7 of 22)" in text.out
     assert "missing (no label in the recording): l_toe" in text.out
     assert "extra (recording labels not in the model): LTOE" in text.out
     import json

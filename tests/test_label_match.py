@@ -74,7 +74,8 @@ def test_aliases_survive_a_fitted_subject_written_back():
 def test_best_model_picks_the_set_the_labels_come_from(labels, want):
     name, match, runners = lab.best_model(labels)
     assert name == want
-    assert all(m.n_matched <= match.n_matched for _, m in runners)
+    score = match.n_matched - 0.5 * len(match.missing)  # a stray trunk label: not a full body
+    assert all(m.n_matched - 0.5 * len(m.missing) <= score for _, m in runners)
     assert "runners-up" in lab.format_choice(name, match, runners, len(load_model(name).markers))
 
 

@@ -39,6 +39,9 @@ def add_parser(subparsers) -> None:
                         "y-up data is turned Z-up like the models")
     p.add_argument("--max-frames", type=int, default=60,
                    help="frames used, spread evenly over the range (default 60)")
+    p.add_argument("--passes", type=int, default=2,
+                   help="fit passes (default 2: the second re-poses every frame from a fresh "
+                        "search with the first pass's subject, then fits again)")
     p.add_argument("--loss", choices=("soft_l1", "linear"), default="soft_l1",
                    help="least-squares loss (default soft_l1: robust to marker outliers)")
     p.add_argument("--prior", type=float, default=0.03,
@@ -143,7 +146,7 @@ def _module(name):
 
 
 def run(args) -> int:
-    from gamodel.fitting import determined, fit
+    from gamodel.fitting import determined
     from gamodel.io import atomic_write, check_output_file
     from gamodel.kinematics.parse import parse_model
     from gamodel.kinematics.spec import dump_model, with_params
@@ -156,7 +159,9 @@ def run(args) -> int:
         raise InputError(f"must be > 0 metres (got {args.prior})", key="--prior")
     if not args.warn_change > 0:
         raise InputError(f"must be > 0 metres (got {args.warn_change})", key="--warn-change")
-    res = fit.fit_3d(module, X[used], loss=args.loss, prior_sigma=args.prior)
+    if args.passes < 1:
+        raise InputError(f"must be >= 1 (got {args.passes})", key="--passes")
+    res = fit_passes(module, X[used], args.passes, loss=args.loss, prior_sigma=args.prior)
     params = determined.classify(module, X[used], res, args.prior, args.warn_change)
     fitted = with_params(spec, dict(zip(module.PARAM_NAMES, res.p)))
     note = f"Subject fit to {args.c3d.name} frames {a + used[0]}..{a + used[-1]}"
@@ -169,6 +174,17 @@ def run(args) -> int:
     if args.json is not None:
         _write_json(args, module, res, X[used], a + used, params, match)
     return 0
+
+
+def fit_passes(module, X, passes: int, **kw):
+    """fit_3d, then ``passes - 1`` times: every frame re-posed from a fresh multi-start with the
+    fitted subject (gamodel.fitting.fit.repose_3d) and fitted again from there; the best fit."""
+    from gamodel.fitting import fit
+    res = fit.fit_3d(module, X, **kw)
+    for _ in range(passes - 1):
+        again = fit.fit_3d(module, X, Q0=fit.repose_3d(module, X, res.p, res.Q), p0=res.p, **kw)
+        res = again if again.rms < res.rms else res
+    return res
 
 
 def _say(args, module, spec, res, X, frames, params) -> None:

@@ -173,6 +173,20 @@ def initial_poses_3d(module, X: np.ndarray, p=None, restart_rms: float = 0.03, s
     return Q
 
 
+def repose_3d(module, X: np.ndarray, p, Q_guess, n_random: int = 40, seed: int = 0):
+    """Poses (T, N_STATE) for X (T, N_MARKER, 3) m with p fixed, every frame from its own
+    multi-start (:func:`multistart_pose_3d`, ``Q_guess[t]`` among the starts). The second pass
+    of a subject fit: frames spread over a long take are far apart, so the warm starts of
+    :func:`initial_poses_3d` (one frame's pose as the next one's start) can settle an arm in a
+    wrong minimum, and with the subject's own p a fresh search finds the right one."""
+    module = FastBackend(module)
+    Q = np.array(Q_guess, float)
+    for t, Xt in enumerate(X):
+        if np.all(np.isfinite(Xt), axis=1).sum() >= 2:
+            Q[t] = multistart_pose_3d(module, Xt, p, n_random, seed + t, Q_guess[t])[0]
+    return Q
+
+
 # ----------------------------------------------------------------------------- observability
 
 

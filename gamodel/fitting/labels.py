@@ -83,12 +83,15 @@ def match_labels(spec, labels, mapping: dict | None = None) -> Match:
 
 def rank_models(labels, candidates=None) -> list[tuple[str, Match]]:
     """Every shipped model (or ``candidates``: names or paths) matched to ``labels``, best first:
-    most markers matched, then fewest missing, then name."""
+    highest matched minus half the missing (a full-body model does not win a lower-body
+    recording by one stray trunk label, nor a 4-marker model a partly labelled recording of a
+    larger set), then most matched, then name."""
     from gamodel.kinematics.parse import load_model
     from gamodel.kinematics.spec import shipped_models
     names = list(shipped_models() if candidates is None else candidates)
     out = [(name, match_labels(load_model(name), labels)) for name in names]
-    return sorted(out, key=lambda nm: (-nm[1].n_matched, len(nm[1].missing), nm[0]))
+    return sorted(out, key=lambda nm: (0.5 * len(nm[1].missing) - nm[1].n_matched,
+                                       -nm[1].n_matched, nm[0]))
 
 
 def best_model(labels, source: str = "recording") -> tuple[str, Match, list]:
@@ -113,6 +116,6 @@ def format_match(match: Match, n_markers: int) -> str:
 
 def format_choice(name: str, match: Match, runners: list, n_markers: int) -> str:
     """The picked model, its runners-up with their counts, and its match."""
-    others = ", ".join(f"{n} ({m.n_matched})" for n, m in runners[:4]) or "none"
+    others = ", ".join(f"{n} ({m.n_matched} of {len(m.cols)})" for n, m in runners[:4]) or "none"
     return (f"model: {name} (matches {match.n_matched} of its {n_markers} markers; "
             f"runners-up: {others})\n" + format_match(match, n_markers))

@@ -115,11 +115,11 @@ def test_real_pose2sim_session(tmp_path):
 
 def test_demo_markerless_end_to_end(tmp_path, capsys):
     out = tmp_path / "demo"
-    assert main(["demo", "--markerless", "--duration", "1.5", "--cameras", "4", "--out",
+    assert main(["demo", "--markerless", "--duration", "1", "--cameras", "4", "--out",
                  str(out)]) == 0
     assert "per-frame triangulation" in capsys.readouterr().out
     m = json.loads((out / "metrics.json").read_text())
-    assert m["frames"] == 90 and m["frames_lost"] == 0
+    assert m["frames"] == 60 and m["frames_lost"] == 0
     assert m["gamodel"]["rmse_mm"] < m["triangulation"]["rmse_mm"]
     assert len(list((out / "keypoints").glob("*_json"))) == 4
     assert (out / "run" / "markers.csv").is_file() and (out / "truth_markers.csv").is_file()

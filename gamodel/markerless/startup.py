@@ -89,32 +89,58 @@ def choose_people(dets, cams, N: int, gate_px: float, max_combos: int = 256):
 
 class KeypointStart:
     """The Initialiser (gamodel.track.interfaces) for labelled keypoints; ``noise`` (the run's
-    ConfidenceNoise) gets the fitted s0 and median confidence on a length-fitting start."""
+    ConfidenceNoise) gets the fitted s0 and median confidence on a length-fitting start.
 
-    def __init__(self, noise, gate_px: float = 30.0, min_keypoints: int = 6):
+    With ``take`` set (the run's KeypointFrames; KeypointTracker.run sets it) a length-fitting
+    start fits the subject on up to ``subject_frames`` frames spread over the whole take, then
+    the window's poses with those lengths: lengths from the first 10 frames alone follow one
+    posture (measured on the real balancing session: the median per-keypoint reprojection error
+    15.5 px with the window's 10 frames, 13.0 px with 30 spread frames, 13.2 px with 60, which
+    cost three times the time)."""
+
+    def __init__(self, noise, gate_px: float = 30.0, min_keypoints: int = 6,
+                 subject_frames: int = 30):
         self.noise, self.gate_px, self.min_keypoints = noise, float(gate_px), int(min_keypoints)
+        self.subject_frames, self.take = int(subject_frames), None
         self.last: KeypointStartResult | None = None
 
     def __call__(self, module, cams, frames_dets, fps, *, fit_lengths=True, p=None, **kwargs):
         cams = packed_cameras(cams)
-        N = module.N_MARKER
-        picks = [choose_people(d, cams, N, self.gate_px) for d in frames_dets]
+        p = np.asarray(module.DEFAULT_PARAMS if p is None else p, float)
+        if fit_lengths and self.take is not None and self.take.n_frames > len(frames_dets):
+            p, fit_lengths = self.fit_subject(module, cams, p), False
+        res, picks, enough = self._fit(module, cams, frames_dets, p, fit_lengths, 0.05)
+        self.last = self._result(module, res, fps, enough, picks)
+        return self.last
+
+    def fit_subject(self, module, cams, p0) -> np.ndarray:
+        """Lengths and offsets (N_PARAM,) fitted on frames spread over the take (and s0)."""
+        T = self.take.n_frames
+        frames = np.unique(np.linspace(0, T - 1, min(T, self.subject_frames)).round().astype(int))
+        dets = [self.take.per_camera(int(k)) for k in frames]
+        res, _, _ = self._fit(module, cams, dets, p0, True, None)  # not consecutive: no smoothing
+        return res.p
+
+    def _fit(self, module, cams, frames_dets, p0, fit_lengths: bool, smooth):
+        """(fit_2d result, person picks, frames with enough keypoints) on frames_dets: the
+        subject triangulated, fitted in 3D, then in pixels (module docstring)."""
+        picks = [choose_people(d, cams, module.N_MARKER, self.gate_px) for d in frames_dets]
         X = np.stack([x for _, x, _ in picks])
         enough = np.isfinite(X).all(axis=2).sum(axis=1) >= self.min_keypoints
         if enough.sum() < 2:
             raise InitFailed(f"fewer than {self.min_keypoints} keypoints triangulated in 2 frames")
-        p0 = module.DEFAULT_PARAMS if p is None else p
         X[~enough] = np.nan
+        # 30 evaluations each: on the real session and the simulated walk 100 gave the same
+        # lengths and errors at twice the time (the 2D fit refines what the 3D fit leaves)
         res3 = fit.fit_3d(module, X, p0=p0, fit_params=fit_lengths, loss="soft_l1",
-                          sigma=0.02, prior_sigma=0.1, hold="rigid")
+                          sigma=0.02, prior_sigma=0.1, hold="rigid", max_nfev=30)
         obs, conf = self._observations(frames_dets, picks)
         res2 = fit.fit_2d(module, cams, obs, res3.Q, res3.p, fit_params=fit_lengths,
                           loss="soft_l1", sigma=self.noise.s0, f_scale=3.0, prior_sigma=0.1,
-                          hold="rigid", smooth_sigma=0.05)
+                          hold="rigid", smooth_sigma=smooth, max_nfev=30)
         if fit_lengths:
             self._fit_noise(module, cams, res2, obs, conf)
-        self.last = self._result(module, res2, fps, enough, picks)
-        return self.last
+        return res2, picks, enough
 
     def _observations(self, frames_dets, picks):
         """fit_2d's Observations of the agreeing views, and their confidences."""

@@ -69,6 +69,10 @@ class KeypointTracker(Tracker):
         super().__init__(module, cams, fps, config, associator=assoc,
                          initialiser=KeypointStart(self.noise))
 
+    def run(self, detections, n_frames=None, init_state=None, progress=None):
+        self.initialiser.take = detections if hasattr(detections, "per_camera") else None
+        return super().run(detections, n_frames, init_state, progress)
+
     def start(self, q, q_dot=None) -> None:
         super().start(q, q_dot)
         self.stage.r_var = self.noise.ref_var  # the start-up may have fitted s0 (the PF's R)

@@ -19,7 +19,7 @@ from gamodel.bench import provenance
 from gamodel.errors import InputError
 
 SUITES = ("codegen", "tracking", "association", "reliability", "realdata", "generalisation",
-          "batch", "scaling", "markerless")
+          "batch", "scaling", "markerless", "markersets")
 DEFAULT_SUITES = ("codegen", "tracking")  # the others only with --only (see docs/benchmarks.md)
 
 TRACK_COLUMNS = (("frames/s", "fps", 1.0), ("cpu frames/s", "cpu_fps", 1.0),

@@ -4,7 +4,8 @@ The default run is the code-generation and tracking suites; ``--only SUITE`` run
 (association, reliability, realdata, generalisation and batch run only when asked; realdata needs
 ../shared/data and prints no rows without it; generalisation tracks its real recordings only
 with it; markerless compares the keypoint tracker with Pose2Sim, which it needs installed for
-those rows). ``--json FILE`` keeps the rows with the machine, the load, the
+those rows; markersets fits every shipped marker-set model to the shared recordings that use
+it). ``--json FILE`` keeps the rows with the machine, the load, the
 commit and the date; ``--docs`` rewrites the generated sections of the docs from the committed
 JSON (gamodel.bench.docs). The suites are read by gamodel.bench.suites.
 """

@@ -41,6 +41,7 @@ def test_track_names_the_dark_camera_and_the_burst(take, tmp_path, capsys):
     health = json.loads((out / "report.json").read_text())["health"]
     got = {(e["camera"], e["kind"]): e["frames"] for e in health["cameras"]}
     assert got == {("cam_2", "dark"): [40, 79], ("cam_3", "false alarms"): [100, 149]}
+    assert health["frames"]["uncertain"] == 0  # three cameras carried the track: vouched for
     burst = next(e for e in health["cameras"] if e["kind"] == "false alarms")
     assert burst["false_alarms_per_frame"] >= 200 and burst["usual_per_frame"] < 10
     err = capsys.readouterr().err

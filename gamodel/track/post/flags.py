@@ -39,7 +39,8 @@ GAP_RESIDUAL_PX = 5.0  # a marker's assigned views agree when they triangulate w
 
 def frame_features(stage, uv, S, valid, pd, dets, assign) -> np.ndarray:
     """Evidence of one frame (N_FEATURES,): assigned pairs K; median per-pair prior NIS (chi^2
-    with 2 dof for a right track); predicted-visible pairs (valid and P_D > VISIBLE_PD) and how
+    with 2 dof for a right track); predicted-visible pairs (valid and P_D > VISIBLE_PD, in a
+    camera with at least one detection in the frame while two cameras have one) and how
     many of them got a detection; detections in the frame; unassigned detections seen as one
     3D point by >= 3 cameras (``consistent_leftovers``: a marker the estimate does not explain);
     the markers predicted visible in >= 2 cameras that got no detection at all (a marker the
@@ -49,7 +50,13 @@ def frame_features(stage, uv, S, valid, pd, dets, assign) -> np.ndarray:
     ``cams``); uv (M, N, 2) and S (M, N, 2, 2) the predicted pixels and innovation covariances,
     valid and pd (M, N), dets list of M (Q_m, 2) pixels, assign (M, N) detection index or -1."""
     out = np.zeros(N_FEATURES)
+    # a camera without any detection in the frame (dark, unplugged, blinded) says nothing of
+    # where the body is: its pairs are not expected (gamodel.track.post.cameras names it) while
+    # two others still work; with fewer the body cannot be triangulated and its misses count
+    working = np.array([len(d) > 0 for d in dets])
     expected = valid & (pd > VISIBLE_PD)
+    if working.sum() >= 2:
+        expected &= working[:, None]
     out[EXPECTED], out[FOUND] = expected.sum(), (expected & (assign >= 0)).sum()
     out[UNSEEN] = ((expected.sum(axis=0) >= 2) & ~(assign >= 0).any(axis=0)).sum()
     out[DETS] = sum(len(d) for d in dets)

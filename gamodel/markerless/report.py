@@ -5,6 +5,8 @@
   detector's index in that frame), and ``fragment_frames``: (frame, camera) pairs whose
   assigned keypoints came from two detected skeletons -- the detector's split of one body, which
   the association admits only without a keypoint in common (counted from the output);
+  ``relabelled_views``: (frame, camera, keypoint) views given the detection the detector
+  labelled as the other side (a left/right flip undone);
 - ``reprojection_px``: per keypoint, the median and RMS pixel distance between the estimate's
   projection and the keypoints assigned to it, and their count (frames not lost);
 - ``bone_cv``: per bone (Pose2Sim's skeleton edges), the coefficient of variation std / mean of
@@ -44,15 +46,18 @@ def _markers(tracker, result) -> np.ndarray:
 
 def _people(result, det, ok, cam_names) -> dict:
     counts: list[dict] = [{} for _ in cam_names]
-    fragments = 0
+    fragments = relabelled = 0
     for k in np.flatnonzero(ok):
         for m, d in enumerate(det.per_camera(int(k))):
             a = result.assign[k, m]
-            who = np.unique(d.person[a[a >= 0]])
+            n = np.flatnonzero(a >= 0)
+            who = np.unique(d.person[a[n]])
             fragments += int(len(who) > 1)
+            relabelled += int((d.kp[a[n]] != n).sum())
             for p in who.tolist():
                 counts[m][str(p)] = counts[m].get(str(p), 0) + 1
-    return {"people": dict(zip(cam_names, counts)), "fragment_frames": fragments}
+    return {"people": dict(zip(cam_names, counts)), "fragment_frames": fragments,
+            "relabelled_views": relabelled}
 
 
 def reprojection(module, tracker, result, det, X, ok) -> dict:

@@ -5,6 +5,7 @@ person choice, flip test and gate on a hand-made frame."""
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -193,3 +194,34 @@ def test_keypoint_frames_keep_labels_per_camera():
     assert len(d[0]) == 25 and len(d[1]) == 20 and d[1].kp[0] == 5
     np.testing.assert_allclose(np.asarray(d[0]), uv[1, 1, 0])
     assert frames.frame.tolist().count(1) == 45 and frames.cameras == ("b", "a")
+
+
+QCA = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "calib"
+
+
+@pytest.mark.skipif(not QCA.is_dir(), reason="shared calibrations not present")
+def test_qualisys_qca_reads_as_pose2sim_converted_it():
+    """The .qca.txt against the TOML Pose2Sim wrote from the same calibration."""
+    from gamodel.markerless.qualisys import read_qca
+    from gamodel.vision.camera import load_calibration
+
+    ours = read_qca(QCA / "pose2sim_demo_Calib.qca.txt")
+    theirs = load_calibration(QCA / "pose2sim_demo_Calib_qualisys.toml")
+    assert [c.name for c in ours] == ["cam01", "cam02", "cam03", "cam04"]
+    for a, b in zip(ours, theirs):
+        assert a.size == b.size
+        for key in ("K", "dist", "rvec", "tvec"):
+            np.testing.assert_allclose(getattr(a, key), getattr(b, key), atol=1e-9)
+
+
+def test_qualisys_errors_name_the_file(tmp_path):
+    from gamodel.markerless.qualisys import read_qca
+
+    bad = tmp_path / "c.qca.txt"
+    bad.write_text("<calibration><cameras><camera model='none'><fov_video left='0'/>"
+                   "</camera></cameras></calibration>")
+    with pytest.raises(InputError, match=r"c.qca.txt: cameras/camera\[0\]/fov_video needs"):
+        read_qca(bad)
+    bad.write_text("not xml")
+    with pytest.raises(InputError, match="c.qca.txt: not a Qualisys calibration XML"):
+        read_qca(bad)

@@ -27,7 +27,8 @@ def add_parser(subparsers) -> None:
     p.add_argument("--model", default=None,
                    help="standard model name or a model .yaml / generated .py (with --keypoints "
                         "default: the layout's keypoint model)")
-    p.add_argument("--calib", type=Path, required=True, help="calibration TOML")
+    p.add_argument("--calib", type=Path, required=True,
+                   help="calibration TOML (or a Qualisys .qca.txt, read as Pose2Sim reads it)")
     p.add_argument("--detections", type=Path, default=None,
                    help="detections.csv (unlabelled markers; or --keypoints)")
     p.add_argument("--keypoints", type=Path, default=None, metavar="DIR_OR_CSV",
@@ -107,6 +108,15 @@ def _check_input_kind(args) -> None:
     if not keypoints.exists():
         raise InputError("not found (a folder of camera folders or a CSV file)",
                          file=str(keypoints))
+
+
+def load_cameras(path) -> list:
+    """The calibration TOML, or a Qualisys .qca.txt (gamodel.markerless.qualisys, converted as
+    Pose2Sim converts it)."""
+    from gamodel.markerless import qualisys
+    from gamodel.vision.camera import load_calibration
+
+    return qualisys.read_qca(path) if qualisys.is_qca(path) else load_calibration(path)
 
 
 def _is_markerless(args) -> bool:
@@ -324,13 +334,12 @@ def track_in_memory(args, cams=None, det=None) -> Tracked:
     (gamodel.io.Detections) replace reading --calib and --detections when given."""
     from gamodel import io
     from gamodel.runtime import loader as model
-    from gamodel.vision.camera import load_calibration
     from gamodel.track.post import health, outputs
 
     _check_args(args)
     cfg = tracker_config(args)
     module = model.load(model_arg(args))
-    cams = cams if cams is not None else load_calibration(args.calib)
+    cams = cams if cams is not None else load_cameras(args.calib)
     if det is None and _is_markerless(args):
         from gamodel.markerless.session import load_frames
         det = load_frames(args.keypoints, args.layout, module, cams)

@@ -225,3 +225,24 @@ def test_qualisys_errors_name_the_file(tmp_path):
     bad.write_text("not xml")
     with pytest.raises(InputError, match="c.qca.txt: not a Qualisys calibration XML"):
         read_qca(bad)
+
+
+def test_cameras_with_different_frame_counts_are_refused(tmp_path):
+    frame = json.dumps({"people": [{"pose_keypoints_2d": [1.0] * 75}]})
+    for cam, n in (("cam1_json", 3), ("cam2_json", 2)):
+        (tmp_path / cam).mkdir()
+        for t in range(n):
+            (tmp_path / cam / f"{t}.json").write_text(frame)
+    with pytest.raises(InputError, match="cam2_json: has 2 frames where cam1_json has 3"):
+        read_keypoints(tmp_path, NAMES)
+
+
+@pytest.mark.parametrize("layout", sorted(layouts.LAYOUTS))
+def test_keypoint_models_name_their_markers_as_the_layout(layout):
+    """The packaged model of each layout (parsed, not generated) has the layout's keypoints as
+    its markers, in the layout's order."""
+    from gamodel.kinematics.parse import load_model
+    from gamodel.kinematics.spec import standard_model_path
+
+    spec = load_model(standard_model_path(layouts.model_name(layout)))
+    assert tuple(m.name for m in spec.markers) == layouts.keypoint_names(layout)

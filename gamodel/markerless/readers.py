@@ -89,7 +89,8 @@ def read_openpose(folders, names) -> Keypoints:
     """OpenPose JSON: one folder per camera (sorted), one file per frame (sorted by name)."""
     n = len(names)
     cams = [[_people(f, n) for f in sorted(d.glob("*.json"))] for d in folders]
-    T = min(len(c) for c in cams)
+    _same_length([len(c) for c in cams], folders)
+    T = len(cams[0])
     P = max(1, max(len(f) for c in cams for f in c[:T]))
     data = np.full((T, len(cams), P, n, 3), np.nan)
     for m, frames in enumerate(cams):
@@ -97,6 +98,15 @@ def read_openpose(folders, names) -> Keypoints:
             data[t, m, : len(people)] = people
     uv, conf = _missing(data[..., :2], data[..., 2])
     return Keypoints(tuple(_camera_name(d) for d in folders), tuple(names), uv, conf)
+
+
+def _same_length(counts, paths) -> None:
+    """Every camera must hold the same frames (synchronised videos): a camera with fewer frame
+    files would shift or drop frames silently."""
+    if len(set(counts)) > 1:
+        i = int(np.argmin(counts))
+        raise InputError(f"has {counts[i]} frames where {paths[int(np.argmax(counts))].name} has "
+                         f"{max(counts)} (every camera needs the same frames)", file=str(paths[i]))
 
 
 def _camera_name(folder: Path) -> str:
@@ -196,7 +206,8 @@ def _dlc_camera(path: Path, names) -> np.ndarray:
 def read_deeplabcut(files, names) -> Keypoints:
     """DeepLabCut: one table per camera, the camera named by the file's stem."""
     cams = [_dlc_camera(f, names) for f in files]
-    T, P = min(len(c) for c in cams), max(c.shape[1] for c in cams)
+    _same_length([len(c) for c in cams], files)
+    T, P = len(cams[0]), max(c.shape[1] for c in cams)
     data = np.full((T, len(cams), P, len(names), 3), np.nan)
     for m, c in enumerate(cams):
         data[:, m, : c.shape[1]] = c[:T]

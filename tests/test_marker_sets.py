@@ -1,0 +1,73 @@
+"""The full-body marker-set models (plugin_gait_full, hdm05_full): their conventions, their
+generated Jacobians, and the label matching that picks them (and the others) for the shared
+recordings. Their fit residuals are the markersets benchmark (docs/models.md)."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from gamodel.fitting import labels as lab
+from gamodel.kinematics.parse import load_model
+from gamodel.kinematics.spec import standard_model_path
+from gamodel.runtime import loader
+
+SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "mocap"
+needs_shared = pytest.mark.skipif(not SHARED.is_dir(), reason="../shared/data absent")
+FULL = ("plugin_gait_full", "hdm05_full")
+UPPER = "C7 T10 CLAV STRN LFHD RFHD LBHD RBHD".split() + [
+    f"{s}{m}" for s in "LR" for m in ("SHO", "UPA", "ELB", "FRM", "WRA", "WRB", "FIN")]
+
+
+@pytest.mark.parametrize("name,lower,back", [("plugin_gait_full", "plugin_gait_lower", "RBAK"),
+                                             ("hdm05_full", "hdm05_lower", "RBAC")])
+def test_full_body_is_its_lower_body_plus_the_upper_set(name, lower, back):
+    spec, low = load_model(name), load_model(lower)
+    assert set(spec.marker_names) == set(low.marker_names) | set(UPPER) | {back}
+    assert all(c.estimate for m in spec.markers for c in m.offset)
+    same = {s.name: s for s in low.segments}
+    assert all(s == same[s.name] for s in spec.segments if s.name in same)  # copied verbatim
+    root = spec.segments[0]
+    assert root.parent == spec.origin.name and root.joint.axes == "zyx"  # the root heading
+    assert root.joint.limits[0][1] - root.joint.limits[0][0] > 2 * np.pi
+
+
+@pytest.mark.parametrize("name", FULL)
+def test_right_offsets_mirror_the_left_ones_in_y(name):
+    spec = load_model(name)
+    marks = {m.name: m for m in spec.markers}
+    pairs = [(n, "R" + n[1:]) for n in marks if n.startswith("L") and "R" + n[1:] in marks]
+    assert len(pairs) >= 16
+    for left, right in pairs:
+        lo, ro = ([c.value for c in marks[k].offset] for k in (left, right))
+        assert np.allclose(ro, [lo[0], -lo[1], lo[2]]), (left, lo, ro)
+        seg = marks[left].segment
+        assert marks[right].segment == ("r" + seg[1:] if seg.startswith("l_") else seg)
+
+
+@pytest.mark.parametrize("name", FULL)
+def test_generated_params_jacobian_matches_finite_differences(name):
+    mod = loader.load(standard_model_path(name))
+    rng = np.random.default_rng(3)
+    lim = np.asarray(mod.LIMITS)
+    q = np.clip(rng.normal(0, 0.4, mod.N_STATE), lim[:, 0], lim[:, 1])
+    p = np.asarray(mod.DEFAULT_PARAMS, float)
+    J = mod.params_jacobian(q, p)
+    for j in rng.choice(mod.N_PARAM, 6, replace=False):
+        dp = np.zeros_like(p)
+        dp[j] = 1e-6
+        assert np.allclose(J[:, :, j], (mod.markers(q, p + dp) - mod.markers(q, p - dp)) / 2e-6,
+                           atol=1e-6)
+
+
+@needs_shared
+@pytest.mark.parametrize("recording,want", [
+    ("ktk_tennis_serve.c3d", "plugin_gait_full"), ("CMU_135_02_karate.c3d", "hdm05_full"),
+    ("HDM05_bd_05-01_01_standing_arms.c3d", "hdm05_full"),
+    ("HDM05_mm_01-02_03_locomotion.c3d", "hdm05_full"), ("BTS_gait_walk.c3d", "bts_davis_lower"),
+    ("c3dorg_Sample01_Eb015pi_walk.c3d", "cluster_lower"),
+    ("ezc3d_Vicon_upperlimb.c3d", "upper_limb")])
+def test_label_matching_picks_the_model_of_each_shared_recording(recording, want):
+    from gamodel.data.render import load_recording
+    name, match, _ = lab.best_model(load_recording(SHARED / recording)[0])
+    assert name == want and not match.missing

@@ -15,7 +15,7 @@ from gamodel.runtime import loader
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "mocap"
 needs_shared = pytest.mark.skipif(not SHARED.is_dir(), reason="../shared/data absent")
 FULL = ("plugin_gait_full", "hdm05_full")
-UPPER = "C7 T10 CLAV STRN LFHD RFHD LBHD RBHD".split() + [
+UPPER = ["C7", "T10", "CLAV", "STRN", "LFHD", "RFHD", "LBHD", "RBHD"] + [
     f"{s}{m}" for s in "LR" for m in ("SHO", "UPA", "ELB", "FRM", "WRA", "WRB", "FIN")]
 
 

@@ -131,3 +131,18 @@ def test_fit_model_classes_the_hip_rods_held_and_the_limbs_well_determined(trc, 
     # no marker on the origin: the hip rods' split is unobservable (fit.unobservable_params)
     assert status["l_hip.length"] == "held" and status["r_hip.length"] == "held"
     assert status["l_thigh.length"] == "well" and status["r_shank.length"] == "well"
+
+
+def test_repose_recovers_a_frame_started_in_a_wrong_pose(trc):
+    from gamodel.data.recording import read_recording
+    m = gm.load("two_legs")
+    rec = read_recording(trc[0])
+    X = np.asarray(rec.points, float)[:8, [list(rec.labels).index("LTOE" if n == "l_toe" else n)
+                                           for n in m.MARKER_NAMES]]
+    good = fit.fit_3d(m, X, fit_params=False)
+    wrong = good.Q.copy()
+    wrong[3, 3:] = fit.random_poses(m, 1, np.random.default_rng(5))[0, 3:]  # one frame lost
+    Q = fit.repose_3d(m, X, m.DEFAULT_PARAMS, wrong)
+    r = np.linalg.norm(m.markers_batch(Q, m.DEFAULT_PARAMS) - X, axis=2)
+    assert np.nanmax(r[3]) < 0.03  # the YAML subject is within 10 % of the simulated one
+    assert np.nanmax(np.linalg.norm(m.markers_batch(wrong, m.DEFAULT_PARAMS) - X, axis=2)[3]) > 0.05

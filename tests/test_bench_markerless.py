@@ -95,6 +95,10 @@ def test_targets_met_not_met_not_measured():
     assert lines[0].startswith("NOT MET") and lines[1].startswith("NOT MET")
     lines = target_lines(_rows(None, 3.0))
     assert all(line.startswith("NOT MEASURED") for line in lines)
+    two = [{**r, "section": "x (2 cams)", "complete %": c} for r, c in zip(_rows(0.2, 3.0, 70.0, 50.0),
+                                                                          (90.0, 40.0))]
+    line = target_lines(two)[1]
+    assert line.startswith("MET") and line.endswith("(RMSE mm: gamodel 70, Pose2Sim 50)")
 
 
 def test_gamodel_without_the_core_says_so():

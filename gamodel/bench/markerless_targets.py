@@ -41,6 +41,15 @@ def target_lines(rows: list) -> list[str]:
             out.append(_line("RMSE <= 0.8 x Pose2Sim", s, g, p, lambda a, b: a <= 0.8 * b))
         elif "2 cams" in s:
             g, p = _pair(rows, s, "complete %")
-            out.append(_line("2 cams: more frames complete than Pose2Sim (gaps)", s, g, p,
-                             lambda a, b: a > b or a == b == 100.0))
+            line = _line("2 cams: more frames complete than Pose2Sim (gaps)", s, g, p,
+                         lambda a, b: a > b or a == b == 100.0)
+            out.append(line + _rmse_note(rows, s))
     return out
+
+
+def _rmse_note(rows, section: str) -> str:
+    """How accurate the frames are that the completeness counts (not a target of its own)."""
+    g, p = _pair(rows, section, "RMSE mm")
+    if g is None or p is None:
+        return ""
+    return f" (RMSE mm: gamodel {g:.4g}, Pose2Sim {p:.4g})"

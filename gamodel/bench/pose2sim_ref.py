@@ -71,7 +71,8 @@ def version() -> str:
 @dataclass(frozen=True, eq=False)
 class Pose2SimRun:
     """Pose2Sim's 3D keypoints in the calibration's world (Z up, metres) per input frame 0 .. T-1,
-    NaN where it has none (its filtering writes no row for the last frame): names (K,),
+    NaN where it has none (pose2sim 0.10.49's filter_all ends its range one frame early, so the
+    filtered take has no last frame): names (K,),
     filtered (T, K, 3) (its final output), triangulated (T, K, 3) (before filtering); log: the
     tail of its output."""
 

@@ -34,6 +34,7 @@ REAL_FPS = 60.0  # the session's rate in Pose2Sim's demo configuration (frame_ra
 TWO_CAMERAS = (0, 3)  # cam_01 (bystanders) and cam_04: optical axes 102 degrees apart
 QUICK_TAKES = ("tennis_serve",)
 NAMES = kt.JOINTS
+LEG_JOINTS = ("Hip", "Knee", "Ankle", "Heel")  # the rest (shoulders, elbows, wrists, neck): upper
 
 
 def _pct(x):
@@ -110,7 +111,11 @@ def _truth_row(section: str, est: runs.Estimate, r, uv, conf, cams) -> dict:
     if est.X is None:
         return _row(section, est)
     mean, med = mm.reprojection_px(est.X, cams, uv, conf)
+    legs = [i for i, n in enumerate(NAMES) if n[1:] in LEG_JOINTS]
+    arms = [i for i in range(len(NAMES)) if i not in legs]
     return _row(section, est, **{"RMSE mm": mm.rmse_mm(est.X, r.joints),
+                                 "RMSE legs mm": mm.rmse_mm(est.X[:, legs], r.joints[:, legs]),
+                                 "RMSE upper mm": mm.rmse_mm(est.X[:, arms], r.joints[:, arms]),
                                  "bone CV %": _pct(mm.bone_cv(est.X, NAMES, kt.BONES)),
                                  "complete %": _pct(mm.complete(est.X)),
                                  "reproj px": mean, "reproj med px": med})

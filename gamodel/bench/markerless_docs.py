@@ -20,7 +20,7 @@ from gamodel.bench.table import format_markdown
 PAGE = docs.DOCS / "markerless_benchmark.md"
 REAL_COLUMNS = ["item", "reproj px", "reproj med px", "bone CV %", "complete %",
                 "2-cam vs 4 mm", "2-cam complete %", "s", "note"]
-TRUTH_COLUMNS = ["section", "item", "RMSE mm", "bone CV %", "complete %", "reproj px",
+TRUTH_COLUMNS = ["section", "item", "RMSE mm", "RMSE legs mm", "RMSE upper mm", "bone CV %", "complete %", "reproj px",
                  "reproj med px", "s", "note"]
 
 

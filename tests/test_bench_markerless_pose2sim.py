@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-import tomllib
 
 from gamodel.bench import pose2sim_ref
 from gamodel.data.sim import keypoint_truth as kt
 from gamodel.data.sim.keypoint_noise import write_openpose_json
+from gamodel.io.safeload import read_toml
 from gamodel.vision.camera import look_at_camera, save_calibration
 
 needs_pose2sim = pytest.mark.skipif(not pose2sim_ref.available(), reason="pose2sim not installed")
@@ -42,7 +42,7 @@ def test_subset_calibration_keeps_the_named_tables(tmp_path):
     cams = _rig()
     save_calibration(tmp_path / "c.toml", cams)
     pose2sim_ref.subset_calibration(tmp_path / "c.toml", ["cam03", "cam01"], tmp_path / "s.toml")
-    doc = tomllib.loads((tmp_path / "s.toml").read_text())
+    doc = read_toml(tmp_path / "s.toml")[1]
     assert [k for k in doc if k != "metadata"] == ["cam03", "cam01"]
     assert np.allclose(doc["cam03"]["rotation"], cams[2].rvec)
     with pytest.raises(ValueError, match="cam09"):

@@ -41,8 +41,8 @@ def _place(names_have, X, names, T: int) -> np.ndarray:
 def subset_folder(json_dirs, calib: Path, cameras, root: Path) -> tuple[list[Path], Path]:
     """Links to the JSON folders of ``cameras`` (indices into json_dirs, which follow the
     calibration's camera order) and a calibration of only those cameras, in ``root``."""
-    import tomllib
-    tables = [k for k in tomllib.loads(Path(calib).read_text()) if k != "metadata"]
+    from gamodel.io.safeload import read_toml
+    tables = [k for k in read_toml(calib, "calibration")[1] if k != "metadata"]
     (root / "json").mkdir(parents=True)
     dirs = []
     for i in cameras:

@@ -91,8 +91,9 @@ def from_trc_axes(Q: np.ndarray) -> np.ndarray:
 def subset_calibration(calib: Path, cameras, out: Path) -> None:
     """Write the calibration TOML with only ``cameras`` (table names, in that order)."""
     import tomli_w
-    import tomllib
-    doc = tomllib.loads(Path(calib).read_text())
+
+    from gamodel.io.safeload import read_toml
+    doc = read_toml(calib, "calibration")[1]
     missing = [c for c in cameras if c not in doc]
     if missing:
         raise ValueError(f"{calib}: no camera table {missing} (tables: {list(doc)})")

@@ -16,9 +16,10 @@ from typing import NamedTuple
 import numpy as np
 
 from gamodel.commands.track_flags import FLAG, FLAGS, Flag, add_config_flags, refit_default
+from gamodel.commands.track_inputs import (KEYPOINT_LAYOUTS, check_input_kind, is_markerless,
+                                           load_cameras, model_arg, require_input_flags)
 from gamodel.errors import InputError
 
-KEYPOINT_LAYOUTS = ("body_25b", "body_25", "coco_17", "halpe_26")
 
 
 def add_parser(subparsers) -> None:
@@ -70,6 +71,7 @@ def add_parser(subparsers) -> None:
                    help="up axis of the exported files: z keeps the calibration's world (Z up), "
                         "y turns it to OpenSim's Y up (default z)")
     p.set_defaults(run=run)
+    require_input_flags(p)
 
 
 def _check_args(args) -> None:
@@ -90,45 +92,7 @@ def _check_args(args) -> None:
         path = getattr(args, key)
         if path is not None and not path.is_file():
             raise InputError("file not found", file=str(path))
-    _check_input_kind(args)
-
-
-def _check_input_kind(args) -> None:
-    """Exactly one of --detections and --keypoints; the model or the layout they need."""
-    keypoints = getattr(args, "keypoints", None)
-    if args.detections is not None and keypoints is not None:
-        raise InputError("give one of --detections and --keypoints, not both", key="--keypoints")
-    if keypoints is None:
-        if args.model is None:
-            raise InputError("is needed with --detections", key="--model")
-        return
-    if getattr(args, "layout", None) is None:
-        raise InputError(f"is needed with --keypoints (one of {', '.join(KEYPOINT_LAYOUTS)})",
-                         key="--layout")
-    if not keypoints.exists():
-        raise InputError("not found (a folder of camera folders or a CSV file)",
-                         file=str(keypoints))
-
-
-def load_cameras(path) -> list:
-    """The calibration TOML, or a Qualisys .qca.txt (gamodel.markerless.qualisys, converted as
-    Pose2Sim converts it)."""
-    from gamodel.markerless import qualisys
-    from gamodel.vision.camera import load_calibration
-
-    return qualisys.read_qca(path) if qualisys.is_qca(path) else load_calibration(path)
-
-
-def _is_markerless(args) -> bool:
-    return getattr(args, "keypoints", None) is not None
-
-
-def model_arg(args) -> str:
-    """--model, or with --keypoints and no --model the layout's keypoint model."""
-    if args.model is None and _is_markerless(args):
-        from gamodel.markerless.layouts import model_name
-        return model_name(args.layout)
-    return args.model
+    check_input_kind(args)
 
 
 def tracker_config(args):
@@ -197,7 +161,7 @@ def refit_span(args, cfg) -> int:
         return int(args.refit_span)
     auto = args.init_state is None and cfg.startup.fit_lengths
     # keypoints: the start-up fits the lengths on triangulated keypoints; no second pass
-    return int(cfg.refit.span) if auto and not _is_markerless(args) else 0
+    return int(cfg.refit.span) if auto and not is_markerless(args) else 0
 
 
 def _config_and_associator(args, module, cfg=None):
@@ -236,7 +200,7 @@ def _track_zup(args, cfg, module, cams, det, init, progress):
 
     cfg, make = _config_and_associator(args, module, cfg)
     span = refit_span(args, cfg)
-    if _is_markerless(args):
+    if is_markerless(args):
         from gamodel.markerless.tracking import KeypointTracker
         tracker = KeypointTracker(module, cams, args.fps, cfg)
         return tracker.run(det, init_state=init, progress=progress), tracker, None
@@ -303,8 +267,6 @@ def run_track(args) -> dict:
     from gamodel import io
 
     _check_args(args)
-    if args.detections is None and not _is_markerless(args):
-        raise InputError("give one of --detections and --keypoints", key="--detections")
     io.check_output_dir(args.out, args.overwrite)  # before any work, not after the tracking
     take = track_in_memory(args)
     save_run(take, args.out, args.overwrite, export_formats(args), args.export_up)
@@ -340,7 +302,7 @@ def track_in_memory(args, cams=None, det=None) -> Tracked:
     cfg = tracker_config(args)
     module = model.load(model_arg(args))
     cams = cams if cams is not None else load_cameras(args.calib)
-    if det is None and _is_markerless(args):
+    if det is None and is_markerless(args):
         from gamodel.markerless.session import load_frames
         det = load_frames(args.keypoints, args.layout, module, cams)
     elif det is None:
@@ -351,7 +313,7 @@ def track_in_memory(args, cams=None, det=None) -> Tracked:
         result = outputs.smooth(result, tracker.pm)
     report = outputs.run_report(module, result, settings(args, cfg))
     report.update(model_source(model_arg(args)), health=health.summary(result, det, args.fps), up=up)
-    if _is_markerless(args):
+    if is_markerless(args):
         from gamodel.markerless.report import markerless_report
         report["markerless"] = markerless_report(module, tracker, result, det, up)
     module = world_module(module, up)

@@ -167,6 +167,8 @@ def test_associator_takes_the_subject_unflips_and_gates():
     assert kp_of[assign[0, i]] == j and kp_of[assign[0, j]] == i  # the flip undone
     assert assign[0, o] == -1 and (assign[0] >= 0).sum() == 24
     assert a.last_people.tolist() == [1] and a.last_flips == 2
+    assign, a = _associate(pred, [_frame(pred, [bystander])])  # the subject not in this camera
+    assert (assign < 0).all() and a.last_people.tolist() == [-1]
 
 
 def test_associator_joins_a_split_skeleton_but_no_bystander():

@@ -248,3 +248,17 @@ def test_keypoint_models_name_their_markers_as_the_layout(layout):
 
     spec = load_model(standard_model_path(layouts.model_name(layout)))
     assert tuple(m.name for m in spec.markers) == layouts.keypoint_names(layout)
+
+
+def test_noise_model_fit_recovers_known_floor_and_scale():
+    """Residuals drawn from sigma(conf)^2 = floor^2 + (s0 / conf)^2 (2D Gaussian, numpy's
+    draws) give back floor and s0 by the start-up's maximum likelihood fit."""
+    from gamodel.markerless.startup import fit_noise
+
+    rng = np.random.default_rng(6)
+    conf = rng.uniform(0.2, 1.0, 20000)
+    for floor, s0 in ((6.0, 2.0), (0.5, 4.0)):
+        sigma = np.sqrt(floor ** 2 + (s0 / conf) ** 2)
+        r = np.linalg.norm(rng.normal(size=(len(conf), 2)) * sigma[:, None], axis=1)
+        f, s = fit_noise(r, conf, 0.1)
+        assert abs(s - s0) < 0.1 * s0 and abs(f - floor) < max(0.1 * floor, 0.5), (f, s)

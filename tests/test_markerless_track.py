@@ -55,7 +55,7 @@ def test_simulated_walk_beats_triangulation(take, tmp_path, capsys):
     cv = [v for v in report["bone_cv"].values() if v is not None]
     assert max(report["bone_cv"]["LHip-LKnee"], report["bone_cv"]["RElbow-RWrist"]) < 1e-6
     assert len(cv) >= 15 and report["fragment_frames"] == 0
-    assert 1.0 < report["noise"]["s0_px"] < 10.0
+    assert 1.0 < report["noise"]["s0_px"] < 10.0 and report["noise"]["floor_px"] < 3.0
     assert all(v["views"] > 0 for v in report["reprojection_px"].values())
     trc = (out / "markers.trc").read_text().splitlines()
     first = [float(x) for x in trc[6].split("\t")[2:5]]  # Nose of frame 0, mm, Y up

@@ -235,7 +235,7 @@ def _markerless_metrics(folder: Path, take, report: dict) -> dict:
     return {"gamodel": sim.score(take, X), "triangulation": sim.score(take, sim.triangulated(take)),
             "frames": report["frames"], "frames_lost": report["frames_lost"],
             "frames_uncertain": report["frames_uncertain"], "bone_cv": ml["bone_cv"],
-            "s0_px": ml["noise"]["s0_px"], "people": ml["people"]}
+            "noise": ml["noise"], "people": ml["people"]}
 
 
 def _markerless_summary(m: dict) -> str:

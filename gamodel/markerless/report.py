@@ -1,6 +1,7 @@
 """report.json's ``markerless`` section: what a keypoint run chose and how well it fits.
 
-- ``noise``: the detector noise model sigma = s0 / max(conf, c_min) px and its fitted s0;
+- ``noise``: the detector noise model sigma(conf)^2 = floor^2 + (s0 / max(conf, c_min))^2 px^2
+  and its fitted floor and s0;
 - ``people``: per camera, how many frames not lost took keypoints of each detected person (the
   detector's index in that frame), and ``fragment_frames``: (frame, camera) pairs whose
   assigned keypoints came from two detected skeletons -- the detector's split of one body, which
@@ -27,8 +28,9 @@ def markerless_report(module, tracker, result, det, up=None) -> dict:
     ok = result.status != LOST
     X = _markers(tracker, result)
     noise = tracker.noise
-    return {"noise": {"model": "sigma = s0 / max(conf, c_min) px per axis", "s0_px": noise.s0,
-                      "c_min": noise.c_min, "c_ref": noise.c_ref},
+    return {"noise": {"model": "sigma^2 = floor^2 + (s0 / max(conf, c_min))^2, px per axis",
+                      "floor_px": noise.floor, "s0_px": noise.s0, "c_min": noise.c_min,
+                      "c_ref": noise.c_ref},
             **_people(result, det, ok, [c.name for c in tracker.cams]),
             "reprojection_px": reprojection(module, tracker, result, det, X, ok),
             "bone_cv": bone_cv(module.MARKER_NAMES, X[ok])}

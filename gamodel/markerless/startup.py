@@ -7,8 +7,8 @@ rest re-triangulated; the combination whose keypoints gather the most agreeing v
 lowest residual) is the subject -- a bystander seen in one camera agrees with no other camera's
 subject. The model is fitted to those 3D keypoints (gamodel.fitting.fit_3d: poses, and the
 lengths and offsets on the first start-up), then to their pixels (fit_2d), and the detector
-noise scale s0 of sigma = s0 / conf is fitted on the 2D residuals by maximum likelihood:
-s0^2 = mean over views of (conf r)^2 / 2 (r the pixel distance, 2 axes).
+noise model sigma(conf)^2 = floor^2 + (s0 / conf)^2 is fitted on the 2D residuals by maximum
+likelihood (:func:`fit_noise`).
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ from gamodel.vision.triangulate import triangulate_batch
 @dataclass
 class KeypointStartResult:
     """What the tracker needs from a start-up (gamodel.track.interfaces.StartResult), plus the
-    persons chosen (F, M) (-1: none) and the fitted noise scale s0 (px)."""
+    persons chosen (F, M) (-1: none) and the fitted noise scale s0 (px, ConfidenceNoise)."""
 
     q: np.ndarray
     qdot: np.ndarray
@@ -153,7 +153,8 @@ class KeypointStart:
         return obs, conf
 
     def _fit_noise(self, module, cams, res, obs, conf) -> None:
-        """s0 by maximum likelihood on the fitted pixels (module docstring)."""
+        """The noise model's floor and s0 by maximum likelihood on the fitted pixels, and the
+        median confidence (module docstring)."""
         r, c = [], []
         for q, o, cf in zip(res.Q, obs, conf):
             X = module.markers(q, res.p)
@@ -164,7 +165,7 @@ class KeypointStart:
         r, c = np.concatenate(r), np.concatenate(c)
         ok = r < self.gate_px
         if ok.sum() >= 10:
-            self.noise.s0 = float(np.sqrt(np.mean((r[ok] * c[ok]) ** 2) / 2.0))
+            self.noise.floor, self.noise.s0 = fit_noise(r[ok], c[ok], self.noise.c_min)
             self.noise.c_ref = float(np.median(c[ok]))
 
     def _result(self, module, res, fps, enough, picks) -> KeypointStartResult:
@@ -172,6 +173,24 @@ class KeypointStart:
         return KeypointStartResult(res.Q[k], window_velocity(res.Q, enough, k, fps), res.p, k,
                                    float(res.rms), np.stack([c for c, _, _ in picks]),
                                    self.noise.s0)
+
+
+def fit_noise(r: np.ndarray, conf: np.ndarray, c_min: float) -> tuple[float, float]:
+    """(floor, s0) px of sigma(conf)^2 = floor^2 + (s0 / max(conf, c_min))^2 by maximum
+    likelihood on pixel distances r (K,) of 2D isotropic Gaussian errors: minimise
+    sum(log v + r^2 / (2 v)) over log floor, log s0 (scipy.optimize, Nelder-Mead)."""
+    from scipy.optimize import minimize
+
+    inv = 1.0 / np.maximum(conf, c_min) ** 2
+    r2 = np.asarray(r, float) ** 2
+
+    def nll(x):
+        v = np.exp(2 * x[0]) + np.exp(2 * x[1]) * inv
+        return float(np.sum(np.log(v) + r2 / (2 * v)))
+
+    start = np.log(np.sqrt(np.mean(r2 / inv) / 2.0) + 1e-9)  # s0 alone, floor small
+    x = minimize(nll, [start - 2.0, start], method="Nelder-Mead").x
+    return float(np.exp(x[0])), float(np.exp(x[1]))
 
 
 def window_velocity(Q: np.ndarray, enough: np.ndarray, k: int, fps: float) -> np.ndarray:

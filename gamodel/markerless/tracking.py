@@ -4,10 +4,10 @@
   person and left/right flips chosen against the prediction);
 - start-up: :class:`gamodel.markerless.startup.KeypointStart` (triangulated keypoints, lengths
   fitted with gamodel.fitting);
-- measurement noise: the detector's confidence sets each pair's variance (sigma = s0 / conf,
-  :class:`ConfidenceNoise`) in the EKF update; the predicted S (gating, health flags) carries the
-  variance at the start-up's median confidence. The particle filter keeps a constant variance
-  (that same one).
+- measurement noise: the detector's confidence sets each pair's variance in the EKF update
+  (sigma(conf)^2 = floor^2 + (s0 / conf)^2, :class:`ConfidenceNoise`); the predicted S
+  (gating, health flags) carries the variance at the start-up's median confidence. The
+  particle filter keeps a constant variance (that same one).
 """
 
 from __future__ import annotations

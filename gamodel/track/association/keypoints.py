@@ -6,8 +6,9 @@ detections are a :class:`gamodel.markerless.frames.LabelledPoints` table (per ro
 ``kp``, the ``person`` and the detector confidence ``conf``). Per camera:
 
 1. every detection's Mahalanobis distance d^2 to its own marker's prediction, with the
-   innovation covariance S_mn = H P H^T + sigma(conf)^2 I, sigma(conf) = s0 / max(conf, c_min)
-   (the detector noise model, :class:`ConfidenceNoise`), and to its mirror marker's (LHip <-> RHip);
+   innovation covariance S_mn = H P H^T + sigma(conf)^2 I, sigma(conf)^2 = floor^2 + (s0 /
+   max(conf, c_min))^2 (the detector noise model, :class:`ConfidenceNoise`), and to its mirror
+   marker's (LHip <-> RHip);
 2. for each symmetric pair of the person both labellings are scored (sum of d^2, each capped at
    the gate) and the lower kept (a left/right flip is relabelled, never dropped);
 3. the person with the most keypoints inside the gate (ties: the lowest capped cost) is the
@@ -35,18 +36,20 @@ __all__ = ["ConfidenceNoise", "KeypointAssociator"]
 
 @dataclass
 class ConfidenceNoise:
-    """Detector noise model: sigma(conf) = s0 / max(conf, c_min) px per image axis. ``s0`` (px
-    at confidence 1) is fitted on the start-up's reprojection residuals
-    (gamodel.markerless.startup); ``c_ref``: the confidence whose sigma the filter's predicted
-    S carries (the median of the start-up's keypoints)."""
+    """Detector noise model, px per image axis: sigma(conf)^2 = floor^2 + (s0 / max(conf,
+    c_min))^2 -- a part the confidence does not predict (the keypoint's own ambiguity, the
+    model's) and one that grows as the confidence falls. ``floor`` and ``s0`` are fitted on the
+    start-up's reprojection residuals (gamodel.markerless.startup); ``c_ref``: the confidence
+    whose sigma the filter's predicted S carries (the median of the start-up's keypoints)."""
 
     s0: float = 4.0
     c_min: float = 0.1
     c_ref: float = 0.6
+    floor: float = 0.0
 
     def var(self, conf: np.ndarray) -> np.ndarray:
         """sigma(conf)^2 (px^2) of confidences (K,)."""
-        return (self.s0 / np.maximum(np.asarray(conf, float), self.c_min)) ** 2
+        return self.floor ** 2 + (self.s0 / np.maximum(np.asarray(conf, float), self.c_min)) ** 2
 
     @property
     def ref_var(self) -> float:

@@ -57,10 +57,32 @@ def test_simulated_walk_beats_triangulation(take, tmp_path, capsys):
     assert len(cv) >= 15 and report["fragment_frames"] == 0
     assert 1.0 < report["noise"]["s0_px"] < 10.0 and report["noise"]["floor_px"] < 3.0
     assert all(v["views"] > 0 for v in report["reprojection_px"].values())
+    right, wrong = _relabels(out / "associations.csv", d / "kp.csv", s)
+    assert wrong <= 0.02 * right and right > 0.3 * s.draws.flipped.sum(), (right, wrong)
     trc = (out / "markers.trc").read_text().splitlines()
     first = [float(x) for x in trc[6].split("\t")[2:5]]  # Nose of frame 0, mm, Y up
     np.testing.assert_allclose(first, [X[0, 0, 0] * 1e3, X[0, 0, 2] * 1e3, -X[0, 0, 1] * 1e3],
                                atol=0.01)
+
+
+def _relabels(associations, keypoints_csv, s):
+    """(views relabelled that the simulator flipped, views relabelled that it did not), from
+    associations.csv and the keypoints as the run read them."""
+    import pandas as pd
+
+    names = list(s.keypoints.names)
+    kps = read_keypoints(keypoints_csv, names)
+    det = KeypointFrames(kps, np.arange(len(names)), range(len(kps.cameras)))
+    cams = list(kps.cameras)
+    right = wrong = 0
+    for r in pd.read_csv(associations).dropna().itertuples():
+        d = det.per_camera(int(r.frame))[cams.index(r.camera)]
+        label = names[d.kp[r.det_index]]
+        if label != r.marker:
+            m = [c.name for c in s.cams].index(r.camera)
+            flipped = s.draws.flipped[r.frame, m, names.index(label)]
+            right, wrong = right + int(flipped), wrong + int(not flipped)
+    return right, wrong
 
 
 @pytest.mark.parametrize("extra, needle", [

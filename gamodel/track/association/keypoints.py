@@ -10,7 +10,8 @@ detections are a :class:`gamodel.markerless.frames.LabelledPoints` table (per ro
    max(conf, c_min))^2 (the detector noise model, :class:`ConfidenceNoise`), and to its mirror
    marker's (LHip <-> RHip);
 2. for each symmetric pair of the person both labellings are scored (sum of d^2, each capped at
-   the gate) and the lower kept (a left/right flip is relabelled, never dropped);
+   the gate) and the swap kept when it is lower by the flip's prior odds (2 ln((1 - p) / p),
+   p = ``flip_prior``): a left/right flip is relabelled, not dropped;
 3. the person with the most keypoints inside the gate (ties: the lowest capped cost) is the
    subject in this camera -- the prediction comes from the one tracked body, so the choice is the
    same person across cameras and frames (the reprojection consistency of the track); a camera
@@ -67,14 +68,19 @@ class KeypointAssociator:
 
     mirror (N,) int: the marker index of every marker's other side (itself when none);
     noise: the shared ConfidenceNoise; gate_prob: the chi^2 (2 dof) gate; min_inliers: gated
-    keypoints a person needs to be the subject in a camera. After each call ``last_people``
+    keypoints a person needs to be the subject in a camera; flip_prior: the prior probability
+    of a left/right flip of a pair. After each call ``last_people``
     (M,) holds the person chosen per camera (-1: none) and ``last_flips`` the pairs relabelled."""
 
     def __init__(self, mirror, noise: ConfidenceNoise, gate_prob: float = 0.999,
-                 min_inliers: int = 3):
+                 min_inliers: int = 3, flip_prior: float = 0.01):
         self.mirror = np.asarray(mirror, dtype=np.intp)
         self.noise, self.min_inliers = noise, int(min_inliers)
         self.gate = -2.0 * math.log(1.0 - gate_prob)  # chi^2 quantile, 2 dof (closed form)
+        # swap a pair only when its likelihood ratio beats the prior odds against a flip: two
+        # close keypoints (the eyes, a few pixels apart) otherwise swap on noise alone (a
+        # simulated walk: 1051 correct views relabelled for 184 flips undone at no margin)
+        self.flip_margin = 2.0 * math.log((1.0 - flip_prior) / flip_prior)
         self.last_timings: dict = {}
         self.last_people = np.zeros(0, dtype=np.intp)
         self.last_flips = self.last_fragments = 0
@@ -139,7 +145,7 @@ class KeypointAssociator:
 
     def _labelling(self, kp, own, flip):
         """(labels, d^2) of one person's rows: every symmetric pair (both or one side seen) as
-        detected or swapped, whichever costs less; a label used twice keeps the lower d^2."""
+        detected, or swapped when that costs less by ``flip_margin`` (the flip's prior odds)."""
         capped = lambda d: np.minimum(d, self.gate)
         labels, d2 = kp.copy(), own.copy()
         row_of = {int(k): i for i, k in enumerate(kp)}
@@ -152,7 +158,7 @@ class KeypointAssociator:
             j = row_of.get(j_mark)
             straight = capped(own[i]) + (capped(own[j]) if j is not None else 0.0)
             swapped = capped(flip[i]) + (capped(flip[j]) if j is not None else 0.0)
-            if swapped < straight and (j is not None or flip[i] < self.gate):
+            if swapped + self.flip_margin < straight and (j is not None or flip[i] < self.gate):
                 labels[i], d2[i] = j_mark, flip[i]
                 if j is not None:
                     labels[j], d2[j] = k, flip[j]

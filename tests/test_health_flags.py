@@ -125,3 +125,23 @@ def test_evaluate_counts_silent_frames(walk, tmp_path):
     out = health_stats(err, np.arange(4), words)
     assert out == {"bad_frames": 2, "silent_frames": 1, "flagged_good_frames": 1,
                    "frames_uncertain": 1}
+
+
+def test_persistent_leftovers_and_an_always_unseen_marker_are_the_takes_baseline():
+    """A real lab's take: markers the model leaves out (consistent leftovers every frame) and one
+    marker hidden all take long are its baseline, not a failure; a rise above them still is."""
+    from gamodel.track.post.flags import levels
+    T = 200
+    R = np.zeros((T, 5))
+    R[:, 0], R[:, 1], R[:, 2], R[:, 3], R[:, 4] = 0.12, 0.8, 1.1, 3.0, 1.0
+    assert (levels(R) == 0).all()
+    up = R.copy()
+    up[100:120, 1] = 1.2   # more leftovers than the take's own
+    up[150:160, 4] = 2.0   # a second marker unseen
+    lv = levels(up)
+    assert (lv[100:120] == 1).all() and (lv[150:160] == 1).all()
+    assert (np.delete(lv, np.r_[100:120, 150:160]) == 0).all()
+    clean = R.copy()
+    clean[:, 1], clean[:, 4] = 0.0, 0.0
+    clean[50:60, 4] = 1.0  # a take whose markers are all seen: one unseen marker is a flag
+    assert (levels(clean)[50:60] == 1).all() and levels(clean)[:50].max() == 0

@@ -12,8 +12,9 @@ between each estimated marker and the point its assigned detections triangulate 
 
 Flags (``frame_levels``, after the run): the evidence pooled over a centred window of WINDOW
 frames (``running``); lost when most predicted-visible pairs found nothing, uncertain when the
-miss share or the NIS rise above the take's own baseline, consistent leftovers or unseen
-markers persist, or the model gap exceeds UNCERTAIN_GAP_MM; a flag spreads DILATE frames to
+miss share, the NIS, the consistent leftovers or the unseen markers rise above the take's own
+baseline (real labs have markers the model leaves out and markers hidden all take long), or the
+model gap exceeds UNCERTAIN_GAP_MM; a flag spreads DILATE frames to
 either side as uncertain. The forward loop also counts a frame as bad while the causal version
 (``trailing_lost``) says lost, so a run of them re-initialises (gamodel.track.runstate).
 """
@@ -162,9 +163,16 @@ UNCERTAIN_NIS = 2.0     # running median per-pair NIS: uncertain above this time
 MIN_UNCERTAIN_NIS = 3.0  # ... and never below this (a low-noise take's NIS is near 0.4)
 MAX_BASE_NIS = 2.5      # ... whose baseline is at most this (chi^2 2 dof: median 1.4)
 NO_PAIRS_NIS = 50.0     # the NIS of a frame without any assigned pair (no evidence for it)
-UNCERTAIN_LEFT = 0.15   # running consistent leftovers per predicted-visible pair: uncertain above
+UNCERTAIN_LEFT = 0.25   # running consistent leftovers per predicted-visible pair: uncertain this
+                        # far above the take's baseline (a real lab's markers the model leaves
+                        # out, e.g. a full-body set tracked with a lower body, are consistent
+                        # 3D points in every frame: 0.7-0.95 per pair on HDM05, not a failure)
 UNCERTAIN_GAP_MM = 25.0  # running median model gap: uncertain above (the benchmark's bad: 30)
-UNCERTAIN_UNSEEN = 1.0  # running median of markers expected in >= 2 views and found in none
+UNCERTAIN_UNSEEN = 1.0  # running median of markers expected in >= 2 views and found in none:
+                        # uncertain at this many above the take's baseline, and at least this
+MAX_BASE_UNSEEN = 1.0   # ... whose baseline is at most this (one marker hidden where the model
+                        # expects it, or missing from the recording, all take long: the take's;
+                        # more is failing)
 DILATE = 3              # frames a flag spreads to either side as uncertain (the window lags)
 
 
@@ -210,16 +218,18 @@ def _running_median(x: np.ndarray, window: int) -> np.ndarray:
 
 def levels(R: np.ndarray) -> np.ndarray:
     """(T,) 0 tracked, 1 uncertain, 2 lost from running evidence R (T, 5) (``running``). The
-    miss share and the NIS are judged against the take's own baseline (``baseline``): how
+    miss share, the NIS, the consistent leftovers and the unseen markers are judged against the
+    take's own baseline (``baseline``): how
     often a right track misses a marker (occlusion the model does not foresee, the detector's
     drops) and how large its innovations are (the detector's noise against the model's) vary
     from take to take by more than a failure moves them."""
     miss, left, nis, gap, unseen = R.T
     b_miss, b_nis = baseline(miss, MAX_BASE_MISS), baseline(nis, MAX_BASE_NIS)
+    b_left, b_unseen = baseline(left, np.inf), baseline(unseen, MAX_BASE_UNSEEN)
     with np.errstate(invalid="ignore"):  # NaN evidence compares False: no flag from it
-        unc = ((miss > b_miss + UNCERTAIN_MISS) | (left > UNCERTAIN_LEFT)
+        unc = ((miss > b_miss + UNCERTAIN_MISS) | (left > b_left + UNCERTAIN_LEFT)
                | (nis > max(b_nis * UNCERTAIN_NIS, MIN_UNCERTAIN_NIS)) | (gap > UNCERTAIN_GAP_MM)
-               | (unseen >= UNCERTAIN_UNSEEN))
+               | (unseen >= max(UNCERTAIN_UNSEEN, b_unseen + UNCERTAIN_UNSEEN)))
         out = np.where(miss > LOST_MISS, 2, unc.astype(int))
     return np.where(np.isfinite(miss), out, 0)
 

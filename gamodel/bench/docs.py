@@ -30,7 +30,7 @@ from gamodel.errors import InputError
 
 DOCS = Path(__file__).resolve().parents[2] / "docs"
 DATA = DOCS / "data"
-FILES = ("benchmarks.md", "realdata.md", "generalisation.md")
+FILES = ("benchmarks.md", "realdata.md", "generalisation.md", "models.md")
 BLOCK = re.compile(r"<!-- bench:(?P<name>[a-z][\w.]*)(?P<tpl>.*?)-->\n(?P<body>.*?)<!-- /bench -->", re.S)
 WIDTH = 100  # the docs' line width
 PLACEHOLDER = re.compile(r"\{\{(.*?)\}\}", re.S)

@@ -161,8 +161,13 @@ def generalisation(kind: str, cols: tuple):
     return table
 
 
+def _markersets_table(data) -> str:
+    from gamodel.bench.markersets import table
+    return table(data)
+
+
 SUITES = ("tracking", "codegen", "association", "reliability", "realdata", "generalisation",
-          "scaling")
+          "scaling", "markersets")
 GENERATORS = {"machine": machine, "tracking.table": tracking_table,
               "tracking.acceptance": tracking_acceptance, "codegen.table": codegen_table,
               "association.murty": association_murty, "association.cases": association_cases,
@@ -176,4 +181,5 @@ GENERATORS = {"machine": machine, "tracking.table": tracking_table,
               "scaling.exhaustive": scaling_table("exhaustive"),
               "scaling.false_alarms": scaling_table("false alarms", "false alarms / camera"),
               "scaling.targets": scaling_targets,
+              "markersets.table": _markersets_table,
               **{f"{s}.provenance": provenance(s) for s in SUITES}}

@@ -100,6 +100,16 @@ def test_bad_arguments_exit_2(take, tmp_path, capsys, extra, needle):
     assert needle in err and len(err.splitlines()) == 1 and not (tmp_path / "o").exists()
 
 
+def test_layout_without_keypoints_exit_2(take, tmp_path, capsys):
+    d, _ = take
+    (tmp_path / "det.csv").write_text("frame,camera,u,v\n")
+    code = main(["track", "--model", "two_legs", "--detections", str(tmp_path / "det.csv"),
+                 "--layout", "coco_17", "--calib", str(d / "calib.toml"), "--fps", "60",
+                 "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and "--layout works with --keypoints only" in err
+
+
 def test_bad_keypoint_file_exit_2(take, tmp_path, capsys):
     d, _ = take
     bad = tmp_path / "kp.csv"

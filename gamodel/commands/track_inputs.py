@@ -35,6 +35,8 @@ def check_input_kind(args) -> None:
     if args.detections is not None and keypoints is not None:
         raise InputError("give one of --detections and --keypoints, not both", key="--keypoints")
     if keypoints is None:
+        if getattr(args, "layout", None) is not None:
+            raise InputError("works with --keypoints only", key="--layout")
         return
     if getattr(args, "layout", None) is None:
         raise InputError(f"is needed with --keypoints (one of {', '.join(KEYPOINT_LAYOUTS)})",

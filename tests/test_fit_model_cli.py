@@ -81,7 +81,7 @@ def test_fit_model_on_real_hdm05_walking(tmp_path, capsys):
     out = tmp_path / "hdm05_subject.yaml"
     rc = main(["fit-model", "--model", "hdm05_lower", "--c3d",
                str(SHARED / "mocap" / "HDM05_mm_01-02_03_locomotion.c3d"), "--frames", "3240:3990",
-               "--max-frames", "40", "--out", str(out)])
+               "--max-frames", "40", "--passes", "1", "--out", str(out)])
     assert rc == 0
     text = capsys.readouterr().out
     rms = float(text.split("RMS residual ")[1].split()[0])
@@ -116,7 +116,7 @@ def test_a_value_moved_beyond_its_range_warns_on_stderr(trc, tmp_path, capsys):
     spec = load_model("two_legs")
     start.write_text(dump_model(with_params(spec, {"l_shank.length": 0.7 * p_true[2]})))
     rc = main(["fit-model", "--model", str(start), "--c3d", str(path), "--map", "l_toe=LTOE",
-               "--out", str(tmp_path / "s.yaml"), "--quiet"])
+               "--out", str(tmp_path / "s.yaml"), "--quiet", "--max-frames", "20", "--passes", "1"])
     err = capsys.readouterr().err
     assert rc == 0 and "warning: l_shank.length moved" in err and "range" in err
 
@@ -126,7 +126,7 @@ def test_fit_model_classes_the_hip_rods_held_and_the_limbs_well_determined(trc, 
     path, _ = trc
     js = tmp_path / "fit.json"
     main(["fit-model", "--model", "two_legs", "--c3d", str(path), "--map", "l_toe=LTOE",
-          "--out", str(tmp_path / "s.yaml"), "--json", str(js), "--quiet"])
+          "--out", str(tmp_path / "s.yaml"), "--json", str(js), "--quiet", "--passes", "1"])
     status = {p["name"]: p["status"] for p in json.loads(js.read_text())["params"]}
     # no marker on the origin: the hip rods' split is unobservable (fit.unobservable_params)
     assert status["l_hip.length"] == "held" and status["r_hip.length"] == "held"

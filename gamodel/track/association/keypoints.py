@@ -18,7 +18,11 @@ detections are a :class:`gamodel.markerless.frames.LabelledPoints` table (per ro
    where no person has ``min_inliers`` gated keypoints gives nothing (the subject is not there);
 4. that person's keypoints inside the gate are assigned; another detected skeleton joins only
    as a fragment of the same body (the detector split it: no keypoint in common with the
-   subject's, nearly all inside the gate), so two people are never mixed.
+   subject's, nearly all inside the gate), so two people are never mixed;
+5. the subject's keypoints left outside the gate are taken back where two or more cameras agree
+   on them (:func:`recover`): a limb the prediction lost is found again, since the views of a
+   real keypoint triangulate to one point while a detector's outliers, independent per camera,
+   do not.
 One hypothesis with probability 1 is returned (the labels leave no combinatorics worth Murty).
 """
 
@@ -31,6 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from gamodel.track.association.hypotheses import JointHypothesis
+from gamodel.vision.triangulate import triangulate_batch
 
 __all__ = ["ConfidenceNoise", "KeypointAssociator"]
 
@@ -69,11 +74,12 @@ class KeypointAssociator:
     mirror (N,) int: the marker index of every marker's other side (itself when none);
     noise: the shared ConfidenceNoise; gate_prob: the chi^2 (2 dof) gate; min_inliers: gated
     keypoints a person needs to be the subject in a camera; flip_prior: the prior probability
-    of a left/right flip of a pair. After each call ``last_people``
+    of a left/right flip of a pair; recover_px: the agreement (px) of the views :func:`recover`
+    takes back. After each call ``last_people``
     (M,) holds the person chosen per camera (-1: none) and ``last_flips`` the pairs relabelled."""
 
     def __init__(self, mirror, noise: ConfidenceNoise, gate_prob: float = 0.999,
-                 min_inliers: int = 3, flip_prior: float = 0.01):
+                 min_inliers: int = 3, flip_prior: float = 0.01, recover_px: float = 25.0):
         self.mirror = np.asarray(mirror, dtype=np.intp)
         self.noise, self.min_inliers = noise, int(min_inliers)
         self.gate = -2.0 * math.log(1.0 - gate_prob)  # chi^2 quantile, 2 dof (closed form)
@@ -83,7 +89,8 @@ class KeypointAssociator:
         self.flip_margin = 2.0 * math.log((1.0 - flip_prior) / flip_prior)
         self.last_timings: dict = {}
         self.last_people = np.zeros(0, dtype=np.intp)
-        self.last_flips = self.last_fragments = 0
+        self.last_flips = self.last_fragments = self.last_recovered = 0
+        self.recover_px, self._outside = float(recover_px), []
 
     def associate(self, uv_pred, S, pd, valid, detections, cams_packed, image_sizes):
         """See :class:`gamodel.track.interfaces.Associator`; ``pd``, ``cams_packed`` and
@@ -94,9 +101,12 @@ class KeypointAssociator:
         self.last_people, self.last_flips, total = np.full(M, -1, dtype=np.intp), 0, 0.0
         self.last_fragments = 0
         S_det = np.asarray(S, float) - np.eye(2) * self.noise.ref_var  # H P H^T alone
+        self._outside = []  # (camera, marker, row) of the subject's keypoints outside the gate
         for m, det in enumerate(detections):
             if len(det) and hasattr(det, "kp") and len(det.kp) == len(det):
                 total += self._camera(m, det, uv_pred[m], S_det[m], np.asarray(valid[m]), assign)
+        self.last_recovered = recover(self._outside, detections, cams_packed, assign,
+                                      self.recover_px) if self._outside else 0
         dt = time.perf_counter() - t0
         self.last_timings = {"total": dt, "n_blocks": 0}
         return [JointHypothesis(assign, -0.5 * total, 1.0)]
@@ -129,6 +139,7 @@ class KeypointAssociator:
             keep = d2 < self.gate
             assign[m, labels[keep]] = rows[keep]
             taken[labels[keep]] = True
+            self._outside += [(m, int(n), int(r)) for n, r in zip(labels[~keep], rows[~keep])]
             self.last_flips += int((labels != det.kp[rows]).sum())
             self.last_fragments += int(i > 0)
             total += float(d2[keep].sum())
@@ -163,3 +174,31 @@ class KeypointAssociator:
                 if j is not None:
                     labels[j], d2[j] = k, flip[j]
         return labels, d2
+
+
+def recover(outside, detections, cams_packed, assign, agree_px: float) -> int:
+    """Give ``assign`` (M, N) the subject's keypoints left outside the gate ``outside``
+    [(camera, marker, row)] whose views, with that marker's assigned ones, triangulate within
+    ``agree_px`` of one point in two or more cameras (gamodel.vision.triangulate; the farthest
+    views dropped once). Without it a limb the prediction lost (a fast arm) stayed lost: its
+    true keypoints fell outside the gate frame after frame. Returns the views taken back."""
+    M, N = assign.shape
+    uv, have, row = np.zeros((N, M, 2)), np.zeros((N, M), bool), np.full((N, M), -1)
+    for m, n, r in outside:
+        if assign[m, n] < 0 and not have[n, m]:
+            uv[n, m], have[n, m], row[n, m] = np.asarray(detections[m])[r], True, r
+    todo = np.flatnonzero(have.any(axis=1))
+    for n in todo:
+        for m in np.flatnonzero(assign[:, n] >= 0):
+            uv[n, m], have[n, m] = np.asarray(detections[m])[assign[m, n]], True
+    todo = todo[have[todo].sum(axis=1) >= 2]
+    if not len(todo):
+        return 0
+    keep = have[todo]
+    for _ in range(2):  # triangulate, drop the views that disagree, triangulate again
+        _, res = triangulate_batch(uv[todo], cams_packed, keep)
+        keep = keep & (np.nan_to_num(res, nan=np.inf) < agree_px)
+    keep &= (keep.sum(axis=1) >= 2)[:, None] & (row[todo] >= 0)
+    i, m = np.nonzero(keep)
+    assign[m, todo[i]] = row[todo[i], m]
+    return len(i)

@@ -262,3 +262,27 @@ def test_noise_model_fit_recovers_known_floor_and_scale():
         r = np.linalg.norm(rng.normal(size=(len(conf), 2)) * sigma[:, None], axis=1)
         f, s = fit_noise(r, conf, 0.1)
         assert abs(s - s0) < 0.1 * s0 and abs(f - floor) < max(0.1 * floor, 0.5), (f, s)
+
+
+def test_recover_takes_back_views_the_cameras_agree_on():
+    """A keypoint outside the gate in three real cameras: its views triangulate to one point and
+    are taken back; two views of which one is 80 px off disagree and stay out."""
+    from gamodel.track.association.keypoints import recover
+    from gamodel.vision.camera import pack_cameras
+    from gamodel.vision.projection import project
+
+    cams = [look_at_camera(f"c{i}", (4 * np.cos(a), 4 * np.sin(a), 1.5), (0, 0, 1))
+            for i, a in enumerate((0.0, 1.6, 3.2))]
+    packed = pack_cameras(cams)
+    X = np.array([0.2, 0.1, 1.2])
+
+    def views(shift):
+        return [LabelledPoints.make(project(X[None], c) + s, [7], [0], [0.9])
+                for c, s in zip(packed, shift)]
+
+    assign = np.full((3, 25), -1)
+    assert recover([(m, 7, 0) for m in range(3)], views([0, 0, 0]), packed, assign, 25.0) == 3
+    assert assign[:, 7].tolist() == [0, 0, 0] and (assign[:, :7] < 0).all()
+    assign = np.full((3, 25), -1)
+    assert recover([(0, 7, 0), (1, 7, 0)], views([0, 80.0, 0]), packed, assign, 25.0) == 0
+    assert (assign < 0).all()

@@ -179,8 +179,10 @@ class KeypointAssociator:
 def recover(outside, detections, cams_packed, assign, agree_px: float) -> int:
     """Give ``assign`` (M, N) the subject's keypoints left outside the gate ``outside``
     [(camera, marker, row)] whose views, with that marker's assigned ones, triangulate within
-    ``agree_px`` of one point in two or more cameras (gamodel.vision.triangulate; the farthest
-    views dropped once). Without it a limb the prediction lost (a fast arm) stayed lost: its
+    ``agree_px`` of one point in two or more cameras (gamodel.vision.triangulate; the views
+    beyond it dropped and the rest triangulated again, once: conservative, a view pulled far
+    by one outlier is left out rather than a wrong view taken; dropping one worst view at a
+    time took more back and did worse on the C3D-based truth takes). Without it a limb the prediction lost (a fast arm) stayed lost: its
     true keypoints fell outside the gate frame after frame. Returns the views taken back."""
     M, N = assign.shape
     uv, have, row = np.zeros((N, M, 2)), np.zeros((N, M), bool), np.full((N, M), -1)
@@ -191,6 +193,9 @@ def recover(outside, detections, cams_packed, assign, agree_px: float) -> int:
     for n in todo:
         for m in np.flatnonzero(assign[:, n] >= 0):
             uv[n, m], have[n, m] = np.asarray(detections[m])[assign[m, n]], True
+    todo = todo[have[todo].sum(axis=1) >= 2]
+    if not len(todo):
+        return 0
     todo = todo[have[todo].sum(axis=1) >= 2]
     if not len(todo):
         return 0

@@ -1,9 +1,9 @@
-"""Matching recording labels to model markers (gamodel.fitting.labels) and picking a shipped model."""
+"""Matching recording labels to model markers (gamodel.kinematics.labels) and picking a shipped model."""
 
 import pytest
 
 from gamodel.errors import InputError, ModelError
-from gamodel.fitting import labels as lab
+from gamodel.kinematics import labels as lab
 from gamodel.kinematics.parse import load_model, parse_model
 from gamodel.kinematics.spec import (
     available_models,

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gamodel.fitting import labels as lab
+from gamodel.kinematics import labels as lab
 from gamodel.kinematics.parse import load_model
 from gamodel.kinematics.spec import standard_model_path
 from gamodel.runtime import loader

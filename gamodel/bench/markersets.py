@@ -41,7 +41,7 @@ COLUMNS = ("model", "recording", "frames", "RMS mm", "max mm", "target met", "wo
 def picked(recording: Path) -> str:
     """The shipped model ``fit-model`` without ``--model`` picks for the recording."""
     from gamodel.data.render import load_recording
-    from gamodel.fitting.labels import best_model
+    from gamodel.kinematics.labels import best_model
     return best_model(load_recording(recording)[0], str(recording))[0]
 
 

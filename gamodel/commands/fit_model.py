@@ -7,7 +7,7 @@ squares on the generated Jacobians (gamodel.fitting.fit.fit_3d; robust soft-L1 l
 limits as bounds). Residuals are printed per marker. See docs/fitting.md.
 
 Without ``--model`` the shipped model whose markers match the recording's labels best is used
-(gamodel.fitting.labels: subject prefixes, case and spacing variants, each marker's aliases), and
+(gamodel.kinematics.labels: subject prefixes, case and spacing variants, each marker's aliases), and
 the matched, missing and extra markers are printed. After the fit every length and offset is
 classed by how well the data determine it (gamodel.fitting.determined), with a warning for each
 that moved beyond its range from the YAML value and for those only the prior decided.
@@ -120,7 +120,7 @@ def _load(args):
 
 def _match(args, labels):
     """The model (given, or the best-matching shipped one, announced) and its label Match."""
-    from gamodel.fitting import labels as lab
+    from gamodel.kinematics import labels as lab
     from gamodel.kinematics.parse import load_model
     if args.model is None:
         args.model, match, runners = lab.best_model(labels, str(args.c3d))

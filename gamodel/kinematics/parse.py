@@ -401,7 +401,7 @@ def _marker(ctx, path, value, seg_names) -> Marker:
 
 
 def _aliases(ctx, path, value) -> tuple[str, ...]:
-    """Other recording labels of a marker: a list of non-empty strings (gamodel.fitting.labels)."""
+    """Other recording labels of a marker: a list of non-empty strings (gamodel.kinematics.labels)."""
     if not isinstance(value, list):
         ctx.fail(path, f"must be a list of labels (got {_got(value)})")
     for i, label in enumerate(value):

@@ -59,7 +59,7 @@ class Marker:
     segment: str
     at: str = "distal"  # distal | proximal
     offset: tuple[Scalar, Scalar, Scalar] = (Scalar(0.0), Scalar(0.0), Scalar(0.0))
-    # other labels a recording may give this marker (gamodel.fitting.labels matches them)
+    # other labels a recording may give this marker (gamodel.kinematics.labels matches them)
     aliases: tuple[str, ...] = ()
 
 

@@ -14,7 +14,7 @@ Flags (``frame_levels``, after the run): the evidence pooled over a centred wind
 frames (``running``); lost when most predicted-visible pairs found nothing, uncertain when the
 miss share, the NIS, the consistent leftovers or the unseen markers rise above the take's own
 baseline (real labs have markers the model leaves out and markers hidden all take long), or the
-model gap exceeds UNCERTAIN_GAP_MM; a flag spreads DILATE frames to
+model gap exceeds UNCERTAIN_GAP_MM (or twice a noisy detector's baseline gap); a flag spreads DILATE frames to
 either side as uncertain. The forward loop also counts a frame as bad while the causal version
 (``trailing_lost``) says lost, so a run of them re-initialises (gamodel.track.runstate).
 """
@@ -167,7 +167,11 @@ UNCERTAIN_LEFT = 0.25   # running consistent leftovers per predicted-visible pai
                         # far above the take's baseline (a real lab's markers the model leaves
                         # out, e.g. a full-body set tracked with a lower body, are consistent
                         # 3D points in every frame: 0.7-0.95 per pair on HDM05, not a failure)
-UNCERTAIN_GAP_MM = 25.0  # running median model gap: uncertain above (the benchmark's bad: 30)
+UNCERTAIN_GAP_MM = 25.0  # running median model gap: uncertain above (the benchmark's bad: 30),
+UNCERTAIN_GAP_BASE = 2.0  # ... or above this times the take's baseline gap when larger
+MAX_BASE_GAP_MM = 50.0   # ... whose baseline is at most this: a detector far noisier than
+                         # markers (pose-estimator keypoints, ~10 px) leaves a 40 mm gap on a
+                         # right track, which is its noise, not a failure
 UNCERTAIN_UNSEEN = 1.0  # running median of markers expected in >= 2 views and found in none:
                         # uncertain at this many above the take's baseline, and at least this
 MAX_BASE_UNSEEN = 1.0   # ... whose baseline is at most this (one marker hidden where the model
@@ -226,9 +230,10 @@ def levels(R: np.ndarray) -> np.ndarray:
     miss, left, nis, gap, unseen = R.T
     b_miss, b_nis = baseline(miss, MAX_BASE_MISS), baseline(nis, MAX_BASE_NIS)
     b_left, b_unseen = baseline(left, np.inf), baseline(unseen, MAX_BASE_UNSEEN)
+    gap_limit = max(UNCERTAIN_GAP_MM, UNCERTAIN_GAP_BASE * baseline(gap, MAX_BASE_GAP_MM))
     with np.errstate(invalid="ignore"):  # NaN evidence compares False: no flag from it
         unc = ((miss > b_miss + UNCERTAIN_MISS) | (left > b_left + UNCERTAIN_LEFT)
-               | (nis > max(b_nis * UNCERTAIN_NIS, MIN_UNCERTAIN_NIS)) | (gap > UNCERTAIN_GAP_MM)
+               | (nis > max(b_nis * UNCERTAIN_NIS, MIN_UNCERTAIN_NIS)) | (gap > gap_limit)
                | (unseen >= max(UNCERTAIN_UNSEEN, b_unseen + UNCERTAIN_UNSEEN)))
         out = np.where(miss > LOST_MISS, 2, unc.astype(int))
     return np.where(np.isfinite(miss), out, 0)

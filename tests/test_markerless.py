@@ -77,6 +77,29 @@ def test_long_csv_reads_back(tmp_path):
     assert k.conf[2, 0, 0, 0] == 0.5 and (k.conf[1] == 0).all()
 
 
+def test_long_csv_people_without_a_person_column_and_bad_rows(tmp_path):
+    """Two rows for one frame, camera and keypoint without a person column are two people (in
+    row order), never the last silently replacing the first; a repeated person row, a person or
+    a frame out of range are one-line errors."""
+    cols = ["frame", "camera", "keypoint", "u", "v", "confidence"]
+    rows = [(0, "c1", "LHip", 10.0, 20.0, 0.9), (0, "c1", "LHip", 400.0, 300.0, 0.7),
+            (0, "c1", "Nose", 5.0, 6.0, 0.5)]
+    path = tmp_path / "kp.csv"
+    pd.DataFrame(rows, columns=cols).to_csv(path, index=False)
+    k = read_keypoints(path, NAMES)
+    hip = NAMES.index("LHip")
+    np.testing.assert_allclose(k.uv[0, 0, :2, hip], [[10.0, 20.0], [400.0, 300.0]])
+    pd.DataFrame([r + (0,) for r in rows[:2]], columns=cols + ["person"]).to_csv(path, index=False)
+    with pytest.raises(InputError, match=r"kp.csv:3: repeats the frame, camera, person"):
+        read_keypoints(path, NAMES)
+    pd.DataFrame([rows[0] + (-1,)], columns=cols + ["person"]).to_csv(path, index=False)
+    with pytest.raises(InputError, match=r"kp.csv: person must be integers in 0..99"):
+        read_keypoints(path, NAMES)
+    pd.DataFrame([(10**12,) + rows[0][1:]], columns=cols).to_csv(path, index=False)
+    with pytest.raises(InputError, match=r"kp.csv: frame must be integers in 0..1000000"):
+        read_keypoints(path, NAMES)
+
+
 def test_deeplabcut_csv_reads_back(tmp_path):
     """A DeepLabCut table written by pandas with DLC's three header rows, one per camera."""
     rng = np.random.default_rng(2)

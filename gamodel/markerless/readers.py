@@ -132,6 +132,29 @@ def read_long_csv(path: Path, names) -> Keypoints:
     return _long_table(df, path, names)
 
 
+MAX_FRAME = 1_000_000  # as gamodel.io's detections: the arrays are sized by the last frame
+MAX_PEOPLE = 100
+
+
+def _row_people(df, path: Path) -> np.ndarray:
+    """(R,) person index per row: the ``person`` column, or without one the order of the rows
+    that share a frame, camera and keypoint (the k-th is person k, as OpenPose lists people), so
+    a bystander's rows never silently replace the subject's."""
+    keys = ["frame", "camera", "keypoint"]
+    if "person" not in df.columns:
+        return df.groupby(keys, sort=False).cumcount().to_numpy()
+    person = np.asarray(df["person"])
+    if not np.issubdtype(person.dtype, np.integer) or (person < 0).any() \
+            or (person >= MAX_PEOPLE).any():
+        raise InputError(f"person must be integers in 0..{MAX_PEOPLE - 1}", file=str(path))
+    dup = df.duplicated(keys + ["person"]).to_numpy()
+    if dup.any():
+        row = int(np.flatnonzero(dup)[0])
+        raise InputError("repeats the frame, camera, person and keypoint of an earlier row",
+                         file=str(path), line=row + 2)
+    return person
+
+
 def _long_table(df, path: Path, names) -> Keypoints:
     index = {k: i for i, k in enumerate(names)}
     bad = ~df["keypoint"].astype(str).isin(index)
@@ -140,15 +163,15 @@ def _long_table(df, path: Path, names) -> Keypoints:
         row = int(np.flatnonzero(bad.to_numpy())[0])
         raise InputError(f"keypoint {df['keypoint'].iloc[row]!r} is not in the layout",
                          file=str(path), line=row + 2)
-    if not np.issubdtype(frame.dtype, np.integer) or (frame < 0).any():
-        raise InputError("frame must be integers >= 0", file=str(path))
+    if not np.issubdtype(frame.dtype, np.integer) or (frame < 0).any() or (frame > MAX_FRAME).any():
+        raise InputError(f"frame must be integers in 0..{MAX_FRAME}", file=str(path))
     try:
         values = df[["u", "v", "confidence"]].to_numpy(float)
     except ValueError:
         raise InputError("u, v and confidence must be numbers", file=str(path)) from None
     cams = tuple(dict.fromkeys(df["camera"].astype(str)))
     cam = df["camera"].astype(str).map({c: i for i, c in enumerate(cams)}).to_numpy()
-    person = np.asarray(df["person"], dtype=int) if "person" in df.columns else np.zeros(len(df), int)
+    person = _row_people(df, path)
     kp = df["keypoint"].astype(str).map(index).to_numpy()
     data = np.full((int(frame.max()) + 1, len(cams), person.max() + 1, len(names), 3), np.nan)
     data[frame, cam, person, kp] = values

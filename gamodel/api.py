@@ -25,12 +25,16 @@ from gamodel.errors import InputError
 _OWN = ("model", "calib", "detections", "fps", "out", "overwrite", "export", "export_up")
 
 
-def track(detections, calib, model="two_legs", fps: float | None = None, **options) -> "Run":
+def track(detections=None, calib=None, model=None, fps: float | None = None,
+          **options) -> "Run":
     """Track a take as ``gamodel track`` does and return its :class:`Run` (nothing is written).
 
     detections: detections.csv path, gamodel.io.Detections, or a table with columns frame,
-    camera (name or index), u, v; calib: calibration TOML path or a list of Camera; model: a
-    packaged model name, a model .yaml or a generated .py; fps: frames per second; options:
+    camera (name or index), u, v; or none, with ``keypoints=`` a pose estimator's keypoints (an
+    OpenPose / Pose2Sim JSON folder, a long CSV, DeepLabCut files) and ``layout=`` their layout
+    (``"body_25b"``, ...; docs/markerless.md); calib: calibration TOML (or Qualisys .qca.txt)
+    path or a list of Camera; model: a packaged model name, a model .yaml or a generated .py
+    (default two_legs, or the layout's keypoint model); fps: frames per second; options:
     ``gamodel track``'s flags as keywords (``filter="pf"``, ``soft_tissue=3``,
     ``refit_span=0``, ``smooth=True``, ``config="tracker.toml"``, ``init_state=...``,
     ``quiet=True``: no progress bars). A poor fit (report["health"]["warnings"]) is also a
@@ -42,9 +46,14 @@ def track(detections, calib, model="two_legs", fps: float | None = None, **optio
 
     if fps is None:
         raise InputError("is required: the frames per second of the take", key="fps")
-    args = track_args(model, fps, options)
+    if calib is None:
+        raise InputError("is required: a calibration TOML path or a list of Camera", key="calib")
+    keypoints = options.get("keypoints") is not None
+    if keypoints == (detections is not None):
+        raise InputError("give either detections or keypoints= (with layout=)", key="detections")
+    args = track_args(model if model is not None or keypoints else "two_legs", fps, options)
     cams = _cameras(calib, args)
-    det = _detections(detections, cams, args)
+    det = None if keypoints else _detections(detections, cams, args)  # keypoints: read there
     with progress.quieted(bool(args.quiet)):
         run = Run(track_in_memory(args, cams, det))
     for text in run.report["health"]["warnings"]:  # what gamodel track prints
@@ -64,7 +73,8 @@ def track_args(model, fps: float, options: dict) -> argparse.Namespace:
     ``model``, ``fps`` and the options (checked against the flags' names and choices)."""
     actions = {a.dest: a for a in _track_parser()._actions if a.dest != "help"}
     args = argparse.Namespace(**{d: a.default for d, a in actions.items()})
-    args.model, args.fps, args.calib, args.detections = str(model), float(fps), None, None
+    args.model = None if model is None else str(model)
+    args.fps, args.calib, args.detections = float(fps), None, None
     for key, value in options.items():
         a = actions.get(key)
         if a is None or key in _OWN:
@@ -78,12 +88,12 @@ def track_args(model, fps: float, options: dict) -> argparse.Namespace:
 
 
 def _cameras(calib, args) -> list:
-    from gamodel.vision.camera import load_calibration
+    from gamodel.commands.track_inputs import load_cameras
     if isinstance(calib, (str, Path)):
         args.calib = Path(calib)
         if not args.calib.is_file():
             raise InputError("file not found", file=str(calib))
-        return load_calibration(args.calib)
+        return load_cameras(args.calib)
     return list(calib)
 
 

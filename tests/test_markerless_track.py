@@ -14,6 +14,7 @@ import pytest
 
 from gamodel.cli import main
 from gamodel.data.sim import keypoint_noise
+from gamodel.errors import InputError
 from gamodel.io import read_markers
 from gamodel.markerless.frames import KeypointFrames
 from gamodel.markerless.layouts import keypoint_names
@@ -63,6 +64,23 @@ def test_simulated_walk_beats_triangulation(take, tmp_path, capsys):
     first = [float(x) for x in trc[6].split("\t")[2:5]]  # Nose of frame 0, mm, Y up
     np.testing.assert_allclose(first, [X[0, 0, 0] * 1e3, X[0, 0, 2] * 1e3, -X[0, 0, 1] * 1e3],
                                atol=0.01)
+
+
+def test_api_tracks_keypoints_like_the_command(take, tmp_path):
+    """``gamodel.track(calib=..., keypoints=..., layout=...)``: the command's run, in memory."""
+    import gamodel
+    d, s = take
+    argv = ["track", "--keypoints", str(d / "kp.csv"), "--layout", "body_25b", "--calib",
+            str(d / "calib.toml"), "--fps", "60", "--out", str(tmp_path / "cli"), "--quiet"]
+    assert main(argv) == 0
+    run = gamodel.track(calib=d / "calib.toml", keypoints=d / "kp.csv", layout="body_25b",
+                        fps=60, quiet=True)
+    assert run.marker_names == tuple(s.module.MARKER_NAMES)
+    X = read_markers(tmp_path / "cli" / "markers.csv", s.module.MARKER_NAMES).xyz
+    np.testing.assert_allclose(run.xyz, X, atol=1e-6)  # markers.csv keeps 6 decimals
+    with pytest.raises(InputError, match="give either detections or keypoints"):
+        gamodel.track(d / "kp.csv", d / "calib.toml", keypoints=d / "kp.csv", layout="body_25b",
+                      fps=60)
 
 
 def _relabels(associations, keypoints_csv, s):

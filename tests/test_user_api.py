@@ -2,6 +2,8 @@
 numbers as ``gamodel track`` (byte-identical run folders), inputs as paths or in memory,
 DataFrames of the markers, states, associations and health, the exports and the figures."""
 
+import json
+
 import numpy as np
 import pytest
 from test_cli_track import simulate_walk
@@ -98,5 +100,25 @@ def test_bad_detection_table(take):
 
 
 def test_the_package_stays_callable_after_its_modules_are_imported():
-    import gamodel.track.tracker  # noqa: F401  (sets gamodel.track to the package)
+    import gamodel.track.tracker
     assert callable(gamodel.track) and gamodel.Run is gamodel.api.Run
+
+
+def test_the_command_is_a_thin_layer_over_the_api(take, tmp_path, monkeypatch):
+    """``gamodel track`` parses, asks gamodel.api.track_parsed for the Run and saves it: the
+    API's Run is what the command writes."""
+    from gamodel import api
+    from gamodel.cli import main
+    runs = []
+
+    def spy(args, cams=None, det=None):
+        runs.append(real(args, cams, det))
+        return runs[-1]
+    real = api.track_parsed
+    monkeypatch.setattr(api, "track_parsed", spy)
+    out = tmp_path / "cli"
+    assert main(["track", "--model", "two_legs", "--calib", str(take / "calib.toml"),
+                 "--detections", str(take / "detections.csv"), "--fps", "60", "--out", str(out),
+                 "--refit-span", "0", "--quiet"]) == 0
+    assert len(runs) == 1
+    assert json.loads((out / "report.json").read_text())["frames"] == runs[0].report["frames"]

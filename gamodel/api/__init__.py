@@ -1,7 +1,7 @@
 """The one-call Python API: ``run = gamodel.track(detections, calib, model="two_legs", fps=100)``.
 
 :func:`track` runs exactly what ``gamodel track`` runs (the same code,
-gamodel.commands.track.track_in_memory, from the same defaults: the automatic start-up, two
+gamodel.api.engine.track_in_memory, from the same defaults: the automatic start-up, two
 passes with a refit of the subject, ...; every flag of the command is a keyword, ``refit_span=0`` for one pass) and returns
 a :class:`Run`: the markers, states, associations and per-frame health as pandas DataFrames
 (numpy arrays too, without pandas), the fitted subject, report.json's content, and
@@ -9,6 +9,9 @@ a :class:`Run`: the markers, states, associations and per-frame health as pandas
 file paths or in memory: detections as a gamodel.io.Detections or a table (a DataFrame, a dict
 of arrays) with columns frame, camera, u, v; the calibration as a list of gamodel.vision.camera.
 Camera.
+
+The command is a thin layer over this package: ``gamodel track`` parses its flags, calls
+:func:`track_parsed` and saves the :class:`Run` (gamodel.commands.track).
 """
 
 from __future__ import annotations
@@ -41,7 +44,6 @@ def track(detections=None, calib=None, model=None, fps: float | None = None,
     UserWarning."""
     import warnings
 
-    from gamodel.commands.track import track_in_memory
     from gamodel.io import progress
 
     if fps is None:
@@ -55,10 +57,19 @@ def track(detections=None, calib=None, model=None, fps: float | None = None,
     cams = _cameras(calib, args)
     det = None if keypoints else _detections(detections, cams, args)  # keypoints: read there
     with progress.quieted(bool(args.quiet)):
-        run = Run(track_in_memory(args, cams, det))
+        run = track_parsed(args, cams, det)
     for text in run.report["health"]["warnings"]:  # what gamodel track prints
         warnings.warn(f"gamodel.track: {text}", UserWarning, stacklevel=2)
     return run
+
+
+def track_parsed(args: argparse.Namespace, cams=None, det=None) -> "Run":
+    """The take of ``gamodel track``'s parsed arguments ``args``, tracked in memory: what the
+    command runs (then ``Run.save`` and its summary) and what :func:`track` runs after turning
+    its arguments into the same namespace. ``cams`` (list of Camera) and ``det``
+    (gamodel.io.Detections) replace reading --calib and --detections when given."""
+    from gamodel.api.engine import track_in_memory
+    return Run(track_in_memory(args, cams, det))
 
 
 def _track_parser() -> argparse.ArgumentParser:
@@ -128,7 +139,7 @@ def _pandas():
 
 @dataclass
 class Run:
-    """A tracked take (from :func:`track`). ``take``: gamodel.commands.track.Tracked."""
+    """A tracked take (from :func:`track`). ``take``: gamodel.api.engine.Tracked."""
 
     take: object
     _refined: object = field(default=None, repr=False)
@@ -222,7 +233,7 @@ class Run:
     def save(self, folder, overwrite: bool = False, exports=(), up: str = "z") -> Path:
         """Write the run folder ``gamodel track`` writes (atomically); ``exports``: "trc",
         "c3d"; ``up``: the exported files' up axis."""
-        from gamodel.commands.track import save_run
+        from gamodel.api.engine import save_run
         save_run(self.take, folder, overwrite, tuple(exports), up)
         return Path(folder)
 

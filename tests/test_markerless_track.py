@@ -173,3 +173,5 @@ def test_demo_markerless_end_to_end(tmp_path, capsys):
     assert m["gamodel"]["rmse_mm"] < m["triangulation"]["rmse_mm"]
     assert len(list((out / "keypoints").glob("*_json"))) == 4
     assert (out / "run" / "markers.csv").is_file() and (out / "truth_markers.csv").is_file()
+    page = (out / "run" / "figures" / "report.html").read_text()
+    assert "stick_figure.png" in page and "<canvas" in page  # the figures and the 3D view

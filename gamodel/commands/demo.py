@@ -171,7 +171,8 @@ def run_markerless(args) -> int:
     """``gamodel demo --markerless``: simulated walking keypoints (gamodel.markerless.simulate:
     BODY_25B, gamodel.data.sim.keypoint_noise's detector errors, a second person) written as
     OpenPose JSON folders with the calibration, tracked by ``gamodel track --keypoints`` into
-    run/, and scored against the truth beside per-frame triangulation (metrics.json)."""
+    run/, scored against the truth beside per-frame triangulation (metrics.json), and drawn by
+    ``gamodel plot`` (run/figures/: the figures and report.html with the 3D view)."""
     from gamodel import io
     from gamodel.io import progress
     from gamodel.markerless import simulate as sim
@@ -184,10 +185,25 @@ def run_markerless(args) -> int:
         report = _track_keypoints(folder, take, args)
         metrics = _markerless_metrics(folder, take, report)
         io.write_json(folder / "metrics.json", metrics)
+        with progress.step("drawing the run's figures and report.html"):
+            _plot_run(folder / "run")
     if not args.quiet:
         print(f"gamodel demo --markerless: {_markerless_summary(metrics)}")
-        print(f"wrote {args.out}/ in {time.perf_counter() - t0:.1f} s (run/ is gamodel track's)")
+        print(f"wrote {args.out}/ in {time.perf_counter() - t0:.1f} s (run/ is gamodel track's); "
+              f"open {Path(args.out) / 'run' / 'figures' / 'report.html'}")
     return 0
+
+
+def _plot_run(run_dir: Path) -> None:
+    """``gamodel plot`` on the run (its figures and report.html, with the 3D view), through
+    the command's own parser."""
+    import argparse
+
+    from gamodel.commands import plot as plot_command
+
+    sub = argparse.ArgumentParser().add_subparsers()
+    plot_command.add_parser(sub)
+    plot_command.run(sub.choices["plot"].parse_args([str(run_dir), "--quiet"]))
 
 
 def _write_keypoint_inputs(folder: Path, take) -> None:

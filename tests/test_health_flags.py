@@ -145,3 +145,20 @@ def test_persistent_leftovers_and_an_always_unseen_marker_are_the_takes_baseline
     clean[:, 1], clean[:, 4] = 0.0, 0.0
     clean[50:60, 4] = 1.0  # a take whose markers are all seen: one unseen marker is a flag
     assert (levels(clean)[50:60] == 1).all() and levels(clean)[:50].max() == 0
+
+
+def test_a_marker_without_detections_is_named_not_vouched_silently():
+    """A marker that found no detection in most tracked frames (its offset wrong for the
+    subject) is named in the health summary and its warnings, whatever the frame flags say."""
+    from types import SimpleNamespace
+    T, M, N = 50, 3, 4
+    assign = np.zeros((T, M, N), dtype=np.int64)
+    assign[:, :, 2] = -1            # marker 2 never assigned
+    assign[:20, :, 3] = -1          # marker 3 assigned in 30 of 50 frames: fine
+    status = np.zeros(T, dtype=np.int8)
+    res = SimpleNamespace(assign=assign, status=status, frames=np.arange(T),
+                          nis=np.ones(T))
+    h = health.summary(res, names=["A", "B", "C", "D"])
+    assert h["unassigned_markers"] == {"C": 0.0}
+    assert any(w.startswith("marker C had a detection in only 0%") for w in h["warnings"])
+    assert health.summary(res)["unassigned_markers"] == {}  # without names: nothing to name

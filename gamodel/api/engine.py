@@ -232,7 +232,8 @@ def track_in_memory(args, cams=None, det=None) -> Tracked:
     if args.smooth:
         result = outputs.smooth(result, tracker.pm)
     report = outputs.run_report(module, result, settings(args, cfg))
-    report.update(model_source(model_arg(args)), health=health.summary(result, det, args.fps), up=up)
+    report.update(model_source(model_arg(args)), up=up,
+                  health=health.summary(result, det, args.fps, module.MARKER_NAMES))
     if is_markerless(args):
         from gamodel.markerless.report import markerless_report
         report["markerless"] = markerless_report(module, tracker, result, det, up)

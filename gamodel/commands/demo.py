@@ -97,7 +97,8 @@ def write_outputs(folder: Path, case, tracker, result, sett: dict) -> dict:
     from gamodel.track.post import health, outputs
     write_case(case, folder, overwrite=True)  # fills the empty folder atomically
     report = outputs.run_report(case.module, result, sett)
-    report["health"] = health.summary(result, detections(case), case.fps)  # as gamodel track's
+    report["health"] = health.summary(result, detections(case), case.fps,
+                                      case.module.MARKER_NAMES)  # as gamodel track's
     outputs.write_run(folder, case.module, tracker.pm, result, detections(case),
                       [c.name for c in case.cams], report, cams=case.cams)
     metrics = evaluate.evaluate(folder, folder)

@@ -31,10 +31,26 @@ def per_frame(result) -> dict:
             "markers_seen": assigned.any(axis=1).sum(axis=1), "views": assigned.sum(axis=(1, 2))}
 
 
-def summary(result, det=None, fps: float | None = None) -> dict:
+MIN_MARKER_ASSIGNED = 0.5  # a marker with a detection in fewer of the tracked frames rests on the model
+
+
+def unassigned_markers(result, names) -> dict:
+    """{marker name: share of the tracked frames in which it had a detection assigned} of the
+    markers below MIN_MARKER_ASSIGNED: their positions come from the model alone (a marker
+    whose offset or segment the model gets wrong finds no detection, and a frame-level flag
+    judged against the take's baseline cannot see it: HDM05's RSHN, 5 cm off all take long)."""
+    ok = np.asarray(result.status) != LOST
+    if not ok.any() or names is None:
+        return {}
+    seen = (np.asarray(result.assign)[ok] >= 0).any(axis=1).mean(axis=0)  # (N,)
+    return {str(n): round(float(f), 3) for n, f in zip(names, seen) if f < MIN_MARKER_ASSIGNED}
+
+
+def summary(result, det=None, fps: float | None = None, names=None) -> dict:
     """report.json's ``health``: the fractions and the median NIS above, ``frames`` (counts of
     the flags tracked / uncertain / lost), ``uncertain_frames`` and ``lost_frames`` ([first,
-    last] inclusive ranges), with the detections ``det`` and ``fps`` also ``cameras`` (dark
+    last] inclusive ranges), ``unassigned_markers`` (with the marker ``names``:
+    :func:`unassigned_markers`), with the detections ``det`` and ``fps`` also ``cameras`` (dark
     cameras and false-alarm bursts, gamodel.track.post.cameras), and ``warnings`` (one sentence
     each, empty when the model fits and every camera behaved)."""
     h = per_frame(result)
@@ -45,6 +61,7 @@ def summary(result, det=None, fps: float | None = None) -> dict:
            "views_per_marker": _ratio(h["views"][ok].sum(), ok.sum() * n_markers),
            "nis_median": _median(h["nis"][ok])}
     out.update(flag_counts(h["status"]))
+    out["unassigned_markers"] = unassigned_markers(result, names)
     out["warnings"] = warnings(out)
     if det is not None and fps:
         from gamodel.track.post import cameras
@@ -84,6 +101,10 @@ def warnings(h: dict) -> list:
     if n and unc > MAX_UNCERTAIN * n:
         out.append(f"{unc} of {n} frames are flagged uncertain: the estimate does not explain "
                    f"the detections there (markers.csv's health column)")
+    for name, share in (h.get("unassigned_markers") or {}).items():
+        out.append(f"marker {name} had a detection in only {share:.0%} of the tracked frames: "
+                   f"its position rests on the model alone there (its offset or segment may "
+                   f"not fit this subject; markers_refined.csv has no detection to correct it)")
     if h["lost_fraction"] > MAX_LOST:
         out.append(f"{h['lost_fraction']:.0%} of the frames were lost (no estimate): {hint}")
     return out

@@ -7,13 +7,17 @@
 - measurement noise: the detector's confidence sets each pair's variance in the EKF update
   (sigma(conf)^2 = floor^2 + (s0 / conf)^2, :class:`ConfidenceNoise`); the predicted S
   (gating, health flags) carries the variance at the start-up's median confidence. The
-  particle filter keeps a constant variance (that same one).
+  particle filter keeps a constant variance (that same one);
+- joint limits: an EKF estimate whose ball-joint angles leave the limits is first moved to the
+  equivalent Euler coordinates inside them (:func:`gamodel.markerless.charts.rechart`), and only
+  clipped where none are.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from gamodel.markerless.charts import ball_triples, rechart
 from gamodel.markerless.layouts import mirror
 from gamodel.markerless.startup import KeypointStart
 from gamodel.track.association.keypoints import ConfidenceNoise, KeypointAssociator
@@ -26,6 +30,11 @@ class ConfidenceEKFStage(EKFStage):
     """EKFStage whose update weighs each chosen pair by its detector confidence."""
 
     noise: ConfidenceNoise
+    triples: list = ()
+
+    def _enforce_limits(self) -> None:
+        rechart(self.ekf.x, self.ekf.P, self.triples, self.module.LIMITS, self.pm.vel_index)
+        super()._enforce_limits()
 
     def predicted(self, p):
         self.r_var = self.noise.ref_var
@@ -80,6 +89,7 @@ class KeypointTracker(Tracker):
     def make_stage(self, rng=None, samples: bool = True):
         if self.cfg.filter.kind == "ekf":
             stage = ConfidenceEKFStage(self.module, self.be, self.pm, self.cams_packed, self.sizes)
+            stage.triples = ball_triples(self.module)
         else:
             stage = super().make_stage(rng, samples)
         stage.noise = self.noise

@@ -155,10 +155,17 @@ segments:
   joint:
     type: ball
     order: yxz
+    # Thoracohumeral ranges of motion (AAOS, Joint Motion: Method of Measuring and Recording,
+    # 1965): flexion 180 (y -180), extension 60, abduction 180 (x +180: the arm overhead and
+    # behind the head), cross-body adduction within -90. The twist z is free: in this Euler
+    # sequence it is not the anatomical axial rotation (Codman's paradox: one posture reached
+    # by frontal or by sagittal elevation differs in z by up to 180). Overhead, a posture has
+    # two coordinates, (y, x, z) and (y + 180, 180 - x, z + 180); the keypoint tracker moves
+    # an estimate that leaves these bounds to the other (gamodel.markerless.charts).
     limits:
     - [-180, 60]
-    - [-120, 120]
-    - [-90, 90]
+    - [-90, 180]
+    - [-180, 180]
     noise: [80.0, 80.0, 60.0]
 - name: l_forearm
   parent: l_upper_arm
@@ -191,10 +198,17 @@ segments:
   joint:
     type: ball
     order: yxz
+    # Thoracohumeral ranges of motion (AAOS, Joint Motion: Method of Measuring and Recording,
+    # 1965): flexion 180 (y -180), extension 60, abduction 180 (x -180: the arm overhead and
+    # behind the head), cross-body adduction within +90. The twist z is free: in this Euler
+    # sequence it is not the anatomical axial rotation (Codman's paradox: one posture reached
+    # by frontal or by sagittal elevation differs in z by up to 180). Overhead, a posture has
+    # two coordinates, (y, x, z) and (y + 180, 180 - x, z + 180); the keypoint tracker moves
+    # an estimate that leaves these bounds to the other (gamodel.markerless.charts).
     limits:
     - [-180, 60]
-    - [-120, 120]
-    - [-90, 90]
+    - [-180, 90]
+    - [-180, 180]
     noise: [80.0, 80.0, 60.0]
 - name: r_forearm
   parent: r_upper_arm

@@ -1,0 +1,90 @@
+"""Equivalent Euler coordinates of a ball joint, so the filter is not stopped by its own chart.
+
+A three-axis (Tait-Bryan) ball joint ``R = R_a(t0) R_b(t1) R_c(t2)`` (a, b, c distinct axes)
+gives the same rotation at ``(t0 + pi, pi - t1, t2 + pi)`` (its twin) and at any angle shifted
+by 2 pi. An arm moving overhead leaves the box of its joint limits in one of these coordinates
+while the posture itself is inside the box in another: the flexion -180 of the shoulder meets
+the abduction 180 on the frontal plane above the head, and the twist about the rod is a
+circle, not an interval. Clipping there holds the arm against a bound it has not reached
+(measured on the C3D-based hdm05_arms truth take: the shoulder ball clipped at its limits for
+tens of frames while the arms went overhead). :func:`rechart` moves an estimate that left the
+box to the equivalent coordinates inside it, with its velocity and covariance (the twin's
+middle angle runs backwards: its rows and columns change sign), before any clipping.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+
+_TWO_PI = 2.0 * np.pi
+
+
+def ball_triples(module) -> list[tuple[int, int, int]]:
+    """State indices (i, i+1, i+2) of the module's three-axis ball joints, found by their
+    default DOF names ``<segment>_<axis>`` (three distinct axes) and kept only where the twin
+    coordinates give the same joint positions (checked on a random pose)."""
+    names = list(module.STATE_NAMES)
+    return [(i, i + 1, i + 2) for i in range(len(names) - 2)
+            if _named_ball(names[i:i + 3]) and _twin_holds(module, i)]
+
+
+def _named_ball(names) -> bool:
+    parts = [n.rsplit("_", 1) for n in names]
+    return (all(len(p) == 2 for p in parts) and len({p[0] for p in parts}) == 1
+            and sorted(p[1] for p in parts) == ["x", "y", "z"])
+
+
+def _twin_holds(module, i: int) -> bool:
+    q = np.random.default_rng(i).uniform(-1.0, 1.0, module.N_STATE)
+    q2 = q.copy()
+    q2[i:i + 3] = twin(q[i:i + 3])
+    return bool(np.allclose(module.joints(q), module.joints(q2), atol=1e-9))
+
+
+def twin(t: np.ndarray) -> np.ndarray:
+    """The twin coordinates of one Tait-Bryan triple (t0, t1, t2) (module docstring)."""
+    return np.array([t[0] + np.pi, np.pi - t[1], t[2] + np.pi])
+
+
+def _excess(t: np.ndarray, lim: np.ndarray) -> float:
+    """How far (radians, summed) the triple t (3,) lies outside the limits (3, 2)."""
+    return float(np.sum(np.maximum(lim[:, 0] - t, 0) + np.maximum(t - lim[:, 1], 0)))
+
+
+def _candidates(t: np.ndarray):
+    """(coordinates, twin?) of the triple and its twin, each angle shifted by -2pi, 0, 2pi."""
+    for base, flip in ((t, False), (twin(t), True)):
+        for k in itertools.product((-1, 0, 1), repeat=3):
+            yield base + _TWO_PI * np.asarray(k), flip
+
+
+def rechart(x: np.ndarray, P: np.ndarray, triples, limits: np.ndarray, vel_index) -> bool:
+    """Move each triple of ``triples`` whose angles in x (n_x,) left ``limits`` (N_STATE, 2)
+    to the equivalent coordinates inside them, or the least outside (x, P changed in place;
+    ties keep the current ones). Returns whether any moved."""
+    moved = False
+    for tri in triples:
+        idx = list(tri)
+        t, lim = x[idx], limits[idx]
+        if _excess(t, lim) == 0.0:
+            continue
+        best, flip = min(_candidates(t), key=lambda c: _excess(c[0], lim))
+        if _excess(best, lim) >= _excess(t, lim):
+            continue
+        x[idx] = best
+        if flip:
+            _flip_middle(x, P, tri[1], vel_index)
+        moved = True
+    return moved
+
+
+def _flip_middle(x: np.ndarray, P: np.ndarray, i: int, vel_index) -> None:
+    """The twin's middle angle runs backwards: its velocity and covariance change sign."""
+    rows = [i] + ([int(vel_index[i])] if vel_index[i] >= 0 else [])
+    for r in rows[1:]:
+        x[r] = -x[r]
+    for r in rows:
+        P[r, :] = -P[r, :]
+        P[:, r] = -P[:, r]

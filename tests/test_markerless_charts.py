@@ -1,0 +1,71 @@
+"""The ball joints' equivalent Euler coordinates (gamodel.markerless.charts)."""
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from gamodel.markerless import charts
+from gamodel.runtime.loader import load
+
+
+@pytest.fixture(scope="module")
+def body():
+    return load("body_25b")
+
+
+def test_twin_is_the_same_rotation_by_scipy():
+    rng = np.random.default_rng(1)
+    for t in rng.uniform(-3, 3, (20, 3)):
+        a = Rotation.from_euler("YXZ", t).as_matrix()  # intrinsic y, x, z (the YAML's yxz)
+        b = Rotation.from_euler("YXZ", charts.twin(t)).as_matrix()
+        assert np.allclose(a, b, atol=1e-12)
+
+
+def test_ball_triples_are_the_three_axis_balls(body):
+    names = [body.STATE_NAMES[i] for i, _, _ in charts.ball_triples(body)]
+    assert names == ["l_thigh_y", "r_thigh_y", "trunk_y", "head_y", "l_upper_arm_y",
+                     "r_upper_arm_y"]
+
+
+def _state(body, q, qd):
+    """x = (q, q_dot), as the tracker's process model lays it out, and the velocity index."""
+    n = body.N_STATE
+    return np.concatenate([q, qd]), np.arange(n) + n
+
+
+def test_rechart_moves_an_arm_past_its_flexion_bound_without_moving_it(body):
+    n = body.N_STATE
+    i = list(body.STATE_NAMES).index("l_upper_arm_y")
+    q = np.zeros(n)
+    q[i:i + 3] = np.radians([-190.0, 20.0, 30.0])     # past flexion -180, behind the head
+    q[i + 3] = np.radians(40.0)                         # elbow bent: the twist shows
+    x, vel = _state(body, q, np.linspace(0.1, 0.2, n))
+    P = np.cov(np.random.default_rng(0).normal(size=(2 * n, 4 * n)))
+    P0, x0 = P.copy(), x.copy()
+    assert charts.rechart(x, P, charts.ball_triples(body), body.LIMITS, vel)
+    lim = body.LIMITS[i:i + 3]
+    assert np.all((x[i:i + 3] >= lim[:, 0]) & (x[i:i + 3] <= lim[:, 1]))
+    assert np.allclose(body.joints(x[:n]), body.joints(x0[:n]), atol=1e-9)
+    assert x[n + i + 1] == -x0[n + i + 1] and x[n + i] == x0[n + i]
+    flip = np.ones(2 * n)
+    flip[[i + 1, n + i + 1]] = -1
+    assert np.allclose(P, flip[:, None] * P0 * flip[None, :])
+
+
+def test_rechart_keeps_estimates_inside_the_limits(body):
+    n = body.N_STATE
+    q = np.clip(np.zeros(n), body.LIMITS[:, 0], body.LIMITS[:, 1])
+    x, vel = _state(body, q, np.zeros(n))
+    P = np.eye(2 * n)
+    assert not charts.rechart(x, P, charts.ball_triples(body), body.LIMITS, vel)
+    assert np.array_equal(x[:n], q) and np.array_equal(P, np.eye(2 * n))
+
+
+def test_rechart_wraps_a_twist_past_a_turn(body):
+    n = body.N_STATE
+    i = list(body.STATE_NAMES).index("r_upper_arm_y")
+    q = np.zeros(n)
+    q[i + 2] = np.radians(200.0)
+    x, vel = _state(body, q, np.zeros(n))
+    assert charts.rechart(x, np.eye(2 * n), charts.ball_triples(body), body.LIMITS, vel)
+    assert np.isclose(np.degrees(x[i + 2]), -160.0)

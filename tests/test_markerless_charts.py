@@ -69,3 +69,25 @@ def test_rechart_wraps_a_twist_past_a_turn(body):
     x, vel = _state(body, q, np.zeros(n))
     assert charts.rechart(x, np.eye(2 * n), charts.ball_triples(body), body.LIMITS, vel)
     assert np.isclose(np.degrees(x[i + 2]), -160.0)
+
+
+def test_hinge_twin_bends_a_straight_elbow_the_other_way_without_moving_the_wrist(body):
+    n = body.N_STATE
+    triples = charts.ball_triples(body)
+    pairs = charts.hinge_pairs(body, triples)
+    assert [body.STATE_NAMES[h] for _, h in pairs] == ["l_forearm_angle", "r_forearm_angle"]
+    k, h = pairs[0]
+    q = np.zeros(n)
+    q[k - 2:k + 1] = np.radians([-40.0, 30.0, 100.0])
+    q[h] = np.radians(-25.0)                            # bent past straight: below its bound
+    x, vel = _state(body, q, np.full(n, 0.3))
+    x0 = x.copy()
+    assert charts.rechart(x, np.eye(2 * n), triples, body.LIMITS, vel, pairs)
+    assert np.isclose(np.degrees(x[h]), 25.0) and np.isclose(np.degrees(x[k]), -80.0)
+    assert np.allclose(body.markers(x[:n]), body.markers(x0[:n]), atol=1e-9)
+    assert x[n + h] == -x0[n + h] and x[n + k] == x0[n + k]
+
+
+def test_hinges_with_children_are_not_taken_for_twins(body):
+    names = [body.STATE_NAMES[h] for _, h in charts.hinge_pairs(body, charts.ball_triples(body))]
+    assert "l_shank_angle" not in names  # the foot below the knee turns with the twist

@@ -10,6 +10,13 @@ circle, not an interval. Clipping there holds the arm against a bound it has not
 tens of frames while the arms went overhead). :func:`rechart` moves an estimate that left the
 box to the equivalent coordinates inside it, with its velocity and covariance (the twin's
 middle angle runs backwards: its rows and columns change sign), before any clipping.
+
+A hinge at the end of a chain (the elbow) below such a ball is the same kind of chart: the
+joint positions at (twist, angle) and (twist + pi, -angle) are equal, and at a straight elbow
+the twist has no effect on them, so an estimate that drifted in twist while the arm was
+straight bends the wrong way when the arm bends, and is clipped at 0 (tennis_serve truth take:
+the serving arm's elbow held at 0 for 30 frames, the wrist 14 cm off). :func:`rechart` takes a
+hinge below its lower bound to the twin instead (:func:`hinge_pairs` finds them).
 """
 
 from __future__ import annotations
@@ -36,6 +43,27 @@ def _named_ball(names) -> bool:
             and sorted(p[1] for p in parts) == ["x", "y", "z"])
 
 
+def hinge_pairs(module, triples) -> list[tuple[int, int]]:
+    """(twist index, hinge index) of hinges right after a ball triple (``<segment>_angle``)
+    whose joints and markers are the same at (twist + pi, -angle) (checked on a random pose;
+    a hinge with children or markers off its rod fails it)."""
+    names = list(module.STATE_NAMES)
+    out = []
+    for i, _, k in triples:
+        h = k + 1
+        if h < len(names) and names[h].endswith("_angle") and _hinge_twin_holds(module, k, h):
+            out.append((k, h))
+    return out
+
+
+def _hinge_twin_holds(module, k: int, h: int) -> bool:
+    q = np.random.default_rng(h).uniform(-1.0, 1.0, module.N_STATE)
+    q2 = q.copy()
+    q2[k], q2[h] = q[k] + np.pi, -q[h]
+    return bool(np.allclose(module.joints(q), module.joints(q2), atol=1e-9)
+                and np.allclose(module.markers(q), module.markers(q2), atol=1e-9))
+
+
 def _twin_holds(module, i: int) -> bool:
     q = np.random.default_rng(i).uniform(-1.0, 1.0, module.N_STATE)
     q2 = q.copy()
@@ -60,11 +88,19 @@ def _candidates(t: np.ndarray):
             yield base + _TWO_PI * np.asarray(k), flip
 
 
-def rechart(x: np.ndarray, P: np.ndarray, triples, limits: np.ndarray, vel_index) -> bool:
-    """Move each triple of ``triples`` whose angles in x (n_x,) left ``limits`` (N_STATE, 2)
-    to the equivalent coordinates inside them, or the least outside (x, P changed in place;
-    ties keep the current ones). Returns whether any moved."""
+def rechart(x: np.ndarray, P: np.ndarray, triples, limits: np.ndarray, vel_index,
+            hinges=()) -> bool:
+    """Move each hinge of ``hinges`` (twist, hinge) below its lower bound to its twin, then each
+    triple of ``triples`` whose angles in x (n_x,) left ``limits`` (N_STATE, 2) to the
+    equivalent coordinates inside them, or the least outside (x, P changed in place; ties keep
+    the current ones). Returns whether any moved."""
     moved = False
+    for k, h in hinges:
+        if x[h] < limits[h, 0] and -x[h] <= limits[h, 1]:
+            x[k] += np.pi
+            x[h] = -x[h]
+            _flip_middle(x, P, h, vel_index)
+            moved = True
     for tri in triples:
         idx = list(tri)
         t, lim = x[idx], limits[idx]
@@ -81,7 +117,8 @@ def rechart(x: np.ndarray, P: np.ndarray, triples, limits: np.ndarray, vel_index
 
 
 def _flip_middle(x: np.ndarray, P: np.ndarray, i: int, vel_index) -> None:
-    """The twin's middle angle runs backwards: its velocity and covariance change sign."""
+    """The twin's middle angle (or hinge) runs backwards: its velocity and covariance change
+    sign (x[i] itself the caller sets)."""
     rows = [i] + ([int(vel_index[i])] if vel_index[i] >= 0 else [])
     for r in rows[1:]:
         x[r] = -x[r]

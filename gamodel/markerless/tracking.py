@@ -10,14 +10,17 @@
   particle filter keeps a constant variance (that same one);
 - joint limits: an EKF estimate whose ball-joint angles leave the limits is first moved to the
   equivalent Euler coordinates inside them (:func:`gamodel.markerless.charts.rechart`), and only
-  clipped where none are.
+  clipped where none are;
+- a second gauge (:data:`TWIST_GAUGE`): the clavicles' common turn about the trunk's axis is
+  the trunk's own twist (for every keypoint but the face, and nearly for that), so their mean
+  is held near 0 as the model's gauge holds the hips' (docs/models.md, ``gauge``).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from gamodel.markerless.charts import ball_triples, rechart
+from gamodel.markerless.charts import ball_triples, hinge_pairs, rechart
 from gamodel.markerless.layouts import mirror
 from gamodel.markerless.startup import KeypointStart
 from gamodel.track.association.keypoints import ConfidenceNoise, KeypointAssociator
@@ -25,15 +28,41 @@ from gamodel.track.filters.ekf import EKFStage
 from gamodel.track.filters.stage import chosen_pairs
 from gamodel.track.tracker import Tracker
 
+# Angles whose mean turns the shoulders' line as the trunk's twist does (both clavicles' z turn
+# them the same way: +y and -y rods alike): left free they drift against trunk_z until a
+# clavicle stops at its bound (measured on the C3D-based tennis_serve take: trunk_z -40,
+# both clavicles' z +30, and the shoulders 20 mm off in still frames).
+TWIST_GAUGE = ("l_clavicle_z", "r_clavicle_z")
+
+
+def twist_gauge(module) -> np.ndarray:
+    """The gauge row (1, N_STATE) holding the mean of :data:`TWIST_GAUGE`, or (0, N_STATE)."""
+    names = list(module.STATE_NAMES)
+    G = np.zeros((0, len(names)))
+    if all(n in names for n in TWIST_GAUGE):
+        G = np.zeros((1, len(names)))
+        G[0, [names.index(n) for n in TWIST_GAUGE]] = 1.0 / len(TWIST_GAUGE)
+    return G
+
 
 class ConfidenceEKFStage(EKFStage):
     """EKFStage whose update weighs each chosen pair by its detector confidence."""
 
     noise: ConfidenceNoise
     triples: list = ()
+    hinges: list = ()
+    gauge2: np.ndarray = np.zeros((0, 0))
+
+    def update_gauge(self) -> None:
+        super().update_gauge()
+        if len(self.gauge2):
+            q = self.ekf.x[: self.nq]
+            sigma = float(getattr(self.module, "GAUGE_SIGMA", np.radians(2.0)))
+            self.ekf.update(np.zeros(len(self.gauge2)), self.gauge2 @ q, self.gauge2, sigma ** 2)
 
     def _enforce_limits(self) -> None:
-        rechart(self.ekf.x, self.ekf.P, self.triples, self.module.LIMITS, self.pm.vel_index)
+        rechart(self.ekf.x, self.ekf.P, self.triples, self.module.LIMITS, self.pm.vel_index,
+                self.hinges)
         super()._enforce_limits()
 
     def predicted(self, p):
@@ -90,6 +119,8 @@ class KeypointTracker(Tracker):
         if self.cfg.filter.kind == "ekf":
             stage = ConfidenceEKFStage(self.module, self.be, self.pm, self.cams_packed, self.sizes)
             stage.triples = ball_triples(self.module)
+            stage.hinges = hinge_pairs(self.module, stage.triples)
+            stage.gauge2 = twist_gauge(self.module)
         else:
             stage = super().make_stage(rng, samples)
         stage.noise = self.noise

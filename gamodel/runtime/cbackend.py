@@ -45,15 +45,16 @@ class CompileUnavailable(RuntimeError):
     """No working C compiler (or cffi) on this machine."""
 
 
-def build_c(source: str, folder: Path | None = None, label: str = ""):
+def build_c(source: str, folder: Path | None = None, label: str = "", cdef: str = C_CDEF):
     """Compile C ``source`` with cffi (API mode) into ``folder`` (default: the cache), keyed by its hash.
 
     Returns the extension module (``.ffi``, ``.lib``). Raises CompileUnavailable without a compiler.
+    ``cdef``: the declarations cffi exposes (default: a generated module's functions).
     ``label`` (e.g. the model's name) names the compilation in its progress bar.
     """
     import importlib.machinery
     flags = C_FLAGS_LARGE if len(source) > LARGE_SOURCE else C_FLAGS
-    key = hashlib.sha256("\0".join((source, C_CDEF, *flags, sys.version)).encode()).hexdigest()[:20]
+    key = hashlib.sha256("\0".join((source, cdef, *flags, sys.version)).encode()).hexdigest()[:20]
     name = f"_gamodel_c_{key}"
     folder = Path(folder) if folder else cache_dir() / "c"
     folder.mkdir(parents=True, exist_ok=True)
@@ -61,7 +62,7 @@ def build_c(source: str, folder: Path | None = None, label: str = ""):
     if not target.is_file():
         seconds = 1.5 + len(source) / 45_000  # gcc on this code: ~3 s for 60 kB, ~6 s for 200 kB
         with progress.step(f"compiling {label or name} (about {seconds:.0f} s, once)", seconds):
-            _compile(name, source, folder, target, flags)
+            _compile(name, source, folder, target, flags, cdef)
     if name not in sys.modules:  # the same source (e.g. a cached copy of a model) loads once
         spec = importlib.util.spec_from_file_location(name, target)
         sys.modules[name] = importlib.util.module_from_spec(spec)
@@ -69,14 +70,14 @@ def build_c(source: str, folder: Path | None = None, label: str = ""):
     return sys.modules[name]
 
 
-def _compile(name: str, source: str, folder: Path, target: Path, flags) -> None:
+def _compile(name: str, source: str, folder: Path, target: Path, flags, cdef: str) -> None:
     import tempfile
     try:
         import cffi
     except ImportError as err:
         raise CompileUnavailable(f"cffi is not installed ({err})") from None
     ffi = cffi.FFI()
-    ffi.cdef(C_CDEF)
+    ffi.cdef(cdef)
     ffi.set_source(name, source, extra_compile_args=list(flags), libraries=["m"])
     with tempfile.TemporaryDirectory(dir=folder, prefix=".build-") as tmp:
         try:

@@ -88,10 +88,22 @@ def labellings(ok: np.ndarray, E: np.ndarray, min_markers: int, keep: int,
     ok (N, N, P, P) pairwise feasibility (:func:`compatibility`); E (N, N, P, P) pairwise cost
     (:func:`excess_cost`). The cost of an assignment is the sum of E over its assigned pairs
     plus ``miss_cost`` per missing marker; every pair must be feasible and at least min_markers
-    assigned. Returns (S, N) int, cheapest first.
+    assigned. Returns (S, N) int, cheapest first. Runs compiled (gamodel.track.startup.search_c,
+    node for node the same search) where a C compiler is available, else :func:`labellings_py`.
     """
-    N, P = ok.shape[0], ok.shape[2]
+    from gamodel.track.startup import search_c
     order = _search_order_from_ok(ok)
+    out = search_c.search(ok, E, order, min_markers, keep, miss_cost, max_nodes)
+    if out is not None:
+        return out
+    return labellings_py(ok, E, min_markers, keep, miss_cost, max_nodes, order)
+
+
+def labellings_py(ok: np.ndarray, E: np.ndarray, min_markers: int, keep: int,
+                  miss_cost: float = 4.0, max_nodes: int = 100000, order=None) -> np.ndarray:
+    """:func:`labellings` in Python: the reference the compiled search is checked against."""
+    N, P = ok.shape[0], ok.shape[2]
+    order = _search_order_from_ok(ok) if order is None else order
     heap, nodes = [], [0]  # max-heap by cost: (-cost, tiebreak, assignment)
     assign = np.full(N, -1)
 

@@ -84,10 +84,15 @@ def test_no_matching_model_is_an_input_error():
         lab.best_model(["foo", "bar", "baz"], "x.c3d")
 
 
-def test_pig_lower_is_a_deprecated_alias_of_bts_davis_lower(capsys):
+@pytest.mark.parametrize("old, new", [("pig_lower", "bts_davis_lower"),
+                                      ("upper_limb", "vicon_upper_limb")])
+def test_renamed_models_load_by_their_old_names_with_one_warning(old, new, capsys):
     from gamodel.kinematics import spec
-    spec._WARNED.discard("pig_lower")
-    assert "pig_lower" in available_models() and "pig_lower" not in shipped_models()
-    assert standard_model_path("pig_lower") == standard_model_path("bts_davis_lower")
-    assert "deprecated" in capsys.readouterr().err
-    assert load_model("pig_lower").marker_names == load_model("bts_davis_lower").marker_names
+    spec._WARNED.discard(old)
+    assert old in available_models() and old not in shipped_models()
+    assert standard_model_path(old) == standard_model_path(new)
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "deprecated" in err and repr(new) in err
+    standard_model_path(old)
+    assert capsys.readouterr().err == ""  # once per process
+    assert load_model(old).marker_names == load_model(new).marker_names

@@ -66,7 +66,7 @@ def test_generated_params_jacobian_matches_finite_differences(name):
     ("HDM05_bd_05-01_01_standing_arms.c3d", "hdm05_full"),
     ("HDM05_mm_01-02_03_locomotion.c3d", "hdm05_full"), ("BTS_gait_walk.c3d", "bts_davis_lower"),
     ("c3dorg_Sample01_Eb015pi_walk.c3d", "cluster_lower"),
-    ("ezc3d_Vicon_upperlimb.c3d", "upper_limb")])
+    ("ezc3d_Vicon_upperlimb.c3d", "vicon_upper_limb")])
 def test_label_matching_picks_the_model_of_each_shared_recording(recording, want):
     from gamodel.data.render import load_recording
     name, match, _ = lab.best_model(load_recording(SHARED / recording)[0])

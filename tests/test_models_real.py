@@ -7,17 +7,17 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gamodel.fitting import fit
-from gamodel.runtime import loader as model
 from gamodel.data import render
-from gamodel.kinematics.spec import available_models, standard_model_path
+from gamodel.fitting import fit
 from gamodel.kinematics.parse import load_model
+from gamodel.kinematics.spec import available_models, standard_model_path
+from gamodel.runtime import loader as model
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data"
 needs_shared = pytest.mark.skipif(not (SHARED / "mocap").is_dir(), reason="../shared/data absent")
 REAL = {"hdm05_lower": ("mocap/HDM05_mm_01-02_03_locomotion.c3d", (3240, 3990, 75), "z", ()),
-        "upper_limb": ("mocap/ezc3d_Vicon_upperlimb.c3d", (0, 580, 58), "z", ()),
-        "pig_lower": ("mocap/BTS_gait_walk.c3d", (360, 600, 12), "y", "bts"),
+        "vicon_upper_limb": ("mocap/ezc3d_Vicon_upperlimb.c3d", (0, 580, 58), "z", ()),
+        "bts_davis_lower": ("mocap/BTS_gait_walk.c3d", (360, 600, 12), "y", "bts"),
         "cluster_lower": ("mocap/c3dorg_Sample01_Eb015pi_walk.c3d", (0, 450, 45), "z", ())}
 
 

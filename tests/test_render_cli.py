@@ -64,7 +64,7 @@ def test_render_command_rejects_bad_input_in_one_line(trc, tmp_path, capsys, ext
 @needs_shared
 def test_render_real_c3d_into_the_real_rig(tmp_path):
     out = tmp_path / "vicon"
-    rc = main(["render", str(SHARED / "mocap/ezc3d_Vicon_upperlimb.c3d"), "--markers", "upper_limb",
+    rc = main(["render", str(SHARED / "mocap/ezc3d_Vicon_upperlimb.c3d"), "--markers", "vicon_upper_limb",
                "--calib", str(SHARED / "calib/pose2sim_demo_Calib_qualisys.toml"), "--out", str(out),
                "--clutter", "rest", "--frames", "0:50", "--shift=-1.2,0,0", "--quiet"])
     assert rc == 0
@@ -78,7 +78,7 @@ def test_render_with_a_model_and_a_label_map(tmp_path):
     from gamodel.bench.realdata import BTS_LABELS
     out = tmp_path / "bts"
     mapping = ",".join(f"{k}={v}" for k, v in BTS_LABELS.items())
-    rc = main(["render", str(SHARED / "mocap/BTS_gait_walk.c3d"), "--markers", "pig_lower",
+    rc = main(["render", str(SHARED / "mocap/BTS_gait_walk.c3d"), "--markers", "bts_davis_lower",
                "--map", mapping, "--ring", "3", "--frames", "400:420", "--out", str(out), "--quiet"])
     assert rc == 0
     doc = io.read_json(out / "case.json")

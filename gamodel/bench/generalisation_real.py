@@ -90,12 +90,12 @@ RECORDINGS = (
                     "file, standing still then five serves (~150, 350, 550, 700, 900; wrists up "
                     "to 13 m/s, feet up to 5 m/s); tracked with plugin_gait_lower's literature "
                     "defaults"),
-    Recording("bts_walk", "mocap/BTS_gait_walk.c3d", "pig_lower", (360, 600),
+    Recording("bts_walk", "mocap/BTS_gait_walk.c3d", "bts_davis_lower", (360, 600),
               "RASI-RKNE:0.06,RKNE-RSHB:0.045,RHEE-RMET:0.03,LASI-LKNE:0.06,LKNE-LSHB:0.045,"
               "LHEE-LMET:0.03", up="y", markers=tuple(BTS_LABELS.items()),
               notes="Y-up file, 100 Hz; the part of the walkway the lab's cameras covered "
                     "(real gaps remain), as the labelled rows"),
-    Recording("vicon_upper_limb", "mocap/ezc3d_Vicon_upperlimb.c3d", "upper_limb", (0, 580),
+    Recording("vicon_upper_limb", "mocap/ezc3d_Vicon_upperlimb.c3d", "vicon_upper_limb", (0, 580),
               "ACRO_tip-EPICl:0.045,EPICl-STYLr:0.035,STYLr-INDEX:0.025,T1-T10:0.06",
               notes="seated reaching, 100 Hz, the whole file; 37 untracked markers 1-3 cm from "
                     "tracked ones are the clutter"),

@@ -50,12 +50,12 @@ TRIALS = (
           (1880, 2150), ",".join(LEG_CAPSULES.format(s=s) for s in "LR"),
           notes="upright walking with a turn; subject fitted on the earlier upright walk "
                 "(frames 1880-2150, before the crouched walk)", same_step=15),
-    Trial("bts_walk", "mocap/BTS_gait_walk.c3d", "pig_lower", (360, 600), (),
+    Trial("bts_walk", "mocap/BTS_gait_walk.c3d", "bts_davis_lower", (360, 600), (),
           "RASI-RKNE:0.06,RKNE-RSHB:0.045,RHEE-RMET:0.03,LASI-LKNE:0.06,LKNE-LSHB:0.045,"
           "LHEE-LMET:0.03", up="y", markers=tuple(BTS_LABELS.items()),
           notes="Y-up file; the window where the walkway's cameras saw the subject (gaps "
                 "remain); two-fold", same_step=8),
-    Trial("vicon_upper_limb", "mocap/ezc3d_Vicon_upperlimb.c3d", "upper_limb", (0, 580), (),
+    Trial("vicon_upper_limb", "mocap/ezc3d_Vicon_upperlimb.c3d", "vicon_upper_limb", (0, 580), (),
           "ACRO_tip-EPICl:0.045,EPICl-STYLr:0.035,STYLr-INDEX:0.025,T1-T10:0.06",
           notes="seated reaching; two-fold", same_step=20,
           # tracked markers 1-3 cm from 37 untracked ones: a displacement state lets a marker

@@ -178,11 +178,20 @@ def run(args) -> int:
 
 def fit_passes(module, X, passes: int, **kw):
     """fit_3d, then ``passes - 1`` times: every frame re-posed from a fresh multi-start with the
-    fitted subject (gamodel.fitting.fit.repose_3d) and fitted again from there; the best fit."""
+    fitted subject (gamodel.fitting.fit.repose_3d) and fitted again from there; the best fit.
+
+    The first poses come from a robust (soft-L1) pose search: a marker whose YAML offset is far
+    from this subject's (CMU's thigh markers sit 13-18 cm from HDM05's) would otherwise bend every
+    pose toward it, and the subject fitted from those poses is a wrong, self-consistent minimum
+    (a 17 cm forearm with wrist markers 20 cm off it on CMU karate). Every start is taken into
+    one turn (the frames are far apart: no turn count to keep), so no heading stops at its wide
+    bound."""
     from gamodel.fitting import fit
-    res = fit.fit_3d(module, X, **kw)
+    pose = {"loss": "soft_l1", "wrap": True}
+    res = fit.fit_3d(module, X, Q0=fit.initial_poses_3d(module, X, **pose), **kw)
     for _ in range(passes - 1):
-        again = fit.fit_3d(module, X, Q0=fit.repose_3d(module, X, res.p, res.Q), p0=res.p, **kw)
+        Q0 = fit.repose_3d(module, X, res.p, res.Q, **pose)
+        again = fit.fit_3d(module, X, Q0=Q0, p0=res.p, **kw)
         res = again if again.rms < res.rms else res
     return res
 

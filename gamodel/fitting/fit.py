@@ -22,9 +22,17 @@ from dataclasses import dataclass
 import numpy as np
 
 from gamodel.errors import InputError
+from gamodel.fitting.lsq import (
+    Problem2D,
+    Problem3D,
+    joint_states,
+    observability_states,
+    solve_lm,
+    state_bounds,
+    union_directions,
+    unobservable_directions,
+)
 from gamodel.runtime.backend import packed_cameras
-from gamodel.fitting.lsq import (Problem2D, Problem3D, joint_states, observability_states,
-                                 solve_lm, state_bounds, union_directions, unobservable_directions)
 
 
 @dataclass
@@ -74,6 +82,20 @@ def neutral_pose(module) -> np.ndarray:
     q = np.zeros(module.N_STATE)
     out = (q < lo) | (q > hi)
     q[out] = 0.5 * (lo[out] + hi[out])
+    return q
+
+
+def wrap_turns(module, q: np.ndarray) -> np.ndarray:
+    """q (..., N_STATE) with every angle whose limits allow a whole turn either way (a wide yaw,
+    [-720, 720]) taken by whole turns into [-pi, pi): the same pose, away from the bounds.
+
+    A wide yaw bound is there so a heading never stops at it, but an optimiser started at 700
+    degrees stops at 720 when the pose wants 730 (= 10): on a turning take (CMU karate) such
+    frames kept the pelvis 6 cm off its markers."""
+    lo, hi = state_bounds(module)
+    turn = np.isfinite(lo) & np.isfinite(hi) & (lo <= -2 * np.pi) & (hi >= 2 * np.pi)
+    q = np.array(q, dtype=float)
+    q[..., turn] = (q[..., turn] + np.pi) % (2 * np.pi) - np.pi
     return q
 
 
@@ -140,25 +162,40 @@ def random_poses(module, n: int, rng: np.random.Generator) -> np.ndarray:
 
 
 def multistart_pose_3d(module, X: np.ndarray, p=None, n_random: int = 24, seed: int = 0,
-                       q_guess=None):
+                       q_guess=None, loss: str = "linear", wrap: bool = False):
     """Best of several starts (neutral pose, optional guess, random poses within limits), each
-    with its origin aligned to X. X: (N_MARKER, 3) metres. Returns (q (N_STATE,), rms metres)."""
+    with its origin aligned to X. X: (N_MARKER, 3) metres. Returns (q (N_STATE,), rms metres).
+    loss: of each pose fit (:func:`fit_pose_3d`); wrap: every start taken into [-pi, pi) by
+    :func:`wrap_turns` (a fit of frames far apart, where no turn count is kept)."""
     rng = np.random.default_rng(seed)
     starts = [neutral_pose(module)] + ([] if q_guess is None else [np.asarray(q_guess)])
     starts += list(random_poses(module, n_random, rng))
-    best = (None, np.inf)
+    best = (None, np.inf, np.inf)
     for q0 in starts:
-        q, rms = fit_pose_3d(module, X, align_origin(module, X, q0, p), p)
-        if rms < best[1]:
-            best = (q, rms)
-    return best
+        q0 = wrap_turns(module, q0) if wrap else q0
+        q, rms = fit_pose_3d(module, X, align_origin(module, X, q0, p), p, loss)
+        score = rms if loss == "linear" else _soft_l1_score(module, X, q, p)
+        if score < best[2]:
+            best = (q, rms, score)
+    return best[:2]
 
 
-def initial_poses_3d(module, X: np.ndarray, p=None, restart_rms: float = 0.03, seed: int = 0):
+def _soft_l1_score(module, X, q, p, f_scale: float = 0.02) -> float:
+    """The soft-L1 cost of pose q against X (N_MARKER, 3) (fit_pose_3d's default scale, metres):
+    a robust fit's starts are ranked by it, since the RMS favours a pose bent toward a marker
+    whose YAML offset is far off (a thigh marker 18 cm from the HDM05 subject's on CMU's)."""
+    d = np.linalg.norm(module.markers(q, p) - X, axis=1)
+    d = d[np.isfinite(d)] / f_scale
+    return float(np.sum(2.0 * (np.sqrt(1.0 + d * d) - 1.0)))
+
+
+def initial_poses_3d(module, X: np.ndarray, p=None, restart_rms: float = 0.03, seed: int = 0,
+                     loss: str = "linear", wrap: bool = False):
     """Frame-by-frame pose estimates for X (T, N_MARKER, 3) metres with p fixed: a multi-start
     fit on the first frame, then warm starts, restarting when the RMS exceeds both ``restart_rms``
     m and 1.5 x the previous frame's.
-    Frames with fewer than 2 observed markers copy the previous pose. Returns Q (T, N_STATE)."""
+    Frames with fewer than 2 observed markers copy the previous pose. Returns Q (T, N_STATE).
+    loss, wrap: as in :func:`multistart_pose_3d` (wrap: the warm starts too)."""
     module = FastBackend(module)
     Q = np.zeros((len(X), module.N_STATE))
     prev, prev_rms = None, np.inf
@@ -166,24 +203,30 @@ def initial_poses_3d(module, X: np.ndarray, p=None, restart_rms: float = 0.03, s
         if np.all(np.isfinite(Xt), axis=1).sum() < 2:
             Q[t] = neutral_pose(module) if prev is None else prev
             continue
-        q, rms = (np.inf, np.inf) if prev is None else fit_pose_3d(module, Xt, prev, p)
+        if prev is not None and wrap:
+            prev = wrap_turns(module, prev)
+        q, rms = (np.inf, np.inf) if prev is None else fit_pose_3d(module, Xt, prev, p, loss)
         if prev is None or rms > max(restart_rms, 1.5 * prev_rms):  # lost, not just off-YAML
-            q, rms = multistart_pose_3d(module, Xt, p, seed=seed + t, q_guess=prev)
+            q, rms = multistart_pose_3d(module, Xt, p, seed=seed + t, q_guess=prev, loss=loss,
+                                        wrap=wrap)
         Q[t], prev, prev_rms = q, q, rms
     return Q
 
 
-def repose_3d(module, X: np.ndarray, p, Q_guess, n_random: int = 40, seed: int = 0):
+def repose_3d(module, X: np.ndarray, p, Q_guess, n_random: int = 40, seed: int = 0,
+              loss: str = "linear", wrap: bool = False):
     """Poses (T, N_STATE) for X (T, N_MARKER, 3) m with p fixed, every frame from its own
     multi-start (:func:`multistart_pose_3d`, ``Q_guess[t]`` among the starts). The second pass
     of a subject fit: frames spread over a long take are far apart, so the warm starts of
     :func:`initial_poses_3d` (one frame's pose as the next one's start) can settle an arm in a
-    wrong minimum, and with the subject's own p a fresh search finds the right one."""
+    wrong minimum, and with the subject's own p a fresh search finds the right one.
+    loss, wrap: as in :func:`multistart_pose_3d`."""
     module = FastBackend(module)
     Q = np.array(Q_guess, float)
     for t, Xt in enumerate(X):
         if np.all(np.isfinite(Xt), axis=1).sum() >= 2:
-            Q[t] = multistart_pose_3d(module, Xt, p, n_random, seed + t, Q_guess[t])[0]
+            Q[t] = multistart_pose_3d(module, Xt, p, n_random, seed + t, Q_guess[t], loss,
+                                      wrap)[0]
     return Q
 
 

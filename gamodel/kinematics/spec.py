@@ -153,6 +153,8 @@ STANDARD_MODELS = ("leg", "two_legs", "two_arms", "full_body")
 MODEL_ALIASES = {
     "pig_lower": ("bts_davis_lower",
                   "it is the BTS/Davis marker set, not Plug-in Gait (plugin_gait_lower is)"),
+    "upper_limb": ("vicon_upper_limb",
+                   "it is the Vicon upper-limb marker set of the ezc3d test trial, not any arm"),
 }
 _WARNED: set = set()
 

@@ -6,7 +6,8 @@
 # Origin a: the sternoclavicular region. Thorax: ball (yaw first, order zyx, wide yaw limits);
 # clavicle: swing (elevation, protraction); glenohumeral centre a fixed rod below the clavicle's
 # lateral end; upper arm: ball; forearm: ball (flexion, carrying angle, pronation); hand: swing.
-name: upper_limb
+# Formerly named upper_limb (that name still loads this model, with a one-line warning).
+name: vicon_upper_limb
 description: 'Right upper limb: thorax (STER, XIPH, T1, T10), clavicle (ACRO_tip), upper arm (DELT,
   ARMl, EPICl, EPICm), forearm (STYLr, STYLu), hand (INDEX, LASTC, MEDH); offsets and lengths estimated.'
 origin:

@@ -107,48 +107,58 @@ def consistent_leftovers(cams: np.ndarray, dets: list, assign: np.ndarray) -> in
     two leftovers within EPIPOLAR_PX of each other's epipolar line, triangulated, and a third
     camera's leftover within SUPPORT_PX of its reprojection. Clutter and reflections (independent
     per camera) rarely pass; the views of a marker the estimate left unexplained do. cams (M, 21)
-    packed, dets list of M (Q_m, 2) pixels, assign (M, N). Returns the count of such detections."""
+    packed, dets list of M (Q_m, 2) pixels, assign (M, N). Returns the count of such detections.
+    Every camera pair at once (no loop over pairs: 40 cameras have 780 of them, which cost
+    more than the rest of the frame), one projection per camera for the support."""
     left = [np.delete(d, a[a >= 0], axis=0) for d, a in zip(dets, assign)]
     have = [m for m, l in enumerate(left) if len(l)]
     if len(have) < 3:
         return 0
-    xy = {m: undistort(left[m], cams[m]) for m in have}  # ideal normalised coordinates
-    used = {m: np.zeros(len(left[m]), bool) for m in have}
-    P = normalised_projections(cams)
-    for i, a in enumerate(have):
-        for b in have[i + 1:]:
-            ia, ib = np.nonzero(_epipolar_px(xy[a], xy[b], cams[a], cams[b]) < EPIPOLAR_PX)
-            if len(ia):
-                X = triangulate_normalised(np.stack([xy[a][ia], xy[b][ib]], axis=1), P[[a, b]])
-                ok = _supported(X, cams, left, [c for c in have if c not in (a, b)])
-                used[a][ia[ok]], used[b][ib[ok]] = True, True
-    return int(sum(u.sum() for u in used.values()))
+    cam = np.concatenate([np.full(len(left[m]), m) for m in have])
+    xy = np.concatenate([undistort(left[m], cams[m]) for m in have])  # ideal normalised
+    i, j = _epipolar_pairs(cams, cam, xy)
+    if not len(i):
+        return 0
+    views = np.stack([cam[i], cam[j]], axis=1)
+    X = triangulate_normalised(np.stack([xy[i], xy[j]], axis=1), normalised_projections(cams)[views])
+    ok = _supported(X, cams, left, have, views)
+    used = np.zeros(len(cam), bool)
+    used[i[ok]], used[j[ok]] = True, True
+    return int(used.sum())
 
 
-def _epipolar_px(xy1, xy2, cam1, cam2) -> np.ndarray:
-    """(N1, N2) distance, in pixels of camera 2 (its focal length), of normalised points xy2
-    (N2, 2) from the epipolar lines of xy1 (N1, 2): x2^T E x1 over the line's normal."""
-    E = _essential(cam1.tobytes(), cam2.tobytes())
-    h1 = np.concatenate([xy1, np.ones((len(xy1), 1))], axis=1)
-    h2 = np.concatenate([xy2, np.ones((len(xy2), 1))], axis=1)
-    lines = h1 @ E.T  # (N1, 3) in image 2
-    return np.abs(lines @ h2.T) / np.linalg.norm(lines[:, :2], axis=1)[:, None] * cam2[0]
+def _epipolar_pairs(cams, cam: np.ndarray, xy: np.ndarray) -> tuple:
+    """(i, j) indices of the leftovers of two cameras, cam[i] < cam[j], whose point j lies within
+    EPIPOLAR_PX (pixels of camera j: its focal length) of point i's epipolar line x_j^T E x_i."""
+    h = np.concatenate([xy, np.ones((len(xy), 1))], axis=1)
+    E = _essentials(np.ascontiguousarray(cams, dtype=float).tobytes(), len(cams))
+    lines = np.einsum("pqab,pb->pqa", E[cam[:, None], cam[None, :]], h)  # in image of q
+    with np.errstate(invalid="ignore", divide="ignore"):
+        d = np.abs(np.einsum("pqa,qa->pq", lines, h)) / np.linalg.norm(lines[..., :2], axis=2)
+    near = (d * cams[cam, 0][None, :] < EPIPOLAR_PX) & (cam[:, None] < cam[None, :])
+    return np.nonzero(near)
 
 
-@lru_cache(maxsize=1024)
-def _essential(cam1: bytes, cam2: bytes) -> np.ndarray:
-    """The essential matrix (3, 3) of two packed cameras (as bytes: a rig's pairs are asked for
-    every frame, so each is made once)."""
-    return essential_matrix(np.frombuffer(cam1), np.frombuffer(cam2))
+@lru_cache(maxsize=64)
+def _essentials(cams: bytes, M: int) -> np.ndarray:
+    """Essential matrices (M, M, 3, 3) of every ordered pair of packed cameras (as bytes: a rig
+    asks for them every frame, so they are made once); the diagonal is unused (zero)."""
+    rows = np.frombuffer(cams).reshape(M, -1)
+    E = np.zeros((M, M, 3, 3))
+    for a in range(M):
+        for b in range(M):
+            if a != b:
+                E[a, b] = essential_matrix(rows[a], rows[b])
+    return E
 
 
-def _supported(X: np.ndarray, cams, left, others) -> np.ndarray:
-    """(K,) whether points X (K, 3) have a leftover of one of the cameras ``others`` within
-    SUPPORT_PX of their reprojection."""
+def _supported(X: np.ndarray, cams, left, have, views) -> np.ndarray:
+    """(K,) whether points X (K, 3) have a leftover within SUPPORT_PX of their reprojection in
+    a camera of ``have`` other than their own two ``views`` (K, 2)."""
     ok = np.zeros(len(X), bool)
-    for c in others:
+    for c in have:
         d = np.linalg.norm(project(X, cams[c])[:, None] - left[c][None], axis=2)
-        ok |= d.min(axis=1) < SUPPORT_PX
+        ok |= (d.min(axis=1) < SUPPORT_PX) & (views != c).all(axis=1)
     return ok
 
 

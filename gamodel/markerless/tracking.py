@@ -4,10 +4,10 @@
   person and left/right flips chosen against the prediction);
 - start-up: :class:`gamodel.markerless.startup.KeypointStart` (triangulated keypoints, lengths
   fitted with gamodel.fitting);
-- measurement noise: the detector's confidence sets each pair's variance in the EKF update
-  (sigma(conf)^2 = floor^2 + (s0 / conf)^2, :class:`ConfidenceNoise`); the predicted S
-  (gating, health flags) carries the variance at the start-up's median confidence. The
-  particle filter keeps a constant variance (that same one);
+- measurement noise: the detector's confidence sets each pair's variance in the EKF and the
+  particle filter updates (sigma(conf)^2 = floor^2 + (s0 / conf)^2, :class:`ConfidenceNoise`);
+  the predicted S (gating, health flags) carries the variance at the start-up's median
+  confidence;
 - joint limits: an EKF estimate whose ball-joint angles leave the limits is first moved to the
   equivalent Euler coordinates inside them (:func:`gamodel.markerless.charts.rechart`), and only
   clipped where none are;
@@ -25,7 +25,8 @@ from gamodel.markerless.layouts import mirror
 from gamodel.markerless.startup import KeypointStart
 from gamodel.track.association.keypoints import ConfidenceNoise, KeypointAssociator
 from gamodel.track.filters.ekf import EKFStage
-from gamodel.track.filters.stage import chosen_pairs
+from gamodel.track.filters.pf import Hypothesis, PFStage
+from gamodel.track.filters.stage import chosen_pairs, frame_pairs, mean_nis
 from gamodel.track.tracker import Tracker
 
 # Angles whose mean turns the shoulders' line as the trunk's twist does (both clavicles' z turn
@@ -82,6 +83,34 @@ class ConfidenceEKFStage(EKFStage):
             self.r_var = self.noise.ref_var
 
 
+class ConfidencePFStage(PFStage):
+    """PFStage whose update weighs each chosen pair by its detector confidence.
+
+    The particle filter takes one variance R = r_var I; a diagonal R = diag(v) is the same
+    likelihood (and linearised proposal) after each measurement row, of every particle's
+    prediction, of the Jacobian and of the detection alike, is scaled by sqrt(r_var / v_i),
+    up to log det R, which is the same for every particle. The keypoint associator gives one
+    hypothesis, so no mixture weight depends on that constant."""
+
+    noise: ConfidenceNoise
+
+    def update(self, hyps, dets, uv, S):
+        conf = _pair_confidence(hyps[0].assign, dets) if len(hyps) == 1 else None
+        if conf is None:
+            return super().update(hyps, dets, uv, S)
+        h = hyps[0]
+        rows, z, pairs = frame_pairs(h.assign, dets)
+        w = np.repeat(np.sqrt(self.r_var / self.noise.var(conf)), 2)
+        Y = self._Y.copy()
+        Y[:, rows] *= w
+        H = None if self._H is None else self._H.copy()
+        if H is not None:
+            H[rows] *= w[:, None]
+        fh = [Hypothesis(rows, z * w, float(h.prob), float(self._log_area[pairs[:, 0]].sum()))]
+        self.pf.update(Y, fh, self.r_var, H)
+        return h.assign, mean_nis(z, pairs, uv, S)
+
+
 def _pair_confidence(assign: np.ndarray, dets: list):
     """Confidence (K,) of the chosen pairs in chosen_pairs' order, None without labels."""
     if not all(hasattr(d, "conf") and len(d.conf) == len(d) for d in dets):
@@ -121,8 +150,15 @@ class KeypointTracker(Tracker):
             stage.triples = ball_triples(self.module)
             stage.hinges = hinge_pairs(self.module, stage.triples)
             stage.gauge2 = twist_gauge(self.module)
+        elif self.cfg.filter.kind == "pf":
+            f = self.cfg.filter
+            stage = ConfidencePFStage(
+                self.module, self.be, self.pm, self.cams_packed, self.sizes,
+                n_particles=f.n_particles, rng=self.rng if rng is None else rng,
+                proposal=f.proposal, keep_samples=self.cfg.outputs.keep_samples and samples,
+                estimate=f.estimate)
         else:
-            stage = super().make_stage(rng, samples)
+            return super().make_stage(rng, samples)  # the tracker's error for another kind
         stage.noise = self.noise
         stage.r_var = self.noise.ref_var
         return stage

@@ -180,3 +180,24 @@ def test_triangulate_lsq_empty_batch():
 
     X = triangulate_lsq(np.zeros((0, 3, 2)), np.zeros((3, 3, 4)), np.zeros((0, 3)))
     assert X.shape == (0, 3)
+
+
+def test_undistort_rows_of_several_cameras_at_once_match_opencv_and_each_camera():
+    from gamodel.vision.projection import undistort, undistort_rows
+    packed, cams = _distorted_rig(4)
+    packed = np.array(packed)
+    packed[2, 4:9] = 0.0  # one camera without distortion among them
+    rng = np.random.default_rng(2)
+    X = rng.uniform([-0.8, -0.8, 0.2], [0.8, 0.8, 1.8], size=(30, 3))
+    cam_of = rng.integers(0, 4, 30)
+    uv = np.array([_cv_project(x[None], cams[c])[0] for x, c in zip(X, cam_of)])
+    got = undistort_rows(uv, packed[cam_of])
+    each = np.array([undistort(u[None], packed[c])[0] for u, c in zip(uv, cam_of)])
+    np.testing.assert_allclose(got, each, atol=1e-13)
+    for k in range(4):
+        rows = cam_of == k
+        dist = packed[k, 4:9]
+        ref = cv2.undistortPoints(uv[rows].reshape(-1, 1, 2), np.asarray(cams[k].K, float), dist,
+                                  criteria=(cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 100,
+                                            1e-14)).reshape(-1, 2)
+        np.testing.assert_allclose(got[rows], ref, atol=1e-9)

@@ -33,12 +33,14 @@ def to_camera(X: np.ndarray, cam: np.ndarray) -> np.ndarray:
 
 
 def _run(kernel, n_out: int, X, cam) -> np.ndarray:
-    """One printed kernel on world points X (..., 3): its outputs stacked last, (..., n_out)."""
+    """One printed kernel on world points X (..., 3): its outputs stacked last, (..., n_out).
+    cam: a packed row (21,), or a list of 21 parameters each a float or a column (K,) for
+    points X (K, 3) seen by different cameras (:func:`undistort_rows`)."""
     X = np.asarray(X, dtype=float)
     out = np.empty(X.shape[:-1] + (n_out,))
     # Transposed views (cheap): X.T[j] is coordinate j and out.T[k] output k, both with the point
     # axes reversed alike, which an elementwise kernel does not mind.
-    kernel(X.T, np.asarray(cam, dtype=float).tolist(), out.T)
+    kernel(X.T, cam if isinstance(cam, list) else np.asarray(cam, dtype=float).tolist(), out.T)
     return out
 
 
@@ -80,6 +82,30 @@ def undistort(uv: np.ndarray, cam: np.ndarray, iterations: int = 20) -> np.ndarr
         xy = xy - step
         if not np.any(np.abs(step) > 1e-15):  # converged (quadratically): more steps move nothing
             break
+    return xy
+
+
+def undistort_rows(uv: np.ndarray, cams: np.ndarray, iterations: int = 20) -> np.ndarray:
+    """:func:`undistort` of points seen by different cameras in one Newton iteration: pixels
+    uv (K, 2), each row through its own packed camera cams (K, 21) -> ideal normalised
+    coordinates (K, 2). The printed kernels are elementwise, so each camera parameter may be a
+    (K,) column: one pass over a frame's detections of every camera instead of one per camera
+    (the kernels' cost on a handful of points is their ~130 numpy calls, not the points)."""
+    uv, cams = np.asarray(uv, dtype=float), np.atleast_2d(np.asarray(cams, dtype=float))
+    target = np.stack([(uv[:, 0] - cams[:, 2]) / cams[:, 0], (uv[:, 1] - cams[:, 3]) / cams[:, 1]], -1)
+    xy = target.copy()
+    distorted = np.any(cams[:, 4:9] != 0, axis=1)
+    if not distorted.any():
+        return xy
+    unit = [np.asarray(c) for c in _unit_camera(np.zeros(5))]
+    unit[4:9] = list(cams[distorted, 4:9].T)  # per-row distortion; fx = fy = 1, R = I, t = 0
+    xy_d, t_d = xy[distorted], target[distorted]
+    for _ in range(iterations):
+        step = _newton_step(xy_d, t_d, unit)
+        xy_d = xy_d - step
+        if not np.any(np.abs(step) > 1e-15):
+            break
+    xy[distorted] = xy_d
     return xy
 
 

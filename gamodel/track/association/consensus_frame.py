@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from gamodel.track.association.costs import clip_pd, log_false_alarm, miss_costs, pair_costs
-from gamodel.vision.projection import undistort
+from gamodel.vision.projection import undistort_rows
 
 _EYE3 = np.eye(3)
 
@@ -75,10 +75,17 @@ def ideal_points(pad, rig) -> np.ndarray:
     the NaN padding, which a tuple never names)."""
     cams, f = rig[0], rig[2]
     xy = (pad - cams[:, None, 2:4]) / f[:, None]
-    for m in rig[3]:                                                      # distorted cameras
-        real = ~np.isnan(pad[m, :, 0])
-        xy[m, real] = undistort(pad[m, real], cams[m], 4)
+    sel = distorted(rig, len(cams))[:, None] & ~np.isnan(pad[..., 0])
+    if sel.any():  # every distorted camera's detections in one Newton iteration
+        xy[sel] = undistort_rows(pad[sel], cams[np.nonzero(sel)[0]], 4)
     return np.where(np.isnan(xy), 0.0, xy)
+
+
+def distorted(rig, M: int) -> np.ndarray:
+    """(M,) bool: the rig's cameras with lens distortion (rig[3] lists them)."""
+    out = np.zeros(M, bool)
+    out[list(rig[3])] = True
+    return out
 
 
 def _solve(G: np.ndarray, ok: np.ndarray) -> np.ndarray:

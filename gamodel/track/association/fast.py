@@ -23,7 +23,8 @@ from gamodel.track.association.search import (active_lists, assemble, lone_tuple
                                               split, table_parts, top_lists)
 from gamodel.track.association.tables import grid as tuple_grid
 from gamodel.track.association.tables import index_tuples
-from gamodel.vision.projection import undistort
+from gamodel.track.association.consensus_frame import distorted
+from gamodel.vision.projection import undistort_rows
 from gamodel.vision.triangulate import TupleScorer
 
 __all__ = ["MAX_ENUM", "applies", "associate", "merge_lone"]
@@ -91,8 +92,9 @@ def _scorer(grid, det, has, rig) -> TupleScorer:
     cams, f = rig[0], rig[2]
     uv = grid.pad[np.arange(M)[:, None], np.maximum(det, 0)]             # (M, N, 2)
     xy = (uv - cams[:, None, 2:4]) / f[:, None]
-    for m in rig[3]:                                                      # distorted cameras
-        xy[m, has[m]] = undistort(uv[m, has[m]], cams[m], 4)
+    sel = distorted(rig, M)[:, None] & has
+    if sel.any():  # every distorted camera's candidates in one Newton iteration
+        xy[sel] = undistort_rows(uv[sel], cams[np.nonzero(sel)[0]], 4)
     xy[~has] = 0.0
     return TupleScorer.from_points(xy, rig)
 

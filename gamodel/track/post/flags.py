@@ -27,7 +27,7 @@ from functools import lru_cache
 import numpy as np
 
 from gamodel.track.filters.stage import frame_pairs, pair_nis
-from gamodel.vision.projection import project, undistort
+from gamodel.vision.projection import project, undistort_rows
 from gamodel.vision.triangulate import (essential_matrix, normalised_projections,
                                         triangulate_batch, triangulate_normalised)
 
@@ -115,7 +115,7 @@ def consistent_leftovers(cams: np.ndarray, dets: list, assign: np.ndarray) -> in
     if len(have) < 3:
         return 0
     cam = np.concatenate([np.full(len(left[m]), m) for m in have])
-    xy = np.concatenate([undistort(left[m], cams[m]) for m in have])  # ideal normalised
+    xy = undistort_rows(np.concatenate([left[m] for m in have]), cams[cam])  # ideal normalised
     i, j = _epipolar_pairs(cams, cam, xy)
     if not len(i):
         return 0

@@ -110,6 +110,18 @@ def scaling_table(section: str, item: str = "cameras"):
     return table
 
 
+def scaling_particles(data) -> str:
+    rows = _renamed(data.rows("scaling", section="particles"), {"item": "particles"})
+    return format_markdown(rows, ["particles"] + SCALING_COLUMNS[1:3] + ["per particle"]
+                           + SCALING_COLUMNS[5:])
+
+
+def scaling_floor(data) -> str:
+    rows = _renamed(data.rows("scaling", section="floor"), {"item": "case"})
+    return format_markdown(rows, ["case", "rows m", "states n", "H+J us", "kalman us", "floor us",
+                                  "frame us", "x floor"])
+
+
 def scaling_targets(data) -> str:
     rows = _renamed(data.rows("scaling", section="target"), {"item": "target", "note": "result"})
     return format_markdown(rows, ["target", "value", "result"])
@@ -180,6 +192,9 @@ GENERATORS = {"machine": machine, "tracking.table": tracking_table,
               "scaling.table": scaling_table("cameras"),
               "scaling.exhaustive": scaling_table("exhaustive"),
               "scaling.false_alarms": scaling_table("false alarms", "false alarms / camera"),
+              "scaling.markers": scaling_table("markers", "model"),
+              "scaling.particles": scaling_particles,
+              "scaling.floor": scaling_floor,
               "scaling.targets": scaling_targets,
               "markersets.table": _markersets_table,
               **{f"{s}.provenance": provenance(s) for s in SUITES}}

@@ -22,11 +22,10 @@ from __future__ import annotations
 
 import argparse
 import sys
-import time
 
-from gamodel.bench.tracking import score
+from gamodel.bench import scaling_sweeps as sw
+from gamodel.bench.scaling_sweeps import run_case
 from gamodel.data.sim.detections import simulate_case
-from gamodel.track.tracker import Tracker, TrackerConfig, default_associator
 
 CAMERAS = (3, 6, 12, 24, 40)
 FRAMES, QUICK_FRAMES = 600, 150
@@ -34,26 +33,6 @@ MOTION = "walking"
 TARGETS = {3: 1500.0, 12: 500.0, 40: 250.0}   # issue 18: CPU frames/s of the whole frame
 EXHAUSTIVE_CAMERAS, EXHAUSTIVE_FRAMES = (3, 6, 12, 24), 150   # the comparison rows (12: ~10 frames/s)
 FALSE_ALARMS, FA_CAMERAS = (1.0, 4.0, 16.0), 12   # the detections sweep
-STAGES = (("pred us", "prediction"), ("occl us", "occlusion"), ("assoc us", "association"),
-          ("score us", "assoc.independent"), ("upd us", "update"))
-
-
-class CpuTimed:
-    """An associator with the CPU seconds of its calls counted in ``cpu`` (the tracker's stage
-    timings are wall clock, which other load on the machine inflates); else the associator."""
-
-    def __init__(self, inner):
-        self.inner, self.cpu = inner, 0.0
-
-    def associate(self, *args):
-        t0 = time.process_time()
-        out = self.inner.associate(*args)
-        self.cpu += time.process_time() - t0
-        return out
-
-    def __getattr__(self, name):
-        return getattr(self.__dict__["inner"], name)
-
 
 def run_rig(cameras: int, frames: int, seed: int = 0, exhaustive: bool = False,
             false_alarms: float = 1.0) -> dict:
@@ -62,23 +41,8 @@ def run_rig(cameras: int, frames: int, seed: int = 0, exhaustive: bool = False,
     consensus path, the tables and Murty)."""
     case = simulate_case(MOTION, cameras=cameras, frames=frames, seed=seed,
                          false_alarms=false_alarms)
-    config = TrackerConfig().replace({"filter.kind": "ekf",
-                                      "association.consensus": not exhaustive})
-    assoc = CpuTimed(default_associator(config, case.module))
-    tr = Tracker(case.module, case.cams, case.fps, config, associator=assoc)
-    Q = case.Q_true
-    t0, c0 = time.perf_counter(), time.process_time()   # Tracker.run limits BLAS to one thread
-    res = tr.run(case.detections, init_state=(Q[0], (Q[1] - Q[0]) * case.fps))
-    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
-    r = score(case, res, wall, cpu)
-    n = len(res.frames)
-    row = {"section": "exhaustive" if exhaustive else "cameras", "item": cameras, "frames": n,
-           "cpu frames/s": r["cpu_fps"], "assoc cpu us": 1e6 * assoc.cpu / n,
-           "assoc frames/s": n / max(assoc.cpu, 1e-12)}
-    row.update({name: 1e6 * res.timings.get(key, 0.0) / n for name, key in STAGES})
-    row.update({"assoc %": 100.0 * r["association_accuracy"], "RMSE mm": r["rmse_mm"],
-                "swaps": r["swaps"], "lost": r["lost"]})
-    return row
+    row = run_case(case, {"filter.kind": "ekf", "association.consensus": not exhaustive})
+    return {"section": "exhaustive" if exhaustive else "cameras", "item": cameras, **row}
 
 
 def target_rows(rows: list) -> list:
@@ -112,7 +76,9 @@ def rows(quick: bool = False, frames: int | None = None, cameras=CAMERAS) -> lis
         print(f"bench scaling: {m} cameras done", file=sys.stderr, flush=True)
     old = [run_rig(m, min(frames, EXHAUSTIVE_FRAMES), exhaustive=True)
            for m in cameras if m in EXHAUSTIVE_CAMERAS]
-    return out + target_rows(out) + old + false_alarm_rows(frames)
+    three = next((r["cpu frames/s"] for r in out if r["item"] == 3), None)
+    sweeps = sw.marker_rows(frames) + sw.particle_rows(quick) + [sw.floor_row(three)]
+    return out + target_rows(out) + sw.sweep_targets(sweeps) + old + false_alarm_rows(frames) + sweeps
 
 
 def false_alarm_rows(frames: int) -> list:

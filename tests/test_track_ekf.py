@@ -100,3 +100,30 @@ def test_long_run_P_stays_symmetric_positive_definite():
             assert np.array_equal(f.P, f.P.T)
             assert np.linalg.eigvalsh(f.P).min() > 0
     assert np.all(np.isfinite(f.x)) and np.all(np.isfinite(f.P))
+
+
+def test_information_form_of_many_rows_equals_the_joseph_form():
+    """A scalar-R update with more rows than INFORMATION_ROWS (a rig of 20+ cameras) takes the
+    information form: the same x, P, K and NIS as the Joseph form of the closed form."""
+    from gamodel.track.filters import ekf as ekf_mod
+    rng, pm, _ = _toy(2)
+    m = ekf_mod.INFORMATION_ROWS + 50
+    H = rng.standard_normal((m, pm.n_q))
+    Hx = np.hstack([H, np.zeros((m, pm.n_x - pm.n_q))])
+    x0, P0 = rng.standard_normal(pm.n_x), np.eye(pm.n_x) * 0.3
+    f = EKF(x0, P0, pm.F, pm.Q)
+    x, P = x0.copy(), P0.copy()
+    for _ in range(5):
+        z = rng.standard_normal(m)
+        f.predict()
+        f.update(z, Hx @ f.x, H, 0.4)
+        assert f.S is None  # the information form ran
+        xp, Pp = pm.F @ x, pm.F @ P @ pm.F.T + pm.Q
+        S = Hx @ Pp @ Hx.T + 0.4 * np.eye(m)
+        y = z - Hx @ xp
+        x, P = _kalman_closed_form(x, P, pm.F, pm.Q, z, Hx, 0.4 * np.eye(m))
+        np.testing.assert_allclose(f.x, x, rtol=1e-8, atol=1e-10)
+        np.testing.assert_allclose(f.P, P, rtol=1e-7, atol=1e-11)
+        np.testing.assert_allclose(f.K, Pp @ Hx.T @ np.linalg.inv(S), rtol=1e-7, atol=1e-10)
+        assert abs(f.nis - y @ np.linalg.solve(S, y)) < 1e-7 * max(1.0, f.nis)
+    assert np.all(np.linalg.eigvalsh(f.P) > 0)

@@ -14,7 +14,7 @@ chosen pairs, the joint-limit projection. The smoother is in :mod:`.rts`.
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg.lapack import dpotrf, dpotrs
+from scipy.linalg.lapack import dpotrf, dpotri, dpotrs
 
 from gamodel.track.filters.stage import Stage, chosen_pairs
 from gamodel.vision.projection import project_jacobian
@@ -25,7 +25,9 @@ class EKF:
 
     predict:  x = F x,  P = F P F^T + Q
     update:   y = z - h,  S = H P H^T + R,  K = P H^T S^-1,  x = x + K y,
-              P = (I - K H) P (I - K H)^T + K R K^T   (then symmetrised)
+              P = (I - K H) P (I - K H)^T + K R K^T   (then symmetrised);
+              with R = r I and m > max(INFORMATION_ROWS, 4 n) rows the same in information
+              form, P = (P^-1 + H^T H / r)^-1 (:meth:`_update_information`)
     After update: ``y``, ``S``, ``K`` and ``nis = y^T S^-1 y`` (normalised innovation squared).
     """
 
@@ -50,6 +52,9 @@ class EKF:
             return
         nh, m, n = H.shape[1], len(z), self.x.size
         y = np.asarray(z, dtype=float) - h
+        if np.ndim(R) == 0 and m > INFORMATION_ROWS and m > 4 * n:
+            self._update_information(y, H, float(R))
+            return
         buf = np.empty((n + 1, m))  # rows: (P H^T)^T then y; buf.T is the Fortran RHS of potrs
         PHt = np.matmul(self.P[:, :nh], H.T, out=buf[:n])  # (n, m)
         scalar = np.ndim(R) == 0
@@ -69,6 +74,40 @@ class EKF:
         self.P = _joseph(self.P, K, H, KRKt, self._I)
         self.y, self.S, self.K = y, S, K
         self.nis = float(y @ sol[:, n])
+
+
+    def _update_information(self, y: np.ndarray, H: np.ndarray, r: float) -> None:
+        """The same update in information form, for R = r I and many more rows than states
+        (a rig of 20+ cameras: m = 640 rows at 40 cameras, n = 36): P+ = (P^-1 + H^T H / r)^-1,
+        K = P+ H^T / r, x+ = x + K y, costing O(m n^2) instead of the O(m^3) Cholesky of the
+        m x m S; P+ is symmetric positive definite by construction (no Joseph form needed).
+        y^T S^-1 y by the matrix inversion lemma: (y^T y - b^T P+_hh b / r) / r, b = H^T y.
+        ``S`` is not formed (None)."""
+        n, nh = self.x.size, H.shape[1]
+        A = _spd_inverse(self.P)
+        A[:nh, :nh] += (H.T @ H) / r
+        P = _spd_inverse(A)
+        b = H.T @ y
+        K = (P[:, :nh] @ H.T) / r
+        self.x = self.x + P[:, :nh] @ b / r
+        self.P = 0.5 * (P + P.T)
+        self.y, self.S, self.K = y, None, K
+        self.nis = float((y @ y - b @ P[:nh, :nh] @ b / r) / r)
+
+
+# rows above which (and above 4x the states) a scalar-R update takes the information form; below,
+# the m x m Cholesky costs under a millisecond and the Joseph form is kept
+INFORMATION_ROWS = 300
+
+
+def _spd_inverse(A: np.ndarray) -> np.ndarray:
+    """Inverse of a symmetric positive definite A (n, n) through its Cholesky factor (LAPACK)."""
+    L, info = dpotrf(A, lower=1, clean=1)
+    if info != 0:
+        raise np.linalg.LinAlgError("covariance is not positive definite")
+    inv, info = dpotri(L, lower=1)
+    inv = np.tril(inv)
+    return inv + np.tril(inv, -1).T
 
 
 def _as_matrix(R, m: int) -> np.ndarray:

@@ -91,3 +91,14 @@ def test_hinge_twin_bends_a_straight_elbow_the_other_way_without_moving_the_wris
 def test_hinges_with_children_are_not_taken_for_twins(body):
     names = [body.STATE_NAMES[h] for _, h in charts.hinge_pairs(body, charts.ball_triples(body))]
     assert "l_shank_angle" not in names  # the foot below the knee turns with the twist
+
+
+def test_start_up_knows_which_angles_no_seen_keypoint_moves(body):
+    from gamodel.markerless.startup import unseen_states
+    foot = {"LAnkle", "LHeel", "LBigToe", "LSmallToe"}
+    observed = np.array([n not in foot for n in body.MARKER_NAMES])
+    unseen = unseen_states(body, observed, body.DEFAULT_PARAMS)
+    # the thigh's twist moves only what hangs below the knee
+    assert [body.STATE_NAMES[i] for i in np.flatnonzero(unseen)] == [
+        "l_thigh_z", "l_shank_angle", "l_foot_angle"]
+    assert not unseen_states(body, np.ones(body.N_MARKER, bool), body.DEFAULT_PARAMS).any()

@@ -110,6 +110,9 @@ class KeypointStart:
         if fit_lengths and self.take is not None and self.take.n_frames > len(frames_dets):
             p, fit_lengths = self.fit_subject(module, cams, p), False
         res, picks, enough = self._fit(module, cams, frames_dets, p, fit_lengths, 0.05)
+        observed = np.any([keep.any(axis=1) for _, _, keep in picks], axis=0)
+        unseen = unseen_states(module, observed, res.p)
+        res.Q[:, unseen] = fit.neutral_pose(module)[unseen]
         self.last = self._result(module, res, fps, enough, picks)
         return self.last
 
@@ -173,6 +176,18 @@ class KeypointStart:
         return KeypointStartResult(res.Q[k], window_velocity(res.Q, enough, k, fps), res.p, k,
                                    float(res.rms), np.stack([c for c, _, _ in picks]),
                                    self.noise.s0)
+
+
+def unseen_states(module, observed: np.ndarray, p) -> np.ndarray:
+    """(N_STATE,) bool: the angles no marker of ``observed`` (N_MARKER,) bool moves (by the
+    generated Jacobian's pattern at a pose off every axis). The start-up's fit leaves them
+    where its first guess put them -- on the C3D-based cmu_karate take seen by 2 cameras, whose
+    feet were outside one image, both knees folded to 148 degrees, 60 cm from the ankles that
+    came into view later and fell outside the gate -- so they start at the neutral pose."""
+    lo, hi = fit.state_bounds(module)
+    q = np.clip(np.random.default_rng(0).uniform(-0.4, 0.4, module.N_STATE), lo + 1e-3, hi - 1e-3)
+    moved = np.abs(module.markers_jacobian(q, p)).sum(axis=1) > 1e-9  # (N_MARKER, N_STATE)
+    return ~moved[np.asarray(observed, bool)].any(axis=0)
 
 
 def fit_noise(r: np.ndarray, conf: np.ndarray, c_min: float) -> tuple[float, float]:

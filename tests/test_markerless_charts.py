@@ -102,3 +102,34 @@ def test_start_up_knows_which_angles_no_seen_keypoint_moves(body):
     assert [body.STATE_NAMES[i] for i in np.flatnonzero(unseen)] == [
         "l_thigh_z", "l_shank_angle", "l_foot_angle"]
     assert not unseen_states(body, np.ones(body.N_MARKER, bool), body.DEFAULT_PARAMS).any()
+
+
+def test_unwrap_makes_a_recharted_history_continuous_for_the_smoother(body):
+    """A right arm swept overhead past its abduction bound: the filter's history jumps to the
+    twin where rechart moved it; unwrapped, the states are the continuous sweep again, and
+    each frame's prediction is F times the frame before (what the RTS smoother relies on)."""
+    from types import SimpleNamespace
+    n, dt = body.N_STATE, 1 / 60
+    triples = charts.ball_triples(body)
+    hinges = charts.hinge_pairs(body, triples)
+    i = list(body.STATE_NAMES).index("r_upper_arm_y")
+    t = np.arange(12)
+    true = np.zeros((12, 2 * n))
+    true[:, i:i + 4] = np.radians(np.stack([40 + 0 * t, -170 - 2 * t, -80 + t, 70 + 0 * t], 1))
+    true[:, n + i + 1], true[:, n + i + 2] = np.radians(-2 / dt), np.radians(1 / dt)
+    F = np.eye(2 * n)
+    F[np.arange(n), n + np.arange(n)] = dt
+    vel = np.arange(n) + n
+    x, x_pred = true.copy(), true.copy()
+    for k in range(12):
+        if k:
+            x_pred[k] = F @ x[k - 1]
+        charts.rechart(x[k], np.eye(2 * n), triples, body.LIMITS, vel, hinges)
+    assert np.ptp(x[:, i]) > np.pi / 2  # the filter's history does jump
+    cov = {"P": np.tile(np.eye(2 * n), (12, 1, 1)), "x_pred": x_pred,
+           "P_pred": np.tile(np.eye(2 * n), (12, 1, 1))}
+    res = SimpleNamespace(x=x, covariances=cov, run_status=lambda: np.zeros(12, int))
+    charts.unwrap_history(res, triples, hinges, vel)
+    np.testing.assert_allclose(res.x, true, atol=1e-9)
+    for k in range(1, 12):
+        np.testing.assert_allclose(cov["x_pred"][k], F @ res.x[k - 1], atol=1e-9)

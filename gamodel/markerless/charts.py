@@ -125,3 +125,91 @@ def _flip_middle(x: np.ndarray, P: np.ndarray, i: int, vel_index) -> None:
     for r in rows:
         P[r, :] = -P[r, :]
         P[:, r] = -P[:, r]
+
+
+# ------------------------------------------------------------------ a run's history, continuous
+
+def _group_candidates(x: np.ndarray, tri, h, near: np.ndarray):
+    """(angles (4 or 3,), indices flipped) of the equivalent coordinates of a triple and its
+    hinge (h None: none): twin or not, hinge twin or not, the triple's angles each shifted by
+    the whole turns that bring it nearest ``near`` (the triple's angles there)."""
+    t = x[list(tri)]
+    theta = None if h is None else x[h]
+    for twin3 in (False, True):
+        base = twin(t) if twin3 else t.copy()
+        for hinge in ((False, True) if h is not None else (False,)):
+            b, th = base.copy(), theta
+            if hinge:
+                b[2], th = b[2] + np.pi, -theta
+            flips = ([tri[1]] if twin3 else []) + ([h] if hinge else [])
+            a = b + _TWO_PI * np.round((near - b) / _TWO_PI)
+            yield (a if h is None else np.append(a, th)), flips
+
+
+def _frame_map(x, prev, groups, n_x: int):
+    """The affine map (sign D (n_x,), offset c (n_x,)) taking frame state x to the equivalent
+    coordinates nearest ``prev`` (None: the identity), group by group."""
+    D, c = np.ones(n_x), np.zeros(n_x)
+    if prev is None:
+        return D, c
+    for tri, h in groups:
+        idx = list(tri) + ([] if h is None else [h])
+        best, flips = min(_group_candidates(x, tri, h, prev[list(tri)]),
+                          key=lambda cand: float(np.sum((cand[0] - prev[idx]) ** 2)))
+        D[flips] = -1.0
+        c[idx] = best - D[idx] * x[idx]
+    return D, c
+
+
+def _groups(triples, hinges):
+    by_twist = dict(hinges)
+    return [(tri, by_twist.get(tri[2])) for tri in triples]
+
+
+def unwrap_history(result, triples, hinges, vel_index) -> None:
+    """Put a run's states (result.x, and its covariances) in coordinates continuous in time:
+    each frame's equivalent coordinates nearest the frame before (:func:`rechart` jumps between
+    them). The joint positions are unchanged; the RTS smoother (``--smooth``) needs it, its
+    differences x_s(k+1) - x_pred(k+1) being taken in one chart (on the C3D-based hdm05_arms
+    take it otherwise doubled the RMSE). A frame's prediction takes the map of the frame it
+    was predicted from (the one before, or after for a backfilled frame)."""
+    from gamodel.track.post.outputs import BACKFILLED
+    groups = _groups(triples, hinges)
+    x, cov = result.x, result.covariances
+    T, n_x = x.shape
+    if not groups:
+        return
+    vel = np.asarray(vel_index)
+    maps, prev = [], None
+    for k in range(T):
+        ok = np.isfinite(x[k]).all()
+        maps.append(_frame_map(x[k], prev, groups, n_x) if ok else (np.ones(n_x), np.zeros(n_x)))
+        prev = _apply(x[k], *maps[k], vel) if ok else None
+    if cov is None:
+        return
+    status = result.run_status()
+    for k in range(T):
+        _apply_cov(cov, "P", k, maps[k], vel)
+        src = k + 1 if status[k] == BACKFILLED else k - 1
+        if 0 <= src < T:
+            cov["x_pred"][k] = _apply(cov["x_pred"][k], *maps[src], vel)
+            _apply_cov(cov, "P_pred", k, maps[src], vel)
+
+
+def _apply(x, D, c, vel):
+    """x (n_x,) mapped in place: positions D x + c, velocities of flipped positions negated."""
+    flip = np.flatnonzero(D < 0)
+    x += c
+    x[flip] *= -1.0
+    x[flip] += 2.0 * c[flip]  # D x + c for the flipped: -(x) + c, x already has + c
+    v = vel[flip]
+    x[v[v >= 0]] *= -1.0
+    return x
+
+
+def _apply_cov(cov, key, k, m, vel) -> None:
+    D = m[0].copy()
+    flip = np.flatnonzero(D < 0)
+    v = vel[flip]
+    D[v[v >= 0]] = -1.0
+    cov[key][k] = D[:, None] * cov[key][k] * D[None, :]

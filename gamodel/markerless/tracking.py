@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from gamodel.markerless.charts import ball_triples, hinge_pairs, rechart
+from gamodel.markerless.charts import ball_triples, hinge_pairs, rechart, unwrap_history
 from gamodel.markerless.layouts import mirror
 from gamodel.markerless.startup import KeypointStart
 from gamodel.track.association.keypoints import ConfidenceNoise, KeypointAssociator
@@ -138,7 +138,11 @@ class KeypointTracker(Tracker):
 
     def run(self, detections, n_frames=None, init_state=None, progress=None):
         self.initialiser.take = detections if hasattr(detections, "per_camera") else None
-        return super().run(detections, n_frames, init_state, progress)
+        result = super().run(detections, n_frames, init_state, progress)
+        if self.cfg.filter.kind == "ekf":  # the EKF's recharted angles, continuous for --smooth
+            triples = ball_triples(self.module)
+            unwrap_history(result, triples, hinge_pairs(self.module, triples), self.pm.vel_index)
+        return result
 
     def start(self, q, q_dot=None) -> None:
         super().start(q, q_dot)

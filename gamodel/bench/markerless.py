@@ -49,12 +49,13 @@ def _row(section: str, est: runs.Estimate, **figures) -> dict:
 
 
 def _methods(json_root: Path, json_dirs, calib: Path, fps: float, T: int) -> list:
-    """[gamodel, Pose2Sim, Pose2Sim unfiltered] estimates on one set of JSON folders."""
+    """[gamodel, gamodel --smooth, Pose2Sim, Pose2Sim unfiltered] estimates on one set of JSON
+    folders."""
     filt, tri = runs.pose2sim(json_dirs, calib, fps, NAMES, T)
     print(f"bench markerless: Pose2Sim on {json_root} done", file=sys.stderr, flush=True)
-    g = runs.gamodel(json_root, calib, fps, NAMES, T)
+    g = [runs.gamodel(json_root, calib, fps, NAMES, T, smooth=s) for s in (False, True)]
     print(f"bench markerless: gamodel on {json_root} done", file=sys.stderr, flush=True)
-    return [g, filt, tri]
+    return [*g, filt, tri]
 
 
 def real_rows(quick: bool = False) -> list:

@@ -66,22 +66,26 @@ def pose2sim(json_dirs, calib: Path, fps: float, names, T: int) -> tuple[Estimat
             Estimate("Pose2Sim unfiltered", _place(r.names, r.triangulated, names, T), seconds=s))
 
 
-def gamodel(json_root: Path, calib: Path, fps: float, names, T: int) -> Estimate:
-    """``gamodel track --keypoints json_root --layout body_25b`` in a child process; its
-    markers.csv (frames flagged lost blanked), or a row saying why it did not run."""
+def gamodel(json_root: Path, calib: Path, fps: float, names, T: int,
+            smooth: bool = False) -> Estimate:
+    """``gamodel track --keypoints json_root --layout body_25b`` (with ``--smooth``: the RTS
+    smoother, offline as Pose2Sim's zero-phase filter is) in a child process; its markers.csv
+    (frames flagged lost blanked), or a row saying why it did not run."""
     import time
+    method = "gamodel --smooth" if smooth else "gamodel"
     with tempfile.TemporaryDirectory(prefix="markerless_gamodel_") as tmp:
         out = Path(tmp) / "run"
         cmd = [sys.executable, "-c", "import sys; from gamodel.cli import main; sys.exit(main())",
                "track", "--keypoints", str(json_root), "--layout", "body_25b", "--calib",
                str(calib), "--fps", str(fps), "--out", str(out), "--quiet"]
+        cmd += ["--smooth"] if smooth else []
         t0 = time.perf_counter()
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=GAMODEL_TIMEOUT_S,
                               check=False)
         s = time.perf_counter() - t0
         if proc.returncode != 0 or not (out / "markers.csv").is_file():
-            return Estimate("gamodel", None, _why(proc.stderr))
-        return Estimate("gamodel", _markers(out / "markers.csv", names, T), seconds=s)
+            return Estimate(method, None, _why(proc.stderr))
+        return Estimate(method, _markers(out / "markers.csv", names, T), seconds=s)
 
 
 def _why(stderr: str) -> str:

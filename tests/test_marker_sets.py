@@ -71,3 +71,49 @@ def test_label_matching_picks_the_model_of_each_shared_recording(recording, want
     from gamodel.data.render import load_recording
     name, match, _ = lab.best_model(load_recording(SHARED / recording)[0])
     assert name == want and not match.missing
+
+
+@pytest.mark.parametrize("name", ["hdm05_lower", "hdm05_full"])
+def test_the_toe_marker_turns_about_the_mtp_hinge(name):
+    """Against Rodrigues about the hinge point (joints()) and the foot frame's Y axis: the toe
+    angle moves TOE alone."""
+    mod = loader.load(standard_model_path(name))
+    spec = load_model(name)
+    s, k = list(mod.STATE_NAMES), list(mod.MARKER_NAMES)
+    q = np.zeros(mod.N_STATE)
+    q[s.index("l_foot_y")], q[s.index("pelvis_z")] = 0.3, 0.7
+    q2 = q.copy()
+    q2[s.index("l_toe_angle")] = np.radians(-50.0)
+    hinge = mod.joints(q)[1 + spec.segment_index("l_mtp")]
+    axis = _rot_z(0.7) @ _rot_y(0.3) @ np.array([0.0, 1.0, 0.0])  # the foot frame's Y
+    x, x2 = mod.markers(q), mod.markers(q2)
+    r = x[k.index("LTOE")] - hinge
+    t = np.radians(-50.0)  # Rodrigues, right-handed about +axis
+    want = (r * np.cos(t) + np.cross(axis, r) * np.sin(t) + axis * (axis @ r) * (1 - np.cos(t)))
+    assert np.allclose(x2[k.index("LTOE")], hinge + want, atol=1e-12)
+    others = [i for i, n in enumerate(k) if n != "LTOE"]
+    assert np.allclose(x2[others], x[others], atol=1e-12)
+
+
+def _rot_z(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+def _rot_y(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+
+
+def test_the_guides_arms_example_hangs_everything_from_one_root():
+    from gamodel.bench.markersets import guide_yaml
+    from gamodel.kinematics.parse import parse_model
+    spec = parse_model(guide_yaml("trunk_arms").encode(), "trunk_arms.yaml")
+    on_origin = [s for s in spec.segments if s.parent == spec.origin.name]
+    assert [s.name for s in on_origin] == ["thorax"] and on_origin[0].joint.axes == "zyx"
+    assert on_origin[0].joint.limits[0][1] - on_origin[0].joint.limits[0][0] > 2 * np.pi
+    assert {s.parent for s in spec.segments if "clav" in s.name or s.name == "head"} == {"thorax"}
+    marks = {m.name: m for m in spec.markers}
+    for left in (n for n in marks if n.startswith("L") and "R" + n[1:] in marks):
+        lo, ro = ([c.value for c in marks[n].offset] for n in (left, "R" + left[1:]))
+        assert np.allclose(ro, [lo[0], -lo[1], lo[2]]), left

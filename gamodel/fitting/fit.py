@@ -174,10 +174,26 @@ def multistart_pose_3d(module, X: np.ndarray, p=None, n_random: int = 24, seed: 
     for q0 in starts:
         q0 = wrap_turns(module, q0) if wrap else q0
         q, rms = fit_pose_3d(module, X, align_origin(module, X, q0, p), p, loss)
+        if wrap:
+            q, rms = _unstick(module, X, q, rms, p, loss)
         score = rms if loss == "linear" else _soft_l1_score(module, X, q, p)
         if score < best[2]:
             best = (q, rms, score)
     return best[:2]
+
+
+def _unstick(module, X, q, rms, p, loss):
+    """(q, rms) after one more fit from the other side of every full-circle angle ([-180, 180])
+    that q left at a bound, when that fits better: the bound is the same orientation as the
+    other one, and a pose that wants 190 degrees stopped at 180 (a shoulder overhead)."""
+    lo, hi = state_bounds(module)
+    full = np.isfinite(lo) & np.isfinite(hi) & (hi - lo >= 2 * np.pi - 1e-9)
+    at_lo, at_hi = full & (q - lo < 1e-6), full & (hi - q < 1e-6)
+    if not (at_lo | at_hi).any():
+        return q, rms
+    q2 = np.where(at_lo, q + 2 * np.pi - 1e-3, np.where(at_hi, q - 2 * np.pi + 1e-3, q))
+    q2, rms2 = fit_pose_3d(module, X, q2, p, loss)
+    return (q2, rms2) if rms2 < rms else (q, rms)
 
 
 def _soft_l1_score(module, X, q, p, f_scale: float = 0.02) -> float:

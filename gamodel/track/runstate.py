@@ -9,6 +9,10 @@ The rules (docs/tracking.md, section 7):
   detection); ``loss.frames`` consecutive bad frames declare the track lost. The bad run is
   blanked (LOST) and the tracker tries to re-initialise from the next
   frame on, again every ``startup.retry_frames`` frames while that fails.
+* **a body part lost** (gamodel.track.post.flags.trailing_part_lost: a limb's detections left
+  over as consistent 3D points while the model's markers there find none, above the levels
+  after the start-up): the start-up is tried on the next window while tracking goes on; on
+  success the track restarts there, on failure the next try waits twice as long.
 * **probation**: a start-up at frame s is on trial until its first good frame at least
   ``loss.frames - 1`` frames after s with the track not lost. A start lost while on trial is
   retracted: every frame since s is blanked, not only the bad run, because a start that never
@@ -23,7 +27,7 @@ The rules (docs/tracking.md, section 7):
 
 from __future__ import annotations
 
-from gamodel.track.post.flags import trailing_lost
+from gamodel.track.post.flags import trailing_lost, trailing_part_lost
 from gamodel.track.post.outputs import LOST
 from gamodel.track.startup import backfill
 
@@ -62,6 +66,7 @@ class RunState:
         self.start = 0  # frame of the last start-up: the health evidence counts from there
         self.pending_fill = None
         self._fill_at = -1
+        self.part_next, self.part_wait = 0, int(startup.retry_frames)
 
     def may_try(self, k: int) -> bool:
         """Whether a (re-)initialisation may be tried at frame k."""
@@ -78,7 +83,18 @@ class RunState:
         self.counter.bad = 0
         self._fill_at = s if self.backfill else -1
         self.on_trial = self.start = s
+        self.part_wait = self.retry_frames
         return reinit
+
+    def part_retry_due(self, k: int) -> bool:
+        """Whether frame k may try a re-initialisation for a body part lost (backing off after
+        each failure: a start-up costs seconds)."""
+        return k >= self.part_next
+
+    def part_failed(self, k: int) -> None:
+        """A body-part re-initialisation at frame k failed: the next waits twice as long."""
+        self.part_wait = 2 * self.part_wait
+        self.part_next = k + self.part_wait
 
     def keeps_state(self, k: int) -> bool:
         """Whether frame k's filtered state starts a backward pass (k is a start-up frame)."""
@@ -135,10 +151,15 @@ class FrameLoop:
             self.rec.unproven = self.state.on_trial  # the take ended before the start proved
 
     def _track(self, k: int) -> int:
-        """Track frame k; returns the next frame."""
+        """Track frame k; returns the next frame (a re-initialisation's when a body part
+        left the estimate and the start-up found the body again)."""
         tr, st, rec = self.tr, self.state, self.rec
         assign, nis, bad = tr.step(self.get(k))
         rec.frame(k, tr.stage, assign, nis)
+        if st.part_retry_due(k) and trailing_part_lost(rec.features, k, st.start):
+            s = self._restart(k + 1)
+            if s is not None:
+                return s
         bad = bad or trailing_lost(rec.features, k, st.start)
         if st.keeps_state(k):
             st.keep_state(k, backfill.reversed_start(tr.stage, tr.pm))
@@ -170,4 +191,21 @@ class FrameLoop:
         offset, info = got
         s = k + offset
         self.rec.started(s, info, reinit=st.started_at(s))
+        return s
+
+    def _restart(self, k: int) -> int | None:
+        """A body part left the estimate before frame k: the start-up on the window at k (the
+        frames before its start-up frame s stay unprocessed: lost, or backfilled from s);
+        returns s, or None when no start was found (the track goes on, flagged by the health
+        evidence; the next try waits twice as long)."""
+        st = self.state
+        W = min(self.tr.cfg.startup.window, st.T - k)
+        if W < 1:
+            return None
+        got = self.tr.try_start([self.get(j) for j in range(k, k + W)], first=False)
+        if got is None:
+            st.part_failed(k)
+            return None
+        s = k + got[0]
+        self.rec.started(s, got[1], reinit=st.started_at(s))
         return s

@@ -271,6 +271,31 @@ def frame_levels(F: np.ndarray) -> np.ndarray:
     return np.maximum(level, np.minimum(dilate(level, DILATE), 1))
 
 
+PART_WINDOW = 12      # frames of the trailing evidence of a limb lost (0.2 s at 60 Hz)
+PART_LEFT = 6         # ... consistent leftovers in every one of them: a body-part's views
+PART_LEFT_SHARE = 0.08  # ... and at least this share of the predicted-visible pairs
+PART_UNSEEN = 1       # ... with a marker expected in two views and found in none
+
+
+def trailing_part_lost(F: np.ndarray, k: int, lo: int) -> bool:
+    """Whether a body part has left the estimate by frame k (the forward loop then tries a
+    re-initialisation while still tracking). Against the baseline of the PART_WINDOW frames
+    after the start-up at ``lo`` (their medians: a real lab's markers the model leaves out are
+    consistent leftovers in every frame, a marker behind the body unseen all take long), in
+    each of the PART_WINDOW frames up to k the unassigned detections hold more views of 3D
+    points (at least PART_LEFT more, and PART_LEFT_SHARE of the predicted-visible pairs: a
+    limb's markers seen where the model does not put them) and PART_UNSEEN more markers
+    expected in two views found none (the model's limb where nothing is)."""
+    W = PART_WINDOW
+    if k - lo + 1 < 2 * W:
+        return False
+    base = F[lo: lo + W]
+    left0, unseen0 = np.nanmedian(base[:, LEFT3D]), np.nanmedian(base[:, UNSEEN])
+    f = F[k - W + 1: k + 1]
+    left = f[:, LEFT3D] >= left0 + np.maximum(PART_LEFT, PART_LEFT_SHARE * f[:, EXPECTED])
+    return bool(np.all(left & (f[:, UNSEEN] >= unseen0 + PART_UNSEEN)))
+
+
 def trailing_lost(F: np.ndarray, k: int, lo: int) -> bool:
     """Whether the forward loop should count frame k as lost (gamodel.track.runstate): over the
     trailing window of WINDOW frames since the start-up at ``lo``, features F (T, N_FEATURES),

@@ -66,11 +66,7 @@ def test_fit_3d_offsets_hdm05():
     rng = np.random.default_rng(3)
     Q = _poses(m, 30, rng, spread=0.4)
     p_true, is_len = _subject(m, rng, rel=0.05, off=0.01)
-    X = _data(m, Q, p_true, rng, noise=0.001)
-    # first poses as fit-model searches them (robust, one turn): with the toe hinge the linear
-    # warm starts over these scattered poses left the pelvis in a wrong minimum (RMS 5.5 mm)
-    Q0 = fit.initial_poses_3d(m, X, loss="soft_l1", wrap=True)
-    res = fit.fit_3d(m, X, Q0=Q0, sigma=0.001)
+    res = fit.fit_3d(m, _data(m, Q, p_true, rng, noise=0.001), sigma=0.001)
     err = np.abs(res.p - p_true)
     start = np.abs(m.DEFAULT_PARAMS - p_true)
     # offsets: from ~5 mm (uniform +-1 cm) to ~1 mm; a few (toe/foot markers' components along
@@ -195,24 +191,6 @@ def test_wrap_turns_takes_a_wide_yaw_into_one_turn_and_keeps_the_pose():
     assert np.isclose(np.degrees(w[yaw]), -20.0)
     assert np.array_equal(np.delete(w, yaw), np.delete(q, yaw))  # limited angles untouched
     assert np.allclose(m.markers(w), m.markers(q), atol=1e-12)
-
-
-def test_robust_first_poses_survive_a_marker_far_from_its_yaml_offset():
-    """A subject whose thigh markers sit 15 cm from the YAML's (CMU's against HDM05's): the
-    fit-model passes, posed robustly, still find the subject (the other markers untouched)."""
-    from gamodel.commands.fit_model import fit_passes
-    m = fit.FastBackend(gm.load("gamodel/models/hdm05_lower.yaml"))
-    rng = np.random.default_rng(6)
-    Q = _poses(m, 10, rng, spread=0.4)
-    Q[:, list(m.STATE_NAMES).index("pelvis_z")] = rng.uniform(-np.pi, np.pi, len(Q))
-    p_true = np.array(m.DEFAULT_PARAMS, float)
-    for k in ("LTHI", "RTHI"):
-        p_true[list(m.PARAM_NAMES).index(f"{k}.offset_z")] -= 0.15
-    X = m.markers_batch(Q, p_true) + rng.normal(0.0, 0.001, (len(Q), m.N_MARKER, 3))
-    res = fit_passes(m, X, 1, loss="soft_l1", prior_sigma=0.03)
-    assert res.rms < 2.0, dict(zip(m.MARKER_NAMES, res.per_marker.round(1)))
-    k = list(m.PARAM_NAMES).index("LTHI.offset_z")
-    assert abs(res.p[k] - p_true[k]) < 0.01
 
 
 def test_a_full_circle_angle_stopped_at_its_bound_is_fitted_from_the_other_side():

@@ -26,7 +26,9 @@ def test_full_body_is_its_lower_body_plus_the_upper_set(name, lower, back):
     assert set(spec.marker_names) == set(low.marker_names) | set(UPPER) | {back}
     assert all(c.estimate for m in spec.markers for c in m.offset)
     same = {s.name: s for s in low.segments}
-    assert all(s == same[s.name] for s in spec.segments if s.name in same)  # copied verbatim
+    for s in (s for s in spec.segments if s.name in same):  # copied (hdm05_full's hips: AAOS)
+        assert (s.parent, s.length, s.direction, s.joint.type) == (
+            same[s.name].parent, same[s.name].length, same[s.name].direction, same[s.name].joint.type)
     root = spec.segments[0]
     assert root.parent == spec.origin.name and root.joint.axes == "zyx"  # the root heading
     assert root.joint.limits[0][1] - root.joint.limits[0][0] > 2 * np.pi
@@ -73,7 +75,7 @@ def test_label_matching_picks_the_model_of_each_shared_recording(recording, want
     assert name == want and not match.missing
 
 
-@pytest.mark.parametrize("name", ["hdm05_lower", "hdm05_full"])
+@pytest.mark.parametrize("name", ["hdm05_full"])
 def test_the_toe_marker_turns_about_the_mtp_hinge(name):
     """Against Rodrigues about the hinge point (joints()) and the foot frame's Y axis: the toe
     angle moves TOE alone."""

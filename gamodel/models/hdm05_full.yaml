@@ -8,8 +8,10 @@
 # - arms: SHO (acromion), UPA (upper arm), ELB (lateral elbow), FRM (forearm), WRA/WRB (wrist,
 #   thumb and little finger side), FIN (hand, 2nd metacarpal head);
 # - lower body: as hdm05_lower (LFWT RFWT LBWT RBWT front/back waist, {L,R}THI KNE SHN ANK HEE TOE
-#   MT5), whose segments, limits and defaults (rounded values fitted to the HDM05 subject) are
-#   copied here verbatim.
+#   MT5), whose segments and defaults (rounded values fitted to the HDM05 subject) are copied here,
+#   with two changes below: a toe segment for TOE and the AAOS hip ranges. (hdm05_lower keeps its
+#   rigid foot and walking ranges: with the toe hinge, the tracker's label-free start-up on HDM05
+#   walking, tests/test_track_init_real.py, picked a wrong labelling.)
 # Pelvis: a ball joint at the origin (yaw first, order zyx, wide yaw limits: the root heading).
 # Upper body (the same chain as in the other full-body model): a fixed lumbar rod 0.10 m up from
 # the hip-joint-centre midpoint (about L5/S1), the thorax a ball joint there (order yxz: flexion

@@ -5,22 +5,9 @@
 # World: Z up, subject faces +X, +Y is the subject's left (at zero angles).
 # Pelvis: a ball joint at the origin (yaw first, order zyx, wide yaw limits so turning never hits a
 # bound); the hip joint centres are fixed rods from the pelvis; knee hinge; 3-DOF ankle.
-# Hip limits (flexion -120 to extension 45, abduction 45, adduction 30, rotation +-60) and the
-# toes' (MTP extension 70, flexion 45) are the American Academy of Orthopaedic Surgeons' normal
-# ranges (AAOS 1965, Joint Motion: Method of Measuring and Recording; extension kept at 45, a
-# walking stride's trailing leg with the pelvis tilted). Toes: TOE rides on a toe segment hinged at
-# the metatarsophalangeal joints (Bojsen-Moller 1979's transverse axis, through the 1st and 2nd
-# metatarsal heads: axis [0, 1, 0] of the foot frame), 0.054 m ahead of and below the foot rod's
-# end (the MTP joint centre about 0.15 m ahead of and 0.045 m below the ankle centre, at the MT5
-# marker's height). The CMU karate subject's TOE marker rides on the toes (8 cm ahead of MT5; its
-# distance to HEE varies by 6 cm as the toes are pulled back for a kick), HDM05's on the forefoot
-# over the metatarsal heads (it moves with MT5); a toe hinge fits both. Its default offset puts
-# the marker on the dorsum 2.5 cm above the joint: with one marker on the toe, the offset's
-# direction about the hinge and the toe angle trade freely (fit-model holds that direction at the
-# YAML value), so the YAML direction is what makes the fitted toe angle 0 with the toes straight.
 name: hdm05_lower
 description: 'CMU/HDM05 lower body: pelvis (LFWT, RFWT, LBWT, RBWT), thighs (THI, KNE), shanks (SHN,
-  ANK), feet (HEE, MT5), toes (TOE); per-marker offsets and lengths estimated.'
+  ANK), feet (HEE, TOE, MT5); per-marker offsets and lengths estimated.'
 origin:
   name: a
   position: [0.0, 0.0, 0.95]
@@ -57,7 +44,7 @@ segments:
     order: yxz
     limits:
     - [-120, 45]
-    - [-30, 45]
+    - [-40, 30]
     - [-60, 60]
     noise: [40.0, 20.0, 20.0]
 - name: l_shank
@@ -99,7 +86,7 @@ segments:
     order: yxz
     limits:
     - [-120, 45]
-    - [-45, 30]
+    - [-30, 40]
     - [-60, 60]
     noise: [40.0, 20.0, 20.0]
 - name: r_shank
@@ -125,38 +112,6 @@ segments:
     - [-40, 40]
     - [-35, 35]
     noise: [60.0, 30.0, 30.0]
-- name: l_mtp
-  parent: l_foot
-  length: 0.054
-  direction: [0.55, 0, -0.83]
-  radius: 0.03
-  joint: fixed
-- name: l_toe
-  parent: l_mtp
-  length: 0.04
-  direction: [1, 0, 0]
-  radius: 0.025
-  joint:
-    type: hinge
-    axis: [0, 1, 0]
-    limits: [-70, 45]
-    noise: 60.0
-- name: r_mtp
-  parent: r_foot
-  length: 0.054
-  direction: [0.55, 0, -0.83]
-  radius: 0.03
-  joint: fixed
-- name: r_toe
-  parent: r_mtp
-  length: 0.04
-  direction: [1, 0, 0]
-  radius: 0.025
-  joint:
-    type: hinge
-    axis: [0, 1, 0]
-    limits: [-70, 45]
-    noise: 60.0
 markers:
 - {name: LFWT, segment: pelvis, offset: [0.08, 0.15, 0.09], estimate_offset: true}
 - {name: RFWT, segment: pelvis, offset: [0.08, -0.15, 0.09], estimate_offset: true}
@@ -167,12 +122,12 @@ markers:
 - {name: LSHN, segment: l_shank, offset: [-0.01, 0.04, 0.21], estimate_offset: true}
 - {name: LANK, segment: l_shank, offset: [-0.012, 0.02, 0.07], estimate_offset: true}
 - {name: LHEE, segment: l_foot, at: proximal, offset: [-0.08, -0.04, -0.005], estimate_offset: true}
-- {name: LTOE, segment: l_toe, at: proximal, offset: [0.01, 0.0, 0.025], estimate_offset: true}
+- {name: LTOE, segment: l_foot, offset: [0.045, 0.0, -0.05], estimate_offset: true}
 - {name: LMT5, segment: l_foot, offset: [0.027, 0.055, -0.045], estimate_offset: true}
 - {name: RTHI, segment: r_thigh, offset: [0.03, -0.06, 0.34], estimate_offset: true}
 - {name: RKNE, segment: r_thigh, offset: [0.005, -0.048, 0.02], estimate_offset: true}
 - {name: RSHN, segment: r_shank, offset: [-0.01, -0.04, 0.21], estimate_offset: true}
 - {name: RANK, segment: r_shank, offset: [-0.012, -0.02, 0.07], estimate_offset: true}
 - {name: RHEE, segment: r_foot, at: proximal, offset: [-0.08, 0.04, -0.005], estimate_offset: true}
-- {name: RTOE, segment: r_toe, at: proximal, offset: [0.01, 0.0, 0.025], estimate_offset: true}
+- {name: RTOE, segment: r_foot, offset: [0.045, -0.0, -0.05], estimate_offset: true}
 - {name: RMT5, segment: r_foot, offset: [0.027, -0.055, -0.045], estimate_offset: true}

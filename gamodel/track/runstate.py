@@ -183,14 +183,10 @@ class FrameLoop:
         st = self.state
         if not st.may_try(k):
             return k + 1
-        W = min(self.tr.cfg.startup.window, st.T - k)
-        got = self.tr.try_start([self.get(j) for j in range(k, k + W)], first=st.first_start)
-        if got is None:
+        s = self._start_on_window(k, first=st.first_start)
+        if s is None:
             st.failed(k)
             return k + 1
-        offset, info = got
-        s = k + offset
-        self.rec.started(s, info, reinit=st.started_at(s))
         return s
 
     def _restart(self, k: int) -> int | None:
@@ -198,13 +194,18 @@ class FrameLoop:
         frames before its start-up frame s stay unprocessed: lost, or backfilled from s);
         returns s, or None when no start was found (the track goes on, flagged by the health
         evidence; the next try waits twice as long)."""
+        s = self._start_on_window(k, first=False) if k < self.state.T else None
+        if s is None:
+            self.state.part_failed(k)
+        return s
+
+    def _start_on_window(self, k: int, first: bool) -> int | None:
+        """The start-up on the window of frames from k: its start-up frame s (recorded), or
+        None."""
         st = self.state
         W = min(self.tr.cfg.startup.window, st.T - k)
-        if W < 1:
-            return None
-        got = self.tr.try_start([self.get(j) for j in range(k, k + W)], first=False)
+        got = self.tr.try_start([self.get(j) for j in range(k, k + W)], first=first)
         if got is None:
-            st.part_failed(k)
             return None
         s = k + got[0]
         self.rec.started(s, got[1], reinit=st.started_at(s))
